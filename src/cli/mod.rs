@@ -1,0 +1,278 @@
+//! The `vigil` command line (clap). Each command prints a readable report, or JSON with
+//! `--json`; errors go to stderr (and, with `--json`, as an object on stdout) with the exit
+//! status of SPEC section 11.
+
+use crate::error::Error;
+use crate::geom::triangulate::Triangulator;
+use crate::geom::Triangulation;
+use crate::io::{self, Format, RawScene};
+use crate::limits::Limits;
+use crate::scene::Scene;
+use clap::{Args, Parser, Subcommand};
+use serde_json::json;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// The built-in example floor plan, used when no scene file is given.
+pub const EXAMPLE_SCENE: &str = include_str!("../../examples/floorplan.json");
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "vigil",
+    version,
+    about = "Exact, certified verification of diagonal guards tracking an intruder in a simple polygon",
+    long_about = None
+)]
+pub struct Cli {
+    #[command(flatten)]
+    pub limits: LimitArgs,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct LimitArgs {
+    /// Most vertices accepted in a polygon.
+    #[arg(long, global = true, default_value_t = Limits::default().max_vertices)]
+    pub max_vertices: usize,
+    /// Most digits in one number.
+    #[arg(long, global = true, default_value_t = Limits::default().max_digits)]
+    pub max_digits: usize,
+    /// Most bits of the common denominator of all coordinates.
+    #[arg(long, global = true, default_value_t = Limits::default().max_denominator_bits)]
+    pub max_denominator_bits: u64,
+    /// Largest input file, in bytes.
+    #[arg(long, global = true, default_value_t = Limits::default().max_bytes)]
+    pub max_bytes: u64,
+}
+
+impl LimitArgs {
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_vertices: self.max_vertices,
+            max_digits: self.max_digits,
+            max_denominator_bits: self.max_denominator_bits,
+            max_bytes: self.max_bytes,
+        }
+    }
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct Input {
+    /// Scene file (.json vigil-scene/1 or GeoJSON, .geojson, .wkt, .pol). Without it, the
+    /// built-in example floor plan.
+    pub file: Option<PathBuf>,
+    /// Read the file in this format, whatever its extension.
+    #[arg(long, value_enum)]
+    pub format: Option<Format>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Check everything the scene holds: the polygon, a given triangulation, the guards, the
+    /// ratio and the intruder start.
+    Validate {
+        #[command(flatten)]
+        input: Input,
+        /// Triangulator used when the scene gives no triangulation.
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Triangulate the polygon (or validate and print the scene's own triangulation).
+    Triangulate {
+        #[command(flatten)]
+        input: Input,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Convert a scene file to vigil-scene/1 JSON (validating it).
+    Convert {
+        #[command(flatten)]
+        input: Input,
+        /// Output file; standard output when absent or "-".
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+}
+
+/// Load and validate the scene named by `input`.
+pub fn load(input: &Input, limits: &Limits) -> Result<(RawScene, Scene), Error> {
+    let raw = match &input.file {
+        Some(path) => io::read_file(path, input.format, limits)?,
+        None => io::parse(
+            EXAMPLE_SCENE.as_bytes(),
+            input.format.unwrap_or(Format::Scene),
+            limits,
+        )?,
+    };
+    let scene = Scene::from_raw(&raw, limits)?;
+    Ok((raw, scene))
+}
+
+/// Run the command line; returns the process exit status.
+pub fn run() -> i32 {
+    let cli = Cli::parse();
+    let json_mode = matches!(
+        cli.command,
+        Command::Validate { json: true, .. } | Command::Triangulate { json: true, .. }
+    );
+    let mut out = std::io::stdout().lock();
+    match execute(&cli, &mut out) {
+        Ok(code) => code,
+        Err(e) => {
+            if json_mode {
+                let _ = writeln!(
+                    out,
+                    "{}",
+                    json!({"error": {"kind": e.kind(), "message": e.to_string(), "exit": e.exit_code()}})
+                );
+            }
+            let _ = out.flush();
+            eprintln!("error: {e}");
+            e.exit_code()
+        }
+    }
+}
+
+/// Execute a parsed command line, writing the report to `out`.
+pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
+    let limits = cli.limits.limits();
+    let w = |out: &mut dyn Write, s: String| -> Result<(), Error> {
+        out.write_all(s.as_bytes())
+            .map_err(|e| Error::Io(format!("writing the output: {e}")))
+    };
+    match &cli.command {
+        Command::Validate {
+            input,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            w(out, validate_report(&scene, &tri, *json))?;
+        }
+        Command::Triangulate {
+            input,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            w(out, triangulate_report(&scene, &tri, *json))?;
+        }
+        Command::Convert { input, output } => {
+            let (raw, scene) = load(input, &limits)?;
+            if scene.diagonals.is_some() || scene.guards.is_some() {
+                let tri = scene.triangulation(Triangulator::Auto)?;
+                scene.check_guards(&tri)?;
+            }
+            let text = io::write_scene(&raw);
+            match output {
+                Some(p) if p.as_os_str() != "-" => std::fs::write(p, text)
+                    .map_err(|e| Error::Io(format!("{}: {e}", p.display())))?,
+                _ => w(out, text)?,
+            }
+        }
+    }
+    Ok(0)
+}
+
+fn validate_report(scene: &Scene, tri: &Triangulation, json: bool) -> String {
+    use crate::exact::rational::format_rational;
+    let p = &scene.polygon;
+    let given = scene.diagonals.is_some();
+    let intruder = scene
+        .intruder
+        .as_ref()
+        .map(|q| [format_rational(&q[0]), format_rational(&q[1])]);
+    if json {
+        let v = json!({
+            "valid": true,
+            "n": p.n(),
+            "orientation": p.input_orientation().as_str(),
+            "representation": p.representation(),
+            "triangulation": {
+                "source": if given { "given" } else { "computed" },
+                "method": tri.method().as_str(),
+                "triangles": tri.triangles().len(),
+            },
+            "guards": scene.guards.as_ref().map(|g| g.len()),
+            "ratio": scene.ratio.as_ref().map(format_rational),
+            "intruder": intruder,
+        });
+        return format!("{v}\n");
+    }
+    let mut s = format!(
+        "valid scene: {} vertices (input {}), {:?} coordinates\n",
+        p.n(),
+        p.input_orientation().as_str(),
+        p.representation()
+    );
+    s += &format!(
+        "triangulation: {} ({}), {} triangles\n",
+        if given { "given, checked" } else { "computed" },
+        tri.method().as_str(),
+        tri.triangles().len()
+    );
+    s += &match &scene.guards {
+        Some(g) => format!("guards: {} segments, each a triangulation edge\n", g.len()),
+        None => "guards: none given\n".into(),
+    };
+    if let Some(r) = &scene.ratio {
+        s += &format!("ratio: {}\n", format_rational(r));
+    }
+    if let Some([x, y]) = &intruder {
+        s += &format!("intruder start: ({x}, {y}), in the polygon\n");
+    }
+    s
+}
+
+fn triangulate_report(scene: &Scene, tri: &Triangulation, json: bool) -> String {
+    let p = &scene.polygon;
+    if json {
+        let mut s = String::with_capacity(24 * tri.triangles().len() + 64);
+        s += &format!(
+            "{{\"n\": {}, \"orientation\": \"{}\", \"method\": \"{}\", \"triangles\": [",
+            p.n(),
+            p.input_orientation().as_str(),
+            tri.method().as_str()
+        );
+        for (i, t) in tri.triangles().iter().enumerate() {
+            if i > 0 {
+                s.push_str(", ");
+            }
+            s += &format!("[{}, {}, {}]", t[0], t[1], t[2]);
+        }
+        s.push_str("], \"diagonals\": [");
+        for (i, d) in tri.diagonals().iter().enumerate() {
+            if i > 0 {
+                s.push_str(", ");
+            }
+            s += &format!("[{}, {}]", d[0], d[1]);
+        }
+        s.push_str("]}\n");
+        return s;
+    }
+    let mut s = format!(
+        "{} vertices (input {}), {} triangles by {}\n",
+        p.n(),
+        p.input_orientation().as_str(),
+        tri.triangles().len(),
+        tri.method().as_str()
+    );
+    s += "triangles (counter-clockwise, input vertex indices):\n";
+    for (i, t) in tri.triangles().iter().enumerate() {
+        s += &format!("  t{i}: {} {} {}\n", t[0], t[1], t[2]);
+    }
+    s += &format!("diagonals ({}):", tri.diagonals().len());
+    for d in tri.diagonals() {
+        s += &format!(" {}-{}", d[0], d[1]);
+    }
+    s.push('\n');
+    s
+}

@@ -1,0 +1,12 @@
+//! Geometry on exact coordinates: representations, the validated polygon, the simplicity
+//! sweep, and the triangulation with its dual tree and fans.
+
+pub mod coords;
+pub mod polygon;
+pub mod sweep_tree;
+pub mod triangulate;
+pub mod triangulation;
+pub mod validate;
+
+pub use polygon::{Orientation, Polygon};
+pub use triangulation::Triangulation;

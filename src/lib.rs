@@ -1,0 +1,14 @@
+//! vigil: exact, certified verification of how diagonal guards keep an intruder in sight in a
+//! simple polygon (Laguna, Zou, Bhattacharya, "Towards a Framework for Tracking Multiple
+//! Targets: Hybrid Systems meets Computational Geometry"). See `ARCHITECTURE.md` for the
+//! pipeline and where each concept of the paper lives.
+
+pub mod cli;
+pub mod error;
+pub mod exact;
+pub mod geom;
+pub mod io;
+pub mod limits;
+pub mod scene;
+
+pub use error::{Error, Result};
