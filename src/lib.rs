@@ -12,3 +12,4 @@ pub mod limits;
 pub mod scene;
 
 pub use error::{Error, Result};
+pub mod gen;

@@ -76,6 +76,7 @@ impl Sign {
     }
 
     #[must_use]
+    #[allow(clippy::should_implement_trait)] // Sign is not a number; `mul` reads as the rule of signs
     pub fn mul(self, other: Sign) -> Sign {
         Sign::from_ordering((self.to_i32() * other.to_i32()).cmp(&0))
     }

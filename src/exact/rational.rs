@@ -1,10 +1,693 @@
-//! TEMPORARY stub until the SqrtSum work lands.
+//! Helpers on [`Rational`]: certified conversions to and from `f64`, exact integer square
+//! roots, and the project's textual syntax for exact numbers (`p/q`).
+//!
+//! Floating point is only ever used as a certified filter, so the conversions here compute
+//! their own rounding from the big integers instead of trusting `to_f64()` (which is not
+//! documented to be correctly rounded).
+
 use super::Rational;
-use num_traits::One;
-pub fn format_rational(q: &Rational) -> String {
-    if q.denom().is_one() {
-        q.numer().to_string()
+use num_bigint::{BigInt, BigUint, Sign as BigSign};
+use num_integer::Integer;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// Integers below 2^53 are exactly representable as doubles.
+const EXACT_INT_LIMIT: u64 = 1 << 53;
+
+/// A certified enclosure `lo <= q <= hi` by doubles.
+///
+/// At most two ulps wide (one ulp on the general path). Values beyond the double range get an
+/// infinite bound on the far side (`(f64::MAX, inf)` for huge positive values), values below
+/// the smallest subnormal get `(0, 5e-324)` (or its mirror), so the enclosure is always valid.
+pub fn enclose_f64(q: &Rational) -> (f64, f64) {
+    enclose_parts(q.numer(), q.denom())
+}
+
+/// A certified enclosure of the integer `n` (no `Rational` needs to be built).
+pub(crate) fn enclose_integer(n: &BigInt) -> (f64, f64) {
+    if let Some(m) = n.magnitude().to_u64() {
+        if m < EXACT_INT_LIMIT {
+            let x = m as f64;
+            return if n.is_negative() { (-x, -x) } else { (x, x) };
+        }
+    }
+    let r = round_magnitude(n.magnitude(), &BigUint::one());
+    apply_sign(n.is_negative(), r.lo_hi())
+}
+
+/// A certified enclosure of `n / d` for big integers (`d != 0`; a zero denominator, which a
+/// normalised `Rational` never has, yields the whole line).
+pub(crate) fn enclose_parts(n: &BigInt, d: &BigInt) -> (f64, f64) {
+    if d.is_zero() {
+        return (f64::NEG_INFINITY, f64::INFINITY);
+    }
+    if n.is_zero() {
+        return (0.0, 0.0);
+    }
+    let negative = n.is_negative() != d.is_negative();
+    let (nm, dm) = (n.magnitude(), d.magnitude());
+    // Fast path: both parts are exact doubles, so IEEE division is correctly rounded and the
+    // true quotient lies within half an ulp of it.
+    if let (Some(a), Some(b)) = (nm.to_u64(), dm.to_u64()) {
+        if a < EXACT_INT_LIMIT && b < EXACT_INT_LIMIT {
+            let x = a as f64 / b as f64;
+            // a < 2^53 and b a power of two <= 2^52: the quotient is exact (no underflow).
+            let exact = b.is_power_of_two();
+            let lohi = if exact {
+                (x, x)
+            } else {
+                (x.next_down(), x.next_up())
+            };
+            return apply_sign(negative, lohi);
+        }
+    }
+    apply_sign(negative, round_magnitude(nm, dm).lo_hi())
+}
+
+/// The double nearest to `q` (ties to even; overflow gives ±infinity). For drawing only:
+/// decisions must use [`enclose_f64`].
+pub fn to_f64_approx(q: &Rational) -> f64 {
+    let (n, d) = (q.numer(), q.denom());
+    if n.is_zero() || d.is_zero() {
+        return 0.0;
+    }
+    let x = round_magnitude(n.magnitude(), d.magnitude()).nearest;
+    if n.is_negative() != d.is_negative() {
+        -x
     } else {
-        format!("{}/{}", q.numer(), q.denom())
+        x
+    }
+}
+
+/// `Some(x)` iff `q` is exactly the finite double `x`.
+pub fn is_exact_f64(q: &Rational) -> Option<f64> {
+    let (n, d) = (q.numer(), q.denom());
+    if d.is_zero() {
+        return None;
+    }
+    if n.is_zero() {
+        return Some(0.0);
+    }
+    // A double is an integer times a power of two, so the reduced denominator must be one.
+    if d.magnitude().count_ones() != 1 {
+        return None;
+    }
+    let r = round_magnitude(n.magnitude(), d.magnitude());
+    if !r.exact {
+        return None;
+    }
+    Some(if n.is_negative() != d.is_negative() {
+        -r.trunc
+    } else {
+        r.trunc
+    })
+}
+
+/// The exact rational value of a finite double (`None` for NaN and infinities).
+pub fn from_f64_exact(x: f64) -> Option<Rational> {
+    if !x.is_finite() {
+        return None;
+    }
+    let bits = x.to_bits();
+    let negative = bits >> 63 == 1;
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let frac = bits & ((1u64 << 52) - 1);
+    // x = mantissa * 2^e exactly.
+    let (mantissa, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
+    let mut m = BigInt::from(mantissa);
+    if negative {
+        m = -m;
+    }
+    Some(if e >= 0 {
+        Rational::from_integer(m << (e as usize))
+    } else {
+        // The denominator 2^-e is non-zero, so `new` cannot panic.
+        Rational::new(m, BigInt::one() << ((-e) as usize))
+    })
+}
+
+/// `Some(root)` iff `n >= 0` is a perfect square.
+///
+/// Cheap quadratic-residue filters reject most non-squares before the big square root.
+pub fn isqrt_exact(n: &BigInt) -> Option<BigInt> {
+    if n.is_negative() {
+        return None;
+    }
+    if !may_be_square(n.magnitude()) {
+        return None;
+    }
+    // `sqrt` floors and only panics on negative input, excluded above.
+    let r = n.sqrt();
+    if &r * &r == *n {
+        Some(r)
+    } else {
+        None
+    }
+}
+
+/// The residues that squares take modulo `m` (`m <= 128`), as a bit set.
+pub(crate) const fn square_residues(m: u64) -> u128 {
+    let mut mask = 0u128;
+    let mut i = 0;
+    while i < m {
+        mask |= 1u128 << ((i * i) % m);
+        i += 1;
+    }
+    mask
+}
+
+const QR64: u128 = square_residues(64);
+const QR63: u128 = square_residues(63);
+const QR65: u128 = square_residues(65);
+const QR11: u128 = square_residues(11);
+
+/// False only if `n` is certainly not a perfect square (residues mod 64, 63, 65, 11 reject
+/// all but about 1% of non-squares).
+pub(crate) fn may_be_square(n: &BigUint) -> bool {
+    let low = n.iter_u64_digits().next().unwrap_or(0);
+    if QR64 >> (low & 63) & 1 == 0 {
+        return false;
+    }
+    let r = mod_u64(n, 63 * 65 * 11);
+    QR63 >> (r % 63) & 1 == 1 && QR65 >> (r % 65) & 1 == 1 && QR11 >> (r % 11) & 1 == 1
+}
+
+/// `n mod m` for a machine modulus without allocating (`m > 0`; `m = 0` returns 0).
+pub(crate) fn mod_u64(n: &BigUint, m: u64) -> u64 {
+    if m == 0 {
+        return 0;
+    }
+    let mut digits = n.iter_u64_digits().rev();
+    // The leading digit needs only a 64-bit division.
+    let mut r = match digits.next() {
+        Some(d) => d % m,
+        None => return 0,
+    };
+    let m = u128::from(m);
+    for digit in digits {
+        // r < m <= u64::MAX, so the cast back is lossless.
+        r = ((u128::from(r) << 64 | u128::from(digit)) % m) as u64;
+    }
+    r
+}
+
+/// Binary gcd of machine words.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// `gcd(|a|, |b|)`. num-bigint's gcd costs about a microsecond even for one-word operands,
+/// so machine-sized cases (the common ones) go through [`gcd_u64`].
+pub(crate) fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
+    let (am, bm) = (a.magnitude(), b.magnitude());
+    match (am.to_u64(), bm.to_u64()) {
+        (Some(x), Some(y)) => BigInt::from(gcd_u64(x, y)),
+        (Some(x), None) => BigInt::from(gcd_u64(x, mod_u64(bm, x))),
+        (None, Some(y)) => BigInt::from(gcd_u64(mod_u64(am, y), y)),
+        (None, None) => a.gcd(b),
+    }
+}
+
+/// `n / d` in lowest terms with a positive denominator (`d != 0`, else 0 is returned; every
+/// caller passes a non-zero denominator).
+pub(crate) fn reduced(mut n: BigInt, mut d: BigInt) -> Rational {
+    if d.is_zero() || n.is_zero() {
+        return Rational::zero();
+    }
+    if d.is_negative() {
+        n = -n;
+        d = -d;
+    }
+    if !d.is_one() {
+        let g = gcd(&n, &d);
+        if !g.is_one() {
+            n /= &g;
+            d /= &g;
+        }
+    }
+    Rational::new_raw(n, d)
+}
+
+/// `a · b` for normalised rationals, with the fast gcd (cross-cancellation keeps the result
+/// reduced without a final gcd).
+pub(crate) fn mul(a: &Rational, b: &Rational) -> Rational {
+    if a.is_zero() || b.is_zero() {
+        return Rational::zero();
+    }
+    let (an, ad, bn, bd) = (a.numer(), a.denom(), b.numer(), b.denom());
+    if ad.is_one() && bd.is_one() {
+        return Rational::new_raw(an * bn, BigInt::one());
+    }
+    let g1 = gcd(an, bd);
+    let g2 = gcd(bn, ad);
+    let div = |x: &BigInt, g: &BigInt| if g.is_one() { x.clone() } else { x / g };
+    Rational::new_raw(div(an, &g1) * div(bn, &g2), div(ad, &g2) * div(bd, &g1))
+}
+
+/// `a · k` for an integer `k`.
+pub(crate) fn mul_int(a: &Rational, k: &BigInt) -> Rational {
+    if a.is_zero() || k.is_zero() {
+        return Rational::zero();
+    }
+    let ad = a.denom();
+    if ad.is_one() {
+        return Rational::new_raw(a.numer() * k, BigInt::one());
+    }
+    let g = gcd(k, ad);
+    if g.is_one() {
+        Rational::new_raw(a.numer() * k, ad.clone())
+    } else {
+        Rational::new_raw(a.numer() * (k / &g), ad / &g)
+    }
+}
+
+/// `a + b` for normalised rationals, with the fast gcd.
+pub(crate) fn add(a: &Rational, b: &Rational) -> Rational {
+    if a.is_zero() {
+        return b.clone();
+    }
+    if b.is_zero() {
+        return a.clone();
+    }
+    let (an, ad, bn, bd) = (a.numer(), a.denom(), b.numer(), b.denom());
+    if ad == bd {
+        return reduced(an + bn, ad.clone());
+    }
+    reduced(an * bd + bn * ad, ad * bd)
+}
+
+/// `p/q` in lowest terms with a positive denominator, or `p` when the denominator is one.
+pub fn format_rational(q: &Rational) -> String {
+    let (n, d) = (q.numer(), q.denom());
+    if d.is_zero() {
+        // Unreachable for normalised rationals; print something recognisably wrong.
+        return format!("{n}/0");
+    }
+    let g = gcd(n, d);
+    let (mut n, mut d) = if g.is_one() {
+        (n.clone(), d.clone())
+    } else {
+        (n / &g, d / &g)
+    };
+    if d.is_negative() {
+        n = -n;
+        d = -d;
+    }
+    if d.is_one() {
+        n.to_string()
+    } else {
+        format!("{n}/{d}")
+    }
+}
+
+/// Parse `p`, `-p`, `+p` or `p/q` (decimal digits only, `q != 0`). Surrounding whitespace is
+/// ignored; anything else is `None`. The inverse of [`format_rational`].
+pub fn parse_rational(s: &str) -> Option<Rational> {
+    let s = s.trim();
+    let (num, den) = match s.split_once('/') {
+        Some((a, b)) => (a, Some(b)),
+        None => (s, None),
+    };
+    let (negative, digits) = match num.as_bytes().first() {
+        Some(b'-') => (true, &num[1..]),
+        Some(b'+') => (false, &num[1..]),
+        _ => (false, num),
+    };
+    let mut n = BigInt::from_biguint(BigSign::Plus, parse_digits(digits)?);
+    if negative {
+        n = -n;
+    }
+    let d = match den {
+        Some(den) => BigInt::from_biguint(BigSign::Plus, parse_digits(den)?),
+        None => BigInt::one(),
+    };
+    if d.is_zero() {
+        return None;
+    }
+    Some(Rational::new(n, d))
+}
+
+/// A non-empty run of ASCII digits (the big-integer parser alone would also accept `_`).
+fn parse_digits(s: &str) -> Option<BigUint> {
+    if s.is_empty() || !s.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    BigUint::parse_bytes(s.as_bytes(), 10)
+}
+
+/// `2^j` as a double for `-1074 <= j <= 1023`.
+fn pow2(j: i64) -> f64 {
+    if j >= -1022 {
+        f64::from_bits(((j + 1023) as u64) << 52)
+    } else {
+        f64::from_bits(1u64 << (j + 1074))
+    }
+}
+
+/// The rounding of a positive quotient `n / d` to doubles.
+struct Rounded {
+    /// The largest double `<= n/d` (`f64::MAX` on overflow, 0 below the subnormals).
+    trunc: f64,
+    /// Whether `trunc == n/d` exactly.
+    exact: bool,
+    /// The smallest double `>= n/d` (infinity on overflow).
+    hi: f64,
+    /// The nearest double, ties to even (infinity on overflow).
+    nearest: f64,
+}
+
+impl Rounded {
+    fn lo_hi(&self) -> (f64, f64) {
+        (self.trunc, self.hi)
+    }
+}
+
+fn apply_sign(negative: bool, (lo, hi): (f64, f64)) -> (f64, f64) {
+    if negative {
+        (-hi, -lo)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// Round `n / d` (both positive) to doubles exactly.
+///
+/// Shift so that the integer quotient `Q = floor(n 2^k / d)` has 66 or 67 bits, remember
+/// whether the division left a remainder (sticky bit), then drop the low bits of `Q` that do
+/// not fit the 53-bit significand (more of them for subnormals).
+fn round_magnitude(n: &BigUint, d: &BigUint) -> Rounded {
+    if n.is_zero() || d.is_zero() {
+        // Callers handle these; zero is exact, and n/0 gets the widest answer.
+        let hi = if n.is_zero() { 0.0 } else { f64::INFINITY };
+        return Rounded {
+            trunc: 0.0,
+            exact: n.is_zero(),
+            hi,
+            nearest: 0.0,
+        };
+    }
+    // n/d lies in [2^(e-1), 2^(e+1)) with e = bits(n) - bits(d), so with k = 66 - e the
+    // quotient Q lies in [2^65, 2^67).
+    let e = n.bits() as i64 - d.bits() as i64;
+    let k = 66 - e;
+    let (q, r) = if k >= 0 {
+        (n << (k as usize)).div_rem(d)
+    } else {
+        n.div_rem(&(d << ((-k) as usize)))
+    };
+    let Some(q) = q.to_u128() else {
+        // Unreachable (Q < 2^67); answer with a valid but useless enclosure.
+        return Rounded {
+            trunc: 0.0,
+            exact: false,
+            hi: f64::INFINITY,
+            nearest: 0.0,
+        };
+    };
+    let sticky = !r.is_zero();
+    let b = i64::from(128 - q.leading_zeros());
+    // The value lies in [2^top, 2^(top+1)).
+    let top = b - 1 - k;
+    if top >= 1024 {
+        return Rounded {
+            trunc: f64::MAX,
+            exact: false,
+            hi: f64::INFINITY,
+            nearest: f64::INFINITY,
+        };
+    }
+    // Exponent of the last significand bit: 52 below the top, but never below the subnormal
+    // limit 2^-1074.
+    let lsb = (top - 52).max(-1074);
+    // Number of low bits of Q to drop; at least b - 53 >= 13.
+    let s = lsb + k;
+    if s >= 128 {
+        // Q < 2^67 <= 2^(s-1): below half the smallest subnormal.
+        return Rounded {
+            trunc: 0.0,
+            exact: false,
+            hi: f64::from_bits(1),
+            nearest: 0.0,
+        };
+    }
+    let m = q >> s;
+    let rem = q & ((1u128 << s) - 1);
+    let half = 1u128 << (s - 1);
+    let exact = rem == 0 && !sticky;
+    let round_up = rem > half || (rem == half && (sticky || m & 1 == 1));
+    let scale = pow2(lsb);
+    // m < 2^53 so both conversions are exact, and so is the product when it is in range.
+    let trunc = m as f64 * scale;
+    let nearest = if round_up {
+        (m + 1) as f64 * scale
+    } else {
+        trunc
+    };
+    let hi = if exact {
+        trunc
+    } else {
+        // (m + 1) <= 2^53 is exact; the product is 2^1024 -> infinity only on overflow.
+        (m + 1) as f64 * scale
+    };
+    Rounded {
+        trunc,
+        exact,
+        hi,
+        nearest,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_traits::Pow;
+
+    fn r(n: i64, d: i64) -> Rational {
+        Rational::new(BigInt::from(n), BigInt::from(d))
+    }
+
+    fn contains(q: &Rational, (lo, hi): (f64, f64)) -> bool {
+        let below = match from_f64_exact(lo) {
+            Some(l) => l <= *q,
+            None => lo == f64::NEG_INFINITY,
+        };
+        let above = match from_f64_exact(hi) {
+            Some(h) => *q <= h,
+            None => hi == f64::INFINITY,
+        };
+        below && above && lo <= hi
+    }
+
+    #[test]
+    fn enclosures_are_tight_and_correct() {
+        let big = BigInt::from(10).pow(400u32);
+        let cases = [
+            r(1, 3),
+            r(-2, 3),
+            r(1, 1),
+            r(0, 1),
+            r(7, 8),
+            r(i64::MAX, 3),
+            r(-i64::MAX, 7),
+            Rational::from_integer(big.clone()),
+            Rational::new(BigInt::one(), big.clone()),
+            Rational::new(-BigInt::one(), big.clone()),
+            Rational::new(BigInt::from(3), BigInt::from(10).pow(320u32)),
+            Rational::new(BigInt::from(10).pow(30u32) + 1, BigInt::from(10).pow(29u32)),
+        ];
+        for q in &cases {
+            let e = enclose_f64(q);
+            assert!(contains(q, e), "{q} not in {e:?}");
+            if e.0.is_finite() && e.1.is_finite() && e.0 != 0.0 && e.1 != 0.0 {
+                assert!(e.1 <= e.0.next_up().next_up(), "{q}: {e:?} too wide");
+            }
+        }
+        assert_eq!(
+            enclose_f64(&Rational::from_integer(big.clone())),
+            (f64::MAX, f64::INFINITY)
+        );
+        assert_eq!(
+            enclose_f64(&Rational::new(BigInt::one(), big.clone())),
+            (0.0, f64::from_bits(1))
+        );
+        assert_eq!(
+            enclose_f64(&Rational::new(-BigInt::one(), big)),
+            (-f64::from_bits(1), -0.0)
+        );
+        assert_eq!(enclose_f64(&r(7, 8)), (0.875, 0.875));
+    }
+
+    #[test]
+    fn general_path_matches_fast_path() {
+        // Scale n/d by 2^70 top and bottom to force the big-integer path.
+        for (n, d) in [(1, 3), (2, 3), (10, 7), (-5, 9), (1, 1 << 20), (12345, 678)] {
+            let fast = enclose_f64(&r(n, d));
+            let sh = BigInt::one() << 70usize;
+            let slow = enclose_parts(&(BigInt::from(n) * &sh + 0), &(BigInt::from(d) * &sh));
+            assert!(
+                slow.0 >= fast.0 && slow.1 <= fast.1,
+                "{n}/{d}: {slow:?} vs {fast:?}"
+            );
+            assert!(contains(&r(n, d), slow));
+        }
+    }
+
+    #[test]
+    fn nearest_is_correctly_rounded() {
+        assert_eq!(to_f64_approx(&r(1, 3)), 1.0 / 3.0);
+        assert_eq!(to_f64_approx(&r(-2, 7)), -2.0 / 7.0);
+        // 2^53 + 1 is a tie between 2^53 and 2^53 + 2: even significand wins.
+        let t = Rational::from_integer(BigInt::from((1u64 << 53) + 1));
+        assert_eq!(to_f64_approx(&t), 9007199254740992.0);
+        let t = Rational::from_integer(BigInt::from((1u64 << 53) + 3));
+        assert_eq!(to_f64_approx(&t), 9007199254740996.0);
+        let huge = Rational::from_integer(BigInt::from(10).pow(309u32));
+        assert_eq!(to_f64_approx(&huge), f64::INFINITY);
+        // Half the smallest subnormal is a tie to zero; slightly more rounds up.
+        let half_min = Rational::new(BigInt::one(), BigInt::one() << 1075usize);
+        assert_eq!(to_f64_approx(&half_min), 0.0);
+        let more = half_min.clone() + Rational::new(BigInt::one(), BigInt::one() << 1100usize);
+        assert_eq!(to_f64_approx(&more), f64::from_bits(1));
+    }
+
+    #[test]
+    fn exact_doubles_round_trip() {
+        for x in [
+            0.0,
+            1.0,
+            -2.5,
+            0.1,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            f64::from_bits(1),
+            -f64::from_bits(12345),
+            1e300,
+            123456789.125,
+        ] {
+            let q = from_f64_exact(x).unwrap();
+            assert_eq!(is_exact_f64(&q), Some(x));
+            assert_eq!(enclose_f64(&q), (x, x));
+        }
+        assert_eq!(is_exact_f64(&r(1, 3)), None);
+        assert_eq!(is_exact_f64(&r(1, 10)), None);
+        let big = Rational::from_integer((BigInt::one() << 53usize) + 1);
+        assert_eq!(is_exact_f64(&big), None);
+        let too_big = Rational::from_integer(BigInt::one() << 1024usize);
+        assert_eq!(is_exact_f64(&too_big), None);
+        let too_small = Rational::new(BigInt::one(), BigInt::one() << 1075usize);
+        assert_eq!(is_exact_f64(&too_small), None);
+        assert_eq!(from_f64_exact(f64::NAN), None);
+        assert_eq!(from_f64_exact(f64::INFINITY), None);
+    }
+
+    #[test]
+    fn integer_square_roots() {
+        assert_eq!(isqrt_exact(&BigInt::from(0)), Some(BigInt::from(0)));
+        assert_eq!(isqrt_exact(&BigInt::from(49)), Some(BigInt::from(7)));
+        assert_eq!(isqrt_exact(&BigInt::from(50)), None);
+        assert_eq!(isqrt_exact(&BigInt::from(-4)), None);
+        let a: BigInt = BigInt::from(10).pow(60u32) + 7;
+        assert_eq!(isqrt_exact(&(&a * &a)), Some(a.clone()));
+        assert_eq!(isqrt_exact(&(&a * &a + 1)), None);
+        for n in 0u32..2000 {
+            let is_sq = (n as f64).sqrt().floor().powi(2) == n as f64;
+            assert_eq!(isqrt_exact(&BigInt::from(n)).is_some(), is_sq, "{n}");
+        }
+    }
+
+    #[test]
+    fn text_round_trips() {
+        assert_eq!(format_rational(&r(6, -4)), "-3/2");
+        assert_eq!(format_rational(&r(8, 4)), "2");
+        assert_eq!(format_rational(&r(0, 5)), "0");
+        assert_eq!(
+            format_rational(&Rational::new_raw(BigInt::from(4), BigInt::from(-6))),
+            "-2/3"
+        );
+        for s in ["0", "-7", "3/2", "-123456789012345678901234567891/1024"] {
+            assert_eq!(format_rational(&parse_rational(s).unwrap()), s);
+        }
+        assert_eq!(parse_rational(" 4/6 "), Some(r(2, 3)));
+        assert_eq!(parse_rational("+5"), Some(r(5, 1)));
+        for bad in [
+            "", "-", "1/0", "1/", "/2", "1_000", "1/-2", "1.5", "a", "1/2/3", "--1",
+        ] {
+            assert_eq!(parse_rational(bad), None, "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn fast_arithmetic_matches_num_rational() {
+        let big: BigInt = BigInt::from(10).pow(30u32) * 6;
+        let vals = [
+            r(0, 1),
+            r(1, 1),
+            r(-3, 4),
+            r(6, 35),
+            r(-35, 6),
+            r(i64::MAX, 2),
+            Rational::new(big.clone(), BigInt::from(7)),
+            Rational::new(BigInt::from(14), big.clone() + 1),
+            Rational::new(-big.clone(), big.clone() * 5 + 3),
+        ];
+        for a in &vals {
+            for b in &vals {
+                assert_eq!(mul(a, b), a * b, "{a} * {b}");
+                assert_eq!(add(a, b), a + b, "{a} + {b}");
+                let m = mul(a, b);
+                assert!(m.denom().is_positive() && m.numer().gcd(m.denom()).is_one());
+                let s = add(a, b);
+                assert!(s.denom().is_positive() && s.numer().gcd(s.denom()).is_one());
+            }
+            for k in [BigInt::from(0), BigInt::from(-6), big.clone()] {
+                assert_eq!(mul_int(a, &k), a * Rational::from_integer(k.clone()));
+            }
+        }
+        for (x, y) in [
+            (0u64, 5u64),
+            (12, 18),
+            (u64::MAX, 3),
+            (1 << 40, 1 << 20),
+            (17, 0),
+        ] {
+            assert_eq!(gcd_u64(x, y), x.gcd(&y));
+        }
+        let a: BigInt = BigInt::from(10).pow(40u32) * 12;
+        assert_eq!(gcd(&a, &BigInt::from(-18)), BigInt::from(6));
+        assert_eq!(gcd(&BigInt::from(18), &a), BigInt::from(6));
+        assert_eq!(
+            gcd(&a, &(BigInt::from(10).pow(41u32) * 9)),
+            a.gcd(&(BigInt::from(10).pow(41u32) * 9))
+        );
+        assert_eq!(reduced(BigInt::from(4), BigInt::from(-6)), r(-2, 3));
+    }
+
+    #[test]
+    fn small_modulus() {
+        let n = BigUint::from(10u32).pow(40u32) + 12345u32;
+        for m in [1u64, 7, 1 << 40, u64::MAX, 614889782588491410] {
+            assert_eq!(BigUint::from(mod_u64(&n, m)), &n % m);
+        }
+        assert_eq!(mod_u64(&n, 0), 0);
     }
 }

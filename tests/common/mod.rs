@@ -1,0 +1,125 @@
+//! Independent checks shared by the integration tests: everything recomputed from the raw
+//! triangle list with exact rational arithmetic, not through the engine's own checks.
+#![allow(dead_code)]
+
+use num_traits::Zero;
+use std::collections::{HashMap, VecDeque};
+use vigil::exact::predicates::orient2d_rational;
+use vigil::exact::{Rational, Sign};
+use vigil::geom::{Polygon, Triangulation};
+
+/// Twice the polygon area by the shoelace formula on input coordinates (absolute value).
+pub fn shoelace2(poly: &Polygon) -> Rational {
+    let n = poly.n();
+    let mut s = Rational::zero();
+    for i in 0..n {
+        let a = poly.point(i);
+        let b = poly.point((i + 1) % n);
+        s += &a[0] * &b[1] - &b[0] * &a[1];
+    }
+    if s < Rational::zero() {
+        -s
+    } else {
+        s
+    }
+}
+
+/// Assert every property of a triangulation of `poly` that the issue names, recomputed.
+pub fn assert_valid_triangulation(poly: &Polygon, tri: &Triangulation) {
+    let n = poly.n();
+    let tris = tri.triangles();
+    assert_eq!(tris.len(), n - 2, "n - 2 triangles");
+    let pts: Vec<[Rational; 2]> = (0..n).map(|i| poly.point(i)).collect();
+    let mut area = Rational::zero();
+    for t in tris {
+        let [a, b, c] = t.map(|v| &pts[v as usize]);
+        assert_eq!(
+            orient2d_rational(a, b, c),
+            Sign::Positive,
+            "triangle {t:?} counter-clockwise"
+        );
+        area += (&b[0] - &a[0]) * (&c[1] - &a[1]) - (&b[1] - &a[1]) * (&c[0] - &a[0]);
+    }
+    assert_eq!(
+        area,
+        shoelace2(poly),
+        "triangle areas sum to the polygon's area exactly"
+    );
+    // Edge multiplicities.
+    let mut count: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
+    for (ti, t) in tris.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            count.entry((a.min(b), a.max(b))).or_default().push(ti);
+        }
+    }
+    for i in 0..n as u32 {
+        let e = (i.min((i + 1) % n as u32), i.max((i + 1) % n as u32));
+        assert_eq!(
+            count.get(&e).map(|v| v.len()),
+            Some(1),
+            "polygon edge {e:?} in exactly one triangle"
+        );
+    }
+    let mut diagonals: Vec<[u32; 2]> = Vec::new();
+    for (&(a, b), ts) in &count {
+        if !poly.is_edge(a as usize, b as usize) {
+            assert_eq!(ts.len(), 2, "diagonal {a}-{b} in exactly two triangles");
+            diagonals.push([a, b]);
+        }
+    }
+    diagonals.sort();
+    assert_eq!(diagonals.len(), n - 3, "n - 3 diagonals");
+    assert_eq!(tri.diagonals(), &diagonals[..], "reported diagonals");
+    // Dual graph: a tree (n - 3 edges, connected).
+    let mut adj = vec![Vec::new(); tris.len()];
+    for ts in count.values() {
+        if ts.len() == 2 {
+            adj[ts[0]].push(ts[1]);
+            adj[ts[1]].push(ts[0]);
+        }
+    }
+    let mut seen = vec![false; tris.len()];
+    let mut q = VecDeque::from([0usize]);
+    seen[0] = true;
+    let mut reached = 1;
+    while let Some(t) = q.pop_front() {
+        for &u in &adj[t] {
+            if !seen[u] {
+                seen[u] = true;
+                reached += 1;
+                q.push_back(u);
+            }
+        }
+    }
+    assert_eq!(reached, tris.len(), "dual graph connected");
+    // Fans: from the triangle with edge (v, next v) to the one with (prev v, v), consecutive
+    // triangles sharing an edge at v, covering every triangle at v once.
+    let has = |t: &[u32; 3], a: usize, b: usize| t.contains(&(a as u32)) && t.contains(&(b as u32));
+    let mut corners = vec![0usize; n];
+    for t in tris {
+        for &v in t {
+            corners[v as usize] += 1;
+        }
+    }
+    for v in 0..n {
+        let fan = tri.fan(v);
+        assert_eq!(fan.len(), corners[v], "fan of {v} covers its triangles");
+        let first = &tris[fan[0] as usize];
+        let last = &tris[fan[fan.len() - 1] as usize];
+        assert!(
+            has(first, v, poly.next(v)),
+            "fan of {v} starts at edge (v, next v)"
+        );
+        assert!(
+            has(last, poly.prev(v), v),
+            "fan of {v} ends at edge (prev v, v)"
+        );
+        for w in fan.windows(2) {
+            let (a, b) = (&tris[w[0] as usize], &tris[w[1] as usize]);
+            let shared: Vec<u32> = a.iter().filter(|x| b.contains(x)).copied().collect();
+            assert_eq!(shared.len(), 2, "consecutive fan triangles share an edge");
+            assert!(shared.contains(&(v as u32)), "the shared edge is at v");
+        }
+    }
+}
