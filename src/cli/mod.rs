@@ -163,6 +163,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         } => {
             let (_, scene) = load(input, &limits)?;
             let tri = scene.triangulation(*triangulator)?;
+            // A scene is refused whole: its guards must be edges of this triangulation.
+            scene.check_guards(&tri)?;
             w(out, triangulate_report(&scene, &tri, *json))?;
         }
         Command::Convert { input, output } => {

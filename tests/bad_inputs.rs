@@ -1,0 +1,155 @@
+//! The catalogue of named bad inputs: each must exit with status 2 (3 for limits) and a
+//! message that names the problem. Run through the real binary.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn scratch(name: &str, ext: &str, content: &[u8]) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("vigil-bad-inputs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join(format!("{name}.{ext}"));
+    std::fs::write(&p, content).expect("write temp file");
+    p
+}
+
+fn vigil(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_vigil"))
+        .args(args)
+        .output()
+        .expect("run vigil");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+const SQUARE_PTS: &str = r#"[["0","0"],["4","0"],["4","4"],["0","4"]]"#;
+
+fn scene(body: &str) -> String {
+    format!(r#"{{"format": "vigil-scene/1", {body}}}"#)
+}
+
+#[test]
+fn catalogue() {
+    let l_shape = r#""polygon": [["0","0"],["2","0"],["2","1"],["1","1"],["1","2"],["0","2"]]"#;
+    let cases: Vec<(String, &str, String, Vec<&str>, i32, &str)> = vec![
+        ("self_intersection".into(), "wkt", "POLYGON((0 0, 2 0, 0 2, 2 2, 0 0))".into(), vec![], 2, "crosses"),
+        ("touching_non_adjacent_edges".into(), "wkt", "POLYGON((0 0, 4 0, 4 4, 2 0, 0 4, 0 0))".into(), vec![], 2, "touches edge 0 (vertices 0-1)"),
+        ("vertex_on_far_edge".into(), "wkt", "POLYGON((0 0, 4 0, 4 2, 2 2, 2 4, 0 4, 0 2, 2 2))".into(), vec![], 2, "same point"),
+        ("repeated_vertex".into(), "json", scene(r#""polygon": [["0","0"],["2","0"],["2","2"],["0","0"],["-1","1"]]"#), vec![], 2, "vertex 0 and vertex 3 are the same point"),
+        ("all_collinear".into(), "wkt", "POLYGON((0 0, 1 1, 2 2, 3 3, 0 0))".into(), vec![], 2, "collinear"),
+        ("three_vertices".into(), "wkt", "POLYGON((0 0, 1 0, 0 1, 0 0))".into(), vec![], 2, "has 3 vertices; at least 4 are required"),
+        ("spike_overlap".into(), "wkt", "POLYGON((0 0, 4 0, 4 2, 6 2, 2 2, 0 2, 0 0))".into(), vec![], 2, "overlaps"),
+        ("nan".into(), "json", scene(r#""polygon": [["0","0"],["1","0"],["NaN","1"],["0","1"]]"#), vec![], 2, "is not a finite number"),
+        ("infinity_token".into(), "wkt", "POLYGON((0 0, inf 0, 1 1, 0 1, 0 0))".into(), vec![], 2, "is not a finite number"),
+        ("json_null".into(), "json", scene(r#""polygon": [[0,0],[1,0],[null,1],[0,1]]"#), vec![], 2, "found null"),
+        ("exponent_1e99999".into(), "json", scene(r#""polygon": [[0,0],[1e99999,0],[1,1],[0,1]]"#), vec![], 2, "out of range"),
+        ("unparsable_token".into(), "pol", "4 0/1 0/1 1/1 0/1 1/1 abc 0/1 1/1".into(), vec![], 2, "line 1, column 23: 'abc' is not a number"),
+        ("zero_denominator".into(), "pol", "4 0/1 0/1 1/0 0/1 1/1 1/1 0/1 1/1".into(), vec![], 2, "zero denominator"),
+        ("truncated_json".into(), "json", r#"{"format": "vigil-scene/1", "polygon": [["0","0"],["1""#.into(), vec![], 2, "invalid JSON"),
+        ("truncated_wkt".into(), "wkt", "POLYGON((0 0, 1 0, 1 1".into(), vec![], 2, "truncated"),
+        ("pol_wrong_count".into(), "pol", "5 0/1 0/1 1/1 0/1 1/1 1/1 0/1 1/1".into(), vec![], 2, "truncated: the header says 5 vertices (10 coordinates), but the file holds only 8 more tokens"),
+        ("pol_bad_count".into(), "pol", "four 0/1 0/1".into(), vec![], 2, "expected the vertex count"),
+        ("pol_trailing_garbage".into(), "pol", "4 0 0 1 0 1 1 0 1 0 junk".into(), vec![], 2, "unexpected 'junk'"),
+        ("empty_file".into(), "pol", "".into(), vec![], 2, "the file is empty"),
+        ("empty_json".into(), "json", "  \n".into(), vec![], 2, "the file is empty"),
+        ("hole_pol".into(), "pol", "4 0 0 4 0 4 4 0 4 1 4 1 1 1 2 2 2 2 1".into(), vec![], 2, "the polygon has 1 hole; vigil handles simply connected polygons only"),
+        ("hole_wkt".into(), "wkt", "POLYGON((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 2 1, 2 2, 1 1))".into(), vec![], 2, "has 1 hole"),
+        ("hole_geojson".into(), "geojson", r#"{"type":"Polygon","coordinates":[[[0,0],[4,0],[4,4],[0,4],[0,0]],[[1,1],[2,1],[2,2],[1,1]]]}"#.into(), vec![], 2, "has 1 hole"),
+        ("multipolygon".into(), "wkt", "MULTIPOLYGON(((0 0, 1 0, 1 1, 0 0)))".into(), vec![], 2, "expected POLYGON"),
+        ("geojson_point".into(), "geojson", r#"{"type":"Point","coordinates":[0,0]}"#.into(), vec![], 2, "\"Point\" is not supported"),
+        ("unknown_key".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "gaurds": []"#)), vec![], 2, "unknown key \"gaurds\""),
+        ("wrong_format".into(), "json", r#"{"format": "vigil-scene/2", "polygon": []}"#.into(), vec![], 2, "unsupported format"),
+        ("not_utf8".into(), "wkt", "POLYGON((0 0, 1 0, \u{FFFD}".into(), vec![], 2, "byte 19: the file is not valid UTF-8 text"),
+        ("unknown_extension".into(), "txt", "POLYGON((0 0, 1 0, 1 1, 0 1, 0 0))".into(), vec![], 2, "cannot tell the format"),
+        ("ratio_zero".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "ratio": "0""#)), vec![], 2, "ratio must be > 0, got 0"),
+        ("ratio_negative".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "ratio": "-1/2""#)), vec![], 2, "ratio must be > 0, got -1/2"),
+        ("intruder_outside".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "intruder": ["5", "1/3"]"#)), vec![], 2, "the intruder start (5, 1/3) is outside the polygon"),
+        ("guard_not_an_edge".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "triangulation": [[0,2]], "guards": [[1,3]]"#)), vec![], 2, "guard 0 (1-3): is not an edge of the triangulation"),
+        ("guard_out_of_range".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[0,1],[2,7]]"#)), vec![], 2, "guard 1 (2-7): names a vertex that does not exist"),
+        ("guard_duplicate".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[0,1],[1,0]]"#)), vec![], 2, "guard 1 (1-0): is the same segment as guard 0"),
+        ("guard_degenerate".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[2,2]]"#)), vec![], 2, "joins a vertex to itself"),
+        ("triangulation_count".into(), "json", scene(&format!(r#"{l_shape}, "triangulation": [[0,3]]"#)), vec![], 2, "has 3 diagonals, the scene gives 1"),
+        ("triangulation_crossing".into(), "json", scene(r#""polygon": [["0","0"],["4","0"],["5","2"],["4","4"],["0","4"]], "triangulation": [[0,2],[1,3]]"#), vec![], 2, "cross"),
+        ("triangulation_outside".into(), "json", scene(&format!(r#"{l_shape}, "triangulation": [[0,2],[2,4],[0,4]]"#)), vec![], 2, "do not triangulate the polygon"),
+        ("triangulation_polygon_edge".into(), "json", scene(&format!(r#"{l_shape}, "triangulation": [[0,1],[0,3],[0,4]]"#)), vec![], 2, "is a polygon edge"),
+        ("triangulation_through_vertex".into(), "json", scene(r#""polygon": [["0","0"],["1","0"],["2","0"],["2","2"],["0","2"]], "triangulation": [[0,2],[2,4]]"#), vec![], 2, "zero area"),
+        ("index_not_integer".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[0.5,1]]"#)), vec![], 2, "expected a non-negative integer vertex index"),
+        ("too_many_vertices".into(), "wkt", "POLYGON((0 0, 1 0, 2 0, 2 1, 0 1, 0 0))".into(), vec!["--max-vertices", "4"], 3, "limit exceeded: the number of vertices is 5"),
+        ("too_many_digits".into(), "pol", "4 0 0 123456789 0 1 1 0 1".into(), vec!["--max-digits", "8"], 3, "--max-digits"),
+        ("denominator_too_big".into(), "pol", "4 0 0 1/3 0 1/5 1/7 0 1/11".into(), vec!["--max-denominator-bits", "8"], 3, "--max-denominator-bits"),
+    ];
+    assert!(cases.len() >= 20);
+    let mut names = std::collections::HashSet::new();
+    for (name, ext, content, extra, code, msg) in &cases {
+        assert!(names.insert(name.clone()), "duplicate case name {name}");
+        let bytes: Vec<u8> = if name == "not_utf8" {
+            b"POLYGON((0 0, 1 0, \xff\xfe".to_vec()
+        } else {
+            content.as_bytes().to_vec()
+        };
+        let path = scratch(name, ext, &bytes);
+        for cmd in ["validate", "triangulate"] {
+            let mut args = vec![cmd, path.to_str().unwrap()];
+            args.extend(extra.iter());
+            let (got, out, err) = vigil(&args);
+            assert_eq!(got, *code, "{name} ({cmd}): exit status; stderr: {err}");
+            assert!(
+                err.contains(msg),
+                "{name} ({cmd}): message should contain {msg:?}, got {err:?}"
+            );
+            assert!(err.starts_with("error: "), "{name}: {err:?}");
+            assert!(out.is_empty(), "{name}: nothing on stdout without --json");
+            assert!(!err.contains("panicked"), "{name}: {err}");
+        }
+        // With --json the error is also an object on stdout.
+        let mut args = vec!["validate", path.to_str().unwrap(), "--json"];
+        args.extend(extra.iter());
+        let (_, out, _) = vigil(&args);
+        let v: serde_json::Value =
+            serde_json::from_str(&out).unwrap_or_else(|e| panic!("{name}: {e}: {out}"));
+        assert_eq!(v["error"]["exit"], *code, "{name}");
+    }
+}
+
+#[test]
+fn missing_file() {
+    let (code, _, err) = vigil(&["validate", "/nonexistent/scene.json"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("/nonexistent/scene.json"), "{err}");
+}
+
+#[test]
+fn bad_usage_is_status_2() {
+    let (code, _, _) = vigil(&["triangulate", "--triangulator", "magic"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn spade_refuses_non_double_coordinates() {
+    let p = scratch("thirds", "pol", b"4 0/1 0/1 1/3 0/1 1/3 1/3 0/1 1/3");
+    // Thirds scale to small integers, so spade is exact after scaling: accepted.
+    let (code, _, err) = vigil(&[
+        "triangulate",
+        p.to_str().unwrap(),
+        "--triangulator",
+        "spade",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let p = scratch(
+        "wide",
+        "pol",
+        b"4 0 0 1/3 0 123456789012345678901234567 1 0 1",
+    );
+    let (code, _, err) = vigil(&[
+        "triangulate",
+        p.to_str().unwrap(),
+        "--triangulator",
+        "spade",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("exact doubles"), "{err}");
+    let (code, _, err) = vigil(&["triangulate", p.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+}

@@ -1,0 +1,200 @@
+//! The command line end to end: outputs, formats, conversion round trips.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn vigil(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_vigil"))
+        .args(args)
+        .output()
+        .expect("run vigil");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn ok_json(args: &[&str]) -> Value {
+    let (code, out, err) = vigil(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}: {out}"))
+}
+
+fn tmp(name: &str, content: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("vigil-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, content).unwrap();
+    p
+}
+
+fn corpus(p: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/corpus")
+        .join(p)
+        .to_string_lossy()
+        .into_owned()
+}
+
+#[test]
+fn builtin_example_runs() {
+    let (code, out, err) = vigil(&["triangulate"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("28 vertices"), "{out}");
+    let v = ok_json(&["triangulate", "--json"]);
+    assert_eq!(v["n"], 28);
+    assert_eq!(v["orientation"], "ccw");
+    assert_eq!(v["triangles"].as_array().unwrap().len(), 26);
+    assert_eq!(v["diagonals"].as_array().unwrap().len(), 25);
+    let v = ok_json(&["validate", "--json"]);
+    assert_eq!(v["valid"], true);
+    assert_eq!(v["ratio"], "1/2");
+    assert_eq!(v["intruder"], serde_json::json!(["7", "1"]));
+}
+
+#[test]
+fn triangulate_json_shape_and_orientation() {
+    // An office floor plan, listed clockwise in its file.
+    let f = corpus("floorplans/office/simple_1000_1.wkt");
+    let v = ok_json(&["triangulate", &f, "--json"]);
+    let n = v["n"].as_u64().unwrap() as usize;
+    assert_eq!(v["orientation"], "cw");
+    let tris = v["triangles"].as_array().unwrap();
+    assert_eq!(tris.len(), n - 2);
+    assert_eq!(v["diagonals"].as_array().unwrap().len(), n - 3);
+    // Triangles are counter-clockwise in the plane: check against the library's exact test.
+    let raw = vigil::io::read_file(Path::new(&f), None, &Default::default()).unwrap();
+    let pts: Vec<[vigil::exact::Rational; 2]> = raw
+        .polygon
+        .iter()
+        .map(|p| [p[0].to_rational(), p[1].to_rational()])
+        .collect();
+    for t in tris {
+        let t: Vec<usize> = t
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap() as usize)
+            .collect();
+        assert_eq!(
+            vigil::exact::predicates::orient2d_rational(&pts[t[0]], &pts[t[1]], &pts[t[2]]),
+            vigil::exact::Sign::Positive
+        );
+    }
+}
+
+#[test]
+fn convert_round_trips_exactly() {
+    for src in [
+        "agplib/agp2009a-simplerand/randsimple-100-1.pol",
+        "agplib/agp2009a-orthorand/random-100-1.pol",
+        "floorplans/office/simple_1000_1.wkt",
+        "cgshop2025/cgshop2025_examples_ortho_10_ff68423e.wkt",
+    ] {
+        let f = corpus(src);
+        let out = std::env::temp_dir().join(format!(
+            "vigil-cli-{}-{}.json",
+            std::process::id(),
+            src.replace('/', "_")
+        ));
+        let (code, _, err) = vigil(&["convert", &f, "-o", out.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+        let a = ok_json(&["triangulate", &f, "--json"]);
+        let b = ok_json(&["triangulate", out.to_str().unwrap(), "--json"]);
+        assert_eq!(a, b, "{src}: same triangles after conversion");
+        // The written numbers are the input's exact values.
+        let raw_in = vigil::io::read_file(Path::new(&f), None, &Default::default()).unwrap();
+        let raw_out = vigil::io::read_file(&out, None, &Default::default()).unwrap();
+        assert_eq!(raw_in.polygon.len(), raw_out.polygon.len());
+        for (p, q) in raw_in.polygon.iter().zip(&raw_out.polygon) {
+            assert_eq!(p[0].to_rational(), q[0].to_rational());
+            assert_eq!(p[1].to_rational(), q[1].to_rational());
+        }
+    }
+    // To standard output when -o is absent.
+    let (code, out, _) = vigil(&["convert"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("\"vigil-scene/1\""));
+}
+
+#[test]
+fn formats_and_overrides() {
+    let g = tmp(
+        "feature.geojson",
+        r#"{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[-1,-1],[1.5,-1],[1.5,2.25],[-1,2.25],[-1,-1]]]}}"#,
+    );
+    let v = ok_json(&["triangulate", g.to_str().unwrap(), "--json"]);
+    assert_eq!(v["n"], 4);
+    let fc = tmp(
+        "fc.json",
+        r#"{"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[0,0],[3,0],[3,3],[0,3]]]}}]}"#,
+    );
+    assert_eq!(
+        ok_json(&["triangulate", fc.to_str().unwrap(), "--json"])["n"],
+        4
+    );
+    let w = tmp(
+        "plain.txt",
+        "polygon z ((0 0 5, 2 0 5, 2 2 5, 0 2 5, 0 0 5))",
+    );
+    assert_eq!(
+        ok_json(&[
+            "triangulate",
+            w.to_str().unwrap(),
+            "--format",
+            "wkt",
+            "--json"
+        ])["n"],
+        4
+    );
+    // Exact numbers in every syntax, negative coordinates included.
+    let s = tmp(
+        "exact.json",
+        r#"{"format":"vigil-scene/1","polygon":[["-7/3","-0.5"],[2,"-1/2"],["2.000","1e1"],[-2.3333,10]],"ratio":0.75,"intruder":["0","0"]}"#,
+    );
+    let v = ok_json(&["validate", s.to_str().unwrap(), "--json"]);
+    assert_eq!(v["ratio"], "3/4");
+    assert_eq!(v["representation"], "exact-double");
+}
+
+#[test]
+fn given_triangulation_is_used_and_reported_identically() {
+    let f = corpus("agplib/agp2009a-orthorand/random-100-1.pol");
+    let a = ok_json(&["triangulate", &f, "--json"]);
+    let raw = vigil::io::read_file(Path::new(&f), None, &Default::default()).unwrap();
+    let mut raw = raw;
+    raw.triangulation = Some(
+        a["diagonals"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| {
+                [
+                    d[0].as_u64().unwrap() as usize,
+                    d[1].as_u64().unwrap() as usize,
+                ]
+            })
+            .collect(),
+    );
+    let p = tmp("given.json", &vigil::io::write_scene(&raw));
+    let b = ok_json(&["triangulate", p.to_str().unwrap(), "--json"]);
+    assert_eq!(a["triangles"], b["triangles"]);
+    assert_eq!(b["method"], "given");
+    let v = ok_json(&["validate", p.to_str().unwrap(), "--json"]);
+    assert_eq!(v["triangulation"]["source"], "given");
+}
+
+#[test]
+fn both_triangulators_agree_on_counts() {
+    let f = corpus("agplib/agp2009a-rvk/randvon-1000-1.pol");
+    let a = ok_json(&["triangulate", &f, "--json", "--triangulator", "spade"]);
+    let b = ok_json(&["triangulate", &f, "--json", "--triangulator", "monotone"]);
+    assert_eq!(
+        a["triangles"].as_array().unwrap().len(),
+        b["triangles"].as_array().unwrap().len()
+    );
+    assert_eq!(a["method"], "spade-cdt");
+    assert_eq!(b["method"], "monotone");
+}
