@@ -259,7 +259,7 @@ pub fn to_nums(v: &[[Rational; 2]]) -> Vec<[Num; 2]> {
         if q.denom() == &BigInt::from(1) && q.numer().bits() <= 53 {
             Num::Double(q.numer().to_f64().unwrap_or(0.0))
         } else {
-            Num::Exact(q.clone())
+            Num::Exact(Box::new(q.clone()))
         }
     };
     v.iter().map(|p| [one(&p[0]), one(&p[1])]).collect()

@@ -12,4 +12,6 @@ pub mod limits;
 pub mod scene;
 
 pub use error::{Error, Result};
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod gen;

@@ -24,6 +24,16 @@ fn vigil(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// (name, extension, file content, extra arguments, exit status, part of the message)
+type Case = (
+    String,
+    &'static str,
+    String,
+    Vec<&'static str>,
+    i32,
+    &'static str,
+);
+
 const SQUARE_PTS: &str = r#"[["0","0"],["4","0"],["4","4"],["0","4"]]"#;
 
 fn scene(body: &str) -> String {
@@ -33,7 +43,7 @@ fn scene(body: &str) -> String {
 #[test]
 fn catalogue() {
     let l_shape = r#""polygon": [["0","0"],["2","0"],["2","1"],["1","1"],["1","2"],["0","2"]]"#;
-    let cases: Vec<(String, &str, String, Vec<&str>, i32, &str)> = vec![
+    let cases: Vec<Case> = vec![
         ("self_intersection".into(), "wkt", "POLYGON((0 0, 2 0, 0 2, 2 2, 0 0))".into(), vec![], 2, "crosses"),
         ("touching_non_adjacent_edges".into(), "wkt", "POLYGON((0 0, 4 0, 4 4, 2 0, 0 4, 0 0))".into(), vec![], 2, "touches edge 0 (vertices 0-1)"),
         ("vertex_on_far_edge".into(), "wkt", "POLYGON((0 0, 4 0, 4 2, 2 2, 2 4, 0 4, 0 2, 2 2))".into(), vec![], 2, "same point"),

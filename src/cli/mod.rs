@@ -244,18 +244,16 @@ fn triangulate_report(scene: &Scene, tri: &Triangulation, json: bool) -> String 
             p.input_orientation().as_str(),
             tri.method().as_str()
         );
+        use std::fmt::Write as _;
+        // write! into the one buffer: 10^5 triangles print without a format! allocation each.
         for (i, t) in tri.triangles().iter().enumerate() {
-            if i > 0 {
-                s.push_str(", ");
-            }
-            s += &format!("[{}, {}, {}]", t[0], t[1], t[2]);
+            let sep = if i > 0 { ", " } else { "" };
+            let _ = write!(s, "{sep}[{}, {}, {}]", t[0], t[1], t[2]);
         }
         s.push_str("], \"diagonals\": [");
         for (i, d) in tri.diagonals().iter().enumerate() {
-            if i > 0 {
-                s.push_str(", ");
-            }
-            s += &format!("[{}, {}]", d[0], d[1]);
+            let sep = if i > 0 { ", " } else { "" };
+            let _ = write!(s, "{sep}[{}, {}]", d[0], d[1]);
         }
         s.push_str("]}\n");
         return s;

@@ -164,6 +164,12 @@ pub trait ExactPoints {
     fn same_point(&self, a: usize, b: usize) -> bool {
         self.cmp_lex(a, b) == Ordering::Equal
     }
+    /// All indices in lexicographic order, ties by index.
+    fn lex_order(&self) -> Vec<u32> {
+        let mut order: Vec<u32> = (0..self.len() as u32).collect();
+        order.sort_unstable_by(|&a, &b| self.cmp_lex(a as usize, b as usize).then(a.cmp(&b)));
+        order
+    }
 }
 
 /// Exact doubles in the safe range (see [`f64_in_safe_range`]).
@@ -178,6 +184,25 @@ pub struct RationalPoints<'a>(pub &'a [[Rational; 2]]);
 impl ExactPoints for F64Points<'_> {
     fn len(&self) -> usize {
         self.0.len()
+    }
+    fn lex_order(&self) -> Vec<u32> {
+        // Sort integer keys that order like the doubles (no indirection, no float compares).
+        let key = |x: f64| {
+            let b = (x + 0.0).to_bits(); // + 0.0 turns -0.0 into +0.0
+            if b >> 63 == 1 {
+                !b
+            } else {
+                b | (1 << 63)
+            }
+        };
+        let mut keys: Vec<(u64, u64, u32)> = self
+            .0
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (key(p[0]), key(p[1]), i as u32))
+            .collect();
+        keys.sort_unstable();
+        keys.into_iter().map(|k| k.2).collect()
     }
     #[inline]
     fn orient(&self, a: usize, b: usize, c: usize) -> Sign {
@@ -196,6 +221,16 @@ impl ExactPoints for F64Points<'_> {
 impl ExactPoints for I128Points<'_> {
     fn len(&self) -> usize {
         self.0.len()
+    }
+    fn lex_order(&self) -> Vec<u32> {
+        let mut keys: Vec<(i128, i128, u32)> = self
+            .0
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p[0], p[1], i as u32))
+            .collect();
+        keys.sort_unstable();
+        keys.into_iter().map(|k| k.2).collect()
     }
     #[inline]
     fn orient(&self, a: usize, b: usize, c: usize) -> Sign {

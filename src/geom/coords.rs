@@ -11,7 +11,7 @@
 //! - `Big`: big integers, the general case.
 
 use crate::error::LimitExceeded;
-use crate::exact::predicates::{f64_in_safe_range, F64_SAFE_MAX, F64_SAFE_MIN};
+use crate::exact::predicates::f64_in_safe_range;
 use crate::exact::Rational;
 use crate::io::number::Num;
 use crate::limits::Limits;
@@ -246,7 +246,6 @@ fn all_doubles(pts: &[[Num; 2]]) -> Option<(Coords, Rational)> {
             }
         }
     }
-    debug_assert!(F64_SAFE_MIN > 0.0 && F64_SAFE_MAX > 1.0);
     let scale = if k >= 0 {
         Rational::from_integer(BigInt::one() << k as usize)
     } else {
@@ -323,8 +322,8 @@ mod tests {
         ];
         let (c, s) = Coords::from_nums(&pts, &Limits::default()).unwrap();
         assert_eq!(c.representation(), Representation::ExactDouble);
-        for i in 0..2 {
-            let want = [pts[i][0].to_rational() * &s, pts[i][1].to_rational() * &s];
+        for (i, p) in pts.iter().enumerate() {
+            let want = [p[0].to_rational() * &s, p[1].to_rational() * &s];
             assert_eq!(c.rational(i), want);
         }
         let tiny = 2f64.powi(-1070); // subnormal
@@ -333,8 +332,8 @@ mod tests {
             [Num::Double(tiny * 4.0), Num::Double(tiny)],
         ];
         let (c, s) = Coords::from_nums(&pts, &Limits::default()).unwrap();
-        for i in 0..2 {
-            let want = [pts[i][0].to_rational() * &s, pts[i][1].to_rational() * &s];
+        for (i, p) in pts.iter().enumerate() {
+            let want = [p[0].to_rational() * &s, p[1].to_rational() * &s];
             assert_eq!(c.rational(i), want);
         }
         // Dynamic range too wide for doubles: integers.

@@ -12,6 +12,26 @@ use crate::with_points;
 use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
 
+/// `i + 1 (mod n)` for `i < n`, without a division (hot in every walk around the ring).
+#[inline]
+pub fn succ(i: usize, n: usize) -> usize {
+    if i + 1 == n {
+        0
+    } else {
+        i + 1
+    }
+}
+
+/// `i - 1 (mod n)` for `i < n`.
+#[inline]
+pub fn pred(i: usize, n: usize) -> usize {
+    if i == 0 {
+        n - 1
+    } else {
+        i - 1
+    }
+}
+
 /// Orientation of a ring.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -83,20 +103,18 @@ impl Polygon {
     /// The next vertex counter-clockwise.
     #[inline]
     pub fn next(&self, v: usize) -> usize {
-        let n = self.n();
         match self.input_orientation {
-            Orientation::Ccw => (v + 1) % n,
-            Orientation::Cw => (v + n - 1) % n,
+            Orientation::Ccw => succ(v, self.n()),
+            Orientation::Cw => pred(v, self.n()),
         }
     }
 
     /// The previous vertex counter-clockwise.
     #[inline]
     pub fn prev(&self, v: usize) -> usize {
-        let n = self.n();
         match self.input_orientation {
-            Orientation::Ccw => (v + n - 1) % n,
-            Orientation::Cw => (v + 1) % n,
+            Orientation::Ccw => pred(v, self.n()),
+            Orientation::Cw => succ(v, self.n()),
         }
     }
 
@@ -119,7 +137,7 @@ impl Polygon {
     /// Is {a, b} a polygon edge?
     pub fn is_edge(&self, a: usize, b: usize) -> bool {
         let n = self.n();
-        a != b && ((a + 1) % n == b || (b + 1) % n == a)
+        a != b && (succ(a, n) == b || succ(b, n) == a)
     }
 
     pub fn input_orientation(&self) -> Orientation {

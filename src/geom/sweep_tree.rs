@@ -72,6 +72,42 @@ impl SweepTree {
         self.nodes[h as usize].item
     }
 
+    /// Replace the item at `h` by one that takes its place in the order (a polygon edge
+    /// continuing the one that ends at the current event).
+    pub fn replace(&mut self, h: Handle, item: u32) {
+        self.nodes[h as usize].item = item;
+    }
+
+    /// Insert `item` immediately after (`after = true`) or before the element at `h`, with
+    /// no comparisons: for two edges that start at the same vertex, nothing lies between.
+    pub fn insert_next_to(&mut self, h: Handle, item: u32, after: bool) -> Handle {
+        // The new node becomes the right child of h, or the extreme node of h's right subtree
+        // gets it as a left child (mirrored for `before`).
+        let (mut parent, mut left) = (h, !after);
+        let child = if after {
+            self.nodes[h as usize].right
+        } else {
+            self.nodes[h as usize].left
+        };
+        if child != NIL {
+            let mut c = child;
+            loop {
+                let next = if after {
+                    self.nodes[c as usize].left
+                } else {
+                    self.nodes[c as usize].right
+                };
+                if next == NIL {
+                    break;
+                }
+                c = next;
+            }
+            parent = c;
+            left = after;
+        }
+        self.attach(parent, left, item)
+    }
+
     /// Insert `item`. `goes_before(existing)` says whether the new item is ordered before
     /// `existing`; an error from it aborts the insertion (the tree is left unchanged).
     pub fn insert_by<E>(
@@ -91,6 +127,12 @@ impl SweepTree {
                 self.nodes[cur as usize].right
             };
         }
+        Ok(self.attach(parent, left, item))
+    }
+
+    /// Attach a new leaf holding `item` under `parent` (NIL: as the root), then restore the
+    /// heap order on priorities.
+    fn attach(&mut self, parent: u32, left: bool, item: u32) -> Handle {
         let prio = self.next_prio();
         let node = Node {
             item,
@@ -122,7 +164,7 @@ impl SweepTree {
             self.rotate_up(h);
         }
         self.len += 1;
-        Ok(h)
+        h
     }
 
     /// Rotate `x` above its parent.
@@ -297,7 +339,7 @@ mod tests {
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             let r = (s >> 33) as u32;
-            if model.is_empty() || r % 3 != 0 {
+            if model.is_empty() || !r.is_multiple_of(3) {
                 let key = r % 100_000;
                 if model.binary_search(&key).is_ok() {
                     continue;
@@ -328,6 +370,30 @@ mod tests {
             }
         }
         assert_eq!(t.len(), model.len());
+    }
+
+    #[test]
+    fn insert_next_to_places_items_adjacently() {
+        let mut t = SweepTree::new();
+        let mut model = vec![];
+        let mut handles = vec![];
+        let h = t.insert_by(1000, |_| Ok::<bool, ()>(true)).unwrap();
+        model.push(1000u32);
+        handles.push(h);
+        let mut s = 3u64;
+        for i in 0..3000u32 {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let k = (s >> 33) as usize % handles.len();
+            let after = s >> 63 == 1;
+            let h = t.insert_next_to(handles[k], i, after);
+            let pos = model.iter().position(|&x| x == t.item(handles[k])).unwrap();
+            model.insert(if after { pos + 1 } else { pos }, i);
+            handles.push(h);
+        }
+        assert!(t.sanity_check());
+        assert_eq!(t.items(), model);
     }
 
     #[test]

@@ -82,58 +82,73 @@ impl Triangulation {
             t.rotate_left(k);
         }
         tris.sort_unstable();
-        // Match half-edges by their undirected key.
-        let mut half: Vec<(u64, u32, u8)> = Vec::with_capacity(3 * tris.len());
+        // Match half-edges: bucket them by their smaller endpoint (a counting sort), then pair
+        // them within each bucket by the larger one. O(n + sum of b log b) for bucket sizes b.
+        let mut start = vec![0u32; n + 1];
+        for t in &tris {
+            for k in 0..3 {
+                start[t[k].min(t[(k + 1) % 3]) as usize + 1] += 1;
+            }
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut fill = start.clone();
+        let mut half = vec![(0u32, 0u32, 0u8); 3 * tris.len()]; // (larger endpoint, triangle, k)
         for (ti, t) in tris.iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
-                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
-                half.push((key, ti as u32, k as u8));
+                let slot = &mut fill[a.min(b) as usize];
+                half[*slot as usize] = (a.max(b), ti as u32, k as u8);
+                *slot += 1;
             }
         }
-        half.sort_unstable();
         let mut neighbors = vec![[NONE; 3]; tris.len()];
         let mut diagonals = Vec::with_capacity(n.saturating_sub(3));
         let mut boundary = 0usize;
-        let mut i = 0;
-        while i < half.len() {
-            let mut j = i + 1;
-            while j < half.len() && half[j].0 == half[i].0 {
-                j += 1;
-            }
-            let (key, t0, k0) = half[i];
-            let (a, b) = ((key >> 32) as usize, (key & 0xffff_ffff) as usize);
-            let from0 = tris[t0 as usize][k0 as usize] as usize;
-            match j - i {
-                1 => {
-                    if !poly.is_edge(a, b) {
-                        return Err(format!(
-                            "edge {a}-{b} is not a polygon edge but borders only one triangle"
-                        ));
-                    }
-                    if poly.next(from0) != (if from0 == a { b } else { a }) {
-                        return Err(format!(
-                            "polygon edge {a}-{b} is traversed clockwise by its triangle"
-                        ));
-                    }
-                    boundary += 1;
+        for a in 0..n {
+            let bucket = &mut half[start[a] as usize..start[a + 1] as usize];
+            bucket.sort_unstable();
+            let mut i = 0;
+            while i < bucket.len() {
+                let mut j = i + 1;
+                while j < bucket.len() && bucket[j].0 == bucket[i].0 {
+                    j += 1;
                 }
-                2 => {
-                    let (_, t1, k1) = half[i + 1];
-                    let from1 = tris[t1 as usize][k1 as usize] as usize;
-                    if poly.is_edge(a, b) {
-                        return Err(format!("polygon edge {a}-{b} borders two triangles"));
+                let (b, t0, k0) = bucket[i];
+                let b = b as usize;
+                let from0 = tris[t0 as usize][k0 as usize] as usize;
+                match j - i {
+                    1 => {
+                        if !poly.is_edge(a, b) {
+                            return Err(format!(
+                                "edge {a}-{b} is not a polygon edge but borders only one triangle"
+                            ));
+                        }
+                        if poly.next(from0) != (if from0 == a { b } else { a }) {
+                            return Err(format!(
+                                "polygon edge {a}-{b} is traversed clockwise by its triangle"
+                            ));
+                        }
+                        boundary += 1;
                     }
-                    if from0 == from1 {
-                        return Err(format!("edge {a}-{b} has two triangles on the same side"));
+                    2 => {
+                        let (_, t1, k1) = bucket[i + 1];
+                        let from1 = tris[t1 as usize][k1 as usize] as usize;
+                        if poly.is_edge(a, b) {
+                            return Err(format!("polygon edge {a}-{b} borders two triangles"));
+                        }
+                        if from0 == from1 {
+                            return Err(format!("edge {a}-{b} has two triangles on the same side"));
+                        }
+                        neighbors[t0 as usize][k0 as usize] = t1;
+                        neighbors[t1 as usize][k1 as usize] = t0;
+                        diagonals.push([a as u32, b as u32]);
                     }
-                    neighbors[t0 as usize][k0 as usize] = t1;
-                    neighbors[t1 as usize][k1 as usize] = t0;
-                    diagonals.push([a as u32, b as u32]);
+                    m => return Err(format!("edge {a}-{b} borders {m} triangles")),
                 }
-                m => return Err(format!("edge {a}-{b} borders {m} triangles")),
+                i = j;
             }
-            i = j;
         }
         if boundary != n {
             return Err(format!(
@@ -267,8 +282,8 @@ fn walk_fans(
     let mut offsets = Vec::with_capacity(n + 1);
     let mut items = Vec::with_capacity(3 * tris.len());
     offsets.push(0u32);
-    for v in 0..n {
-        let mut t = start[v];
+    for (v, &first) in start.iter().enumerate() {
+        let mut t = first;
         if t == NONE {
             return Err(format!("no triangle holds the boundary edge at vertex {v}"));
         }

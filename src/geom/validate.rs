@@ -8,6 +8,7 @@
 use crate::error::{EdgeName, InvalidPolygon};
 use crate::exact::predicates::{classify_segments, ExactPoints, SegmentIntersection};
 use crate::exact::Sign;
+use crate::geom::polygon::{pred, succ};
 use crate::geom::sweep_tree::SweepTree;
 use std::cmp::Ordering;
 
@@ -31,8 +32,7 @@ pub fn validate_ring<P: ExactPoints>(
         return Err(InvalidPolygon::TooFewVertices { n });
     }
     // Vertices in lexicographic order (ties by index, so reports are deterministic).
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_unstable_by(|&a, &b| p.cmp_lex(a as usize, b as usize).then(a.cmp(&b)));
+    let order = p.lex_order();
     for w in order.windows(2) {
         if p.same_point(w[0] as usize, w[1] as usize) {
             return Err(InvalidPolygon::RepeatedVertex {
@@ -49,7 +49,7 @@ pub fn validate_ring<P: ExactPoints>(
     }
     // Consecutive edges folding back onto each other.
     for v in 0..n {
-        let (u, w) = ((v + n - 1) % n, (v + 1) % n);
+        let (u, w) = (pred(v, n), succ(v, n));
         if p.orient(u, v, w) == Sign::Zero && p.cmp_lex(u, v) == p.cmp_lex(w, v) {
             return Err(InvalidPolygon::EdgesOverlap {
                 e1: edge_name(u, n),
@@ -76,7 +76,7 @@ fn sweep<P: ExactPoints>(p: &P, order: &[u32]) -> Result<(), InvalidPolygon> {
     let n = p.len();
     // Endpoints of edge e = (e, e+1) as (left, right) in lexicographic order.
     let ends = |e: usize| -> (usize, usize) {
-        let (a, b) = (e, (e + 1) % n);
+        let (a, b) = (e, succ(e, n));
         if p.cmp_lex(a, b) == Ordering::Less {
             (a, b)
         } else {
@@ -89,13 +89,13 @@ fn sweep<P: ExactPoints>(p: &P, order: &[u32]) -> Result<(), InvalidPolygon> {
             (l as u32, r as u32)
         })
         .collect();
-    let adjacent = |s: usize, t: usize| s == (t + 1) % n || t == (s + 1) % n;
+    let adjacent = |s: usize, t: usize| s == succ(t, n) || t == succ(s, n);
     let test = |s: usize, t: usize| -> Result<(), InvalidPolygon> {
         if s == t || adjacent(s, t) {
             return Ok(()); // consecutive edges were checked for folding beforehand
         }
-        let (a, b) = (s, (s + 1) % n);
-        let (c, d) = (t, (t + 1) % n);
+        let (a, b) = (s, succ(s, n));
+        let (c, d) = (t, succ(t, n));
         match classify_segments(p, a, b, c, d) {
             SegmentIntersection::Disjoint => Ok(()),
             SegmentIntersection::Cross => Err(InvalidPolygon::EdgesCross {
@@ -117,11 +117,49 @@ fn sweep<P: ExactPoints>(p: &P, order: &[u32]) -> Result<(), InvalidPolygon> {
     };
     let mut tree = SweepTree::with_capacity(64);
     let mut handle = vec![u32::MAX; n];
+    // Insert edge e, which starts at its left endpoint v (the current event), by comparing v
+    // with the active edges; v on an active edge is a touching vertex.
+    let insert_by_search = |tree: &mut SweepTree, e: usize| -> Result<u32, InvalidPolygon> {
+        let v = lr[e].0 as usize;
+        tree.insert_by(e as u32, |t| {
+            let t = t as usize;
+            let (lt, rt) = (lr[t].0 as usize, lr[t].1 as usize);
+            match p.orient(lt, rt, v) {
+                Sign::Positive => Ok(false), // v, hence e, is above t
+                Sign::Negative => Ok(true),
+                Sign::Zero => Err(InvalidPolygon::VertexOnEdge {
+                    vertex: v,
+                    edge: edge_name(t, n),
+                }),
+            }
+        })
+    };
     for &v in order {
         let v = v as usize;
-        let incident = [(v + n - 1) % n, v];
+        let incident = [pred(v, n), v];
+        let ends_here = |e: usize| lr[e].1 as usize == v;
+        // A pass-through vertex (one edge ends, the other starts): the new edge takes the old
+        // one's place in the status, as nothing else passes through v in a simple polygon
+        // (an edge through v would be adjacent to the old one and was tested against it).
+        if ends_here(incident[0]) != ends_here(incident[1]) {
+            let (old, new) = if ends_here(incident[0]) {
+                (incident[0], incident[1])
+            } else {
+                (incident[1], incident[0])
+            };
+            let h = handle[old];
+            tree.replace(h, new as u32);
+            handle[new] = h;
+            if let Some(a) = tree.next(h) {
+                test(new, tree.item(a) as usize)?;
+            }
+            if let Some(b) = tree.prev(h) {
+                test(new, tree.item(b) as usize)?;
+            }
+            continue;
+        }
         for &e in &incident {
-            if lr[e].1 as usize == v {
+            if ends_here(e) {
                 let h = handle[e];
                 let above = tree.next(h).map(|x| tree.item(x) as usize);
                 let below = tree.prev(h).map(|x| tree.item(x) as usize);
@@ -131,33 +169,38 @@ fn sweep<P: ExactPoints>(p: &P, order: &[u32]) -> Result<(), InvalidPolygon> {
                 }
             }
         }
-        for &e in &incident {
-            if lr[e].0 as usize != v {
-                continue;
-            }
-            let re = lr[e].1 as usize;
-            let h = tree.insert_by(e as u32, |t| {
-                let t = t as usize;
-                let (lt, rt) = (lr[t].0 as usize, lr[t].1 as usize);
-                let o = if lt == v {
-                    // Both start at v: order by direction.
-                    p.orient(v, rt, re)
-                } else {
-                    p.orient(lt, rt, v)
-                };
-                match o {
-                    Sign::Positive => Ok(false), // e is above t
-                    Sign::Negative => Ok(true),
-                    Sign::Zero if lt == v => Err(InvalidPolygon::EdgesOverlap {
-                        e1: edge_name(e.min(t), n),
-                        e2: edge_name(e.max(t), n),
-                    }),
-                    Sign::Zero => Err(InvalidPolygon::VertexOnEdge {
-                        vertex: v,
-                        edge: edge_name(t, n),
-                    }),
+        let starts = |e: usize| lr[e].0 as usize == v;
+        if starts(incident[0]) && starts(incident[1]) {
+            let [e, f] = incident;
+            // Both edges start here: insert e by search, then f right next to it (no edge can
+            // lie between two edges leaving the same vertex).
+            let he = insert_by_search(&mut tree, e)?;
+            handle[e] = he;
+            let above = match p.orient(v, lr[e].1 as usize, lr[f].1 as usize) {
+                Sign::Positive => true,
+                Sign::Negative => false,
+                Sign::Zero => {
+                    return Err(InvalidPolygon::EdgesOverlap {
+                        e1: edge_name(e.min(f), n),
+                        e2: edge_name(e.max(f), n),
+                    })
                 }
-            })?;
+            };
+            let hf = tree.insert_next_to(he, f as u32, above);
+            handle[f] = hf;
+            for h in [he, hf] {
+                let x = tree.item(h) as usize;
+                if let Some(a) = tree.next(h) {
+                    test(x, tree.item(a) as usize)?;
+                }
+                if let Some(b) = tree.prev(h) {
+                    test(x, tree.item(b) as usize)?;
+                }
+            }
+            continue;
+        }
+        for e in incident.into_iter().filter(|&e| starts(e)) {
+            let h = insert_by_search(&mut tree, e)?;
             handle[e] = h;
             if let Some(a) = tree.next(h) {
                 test(e, tree.item(a) as usize)?;
@@ -251,10 +294,13 @@ mod tests {
             check(&[[0, 0], [1, 0], [2, 0], [3, 0]]),
             Err(InvalidPolygon::AllCollinear { .. })
         ));
-        // Vertex 4 (1,0)... touches edge 0.
+        // Vertex 4 = (1, 0) lies on edge 0.
         assert!(matches!(
             check(&[[0, 0], [2, 0], [2, 2], [1, 1], [1, 0], [0, 2]]),
-            Err(_)
+            Err(InvalidPolygon::VertexOnEdge {
+                vertex: 4,
+                edge: EdgeName { index: 0, .. }
+            })
         ));
         // A spike folding back along itself.
         assert!(matches!(

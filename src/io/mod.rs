@@ -148,59 +148,89 @@ pub fn drop_closing_point(ring: &mut Vec<[Num; 2]>) {
     }
 }
 
-/// A token of a whitespace-separated text format, with its position.
+/// A token of a text format, with its byte offset in the text (line and column are computed
+/// only when an error needs them).
 #[derive(Clone, Copy, Debug)]
 pub struct Token<'a> {
     pub text: &'a str,
-    pub line: usize,
-    pub column: usize,
+    pub offset: usize,
+    pub source: &'a str,
 }
 
 impl Token<'_> {
+    /// `"line L, column C"` (1-based, columns in characters).
     pub fn location(&self) -> String {
-        format!("line {}, column {}", self.line, self.column)
+        let before = &self.source[..self.offset];
+        let line = before.bytes().filter(|&b| b == b'\n').count() + 1;
+        let start = before.rfind('\n').map_or(0, |i| i + 1);
+        let column = before[start..].chars().count() + 1;
+        format!("line {line}, column {column}")
     }
 }
 
 /// Split `s` into tokens: runs of characters other than whitespace and the `single`
 /// characters, which are tokens by themselves.
 pub fn tokenize<'a>(s: &'a str, single: &[char]) -> Vec<Token<'a>> {
-    let mut out = Vec::new();
-    let (mut line, mut col) = (1usize, 1usize);
-    let mut start: Option<(usize, usize, usize)> = None;
+    if s.is_ascii() && single.iter().all(char::is_ascii) {
+        return tokenize_ascii(s, single);
+    }
+    let mut out = Vec::with_capacity(s.len() / 8);
+    let mut start: Option<usize> = None;
+    let tok = |b: usize, e: usize| Token {
+        text: &s[b..e],
+        offset: b,
+        source: s,
+    };
     for (i, c) in s.char_indices() {
-        let sep = c.is_whitespace() || single.contains(&c);
-        if sep {
-            if let Some((b, l, k)) = start.take() {
-                out.push(Token {
-                    text: &s[b..i],
-                    line: l,
-                    column: k,
-                });
+        let is_single = !single.is_empty() && single.contains(&c);
+        if c.is_whitespace() || is_single {
+            if let Some(b) = start.take() {
+                out.push(tok(b, i));
             }
-            if single.contains(&c) {
-                out.push(Token {
-                    text: &s[i..i + c.len_utf8()],
-                    line,
-                    column: col,
-                });
+            if is_single {
+                out.push(tok(i, i + c.len_utf8()));
             }
         } else if start.is_none() {
-            start = Some((i, line, col));
-        }
-        if c == '\n' {
-            line += 1;
-            col = 1;
-        } else {
-            col += 1;
+            start = Some(i);
         }
     }
-    if let Some((b, l, k)) = start {
-        out.push(Token {
-            text: &s[b..],
-            line: l,
-            column: k,
-        });
+    if let Some(b) = start {
+        out.push(tok(b, s.len()));
+    }
+    out
+}
+
+/// [`tokenize`] for ASCII text, byte by byte.
+fn tokenize_ascii<'a>(s: &'a str, single: &[char]) -> Vec<Token<'a>> {
+    let bytes = s.as_bytes();
+    let mut is_single = [false; 128];
+    for &c in single {
+        is_single[c as usize] = true;
+    }
+    let mut out = Vec::with_capacity(s.len() / 8);
+    let tok = |b: usize, e: usize| Token {
+        text: &s[b..e],
+        offset: b,
+        source: s,
+    };
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if c.is_ascii_whitespace() {
+            i += 1;
+        } else if is_single[c as usize] {
+            out.push(tok(i, i + 1));
+            i += 1;
+        } else {
+            let b = i;
+            while i < bytes.len()
+                && !bytes[i].is_ascii_whitespace()
+                && !is_single[bytes[i] as usize]
+            {
+                i += 1;
+            }
+            out.push(tok(b, i));
+        }
     }
     out
 }

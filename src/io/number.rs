@@ -13,8 +13,9 @@ use num_traits::{One, Zero};
 pub enum Num {
     /// The text denotes exactly this finite double (zero is always `+0.0`).
     Double(f64),
-    /// Any other rational (it may still happen to be a double).
-    Exact(Rational),
+    /// Any other rational (it may still happen to be a double). Boxed: keeps `Num` at 16
+    /// bytes, so a 10^5-vertex polygon of doubles stays compact.
+    Exact(Box<Rational>),
 }
 
 impl Num {
@@ -22,7 +23,7 @@ impl Num {
         match self {
             // A finite double is a dyadic rational; from_float is exact for finite inputs.
             Num::Double(x) => Rational::from_float(*x).unwrap_or_else(Rational::zero),
-            Num::Exact(q) => q.clone(),
+            Num::Exact(q) => (**q).clone(),
         }
     }
 }
@@ -60,15 +61,54 @@ pub fn parse_num(text: &str, limits: &Limits) -> Result<Num, NumberError> {
     if t.is_empty() {
         return Err(NumberError::Bad("empty number".into()));
     }
-    let lower = t.to_ascii_lowercase();
-    let word = lower.trim_start_matches(['+', '-']);
-    if matches!(word, "nan" | "inf" | "infinity") {
+    if let Some((x, digits)) = small_integer(t) {
+        limits.check_digits(t, digits).map_err(NumberError::Limit)?;
+        return Ok(Num::Double(x));
+    }
+    let word = t.trim_start_matches(['+', '-']);
+    if ["nan", "inf", "infinity"]
+        .iter()
+        .any(|w| word.eq_ignore_ascii_case(w))
+    {
         return Err(bad(t, "is not a finite number"));
     }
     if let Some((p, q)) = t.split_once('/') {
+        // AGPLIB writes integers as p/1.
+        if q == "1" {
+            if let Some((x, digits)) = small_integer(p) {
+                limits
+                    .check_digits(t, digits + 1)
+                    .map_err(NumberError::Limit)?;
+                return Ok(Num::Double(x));
+            }
+        }
         return parse_fraction(t, p, q, limits);
     }
     parse_decimal(t, limits)
+}
+
+/// The common case, an optionally signed integer of at most 15 digits (always below 2^53),
+/// without allocating.
+#[inline]
+fn small_integer(t: &str) -> Option<(f64, usize)> {
+    let b = t.as_bytes();
+    let (neg, digits) = match b.first()? {
+        b'-' => (true, &b[1..]),
+        b'+' => (false, &b[1..]),
+        _ => (false, b),
+    };
+    if digits.is_empty() || digits.len() > 15 {
+        return None;
+    }
+    let mut v: u64 = 0;
+    for &c in digits {
+        if !c.is_ascii_digit() {
+            return None;
+        }
+        v = v * 10 + (c - b'0') as u64;
+    }
+    let x = v as f64; // exact: v < 10^15 < 2^53
+    Some((if neg && v != 0 { -x } else { x }, digits.len()))
 }
 
 fn split_sign(s: &str) -> (bool, &str) {
@@ -166,12 +206,12 @@ fn parse_decimal(t: &str, limits: &Limits) -> Result<Num, NumberError> {
     } else {
         Rational::new(m, num_traits::pow(ten, (-e10) as usize))
     };
-    Ok(Num::Exact(q))
+    Ok(Num::Exact(Box::new(q)))
 }
 
 /// `m · 10^e10` as a double when that value is exactly one, without big integers.
 fn small_decimal_as_double(mut m: u64, mut e10: i64) -> Option<f64> {
-    while m % 10 == 0 && m != 0 {
+    while m != 0 && m.is_multiple_of(10) {
         m /= 10;
         e10 += 1;
     }
@@ -191,7 +231,7 @@ fn small_decimal_as_double(mut m: u64, mut e10: i64) -> Option<f64> {
             return None;
         }
         let p5 = pow5(k);
-        if m % p5 != 0 {
+        if !m.is_multiple_of(p5) {
             return None;
         }
         let m2 = m / p5;
@@ -234,9 +274,9 @@ fn parse_fraction(t: &str, p: &str, q: &str, limits: &Limits) -> Result<Num, Num
     let b: BigInt = qd.parse().map_err(|_| bad(t, "is not a number"))?;
     let a = if neg { -a } else { a };
     if b.is_one() {
-        return Ok(Num::Exact(Rational::from_integer(a)));
+        return Ok(Num::Exact(Box::new(Rational::from_integer(a))));
     }
-    Ok(Num::Exact(Rational::new(a, b)))
+    Ok(Num::Exact(Box::new(Rational::new(a, b))))
 }
 
 #[cfg(test)]
@@ -308,7 +348,7 @@ mod tests {
             parse_num("123456", &tight),
             Err(NumberError::Limit(_))
         ));
-        assert!(matches!(parse_num("12345", &tight), Ok(_)));
+        assert!(parse_num("12345", &tight).is_ok());
     }
 
     #[test]

@@ -102,9 +102,9 @@ pub fn assert_valid_triangulation(poly: &Polygon, tri: &Triangulation) {
             corners[v as usize] += 1;
         }
     }
-    for v in 0..n {
+    for (v, &c) in corners.iter().enumerate() {
         let fan = tri.fan(v);
-        assert_eq!(fan.len(), corners[v], "fan of {v} covers its triangles");
+        assert_eq!(fan.len(), c, "fan of {v} covers its triangles");
         let first = &tris[fan[0] as usize];
         let last = &tris[fan[fan.len() - 1] as usize];
         assert!(

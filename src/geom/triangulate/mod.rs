@@ -113,7 +113,7 @@ pub fn from_diagonals(poly: &Polygon, diagonals: &[[usize; 2]]) -> Result<Triang
             name(c2)
         )));
     }
-    let faces = faces::faces_of_chords(n, &chords).map_err(|e| Error::Internal(e))?;
+    let faces = faces::faces_of_chords(n, &chords).map_err(Error::Internal)?;
     let mut tris = Vec::with_capacity(n - 2);
     for f in faces {
         if f.len() != 3 {

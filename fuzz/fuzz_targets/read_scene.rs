@@ -1,0 +1,7 @@
+//! Arbitrary bytes through the scene reader, then the whole validation and triangulation.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    vigil::fuzzing::pipeline(data, vigil::io::Format::Scene);
+});

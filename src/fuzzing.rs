@@ -1,0 +1,101 @@
+//! Entry points shared by the cargo-fuzz targets (`fuzz/`) and the frozen fuzz regressions
+//! (`tests/fuzz_regressions.rs`). Errors are fine; a panic, a hang, or a triangulation that
+//! fails its exact checks is a bug.
+
+use crate::exact::predicates::{ExactPoints, I128Points};
+use crate::geom::triangulate::{from_diagonals, triangulate, Triangulator};
+use crate::geom::validate::{validate_ring, validate_ring_brute_force};
+use crate::io::{self, Format};
+use crate::limits::Limits;
+use crate::scene::Scene;
+
+/// Small limits keep each fuzz input fast.
+pub fn fuzz_limits() -> Limits {
+    Limits {
+        max_vertices: 5_000,
+        max_digits: 300,
+        max_denominator_bits: 2_000,
+        max_bytes: 1 << 20,
+    }
+}
+
+/// Read `data` in `format`, validate, triangulate both ways, check guards, and feed the
+/// diagonals back as a given triangulation.
+pub fn pipeline(data: &[u8], format: Format) {
+    let limits = fuzz_limits();
+    let Ok(raw) = io::parse(data, format, &limits) else {
+        return;
+    };
+    // Writing and re-reading a scene is the identity on its values. The digit limit is
+    // lifted for the re-read: exponent notation (`1.5e300`) is written out as an exact
+    // integer or fraction, which can have more digits than the text it came from.
+    let text = io::write_scene(&raw);
+    let relaxed = Limits {
+        max_digits: usize::MAX,
+        ..limits.clone()
+    };
+    let again = io::parse(text.as_bytes(), Format::Scene, &relaxed)
+        .unwrap_or_else(|e| panic!("a written scene does not read back: {e}\n{text}"));
+    assert_eq!(raw.polygon.len(), again.polygon.len());
+    for (p, q) in raw.polygon.iter().zip(&again.polygon) {
+        assert!(
+            p[0].to_rational() == q[0].to_rational() && p[1].to_rational() == q[1].to_rational()
+        );
+    }
+    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
+        return;
+    };
+    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
+        // Only a given (invalid) triangulation may be refused.
+        assert!(scene.diagonals.is_some(), "computed triangulation failed");
+        return;
+    };
+    let _ = scene.check_guards(&tri);
+    let mono =
+        triangulate(&scene.polygon, Triangulator::Monotone).expect("monotone triangulation failed");
+    assert_eq!(mono.triangles().len(), scene.polygon.n() - 2);
+    let d: Vec<[usize; 2]> = tri
+        .diagonals()
+        .iter()
+        .map(|d| [d[0] as usize, d[1] as usize])
+        .collect();
+    let g = from_diagonals(&scene.polygon, &d).expect("own diagonals refused");
+    assert_eq!(g.triangles(), tri.triangles());
+}
+
+/// Interpret bytes as a ring of points with coordinates in 0..16 and cross-check the sweep.
+pub fn ring_ints(data: &[u8]) {
+    let pts: Vec<[i128; 2]> = data
+        .chunks_exact(2)
+        .take(40)
+        .map(|c| [(c[0] % 16) as i128, (c[1] % 16) as i128])
+        .collect();
+    if pts.len() < 4 {
+        return;
+    }
+    let p = I128Points(&pts);
+    let fast = validate_ring(&p, |_| String::new());
+    let slow = validate_ring_brute_force(&p);
+    assert_eq!(
+        fast.is_ok(),
+        slow.is_ok(),
+        "sweep {fast:?} vs brute force {slow:?} on {pts:?}"
+    );
+    if fast.is_ok() {
+        let nums: Vec<[io::number::Num; 2]> = pts
+            .iter()
+            .map(|q| {
+                [
+                    io::number::Num::Double(q[0] as f64),
+                    io::number::Num::Double(q[1] as f64),
+                ]
+            })
+            .collect();
+        let poly =
+            crate::geom::Polygon::new(&nums, &fuzz_limits()).expect("validated ring refused");
+        for how in [Triangulator::Auto, Triangulator::Monotone] {
+            let t = triangulate(&poly, how).expect("triangulation of a simple ring failed");
+            assert_eq!(t.triangles().len(), p.len() - 2);
+        }
+    }
+}

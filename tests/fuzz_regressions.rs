@@ -1,0 +1,41 @@
+//! Inputs found by the fuzzers (`fuzz/`), frozen: each runs through the same entry point as
+//! its target and must not panic.
+
+use std::path::Path;
+use vigil::io::Format;
+
+fn run(target: &str, f: impl Fn(&[u8])) -> usize {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fuzz/regressions")
+        .join(target);
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        return 0;
+    };
+    let mut count = 0;
+    for e in entries {
+        let p = e.expect("entry").path();
+        let data = std::fs::read(&p).expect("read");
+        f(&data);
+        count += 1;
+    }
+    count
+}
+
+#[test]
+fn frozen_fuzz_inputs_do_not_panic() {
+    let mut total = 0;
+    total += run("read_scene", |d| vigil::fuzzing::pipeline(d, Format::Scene));
+    total += run("read_geojson", |d| {
+        vigil::fuzzing::pipeline(d, Format::Geojson)
+    });
+    total += run("read_wkt", |d| vigil::fuzzing::pipeline(d, Format::Wkt));
+    total += run("read_pol", |d| vigil::fuzzing::pipeline(d, Format::Pol));
+    total += run("validate_triangulate", |d| {
+        if let Some((&k, rest)) = d.split_first() {
+            let f = [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][k as usize % 4];
+            vigil::fuzzing::pipeline(rest, f);
+        }
+    });
+    total += run("ring_ints", vigil::fuzzing::ring_ints);
+    assert!(total >= 3, "the frozen inputs are there ({total})");
+}
