@@ -1,8 +1,10 @@
 //! The catalogue of named bad inputs: each must exit with status 2 (3 for limits) and a
 //! message that names the problem. Run through the real binary.
 
+mod common;
+
+use common::vigil;
 use std::path::PathBuf;
-use std::process::Command;
 
 fn scratch(name: &str, ext: &str, content: &[u8]) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("vigil-bad-inputs-{}", std::process::id()));
@@ -10,18 +12,6 @@ fn scratch(name: &str, ext: &str, content: &[u8]) -> PathBuf {
     let p = dir.join(format!("{name}.{ext}"));
     std::fs::write(&p, content).expect("write temp file");
     p
-}
-
-fn vigil(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_vigil"))
-        .args(args)
-        .output()
-        .expect("run vigil");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 /// (name, extension, file content, extra arguments, exit status, part of the message)
@@ -87,6 +77,8 @@ fn catalogue() {
         ("triangulation_through_vertex".into(), "json", scene(r#""polygon": [["0","0"],["1","0"],["2","0"],["2","2"],["0","2"]], "triangulation": [[0,2],[2,4]]"#), vec![], 2, "zero area"),
         ("index_not_integer".into(), "json", scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[0.5,1]]"#)), vec![], 2, "expected a non-negative integer vertex index"),
         ("too_many_vertices".into(), "wkt", "POLYGON((0 0, 1 0, 2 0, 2 1, 0 1, 0 0))".into(), vec!["--max-vertices", "4"], 3, "limit exceeded: the number of vertices is 5"),
+        ("pol_huge_header".into(), "pol", "5000000 0 0 1 0".into(), vec![], 3, "the number of vertices is 5000000"),
+        ("pol_header_overflow".into(), "pol", "99999999999999999999999 0 0".into(), vec![], 2, "expected the vertex count"),
         ("too_many_digits".into(), "pol", "4 0 0 123456789 0 1 1 0 1".into(), vec!["--max-digits", "8"], 3, "--max-digits"),
         ("denominator_too_big".into(), "pol", "4 0 0 1/3 0 1/5 1/7 0 1/11".into(), vec!["--max-denominator-bits", "8"], 3, "--max-denominator-bits"),
     ];

@@ -30,7 +30,7 @@ fn base(family: u8, size: usize, seed: u64) -> Vec<[i64; 2]> {
 
 fn transform(kind: u8, k: u32) -> Transform {
     let mut t = Transform::identity();
-    match kind % 6 {
+    match kind % 7 {
         0 => {}
         1 => t.scale = Rational::new(BigInt::from(1), BigInt::from(1) << (k % 120)), // tiny dyadic
         2 => t.scale = Rational::from_integer(BigInt::from(1) << (k % 200)),         // huge dyadic
@@ -40,6 +40,14 @@ fn transform(kind: u8, k: u32) -> Transform {
             t.shift = [
                 Rational::from_integer(pow(10, 25)),
                 Rational::from_integer(-pow(7, 30)),
+            ];
+        }
+        5 => {
+            // Beyond 2^126: big-integer coordinates.
+            t.shift = [
+                Rational::from_integer(pow(10, 40))
+                    + Rational::new(BigInt::from(1), BigInt::from(3)),
+                Rational::from_integer(-pow(10, 39)),
             ];
         }
         _ => {
@@ -78,7 +86,7 @@ proptest! {
     #[test]
     fn generated_polygons_validate_and_triangulate(
         family in 0u8..4, size in 4usize..120, seed in any::<u64>(),
-        tk in 0u8..6, k in 0u32..400, mids in 0usize..6,
+        tk in 0u8..7, k in 0u32..400, mids in 0usize..6,
     ) {
         let (q, p) = polygon(family, size, seed, tk, k, mids);
         if q.len() <= 80 {
@@ -97,7 +105,7 @@ proptest! {
 
     #[test]
     fn reversing_the_ring_keeps_the_polygon(
-        family in 0u8..4, size in 4usize..60, seed in any::<u64>(), tk in 0u8..6, k in 0u32..100,
+        family in 0u8..4, size in 4usize..60, seed in any::<u64>(), tk in 0u8..7, k in 0u32..100,
     ) {
         let (q, p) = polygon(family, size, seed, tk, k, 1);
         let mut r = q.clone();
@@ -162,4 +170,21 @@ fn large_generated_polygons() {
     let v = gen::space_partition(20_000, 1 << 40, &mut rng);
     let p = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
     common::assert_valid_triangulation(&p, &triangulate(&p, Triangulator::Monotone).unwrap());
+}
+
+#[test]
+fn transforms_reach_every_representation() {
+    use vigil::geom::coords::Representation::*;
+    let v = gen::comb(3);
+    let rep = |tk: u8, k: u32| {
+        let q = transform(tk, k).apply(&v);
+        Polygon::new(&gen::to_nums(&q), &Limits::default())
+            .unwrap()
+            .representation()
+    };
+    assert_eq!(rep(0, 0), ExactDouble);
+    assert_eq!(rep(1, 90), ExactDouble);
+    assert_eq!(rep(2, 150), ExactDouble);
+    assert_eq!(rep(4, 0), Int128);
+    assert_eq!(rep(5, 0), BigInteger);
 }

@@ -34,10 +34,10 @@ pub fn parse(s: &str, limits: &Limits) -> Result<RawScene, Error> {
     let n = count(first, "the vertex count")?;
     limits.check_vertices(n)?;
     let avail = toks.len() - 1;
-    if avail < 2 * n {
+    if avail / 2 < n {
         return Err(Error::Parse(ParseError::new(format!(
             "truncated: the header says {n} vertices ({} coordinates), but the file holds only {avail} more token{}",
-            2 * n,
+            n.saturating_mul(2),
             if avail == 1 { "" } else { "s" }
         ))));
     }

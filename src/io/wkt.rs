@@ -28,6 +28,19 @@ impl<'a> Cursor<'a> {
         Ok(t)
     }
 
+    /// After a list element: `,` (true, more follow) or `)` (false, the list ends).
+    fn more(&mut self) -> Result<bool, Error> {
+        let sep = self.next("',' or ')'")?;
+        match sep.text {
+            "," => Ok(true),
+            ")" => Ok(false),
+            other => Err(Error::Parse(ParseError::at(
+                sep.location(),
+                format!("expected ',' or ')', found '{other}'"),
+            ))),
+        }
+    }
+
     fn expect(&mut self, sym: &str) -> Result<(), Error> {
         let t = self.next(&format!("'{sym}'"))?;
         if t.text == sym {
@@ -133,30 +146,14 @@ pub fn parse(s: &str, limits: &Limits) -> Result<RawScene, Error> {
             }
             ring.push([parse1(&vals[0])?, parse1(&vals[1])?]);
             limits.check_vertices(ring.len())?;
-            let sep = c.next("',' or ')'")?;
-            match sep.text {
-                "," => continue,
-                ")" => break,
-                other => {
-                    return Err(Error::Parse(ParseError::at(
-                        sep.location(),
-                        format!("expected ',' or ')', found '{other}'"),
-                    )))
-                }
+            if !c.more()? {
+                break;
             }
         }
         drop_closing_point(&mut ring);
         rings.push(ring);
-        let sep = c.next("',' or ')'")?;
-        match sep.text {
-            "," => continue,
-            ")" => break,
-            other => {
-                return Err(Error::Parse(ParseError::at(
-                    sep.location(),
-                    format!("expected ',' or ')', found '{other}'"),
-                )))
-            }
+        if !c.more()? {
+            break;
         }
     }
     if let Some(t) = c.peek() {

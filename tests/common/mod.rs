@@ -8,6 +8,19 @@ use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
 use vigil::geom::{Polygon, Triangulation};
 
+/// Run the `vigil` binary: (exit status, stdout, stderr).
+pub fn vigil(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_vigil"))
+        .args(args)
+        .output()
+        .expect("run vigil");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
 /// Twice the polygon area by the shoelace formula on input coordinates (absolute value).
 pub fn shoelace2(poly: &Polygon) -> Rational {
     let n = poly.n();
