@@ -28,7 +28,7 @@ impl fmt::Display for EdgeName {
 pub enum InvalidPolygon {
     #[error("the polygon has {n} vertices; at least 4 are required")]
     TooFewVertices { n: usize },
-    #[error("vertex {first} and vertex {second} are the same point ({point})")]
+    #[error("vertex {first} and vertex {second} are the same point {point}")]
     RepeatedVertex {
         first: usize,
         second: usize,
