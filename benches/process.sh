@@ -10,17 +10,18 @@ cargo build --release --quiet --bin vigil --example raw_spade --example gen_poly
 f=$(mktemp --suffix=.pol)
 ./target/release/examples/gen_polygon star "$n" 1 > "$f"
 time_of() { # command... -> best wall time in seconds over $runs runs
-    local best=999
+    local best=""
     for _ in $(seq "$runs"); do
-        local s e
-        s=$(date +%s.%N)
+        local s e t
+        s=$(date +%s%N)
         "$@" > /dev/null
-        e=$(date +%s.%N)
-        best=$(echo "$e - $s" | bc -l | awk -v b="$best" '{print ($1 < b) ? $1 : b}')
+        e=$(date +%s%N)
+        t=$((e - s))
+        if [ -z "$best" ] || [ "$t" -lt "$best" ]; then best=$t; fi
     done
     echo "$best"
 }
 v=$(time_of ./target/release/vigil triangulate "$f" --json)
 s=$(time_of ./target/release/examples/raw_spade "$f")
-echo "n = $n: vigil triangulate --json ${v}s, parse+spade ${s}s, ratio $(echo "$v / $s" | bc -l | cut -c1-4) (best of $runs)"
+awk -v n="$n" -v v="$v" -v s="$s" -v r="$runs" 'BEGIN { printf "n = %d: vigil triangulate --json %.3f s, parse+spade %.3f s, ratio %.2f (best of %d)\n", n, v/1e9, s/1e9, v/s, r }'
 rm -f "$f"

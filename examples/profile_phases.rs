@@ -4,6 +4,16 @@ use std::time::{Duration, Instant};
 use vigil::geom::coords::Coords;
 use vigil::with_points;
 
+fn raw_of(
+    bytes: &[u8],
+    format: vigil::io::Format,
+    limits: &vigil::limits::Limits,
+) -> Vec<[vigil::io::number::Num; 2]> {
+    vigil::io::parse(bytes, format, limits)
+        .expect("parse")
+        .polygon
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let path = std::path::Path::new(&args[1]);
@@ -15,6 +25,23 @@ fn main() {
     if std::env::var("ONLY_PARSE").is_ok() {
         for _ in 0..iters {
             std::hint::black_box(vigil::io::parse(&bytes, format, &limits).expect("parse"));
+        }
+        return;
+    }
+    if std::env::var("ONLY_TOPOLOGY").is_ok() {
+        let poly =
+            vigil::geom::Polygon::new(&raw_of(&bytes, format, &limits), &limits).expect("valid");
+        let Coords::F64(pts) = poly.coords() else {
+            panic!("not exact doubles")
+        };
+        let tris = vigil::geom::triangulate::cdt::triangulate(&poly, pts).expect("cdt");
+        for _ in 0..iters {
+            let t = vigil::geom::Triangulation::from_triangles(
+                &poly,
+                tris.clone(),
+                vigil::geom::triangulation::Method::SpadeCdt,
+            );
+            std::hint::black_box(t.expect("topology"));
         }
         return;
     }

@@ -117,6 +117,13 @@ pub fn from_f64_exact(x: f64) -> Option<Rational> {
     } else {
         (frac | (1u64 << 52), exp - 1075)
     };
+    if mantissa == 0 {
+        return Some(Rational::zero());
+    }
+    // Reduce by the mantissa's trailing zeros: the result is in lowest terms with no gcd
+    // (the denominator is a power of two and the numerator then odd).
+    let tz = mantissa.trailing_zeros() as i64;
+    let (mantissa, e) = (mantissa >> tz, e + tz);
     let mut m = BigInt::from(mantissa);
     if negative {
         m = -m;
@@ -124,8 +131,7 @@ pub fn from_f64_exact(x: f64) -> Option<Rational> {
     Some(if e >= 0 {
         Rational::from_integer(m << (e as usize))
     } else {
-        // The denominator 2^-e is non-zero, so `new` cannot panic.
-        Rational::new(m, BigInt::one() << ((-e) as usize))
+        Rational::new_raw(m, BigInt::one() << ((-e) as usize))
     })
 }
 
@@ -598,6 +604,35 @@ mod tests {
         assert_eq!(is_exact_f64(&too_small), None);
         assert_eq!(from_f64_exact(f64::NAN), None);
         assert_eq!(from_f64_exact(f64::INFINITY), None);
+    }
+
+    #[test]
+    fn from_f64_exact_is_reduced_and_agrees_with_num_rational() {
+        // Random bit patterns (normal, subnormal, integral, signed): the gcd-free reduction
+        // must give num-rational's reduced value exactly (Eq on Ratio compares reduced forms,
+        // so compare numerator and denominator too).
+        let mut s = 0x1234_5678_9abc_def0u64;
+        for i in 0..20000 {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let x = match i % 4 {
+                0 => f64::from_bits(s),
+                1 => f64::from_bits(s >> 12), // subnormal or tiny
+                2 => ((s >> 20) as f64) * if s & 1 == 0 { 1.0 } else { -1.0 },
+                _ => (s >> 11) as f64 / (1u64 << (s % 60)) as f64,
+            };
+            if !x.is_finite() {
+                continue;
+            }
+            let q = from_f64_exact(x).unwrap();
+            let want = Rational::from_float(x).unwrap();
+            assert_eq!(
+                (q.numer(), q.denom()),
+                (want.numer(), want.denom()),
+                "{x:e}"
+            );
+        }
     }
 
     #[test]

@@ -12,6 +12,7 @@
 
 use crate::error::LimitExceeded;
 use crate::exact::predicates::f64_in_safe_range;
+use crate::exact::rational::from_f64_exact;
 use crate::exact::Rational;
 use crate::io::number::Num;
 use crate::limits::Limits;
@@ -82,7 +83,7 @@ impl Coords {
     /// Stored coordinates of point `i` as exact rationals.
     pub fn rational(&self, i: usize) -> [Rational; 2] {
         match self {
-            Coords::F64(v) => v[i].map(|x| Rational::from_float(x).unwrap_or_else(Rational::zero)),
+            Coords::F64(v) => v[i].map(|x| from_f64_exact(x).unwrap_or_else(Rational::zero)),
             Coords::I128(v) => v[i].map(|x| Rational::from_integer(x.into())),
             Coords::Big(v) => [
                 Rational::from_integer(v[i][0].clone()),
@@ -116,7 +117,8 @@ impl Coords {
         let mut d = BigInt::one();
         for p in qs {
             for x in p {
-                if !x.denom().is_one() {
+                // Most denominators divide the running lcm (AGPLIB's are powers of two).
+                if !x.denom().is_one() && !(&d % x.denom()).is_zero() {
                     d = d.lcm(x.denom());
                     limits.check_denominator_bits(d.bits())?;
                 }
@@ -255,7 +257,7 @@ fn all_doubles(pts: &[[Num; 2]]) -> Option<(Coords, Rational)> {
     let ok = pts.iter().zip(&v).all(|(p, s)| {
         let x = p[0].to_rational() * &scale;
         let y = p[1].to_rational() * &scale;
-        Rational::from_float(s[0]) == Some(x) && Rational::from_float(s[1]) == Some(y)
+        from_f64_exact(s[0]) == Some(x) && from_f64_exact(s[1]) == Some(y)
     });
     ok.then_some((Coords::F64(v), scale))
 }

@@ -78,10 +78,19 @@ impl Triangulation {
             if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
                 return Err(format!("triangle {t:?} repeats a vertex"));
             }
-            let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
-            t.rotate_left(k);
+            // Smallest index first, orientation kept.
+            *t = if t[0] < t[1] && t[0] < t[2] {
+                *t
+            } else if t[1] < t[2] {
+                [t[1], t[2], t[0]]
+            } else {
+                [t[2], t[0], t[1]]
+            };
         }
-        tris.sort_unstable();
+        // Sort by one integer key per triangle (cheaper than comparing arrays).
+        tris.sort_unstable_by_key(|t| {
+            ((t[0] as u128) << 64) | ((t[1] as u128) << 32) | t[2] as u128
+        });
         // Match half-edges: bucket them by their smaller endpoint (a counting sort), then pair
         // them within each bucket by the larger one. O(n + sum of b log b) for bucket sizes b.
         let mut start = vec![0u32; n + 1];
@@ -108,7 +117,18 @@ impl Triangulation {
         let mut boundary = 0usize;
         for a in 0..n {
             let bucket = &mut half[start[a] as usize..start[a + 1] as usize];
-            bucket.sort_unstable();
+            if bucket.len() <= 12 {
+                // Buckets are tiny on average (a vertex's degree): insertion sort inline.
+                for i in 1..bucket.len() {
+                    let mut j = i;
+                    while j > 0 && bucket[j - 1] > bucket[j] {
+                        bucket.swap(j - 1, j);
+                        j -= 1;
+                    }
+                }
+            } else {
+                bucket.sort_unstable();
+            }
             let mut i = 0;
             while i < bucket.len() {
                 let mut j = i + 1;

@@ -3,6 +3,7 @@
 //! denote exact doubles without touching big integers, so 10^5-vertex inputs load quickly.
 
 use crate::error::LimitExceeded;
+use crate::exact::rational::from_f64_exact;
 use crate::exact::Rational;
 use crate::limits::Limits;
 use num_bigint::BigInt;
@@ -21,8 +22,8 @@ pub enum Num {
 impl Num {
     pub fn to_rational(&self) -> Rational {
         match self {
-            // A finite double is a dyadic rational; from_float is exact for finite inputs.
-            Num::Double(x) => Rational::from_float(*x).unwrap_or_else(Rational::zero),
+            // A finite double is a dyadic rational, converted exactly.
+            Num::Double(x) => from_f64_exact(*x).unwrap_or_else(Rational::zero),
             Num::Exact(q) => (**q).clone(),
         }
     }
@@ -268,6 +269,15 @@ fn parse_fraction(t: &str, p: &str, q: &str, limits: &Limits) -> Result<Num, Num
                 let x = a as f64 / b as f64; // exact: power-of-two divisor, 53-bit numerator
                 return Ok(Num::Double(if neg { -x } else { x }));
             }
+        }
+    }
+    if pd.len() <= 38 && qd.len() <= 38 {
+        // Reduce in u128 (big-integer gcd is the slow part of reading AGPLIB's p/q files).
+        if let (Ok(a), Ok(b)) = (pd.parse::<u128>(), qd.parse::<u128>()) {
+            let g = num_integer::gcd(a, b);
+            let (a, b) = (BigInt::from(a / g), BigInt::from(b / g));
+            let a = if neg { -a } else { a };
+            return Ok(Num::Exact(Box::new(Rational::new_raw(a, b))));
         }
     }
     let a: BigInt = pd.parse().map_err(|_| bad(t, "is not a number"))?;

@@ -23,27 +23,24 @@ pub fn triangulate(poly: &Polygon, pts: &[[f64; 2]]) -> Result<Vec<[u32; 3]>, St
             "spade merged points or found {conflicts} conflicting constraints on a validated polygon"
         ));
     }
-    // Flood-fill the interior: start at the faces left of each counter-clockwise boundary
-    // edge, never cross a constraint edge.
+    // Flood-fill the interior from the face left of one counter-clockwise boundary edge,
+    // never crossing a constraint edge. One seed suffices: the interior triangles are
+    // connected through diagonals (the dual graph is a tree); the count is checked after.
     let mut seen = vec![false; cdt.num_all_faces()];
-    let mut stack = Vec::with_capacity(n);
-    for v in 0..n {
-        let w = poly.next(v);
-        let e = cdt
-            .get_edge_from_neighbors(
-                FixedVertexHandle::from_index(v),
-                FixedVertexHandle::from_index(w),
-            )
-            .ok_or_else(|| format!("spade's CDT lacks the polygon edge {v}-{w}"))?;
-        let f = e
-            .face()
-            .as_inner()
-            .ok_or_else(|| format!("the polygon edge {v}-{w} has no interior triangle"))?;
-        if !seen[f.fix().index()] {
-            seen[f.fix().index()] = true;
-            stack.push(f);
-        }
-    }
+    let mut stack = Vec::with_capacity(64);
+    let (v, w) = (0, poly.next(0));
+    let e = cdt
+        .get_edge_from_neighbors(
+            FixedVertexHandle::from_index(v),
+            FixedVertexHandle::from_index(w),
+        )
+        .ok_or_else(|| format!("spade's CDT lacks the polygon edge {v}-{w}"))?;
+    let f = e
+        .face()
+        .as_inner()
+        .ok_or_else(|| format!("the polygon edge {v}-{w} has no interior triangle"))?;
+    seen[f.fix().index()] = true;
+    stack.push(f);
     let mut out = Vec::with_capacity(n.saturating_sub(2));
     while let Some(f) = stack.pop() {
         out.push(f.vertices().map(|v| v.fix().index() as u32));
