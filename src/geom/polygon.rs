@@ -9,7 +9,7 @@ use crate::geom::validate::validate_ring;
 use crate::io::number::Num;
 use crate::limits::Limits;
 use crate::with_points;
-use num_traits::{Signed, Zero};
+use num_traits::Signed;
 use std::cmp::Ordering;
 
 /// `i + 1 (mod n)` for `i < n`, without a division (hot in every walk around the ring).
@@ -217,19 +217,8 @@ impl Polygon {
         }
     }
 
-    /// Input coordinates of all vertices, as `"p/q"` strings (for messages and output).
-    pub fn describe_point(&self, i: usize) -> String {
-        let q = self.point(i);
-        format!("({}, {})", format_rational(&q[0]), format_rational(&q[1]))
-    }
-
     /// True when the stored coordinates are exact doubles (spade's CDT is then exact).
     pub fn is_exact_double(&self) -> bool {
         matches!(self.coords, Coords::F64(_))
-    }
-
-    /// Zero-based check used by tests: the ring area is non-zero.
-    pub fn has_area(&self) -> bool {
-        !self.coords.twice_signed_area().is_zero()
     }
 }

@@ -106,6 +106,15 @@ pub fn assert_valid_triangulation(poly: &Polygon, tri: &Triangulation) {
         }
     }
     assert_eq!(reached, tris.len(), "dual graph connected");
+    let mut dual: Vec<[u32; 2]> = count
+        .values()
+        .filter(|ts| ts.len() == 2)
+        .map(|ts| [ts[0].min(ts[1]) as u32, ts[0].max(ts[1]) as u32])
+        .collect();
+    dual.sort();
+    let mut reported = tri.dual_edges();
+    reported.sort();
+    assert_eq!(reported, dual, "dual tree edges");
     // Fans: from the triangle with edge (v, next v) to the one with (prev v, v), consecutive
     // triangles sharing an edge at v, covering every triangle at v once.
     let has = |t: &[u32; 3], a: usize, b: usize| t.contains(&(a as u32)) && t.contains(&(b as u32));
