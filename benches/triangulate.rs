@@ -4,9 +4,10 @@
 //!
 //! Corpus polygons of n = 100, 1000, 2500: AGPLIB orthogonal (`random-*`, exact doubles:
 //! vigil uses spade) and `randsimple-*` (62-75-bit dyadic coordinates: vigil takes the exact
-//! monotone path, spade gets the points rounded to doubles), and a generated 10^5-vertex star
-//! polygon with integer coordinates. The target: vigil within 1.5x of raw spade on
-//! exact-double inputs.
+//! CDT path, spade gets the points rounded to doubles), and generated 10^5-vertex polygons
+//! with integer coordinates: a random star, and a comb (on which spade's Delaunay construction
+//! is quadratic; above 20,000 vertices `auto` uses vigil's own CDT). The target: vigil
+//! within 1.5x of raw spade on exact-double inputs.
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation as _};
@@ -94,18 +95,30 @@ fn corpus(c: &mut Criterion) {
     }
 }
 
+fn pol_text(v: &[[i64; 2]]) -> String {
+    let mut s = v.len().to_string();
+    for p in v {
+        s += &format!(" {} {}", p[0], p[1]);
+    }
+    s
+}
+
 fn generated(c: &mut Criterion) {
     let mut rng = vigil::gen::Rng(1);
     let v = vigil::gen::star(100_000, 1 << 30, &mut rng);
-    let mut s = v.len().to_string();
-    for p in &v {
-        s += &format!(" {} {}", p[0], p[1]);
-    }
     compare(
         c,
         "triangulate/star",
         &v.len().to_string(),
-        s.as_bytes(),
+        pol_text(&v).as_bytes(),
+        Format::Pol,
+    );
+    let v = vigil::gen::comb(25_000);
+    compare(
+        c,
+        "triangulate/comb",
+        &v.len().to_string(),
+        pol_text(&v).as_bytes(),
         Format::Pol,
     );
 }

@@ -177,14 +177,21 @@ fn given_triangulation_is_used_and_reported_identically() {
 }
 
 #[test]
-fn both_triangulators_agree_on_counts() {
+fn every_triangulator_agrees_on_counts() {
     let f = corpus("agplib/agp2009a-rvk/randvon-1000-1.pol");
-    let a = ok_json(&["triangulate", &f, "--json", "--triangulator", "spade"]);
-    let b = ok_json(&["triangulate", &f, "--json", "--triangulator", "monotone"]);
-    assert_eq!(
-        a["triangles"].as_array().unwrap().len(),
-        b["triangles"].as_array().unwrap().len()
+    let mut counts = Vec::new();
+    for (flag, method) in [
+        ("spade", "spade-cdt"),
+        ("monotone", "monotone"),
+        ("cdt", "vigil-cdt"),
+        ("auto", "spade-cdt"),
+    ] {
+        let v = ok_json(&["triangulate", &f, "--json", "--triangulator", flag]);
+        assert_eq!(v["method"], method);
+        counts.push(v["triangles"].as_array().unwrap().len());
+    }
+    assert!(
+        counts.iter().all(|&c| c == counts[0] && c == 998),
+        "{counts:?}"
     );
-    assert_eq!(a["method"], "spade-cdt");
-    assert_eq!(b["method"], "monotone");
 }

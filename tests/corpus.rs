@@ -74,10 +74,11 @@ fn every_corpus_file() {
         let auto = triangulate(&scene.polygon, Triangulator::Auto)
             .unwrap_or_else(|e| panic!("{}: {e}", m.path));
         common::assert_valid_triangulation(&scene.polygon, &auto);
-        // The exact fallback on every file too (it is the only path for some of them).
-        let mono = triangulate(&scene.polygon, Triangulator::Monotone)
-            .unwrap_or_else(|e| panic!("{}: {e}", m.path));
-        common::assert_valid_triangulation(&scene.polygon, &mono);
+        // The exact paths on every file too (they are the only paths for some of them).
+        for how in [Triangulator::Monotone, Triangulator::Cdt] {
+            let t = triangulate(&scene.polygon, how).unwrap_or_else(|e| panic!("{}: {e}", m.path));
+            common::assert_valid_triangulation(&scene.polygon, &t);
+        }
         simple += 1;
     }
     assert_eq!(simple + holes, manifest.len());
@@ -104,7 +105,7 @@ fn randsimple_takes_the_exact_path_and_orthogonal_files_take_spade() {
             .unwrap()
             .method()
             .as_str(),
-        "monotone"
+        "vigil-cdt"
     );
     let s = load("agp2009a-orthorand/random-2500-1.pol");
     assert!(s.polygon.is_exact_double());

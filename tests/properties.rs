@@ -188,3 +188,81 @@ fn transforms_reach_every_representation() {
     assert_eq!(rep(4, 0), Int128);
     assert_eq!(rep(5, 0), BigInteger);
 }
+
+/// Every interior edge of `t` is locally Delaunay: the opposite vertex is not strictly inside
+/// the circle of the triangle on the other side.
+fn assert_locally_delaunay(p: &Polygon, t: &vigil::geom::Triangulation) {
+    use vigil::exact::predicates::ExactPoints;
+    let tris = t.triangles();
+    vigil::with_points!(p.coords(), pts => {
+        for (i, tr) in tris.iter().enumerate() {
+            for (k, &u) in t.neighbors(i).iter().enumerate() {
+                if u == u32::MAX {
+                    continue;
+                }
+                let (a, b) = (tr[k], tr[(k + 1) % 3]);
+                let c = tr[(k + 2) % 3];
+                let d = *tris[u as usize].iter().find(|&&x| x != a && x != b).unwrap();
+                assert_ne!(
+                    pts.incircle(a as usize, b as usize, c as usize, d as usize),
+                    vigil::exact::Sign::Positive,
+                    "edge {a}-{b} is not locally Delaunay"
+                );
+            }
+        }
+    });
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(120))]
+
+    #[test]
+    fn vigil_cdt_is_delaunay_and_matches_spade(
+        family in 0u8..4, size in 4usize..150, seed in any::<u64>(), tk in 0u8..7, k in 0u32..300,
+    ) {
+        let (_, p) = polygon(family, size, seed, tk, k, 0);
+        let ours = triangulate(&p, Triangulator::Cdt).unwrap();
+        common::assert_valid_triangulation(&p, &ours);
+        assert_locally_delaunay(&p, &ours);
+        if p.is_exact_double() {
+            let theirs = triangulate(&p, Triangulator::Spade).unwrap();
+            assert_locally_delaunay(&p, &theirs);
+            // Without four cocircular vertices the CDT is unique: both must agree exactly.
+            if family == 0 || family == 3 {
+                let cocircular = has_cocircular_quad(&p, &theirs);
+                if !cocircular {
+                    prop_assert_eq!(ours.triangles(), theirs.triangles());
+                }
+            }
+        }
+    }
+}
+
+/// Does some interior edge have its four vertices on one circle (a tie in the CDT)?
+fn has_cocircular_quad(p: &Polygon, t: &vigil::geom::Triangulation) -> bool {
+    use vigil::exact::predicates::ExactPoints;
+    let tris = t.triangles();
+    vigil::with_points!(p.coords(), pts => {
+        tris.iter().enumerate().any(|(i, tr)| {
+            t.neighbors(i).iter().enumerate().any(|(k, &u)| {
+                if u == u32::MAX {
+                    return false;
+                }
+                let (a, b, c) = (tr[k], tr[(k + 1) % 3], tr[(k + 2) % 3]);
+                let d = *tris[u as usize].iter().find(|&&x| x != a && x != b).unwrap();
+                pts.incircle(a as usize, b as usize, c as usize, d as usize) == vigil::exact::Sign::Zero
+            })
+        })
+    })
+}
+
+#[test]
+fn vigil_cdt_on_large_inputs_matches_spade() {
+    let mut rng = Rng(9);
+    let v = gen::space_partition(20_000, 1 << 40, &mut rng);
+    let p = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+    let ours = triangulate(&p, Triangulator::Cdt).unwrap();
+    let theirs = triangulate(&p, Triangulator::Spade).unwrap();
+    assert!(!has_cocircular_quad(&p, &theirs));
+    assert_eq!(ours.triangles(), theirs.triangles());
+}

@@ -115,6 +115,17 @@ pub fn load(input: &Input, limits: &Limits) -> Result<(RawScene, Scene), Error> 
 
 /// Run the command line; returns the process exit status.
 pub fn run() -> i32 {
+    // A panic inside spade is caught and answered by vigil's own triangulator; keep its
+    // message off the user's terminal. Every other panic is reported as usual.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let in_spade = info
+            .location()
+            .is_some_and(|l| l.file().contains("/spade-"));
+        if !in_spade {
+            default_hook(info);
+        }
+    }));
     let cli = Cli::parse();
     let json_mode = matches!(
         cli.command,

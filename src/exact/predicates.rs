@@ -94,6 +94,41 @@ pub fn mul_u128(a: u128, b: u128) -> (u128, u128) {
     (hi, lo)
 }
 
+/// Incircle for exact doubles in the safe range: Positive when d lies strictly inside the
+/// circle through the counter-clockwise triangle (a, b, c). Exact (Shewchuk's adaptive
+/// predicate).
+#[inline]
+pub fn incircle_f64(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Sign {
+    let r = robust::incircle(
+        robust::Coord { x: a[0], y: a[1] },
+        robust::Coord { x: b[0], y: b[1] },
+        robust::Coord { x: c[0], y: c[1] },
+        robust::Coord { x: d[0], y: d[1] },
+    );
+    if r > 0.0 {
+        Sign::Positive
+    } else if r < 0.0 {
+        Sign::Negative
+    } else {
+        Sign::Zero
+    }
+}
+
+/// Incircle for big integers (see [`incircle_f64`]).
+pub fn incircle_big(a: &[BigInt; 2], b: &[BigInt; 2], c: &[BigInt; 2], d: &[BigInt; 2]) -> Sign {
+    let row = |p: &[BigInt; 2]| {
+        let (x, y) = (&p[0] - &d[0], &p[1] - &d[1]);
+        let w = &x * &x + &y * &y;
+        (x, y, w)
+    };
+    let (ax, ay, aw) = row(a);
+    let (bx, by, bw) = row(b);
+    let (cx, cy, cw) = row(c);
+    let det = &aw * (&bx * &cy - &by * &cx) - &bw * (&ax * &cy - &ay * &cx)
+        + &cw * (&ax * &by - &ay * &bx);
+    sign_big(&det)
+}
+
 /// Orientation for big integers.
 pub fn orient2d_big(a: &[BigInt; 2], b: &[BigInt; 2], c: &[BigInt; 2]) -> Sign {
     let d = (&b[0] - &a[0]) * (&c[1] - &a[1]) - (&b[1] - &a[1]) * (&c[0] - &a[0]);
@@ -156,6 +191,9 @@ pub trait ExactPoints {
     fn cmp_x(&self, a: usize, b: usize) -> Ordering;
     /// Compare y-coordinates.
     fn cmp_y(&self, a: usize, b: usize) -> Ordering;
+    /// Positive when point d lies strictly inside the circle through the counter-clockwise
+    /// triangle (a, b, c), Zero when on it.
+    fn incircle(&self, a: usize, b: usize, c: usize, d: usize) -> Sign;
     /// Lexicographic order: x, then y.
     fn cmp_lex(&self, a: usize, b: usize) -> Ordering {
         self.cmp_x(a, b).then_with(|| self.cmp_y(a, b))
@@ -209,6 +247,10 @@ impl ExactPoints for F64Points<'_> {
         orient2d_f64(self.0[a], self.0[b], self.0[c])
     }
     #[inline]
+    fn incircle(&self, a: usize, b: usize, c: usize, d: usize) -> Sign {
+        incircle_f64(self.0[a], self.0[b], self.0[c], self.0[d])
+    }
+    #[inline]
     fn cmp_x(&self, a: usize, b: usize) -> Ordering {
         self.0[a][0].total_cmp(&self.0[b][0])
     }
@@ -236,6 +278,10 @@ impl ExactPoints for I128Points<'_> {
     fn orient(&self, a: usize, b: usize, c: usize) -> Sign {
         orient2d_i128(self.0[a], self.0[b], self.0[c])
     }
+    fn incircle(&self, a: usize, b: usize, c: usize, d: usize) -> Sign {
+        let big = |i: usize| [BigInt::from(self.0[i][0]), BigInt::from(self.0[i][1])];
+        incircle_big(&big(a), &big(b), &big(c), &big(d))
+    }
     #[inline]
     fn cmp_x(&self, a: usize, b: usize) -> Ordering {
         self.0[a][0].cmp(&self.0[b][0])
@@ -253,6 +299,9 @@ impl ExactPoints for BigPoints<'_> {
     fn orient(&self, a: usize, b: usize, c: usize) -> Sign {
         orient2d_big(&self.0[a], &self.0[b], &self.0[c])
     }
+    fn incircle(&self, a: usize, b: usize, c: usize, d: usize) -> Sign {
+        incircle_big(&self.0[a], &self.0[b], &self.0[c], &self.0[d])
+    }
     fn cmp_x(&self, a: usize, b: usize) -> Ordering {
         self.0[a][0].cmp(&self.0[b][0])
     }
@@ -267,6 +316,19 @@ impl ExactPoints for RationalPoints<'_> {
     }
     fn orient(&self, a: usize, b: usize, c: usize) -> Sign {
         orient2d_rational(&self.0[a], &self.0[b], &self.0[c])
+    }
+    fn incircle(&self, a: usize, b: usize, c: usize, d: usize) -> Sign {
+        // Scale the four points to a common denominator: the sign is unchanged.
+        use num_integer::Integer;
+        let pts = [a, b, c, d].map(|i| &self.0[i]);
+        let mut den = BigInt::from(1);
+        for p in &pts {
+            for x in p.iter() {
+                den = den.lcm(x.denom());
+            }
+        }
+        let int = |p: &[Rational; 2]| p.clone().map(|x| x.numer() * (&den / x.denom()));
+        incircle_big(&int(pts[0]), &int(pts[1]), &int(pts[2]), &int(pts[3]))
     }
     fn cmp_x(&self, a: usize, b: usize) -> Ordering {
         self.0[a][0].cmp(&self.0[b][0])
@@ -520,6 +582,44 @@ mod tests {
                 "{v:?}"
             );
         }
+    }
+
+    #[test]
+    fn incircle_representations_agree() {
+        let mut s = 77u64;
+        let mut zeros = 0;
+        for _ in 0..5000 {
+            let mut v = [[0i128; 2]; 4];
+            for p in v.iter_mut() {
+                for c in p.iter_mut() {
+                    s = s
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    *c = ((s >> 33) % 9) as i128 - 4;
+                }
+            }
+            let f: Vec<[f64; 2]> = v.iter().map(|p| [p[0] as f64, p[1] as f64]).collect();
+            let b: Vec<[BigInt; 2]> = v.iter().map(|p| [p[0].into(), p[1].into()]).collect();
+            let r: Vec<[Rational; 2]> = v
+                .iter()
+                .map(|p| {
+                    [
+                        Rational::new(p[0].into(), 3.into()),
+                        Rational::new(p[1].into(), 3.into()),
+                    ]
+                })
+                .collect();
+            let want = F64Points(&f).incircle(0, 1, 2, 3);
+            zeros += (want == Sign::Zero) as usize;
+            assert_eq!(I128Points(&v).incircle(0, 1, 2, 3), want);
+            assert_eq!(BigPoints(&b).incircle(0, 1, 2, 3), want);
+            assert_eq!(RationalPoints(&r).incircle(0, 1, 2, 3), want);
+        }
+        assert!(zeros > 100, "degenerate cases exercised: {zeros}");
+        // The unit square's corners are cocircular; its centre is inside.
+        let sq = [[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]];
+        assert_eq!(I128Points(&sq).incircle(0, 1, 2, 3), Sign::Zero);
+        assert_eq!(I128Points(&sq).incircle(0, 1, 2, 4), Sign::Positive);
     }
 
     #[test]

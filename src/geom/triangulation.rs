@@ -25,6 +25,9 @@ pub enum Method {
     SpadeCdt,
     /// The exact monotone-partition triangulation (any coordinates).
     Monotone,
+    /// vigil's own constrained Delaunay triangulation: the monotone triangulation made
+    /// Delaunay by Lawson flips with the exact incircle predicate (any coordinates).
+    Cdt,
     /// Given by the scene, validated exactly.
     Given,
 }
@@ -34,6 +37,7 @@ impl Method {
         match self {
             Method::SpadeCdt => "spade-cdt",
             Method::Monotone => "monotone",
+            Method::Cdt => "vigil-cdt",
             Method::Given => "given",
         }
     }

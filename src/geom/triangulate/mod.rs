@@ -5,6 +5,7 @@
 
 pub mod cdt;
 pub mod faces;
+pub mod flip;
 pub mod monotone;
 
 use crate::error::{Error, SceneError};
@@ -14,37 +15,68 @@ use crate::geom::{Polygon, Triangulation};
 use crate::with_points;
 use monotone::Ranked;
 
+/// Largest polygon for which `auto` uses spade's CDT. spade's Delaunay construction is
+/// quadratic on comb-like point sets (measured: a 10^5-vertex comb takes 2.5 s, 2·10^5 take
+/// 10 s, where vigil's CDT needs 0.1 s); up to this size even that worst case stays near
+/// 0.1 s.
+pub const SPADE_MAX_VERTICES: usize = 20_000;
+
 /// Which triangulator to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Triangulator {
-    /// spade's CDT for exact-double coordinates, the exact monotone method otherwise.
+    /// A constrained Delaunay triangulation: spade's for exact-double coordinates up to
+    /// `SPADE_MAX_VERTICES` vertices, vigil's own (monotone + exact flips) otherwise.
     #[default]
     Auto,
     /// spade's constrained Delaunay triangulation (exact-double coordinates only).
     Spade,
-    /// The exact monotone-partition triangulation (any coordinates).
+    /// vigil's constrained Delaunay triangulation: monotone, then Lawson flips with the exact
+    /// incircle predicate (any coordinates).
+    Cdt,
+    /// The exact monotone-partition triangulation, not Delaunay (any coordinates).
     Monotone,
 }
 
 /// Triangulate `poly` with the chosen method.
 pub fn triangulate(poly: &Polygon, how: Triangulator) -> Result<Triangulation, Error> {
-    let (tris, method) = match (how, poly.coords()) {
-        (Triangulator::Auto | Triangulator::Spade, Coords::F64(pts)) => {
-            (cdt::triangulate(poly, pts).map_err(Error::Internal)?, Method::SpadeCdt)
-        }
+    let use_spade = match (how, poly.coords()) {
+        (Triangulator::Spade, Coords::F64(_)) => true,
         (Triangulator::Spade, _) => {
             return Err(Error::Scene(SceneError::Triangulation(
-                "the spade triangulator needs coordinates that are exact doubles (after scaling); use --triangulator monotone or auto".into(),
+                "the spade triangulator needs coordinates that are exact doubles (after scaling); use --triangulator cdt, monotone or auto".into(),
             )))
         }
-        _ => (monotone_triangles(poly)?, Method::Monotone),
+        (Triangulator::Auto, Coords::F64(_)) => poly.n() <= SPADE_MAX_VERTICES,
+        _ => false,
     };
-    finish(poly, tris, method).map_err(|e| {
+    let fail = |m: Method, e: String| {
         Error::Internal(format!(
             "{} triangulation failed its check: {e}",
-            method.as_str()
+            m.as_str()
         ))
-    })
+    };
+    if use_spade {
+        if let Coords::F64(pts) = poly.coords() {
+            // spade is a dependency: if it ever panics or returns something that fails the
+            // exact check on a validated polygon, vigil's own CDT takes over (with `auto`).
+            let attempt = std::panic::catch_unwind(|| cdt::triangulate(poly, pts))
+                .unwrap_or_else(|_| Err("spade panicked".into()))
+                .and_then(|tris| finish(poly, tris, Method::SpadeCdt));
+            match attempt {
+                Ok(t) => return Ok(t),
+                Err(e) if how == Triangulator::Spade => return Err(fail(Method::SpadeCdt, e)),
+                Err(_) => {}
+            }
+        }
+    }
+    let mono = finish(poly, monotone_triangles(poly)?, Method::Monotone)
+        .map_err(|e| fail(Method::Monotone, e))?;
+    if how == Triangulator::Monotone {
+        return Ok(mono);
+    }
+    let (tris, _flips) =
+        with_points!(poly.coords(), p => flip::to_delaunay(p, &mono)).map_err(Error::Internal)?;
+    finish(poly, tris, Method::Cdt).map_err(|e| fail(Method::Cdt, e))
 }
 
 fn ccw_index(poly: &Polygon) -> Vec<u32> {

@@ -30,6 +30,10 @@ impl<P: ExactPoints> ExactPoints for Ranked<'_, P> {
             self.idx[c] as usize,
         )
     }
+    fn incircle(&self, a: usize, b: usize, c: usize, d: usize) -> Sign {
+        let i = |k: usize| self.idx[k] as usize;
+        self.p.incircle(i(a), i(b), i(c), i(d))
+    }
     #[inline]
     fn cmp_x(&self, a: usize, b: usize) -> Ordering {
         self.p.cmp_x(self.idx[a] as usize, self.idx[b] as usize)
