@@ -1,4 +1,8 @@
-//! Time spade's CDT construction variants on a `.pol` file (a diagnostic for the comb case).
+//! Time spade's Delaunay/CDT constructions on a `.pol` file: the diagnostic behind
+//! INTERPRETATIONS #19 (spade is quadratic on combs).
+//!   cargo run --release --example gen_polygon -- comb 100000 > comb.pol
+//!   cargo run --release --example spade_variants -- comb.pol        # INCREMENTAL=1: also
+//!                                                                   # shuffled insertion (slow)
 use spade::{ConstrainedDelaunayTriangulation, DelaunayTriangulation, Point2, Triangulation};
 use std::time::Instant;
 
@@ -24,6 +28,7 @@ fn main() {
         t.elapsed(),
         dt.num_inner_faces()
     );
+    if std::env::var("INCREMENTAL").is_ok() {
     let t = Instant::now();
     let mut rng = vigil::gen::Rng(7);
     let mut order: Vec<usize> = (0..n).collect();

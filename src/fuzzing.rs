@@ -51,9 +51,10 @@ pub fn pipeline(data: &[u8], format: Format) {
         return;
     };
     let _ = scene.check_guards(&tri);
-    let mono =
-        triangulate(&scene.polygon, Triangulator::Monotone).expect("monotone triangulation failed");
-    assert_eq!(mono.triangles().len(), scene.polygon.n() - 2);
+    for how in [Triangulator::Monotone, Triangulator::Cdt] {
+        let t = triangulate(&scene.polygon, how).expect("exact triangulation failed");
+        assert_eq!(t.triangles().len(), scene.polygon.n() - 2);
+    }
     let d: Vec<[usize; 2]> = tri
         .diagonals()
         .iter()
@@ -93,7 +94,11 @@ pub fn ring_ints(data: &[u8]) {
             .collect();
         let poly =
             crate::geom::Polygon::new(&nums, &fuzz_limits()).expect("validated ring refused");
-        for how in [Triangulator::Auto, Triangulator::Monotone] {
+        for how in [
+            Triangulator::Auto,
+            Triangulator::Monotone,
+            Triangulator::Cdt,
+        ] {
             let t = triangulate(&poly, how).expect("triangulation of a simple ring failed");
             assert_eq!(t.triangles().len(), p.len() - 2);
         }
