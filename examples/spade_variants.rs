@@ -29,21 +29,22 @@ fn main() {
         dt.num_inner_faces()
     );
     if std::env::var("INCREMENTAL").is_ok() {
-    let t = Instant::now();
-    let mut rng = vigil::gen::Rng(7);
-    let mut order: Vec<usize> = (0..n).collect();
-    for i in (1..n).rev() {
-        order.swap(i, rng.below(i + 1));
+        let t = Instant::now();
+        let mut rng = vigil::gen::Rng(7);
+        let mut order: Vec<usize> = (0..n).collect();
+        for i in (1..n).rev() {
+            order.swap(i, rng.below(i + 1));
+        }
+        let mut dt = DelaunayTriangulation::<Point2<f64>>::new();
+        for &i in &order {
+            dt.insert(v[i]).expect("insert");
+        }
+        println!(
+            "incremental DT, shuffled: {:?} ({} faces)",
+            t.elapsed(),
+            dt.num_inner_faces()
+        );
     }
-    let mut dt = DelaunayTriangulation::<Point2<f64>>::new();
-    for &i in &order {
-        dt.insert(v[i]).expect("insert");
-    }
-    println!(
-        "incremental DT, shuffled: {:?} ({} faces)",
-        t.elapsed(),
-        dt.num_inner_faces()
-    );
     let t = Instant::now();
     let cdt =
         ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load_cdt(v.clone(), edges.clone())
