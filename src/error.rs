@@ -62,6 +62,10 @@ pub enum SceneError {
     Ratio(String),
     #[error("the intruder start ({0}) is outside the polygon")]
     IntruderOutside(String),
+    #[error("the deployment is incomplete: no guard endpoint is a vertex of {0}")]
+    IncompleteDeployment(String),
+    #[error("--guards: {0}")]
+    GuardList(String),
 }
 
 /// A limit that protects the machine was exceeded (exit status 3).

@@ -51,6 +51,11 @@ pub fn pipeline(data: &[u8], format: Format) {
         return;
     };
     let _ = scene.check_guards(&tri);
+    let d = crate::deploy::minimum(&scene.polygon, &tri).expect("minimum deployment failed");
+    assert!(d.guards.len() <= scene.polygon.n() / 4);
+    if let Some(g) = &scene.guards {
+        let _ = crate::deploy::check_given(&scene.polygon, &tri, g);
+    }
     for how in [Triangulator::Monotone, Triangulator::Cdt] {
         let t = triangulate(&scene.polygon, how).expect("exact triangulation failed");
         assert_eq!(t.triangles().len(), scene.polygon.n() - 2);

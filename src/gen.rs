@@ -129,6 +129,27 @@ pub fn comb(teeth: usize) -> Vec<[i64; 2]> {
     v
 }
 
+/// A gear: k teeth around a circle, 4 vertices each (tooth base, spike tip, tooth base, valley),
+/// counter-clockwise, integer coordinates. With [`comb`]-like triangulations it realises the
+/// floor(n/4) lower bound geometrically.
+pub fn gear(k: usize) -> Vec<[i64; 2]> {
+    let k = k.max(1);
+    let (r, tip, valley) = (1_000_000.0f64, 1_600_000.0f64, 900_000.0f64);
+    let mut v = Vec::with_capacity(4 * k);
+    for i in 0..k {
+        let base = std::f64::consts::TAU * i as f64 / k as f64;
+        let step = std::f64::consts::TAU / (4.0 * k as f64);
+        for (j, rad) in [r, tip, r, valley].into_iter().enumerate() {
+            let a = base + step * j as f64;
+            v.push([
+                (rad * a.cos()).round() as i64,
+                (rad * a.sin()).round() as i64,
+            ]);
+        }
+    }
+    v
+}
+
 /// The "space partitioning" random polygon on `n` random points of [0, m]².
 pub fn space_partition(n: usize, m: i64, rng: &mut Rng) -> Vec<[i64; 2]> {
     // At least 2n grid points, so drawing n distinct ones terminates quickly.

@@ -4,6 +4,7 @@
 //! pipeline and where each concept of the paper lives.
 
 pub mod cli;
+pub mod deploy;
 pub mod error;
 pub mod exact;
 pub mod geom;

@@ -82,6 +82,41 @@ fn catalogue() {
         ("too_many_digits".into(), "pol", "4 0 0 123456789 0 1 1 0 1".into(), vec!["--max-digits", "8"], 3, "--max-digits"),
         ("denominator_too_big".into(), "pol", "4 0 0 1/3 0 1/5 1/7 0 1/11".into(), vec!["--max-denominator-bits", "8"], 3, "--max-denominator-bits"),
     ];
+    // Guard-list syntax and incomplete deployments (deploy command).
+    let sq = scratch(
+        "square_for_guards",
+        "json",
+        scene(&format!(
+            r#""polygon": {SQUARE_PTS}, "triangulation": [[0,2]]"#
+        ))
+        .as_bytes(),
+    );
+    for (args, msg) in [
+        (vec!["--guards", "0-1,"], "item 1 is empty"),
+        (vec!["--guards", "0:1"], "'0:1' is not a pair"),
+        (vec!["--guards", "0-x"], "'x' is not a vertex index"),
+        (
+            vec!["--guards", "1-3"],
+            "is not an edge of the triangulation",
+        ),
+    ] {
+        let mut a = vec!["deploy", sq.to_str().unwrap()];
+        a.extend(args.iter());
+        let (code, _, err) = vigil(&a);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(msg), "{args:?}: {err}");
+    }
+    let oct = scratch(
+        "octagon_incomplete",
+        "json",
+        scene(r#""polygon": [["0","0"],["1","1"],["2","4"],["3","9"],["4","16"],["5","25"],["6","36"],["7","49"]], "triangulation": [[0,2],[4,6],[2,7],[3,6],[3,7]], "guards": [[0,1]]"#).as_bytes(),
+    );
+    let (code, _, err) = vigil(&["deploy", oct.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("incomplete") && err.contains("(4, 5, 6)"),
+        "{err}"
+    );
     assert!(cases.len() >= 20);
     let mut names = std::collections::HashSet::new();
     for (name, ext, content, extra, code, msg) in &cases {

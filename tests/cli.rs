@@ -110,6 +110,37 @@ fn convert_round_trips_exactly() {
 }
 
 #[test]
+fn deploy_json_shape() {
+    let v = ok_json(&["deploy", "--json"]);
+    assert_eq!(v["n"], 28);
+    assert_eq!(v["bound"], 7);
+    assert_eq!(v["source"], "minimum");
+    assert!(v["tie_break"]
+        .as_str()
+        .unwrap()
+        .starts_with("fewest guards"));
+    let tris = ok_json(&["triangulate", "--json"]);
+    assert_eq!(
+        v["triangles"], tris["triangles"],
+        "every command lists the same triangles"
+    );
+    let guards = v["guards"].as_array().unwrap();
+    assert!(!guards.is_empty() && guards.len() <= 7);
+    for g in guards {
+        assert!(g[0].as_u64() < g[1].as_u64(), "smaller index first");
+    }
+    // Given guards are kept as given, in order and orientation.
+    let g = ok_json(&["deploy", "--json", "--guards", "1-0,4-9,17-12,25-20"]);
+    assert_eq!(g["source"], "given");
+    assert_eq!(
+        g["guards"],
+        serde_json::json!([[1, 0], [4, 9], [17, 12], [25, 20]])
+    );
+    // Deterministic across runs.
+    assert_eq!(ok_json(&["deploy", "--json"]), v);
+}
+
+#[test]
 fn formats_and_overrides() {
     let g = tmp(
         "feature.geojson",

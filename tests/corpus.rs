@@ -79,6 +79,27 @@ fn every_corpus_file() {
             let t = triangulate(&scene.polygon, how).unwrap_or_else(|e| panic!("{}: {e}", m.path));
             common::assert_valid_triangulation(&scene.polygon, &t);
         }
+        // The minimum deployment: complete, within O'Rourke's bound, triangulation edges only.
+        let d = vigil::deploy::minimum(&scene.polygon, &auto)
+            .unwrap_or_else(|e| panic!("{}: {e}", m.path));
+        assert!(
+            d.guards.len() <= m.n / 4,
+            "{}: {} guards",
+            m.path,
+            d.guards.len()
+        );
+        assert!(
+            vigil::deploy::uncovered(&auto, &d.guards).is_empty(),
+            "{}",
+            m.path
+        );
+        assert!(
+            d.guards
+                .iter()
+                .all(|g| auto.has_edge(&scene.polygon, g[0], g[1])),
+            "{}",
+            m.path
+        );
         simple += 1;
     }
     assert_eq!(simple + holes, manifest.len());

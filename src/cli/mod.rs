@@ -67,6 +67,13 @@ pub struct Input {
     pub format: Option<Format>,
 }
 
+/// How to deploy guards.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DeployMethod {
+    /// The exact minimum complete deployment (dynamic programme over the dual tree).
+    Minimum,
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Check everything the scene holds: the polygon, a given triangulation, the guards, the
@@ -84,6 +91,22 @@ pub enum Command {
     Triangulate {
         #[command(flatten)]
         input: Input,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Deploy guards: the scene's own (checked), `--guards`, or an exact minimum complete
+    /// deployment (at most floor(n/4) guards, O'Rourke).
+    Deploy {
+        #[command(flatten)]
+        input: Input,
+        /// How to deploy when the scene gives no guards.
+        #[arg(long, value_enum, default_value_t = DeployMethod::Minimum)]
+        method: DeployMethod,
+        /// Use these guards instead, e.g. "0-5,3-7" (input vertex indices; order fixes v_1, v_2).
+        #[arg(long)]
+        guards: Option<String>,
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
         #[arg(long)]
@@ -129,7 +152,9 @@ pub fn run() -> i32 {
     let cli = Cli::parse();
     let json_mode = matches!(
         cli.command,
-        Command::Validate { json: true, .. } | Command::Triangulate { json: true, .. }
+        Command::Validate { json: true, .. }
+            | Command::Triangulate { json: true, .. }
+            | Command::Deploy { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
     match execute(&cli, &mut out) {
@@ -178,6 +203,19 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             scene.check_guards(&tri)?;
             w(out, triangulate_report(&scene, &tri, *json))?;
         }
+        Command::Deploy {
+            input,
+            method: DeployMethod::Minimum,
+            guards,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            w(out, deploy_report(&scene, &tri, &d, *json))?;
+        }
         Command::Convert { input, output } => {
             let (raw, scene) = load(input, &limits)?;
             if scene.diagonals.is_some() || scene.guards.is_some() {
@@ -193,6 +231,66 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         }
     }
     Ok(0)
+}
+
+/// The deployment a command works with: `--guards`, else the scene's guards (both checked),
+/// else the minimum.
+pub fn deployment(
+    scene: &Scene,
+    tri: &Triangulation,
+    flag: Option<&str>,
+) -> Result<crate::deploy::Deployment, Error> {
+    use crate::deploy;
+    match (flag, &scene.guards) {
+        (Some(s), _) => deploy::check_given(&scene.polygon, tri, &deploy::parse_guard_list(s)?),
+        (None, Some(g)) => deploy::check_given(&scene.polygon, tri, g),
+        (None, None) => deploy::minimum(&scene.polygon, tri),
+    }
+}
+
+fn deploy_report(
+    scene: &Scene,
+    tri: &Triangulation,
+    d: &crate::deploy::Deployment,
+    json: bool,
+) -> String {
+    use crate::deploy::{bound, Source, TIE_BREAK};
+    let n = scene.polygon.n();
+    let tie = match d.source {
+        Source::Minimum => TIE_BREAK,
+        Source::Given => "none: the deployment is given and kept as given",
+    };
+    if json {
+        let v = json!({
+            "n": n,
+            "bound": bound(n),
+            "guards": d.guards,
+            "source": d.source,
+            "tie_break": tie,
+            "triangles": tri.triangles(),
+        });
+        return format!("{v}\n");
+    }
+    let mut s = format!(
+        "{} guard{} for {n} vertices (O'Rourke's bound floor(n/4) = {}), {}\n",
+        d.guards.len(),
+        if d.guards.len() == 1 { "" } else { "s" },
+        bound(n),
+        match d.source {
+            Source::Minimum => "an exact minimum complete deployment",
+            Source::Given => "as given, checked complete",
+        }
+    );
+    for (i, g) in d.guards.iter().enumerate() {
+        let kind = if scene.polygon.is_edge(g[0], g[1]) {
+            "polygon edge"
+        } else {
+            "diagonal"
+        };
+        s += &format!("  g{i}: {}-{} ({kind})\n", g[0], g[1]);
+    }
+    s += &format!("tie-break: {tie}\n");
+    s
 }
 
 fn validate_report(scene: &Scene, tri: &Triangulation, json: bool) -> String {

@@ -1,0 +1,48 @@
+//! Deployment (and, when it lands, classification) on corpus polygons.
+//!
+//!   cargo bench --bench deploy
+//!
+//! Target (issue 3): deploy + classify on n = 2500 under 50 ms.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Duration;
+use vigil::geom::triangulate::Triangulator;
+use vigil::limits::Limits;
+use vigil::scene::Scene;
+
+fn bench(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let mut g = c.benchmark_group("deploy");
+    g.measurement_time(Duration::from_secs(4));
+    for (name, file) in [
+        ("orthorand-2500", "agp2009a-orthorand/random-2500-1.pol"),
+        (
+            "randsimple-2500",
+            "agp2009a-simplerand/randsimple-2500-1.pol",
+        ),
+        ("vonkoch-2500", "agp2009a-rvk/randvon-2500-1.pol"),
+    ] {
+        let limits = Limits::default();
+        let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
+        let scene = Scene::from_raw(&raw, &limits).expect("valid");
+        let tri = scene
+            .triangulation(Triangulator::Auto)
+            .expect("triangulation");
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                black_box(
+                    vigil::deploy::minimum(&scene.polygon, &tri)
+                        .expect("deploy")
+                        .guards
+                        .len(),
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
