@@ -1,4 +1,4 @@
-//! Deployment (and, when it lands, classification) on corpus polygons.
+//! Deployment and classification on corpus polygons.
 //!
 //!   cargo bench --bench deploy
 //!
@@ -30,12 +30,23 @@ fn bench(c: &mut Criterion) {
         let tri = scene
             .triangulation(Triangulator::Auto)
             .expect("triangulation");
-        g.bench_function(name, |b| {
+        g.bench_function(format!("{name}/deploy"), |b| {
             b.iter(|| {
                 black_box(
                     vigil::deploy::minimum(&scene.polygon, &tri)
                         .expect("deploy")
                         .guards
+                        .len(),
+                )
+            })
+        });
+        g.bench_function(format!("{name}/deploy+classify"), |b| {
+            b.iter(|| {
+                let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+                black_box(
+                    vigil::classify::classify(&scene.polygon, &tri, &d)
+                        .expect("classify")
+                        .order
                         .len(),
                 )
             })

@@ -53,8 +53,13 @@ pub fn pipeline(data: &[u8], format: Format) {
     let _ = scene.check_guards(&tri);
     let d = crate::deploy::minimum(&scene.polygon, &tri).expect("minimum deployment failed");
     assert!(d.guards.len() <= scene.polygon.n() / 4);
+    crate::classify::classify(&scene.polygon, &tri, &d)
+        .expect("classification of the minimum deployment failed");
     if let Some(g) = &scene.guards {
-        let _ = crate::deploy::check_given(&scene.polygon, &tri, g);
+        if let Ok(given) = crate::deploy::check_given(&scene.polygon, &tri, g) {
+            crate::classify::classify(&scene.polygon, &tri, &given)
+                .expect("classification of a given deployment failed");
+        }
     }
     for how in [Triangulator::Monotone, Triangulator::Cdt] {
         let t = triangulate(&scene.polygon, how).expect("exact triangulation failed");

@@ -3,6 +3,7 @@
 //! Targets: Hybrid Systems meets Computational Geometry"). See `ARCHITECTURE.md` for the
 //! pipeline and where each concept of the paper lives.
 
+pub mod classify;
 pub mod cli;
 pub mod deploy;
 pub mod error;
@@ -10,6 +11,7 @@ pub mod exact;
 pub mod geom;
 pub mod io;
 pub mod limits;
+pub mod render;
 pub mod scene;
 
 pub use error::{Error, Result};

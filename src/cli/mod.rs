@@ -112,6 +112,37 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Classify triangles (safe / unsafe / regular) and guards (types 0-3), with unsafe zones,
+    /// interior critical curves s_int, sub-polygons P_R, and each guard's rest and active
+    /// endpoints.
+    Classify {
+        #[command(flatten)]
+        input: Input,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Draw the classified scene as SVG: triangles coloured safe (pale blue), unsafe (orange),
+    /// regular (white); guards red with their type; s_int blue.
+    Render {
+        #[command(flatten)]
+        input: Input,
+        /// Output SVG file; standard output when absent or "-".
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Use these guards, e.g. "0-5,3-7".
+        #[arg(long)]
+        guards: Option<String>,
+        /// Label the vertices with their input indices.
+        #[arg(long)]
+        vertex_labels: bool,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+    },
     /// Convert a scene file to vigil-scene/1 JSON (validating it).
     Convert {
         #[command(flatten)]
@@ -155,6 +186,7 @@ pub fn run() -> i32 {
         Command::Validate { json: true, .. }
             | Command::Triangulate { json: true, .. }
             | Command::Deploy { json: true, .. }
+            | Command::Classify { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
     match execute(&cli, &mut out) {
@@ -215,6 +247,41 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             scene.check_guards(&tri)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             w(out, deploy_report(&scene, &tri, &d, *json))?;
+        }
+        Command::Classify {
+            input,
+            guards,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+            w(out, classify_report(&tri, &c, *json))?;
+        }
+        Command::Render {
+            input,
+            output,
+            guards,
+            vertex_labels,
+            triangulator,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+            let opts = crate::render::RenderOptions {
+                vertex_labels: *vertex_labels,
+            };
+            let text = crate::render::render(&scene.polygon, &tri, &c, &opts);
+            match output {
+                Some(p) if p.as_os_str() != "-" => std::fs::write(p, text)
+                    .map_err(|e| Error::Io(format!("{}: {e}", p.display())))?,
+                _ => w(out, text)?,
+            }
         }
         Command::Convert { input, output } => {
             let (raw, scene) = load(input, &limits)?;
@@ -290,6 +357,93 @@ fn deploy_report(
         s += &format!("  g{i}: {}-{} ({kind})\n", g[0], g[1]);
     }
     s += &format!("tie-break: {tie}\n");
+    s
+}
+
+fn classify_report(tri: &Triangulation, c: &crate::classify::Classification, json: bool) -> String {
+    use serde_json::{Map, Value};
+    let by_vertex = |seg: [usize; 2], lists: [Value; 2], nonempty: [bool; 2]| -> Value {
+        let mut m = Map::new();
+        for (j, l) in lists.into_iter().enumerate() {
+            if nonempty[j] {
+                m.insert(seg[j].to_string(), l);
+            }
+        }
+        Value::Object(m)
+    };
+    if json {
+        let triangles: Vec<Value> = tri
+            .triangles()
+            .iter()
+            .zip(&c.classes)
+            .map(|(t, k)| json!({"vertices": t, "class": k}))
+            .collect();
+        let guards: Vec<Value> = c
+            .guards
+            .iter()
+            .map(|g| {
+                let ne = [!g.unsafe_zones[0].is_empty(), !g.unsafe_zones[1].is_empty()];
+                json!({
+                    "segment": g.segment,
+                    "type": g.gtype,
+                    "rest": g.rest,
+                    "active": g.active,
+                    "unsafe_zones": by_vertex(g.segment, [json!(g.unsafe_zones[0]), json!(g.unsafe_zones[1])], ne),
+                    "s_int": by_vertex(g.segment, [json!(g.s_int[0]), json!(g.s_int[1])], ne),
+                    "p_r": by_vertex(g.segment, [json!(g.p_r[0]), json!(g.p_r[1])], ne),
+                })
+            })
+            .collect();
+        let v = json!({
+            "triangles": triangles,
+            "guards": guards,
+            "order": c.order,
+            "tie_breaks": c.tie_breaks,
+        });
+        return format!("{v}\n");
+    }
+    use crate::classify::TriangleClass;
+    let count = |k: TriangleClass| c.classes.iter().filter(|&&x| x == k).count();
+    let mut s = format!(
+        "{} triangles: {} safe, {} unsafe, {} regular\n",
+        c.classes.len(),
+        count(TriangleClass::Safe),
+        count(TriangleClass::Unsafe),
+        count(TriangleClass::Regular)
+    );
+    for (i, g) in c.guards.iter().enumerate() {
+        s += &format!(
+            "  g{i} {}-{}: type {}, rest {}, active {}",
+            g.segment[0],
+            g.segment[1],
+            g.gtype,
+            g.rest,
+            g.active.map_or("-".to_string(), |a| a.to_string())
+        );
+        for j in 0..2 {
+            if !g.unsafe_zones[j].is_empty() {
+                s += &format!(
+                    "; U at {}: {} triangles, s_int {:?}, P_R {} triangles",
+                    g.segment[j],
+                    g.unsafe_zones[j].len(),
+                    g.s_int[j],
+                    g.p_r[j].len()
+                );
+            }
+        }
+        s.push('\n');
+    }
+    s += &format!("resolution order: {:?}\n", c.order);
+    for (i, j, ts) in &c.conversions {
+        s += &format!(
+            "conversion: guard {i} takes the {} regular triangles at {}\n",
+            ts.len(),
+            c.guards[*i].segment[*j]
+        );
+    }
+    for t in &c.tie_breaks {
+        s += &format!("tie-break: {t}\n");
+    }
     s
 }
 

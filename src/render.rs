@@ -1,0 +1,153 @@
+//! Pictures (SPEC §11): an SVG of the polygon, its triangulation coloured by class (safe pale
+//! blue, unsafe orange, regular white, as in the paper), guard segments red and labelled g_i
+//! with their type, s_int blue, and optionally vertex indices. Coordinates are converted to
+//! f64 here and only here: drawing is the one place floating point is allowed to decide
+//! nothing.
+
+use crate::classify::{Classification, TriangleClass};
+use crate::exact::rational::to_f64_approx;
+use crate::geom::{Polygon, Triangulation};
+use svg::node::element::{Group, Line, Polygon as SvgPolygon, Text, Title};
+use svg::Document;
+
+/// What to draw besides the triangulation.
+#[derive(Clone, Debug, Default)]
+pub struct RenderOptions {
+    /// Label every vertex with its input index.
+    pub vertex_labels: bool,
+}
+
+const SAFE: &str = "#cfe6fb";
+const UNSAFE: &str = "#ffae5c";
+const REGULAR: &str = "#ffffff";
+
+/// Render the classified scene as an SVG document (a string).
+pub fn render(
+    poly: &Polygon,
+    tri: &Triangulation,
+    c: &Classification,
+    opts: &RenderOptions,
+) -> String {
+    let n = poly.n();
+    let pts: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let p = poly.point(i);
+            [to_f64_approx(&p[0]), to_f64_approx(&p[1])]
+        })
+        .collect();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in &pts {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    // Map to a 1000-unit-wide canvas, y up.
+    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
+    let scale = 1000.0 / span;
+    let margin = 40.0;
+    let map = |p: [f64; 2]| {
+        [
+            margin + (p[0] - lo[0]) * scale,
+            margin + (hi[1] - p[1]) * scale,
+        ]
+    };
+    let width = (hi[0] - lo[0]) * scale + 2.0 * margin;
+    let height = (hi[1] - lo[1]) * scale + 2.0 * margin;
+    let stroke = 1000.0 / 500.0;
+    let xy = |v: usize| map(pts[v]);
+    let points = |vs: &[usize]| {
+        vs.iter()
+            .map(|&v| {
+                let q = xy(v);
+                format!("{:.3},{:.3}", q[0], q[1])
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let mut triangles = Group::new().set("id", "triangles");
+    for (t, tr) in tri.triangles().iter().enumerate() {
+        let (fill, name) = match c.classes[t] {
+            TriangleClass::Safe => (SAFE, "safe"),
+            TriangleClass::Unsafe => (UNSAFE, "unsafe"),
+            TriangleClass::Regular => (REGULAR, "regular"),
+        };
+        let vs = [tr[0] as usize, tr[1] as usize, tr[2] as usize];
+        triangles = triangles.add(
+            SvgPolygon::new()
+                .set("points", points(&vs))
+                .set("fill", fill)
+                .set("stroke", "#9aa4ad")
+                .set("stroke-width", stroke * 0.5)
+                .add(Title::new(format!(
+                    "t{t} ({}, {}, {}): {name}",
+                    tr[0], tr[1], tr[2]
+                ))),
+        );
+    }
+    let outline = SvgPolygon::new()
+        .set("points", points(&(0..n).collect::<Vec<_>>()))
+        .set("fill", "none")
+        .set("stroke", "#222222")
+        .set("stroke-width", stroke * 1.5);
+    let line = |a: usize, b: usize, colour: &str, w: f64| {
+        let (p, q) = (xy(a), xy(b));
+        Line::new()
+            .set("x1", p[0])
+            .set("y1", p[1])
+            .set("x2", q[0])
+            .set("y2", q[1])
+            .set("stroke", colour)
+            .set("stroke-width", w)
+            .set("stroke-linecap", "round")
+    };
+    let mut curves = Group::new().set("id", "s_int");
+    let mut guards = Group::new().set("id", "guards");
+    for (i, g) in c.guards.iter().enumerate() {
+        for segs in &g.s_int {
+            for s in segs {
+                curves = curves.add(line(s[0], s[1], "#1f5fd6", stroke * 2.5));
+            }
+        }
+        let [a, b] = g.segment;
+        guards = guards.add(line(a, b, "#d62020", stroke * 3.0).add(Title::new(format!(
+            "g{i}: {a}-{b}, type {}, rest {}, active {}",
+            g.gtype,
+            g.rest,
+            g.active.map_or("none".into(), |x| x.to_string())
+        ))));
+        let (p, q) = (xy(a), xy(b));
+        guards = guards.add(
+            Text::new(format!("g{i} (type {})", g.gtype))
+                .set("x", (p[0] + q[0]) / 2.0 + 6.0)
+                .set("y", (p[1] + q[1]) / 2.0 - 6.0)
+                .set("font-size", 16)
+                .set("font-family", "sans-serif")
+                .set("fill", "#a00000"),
+        );
+    }
+    let mut doc = Document::new()
+        .set("viewBox", (0.0, 0.0, width, height))
+        .set("width", width.round())
+        .set("height", height.round())
+        .add(triangles)
+        .add(outline)
+        .add(curves)
+        .add(guards);
+    if opts.vertex_labels {
+        let mut labels = Group::new().set("id", "vertices");
+        for (v, p) in pts.iter().enumerate() {
+            let q = map(*p);
+            labels = labels.add(
+                Text::new(v.to_string())
+                    .set("x", q[0] + 3.0)
+                    .set("y", q[1] - 3.0)
+                    .set("font-size", 12)
+                    .set("font-family", "sans-serif")
+                    .set("fill", "#333333"),
+            );
+        }
+        doc = doc.add(labels);
+    }
+    doc.to_string()
+}
