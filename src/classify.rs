@@ -102,6 +102,25 @@ impl State<'_> {
         self.safe[t] || self.conv[t].is_some_and(|(l, _)| l != i)
     }
 
+    /// B(i): A(i) plus the genuinely safe triangles of T(i) edge-adjacent to a triangle of A(i).
+    fn augmented_zone(&self, i: usize, zone: &[usize]) -> Vec<usize> {
+        let mut b = zone.to_vec();
+        for j in 0..2 {
+            for &t in self.fan(i, j) {
+                let t = t as usize;
+                let touches = self
+                    .tri
+                    .neighbors(t)
+                    .iter()
+                    .any(|&u| u != NONE && zone.contains(&(u as usize)));
+                if self.safe[t] && !b.contains(&t) && touches {
+                    b.push(t);
+                }
+            }
+        }
+        b
+    }
+
     fn open(&self, i: usize) -> bool {
         self.fixed[i].is_none() && self.resolved[i].is_none()
     }
@@ -246,19 +265,6 @@ pub fn classify(
                 .map(|u| u as usize)
         };
         // B(i): A(i) plus the (genuinely) safe triangles of T(i) edge-adjacent to A(i).
-        let b_of = |i: usize, st: &State<'_>| -> Vec<usize> {
-            let mut b = zones[i].clone();
-            for j in 0..2 {
-                for &t in st.fan(i, j) {
-                    let t = t as usize;
-                    if st.safe[t] && !b.contains(&t) && neighbours(t).any(|u| zones[i].contains(&u))
-                    {
-                        b.push(t);
-                    }
-                }
-            }
-            b
-        };
         let unsafe_zone = |i: usize, j: usize, st: &State<'_>| -> Vec<usize> {
             st.fan(i, j)
                 .iter()
@@ -271,7 +277,7 @@ pub fn classify(
             if !st.open(i) {
                 continue;
             }
-            let b = b_of(i, &st);
+            let b = st.augmented_zone(i, &zones[i]);
             let qualifies = (0..2).any(|j| {
                 !unsafe_zone(i, j, &st).is_empty()
                     && !st.fan(i, j).iter().any(|&t| {
@@ -388,21 +394,7 @@ fn finish(
             regular: [Vec::new(), Vec::new()],
             b: Vec::new(),
         };
-        let neighbours = |t: usize| {
-            tri.neighbors(t)
-                .into_iter()
-                .filter(|&u| u != NONE)
-                .map(|u| u as usize)
-        };
-        let mut b = zone.clone();
-        for j in 0..2 {
-            for &t in st.fan(i, j) {
-                let t = t as usize;
-                if st.safe[t] && !b.contains(&t) && neighbours(t).any(|u| zone.contains(&u)) {
-                    b.push(t);
-                }
-            }
-        }
+        let mut b = st.augmented_zone(i, zone);
         b.sort_unstable();
         gc.b = b;
         if let Some(rest) = st.fixed[i] {
