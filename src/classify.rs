@@ -273,11 +273,11 @@ pub fn classify(
                 .collect()
         };
         // (a) Type 1 (or 3, after a conversion), in index order.
-        for i in 0..g {
+        for (i, zone) in zones.iter().enumerate() {
             if !st.open(i) {
                 continue;
             }
-            let b = st.augmented_zone(i, &zones[i]);
+            let b = st.augmented_zone(i, zone);
             let qualifies = (0..2).any(|j| {
                 !unsafe_zone(i, j, &st).is_empty()
                     && !st.fan(i, j).iter().any(|&t| {
