@@ -9,12 +9,14 @@
 //! cheap decisions.
 
 pub mod decimal;
+pub mod oneroot;
 pub mod predicates;
 pub mod rational;
 pub mod sqrtsum;
 pub mod stats;
 
 pub use num_bigint::BigInt;
+pub use oneroot::OneRoot;
 pub use sqrtsum::SqrtSum;
 
 /// Exact rational numbers. Points of P, sample points and the speed ratio are rational.
