@@ -114,3 +114,56 @@ pub fn ring_ints(data: &[u8]) {
         }
     }
 }
+
+/// Bytes as small rational data for two circles and a segment, through every curve primitive:
+/// no panic, and every reported intersection point lies exactly on its curves.
+pub fn curves(data: &[u8]) {
+    use crate::exact::{Rational, Sign, SqrtSum};
+    use crate::geom::curve::{
+        circle_circle, line_circle, segment_circle, vertical_crossings, Circle, CircleCircle,
+        LineCircle,
+    };
+    if data.len() < 12 {
+        return;
+    }
+    let v = |i: usize| {
+        Rational::new(
+            ((data[i] as i64) - 128).into(),
+            (1 + (data[i + 1] % 8) as i64).into(),
+        )
+    };
+    let radius = |i: usize| {
+        let a = SqrtSum::from_rational(Rational::from_integer(((data[i] % 16) as i64).into()));
+        let b = SqrtSum::sqrt(&Rational::from_integer(((data[i + 1] % 32) as i64).into()))
+            .unwrap_or_else(|_| SqrtSum::zero());
+        a + b
+    };
+    let (Some(c1), Some(c2)) = (
+        Circle::new([v(0), v(2)], radius(4)),
+        Circle::new([v(6), v(8)], radius(10)),
+    ) else {
+        return;
+    };
+    let p = [v(0), v(8)];
+    let q = [v(2), v(6)];
+    let points = match circle_circle(&c1, &c2) {
+        CircleCircle::TwoIntersects(a, b) => vec![a, b],
+        CircleCircle::Tangent(a) => vec![a],
+        CircleCircle::NoIntersect | CircleCircle::Overlapping => vec![],
+    };
+    for x in &points {
+        assert_eq!(x.side_of_circle(&c1), Sign::Zero);
+        assert_eq!(x.side_of_circle(&c2), Sign::Zero);
+    }
+    if p != q {
+        for r in [line_circle(&p, &q, &c1), segment_circle(&p, &q, &c2)] {
+            if let LineCircle::TwoIntersects(a, _)
+            | LineCircle::Tangent(a)
+            | LineCircle::OneIntersect(a) = r
+            {
+                assert_eq!(a.orient(&p, &q), Sign::Zero);
+            }
+        }
+    }
+    let _ = vertical_crossings(&c1, &v(2));
+}

@@ -26,6 +26,10 @@ pub const EXAMPLE_SCENE: &str = include_str!("../../examples/floorplan.json");
 pub struct Cli {
     #[command(flatten)]
     pub limits: LimitArgs,
+    /// After the command, print on stderr how each exact sign was settled (per rung: double
+    /// filter, refinement, symbolic zero, separation bound), as one JSON line.
+    #[arg(long, global = true)]
+    pub stats: bool,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -189,7 +193,11 @@ pub fn run() -> i32 {
             | Command::Classify { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
-    match execute(&cli, &mut out) {
+    let result = execute(&cli, &mut out);
+    if cli.stats {
+        eprintln!("{}", json!({ "stats": crate::exact::stats::snapshot() }));
+    }
+    match result {
         Ok(code) => code,
         Err(e) => {
             if json_mode {

@@ -1,0 +1,321 @@
+//! Exact curve primitives (issue 4): lines and segments with rational endpoints, circles with
+//! rational centres and `SqrtSum` radii, and their intersections, in the style of
+//! cavalier_contours: each routine returns an enum of outcomes (`NoIntersect`, `Tangent`,
+//! `TwoIntersects`, `Overlapping`), separate from any data structure.
+//!
+//! Every intersection point is a [`RootPoint`]: both coordinates in Q(K1)(√γ) for one
+//! radicand γ ∈ K1 (`SqrtSum`), i.e. `OneRoot` coordinates sharing γ. Linear and quadratic
+//! tests of such a point (side of a line, inside a circle, order along a line) stay in
+//! `OneRoot`, whose signs are exact without a separation bound. Arcs, whose endpoint tests mix
+//! points with different radicands, need the `Real` rung (planned).
+
+use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
+use num_bigint::BigInt;
+use num_traits::Zero;
+use std::cmp::Ordering;
+
+/// A rational point.
+pub type QPoint = [Rational; 2];
+
+fn k1(q: &Rational) -> SqrtSum {
+    SqrtSum::from_rational(q.clone())
+}
+
+fn two() -> Rational {
+    Rational::from_integer(BigInt::from(2))
+}
+
+/// A point `(ax + bx √γ, ay + by √γ)` with ax, ay, bx, by, γ in K1, γ >= 0.
+#[derive(Clone, Debug)]
+pub struct RootPoint {
+    pub ax: SqrtSum,
+    pub ay: SqrtSum,
+    pub bx: SqrtSum,
+    pub by: SqrtSum,
+    pub gamma: SqrtSum,
+}
+
+impl RootPoint {
+    pub fn from_rational(p: &QPoint) -> RootPoint {
+        RootPoint {
+            ax: k1(&p[0]),
+            ay: k1(&p[1]),
+            bx: SqrtSum::zero(),
+            by: SqrtSum::zero(),
+            gamma: SqrtSum::zero(),
+        }
+    }
+
+    fn coord(&self, a: &SqrtSum, b: &SqrtSum) -> OneRoot {
+        // γ >= 0 is an invariant of every constructor here.
+        OneRoot::new(a.clone(), b.clone(), self.gamma.clone())
+            .unwrap_or_else(|_| OneRoot::from_sqrt_sum(a.clone()))
+    }
+
+    pub fn x(&self) -> OneRoot {
+        self.coord(&self.ax, &self.bx)
+    }
+
+    pub fn y(&self) -> OneRoot {
+        self.coord(&self.ay, &self.by)
+    }
+
+    /// `k0 + kx·x + ky·y` for rationals: a OneRoot with this point's radicand.
+    fn linear(&self, k0: &Rational, kx: &Rational, ky: &Rational) -> OneRoot {
+        let a = k1(k0) + self.ax.mul_rational(kx) + self.ay.mul_rational(ky);
+        let b = self.bx.mul_rational(kx) + self.by.mul_rational(ky);
+        self.coord(&a, &b)
+    }
+
+    /// Orientation of (p, q, self): Positive when counter-clockwise.
+    pub fn orient(&self, p: &QPoint, q: &QPoint) -> Sign {
+        // (q − p) × (self − p) = dx (y − py) − dy (x − px).
+        let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
+        let k0 = &dy * &p[0] - &dx * &p[1];
+        self.linear(&k0, &-dy, &dx).sign()
+    }
+
+    /// Where the point lies with respect to the circle: Negative inside, Zero on, Positive outside.
+    pub fn side_of_circle(&self, c: &Circle) -> Sign {
+        // |p − c|² − R² = (A + B√γ) with A = (ax−cx)² + (ay−cy)² + (bx² + by²)γ − R²,
+        // B = 2((ax−cx)bx + (ay−cy)by).
+        let ux = &self.ax - &k1(&c.center[0]);
+        let uy = &self.ay - &k1(&c.center[1]);
+        let a = &ux * &ux + &uy * &uy + &(&self.bx * &self.bx + &self.by * &self.by) * &self.gamma
+            - &c.radius * &c.radius;
+        let b = (&ux * &self.bx + &uy * &self.by).mul_rational(&two());
+        self.coord(&a, &b).sign()
+    }
+
+    /// Exact equality of two points (possibly different radicands).
+    pub fn same_point(&self, o: &RootPoint) -> bool {
+        self.x() == o.x() && self.y() == o.y()
+    }
+}
+
+/// A circle with a rational centre and a radius in K1 (> 0).
+#[derive(Clone, Debug)]
+pub struct Circle {
+    pub center: QPoint,
+    pub radius: SqrtSum,
+}
+
+impl Circle {
+    /// `None` unless the radius is > 0.
+    pub fn new(center: QPoint, radius: SqrtSum) -> Option<Circle> {
+        (radius.sign() == Sign::Positive).then_some(Circle { center, radius })
+    }
+
+    /// The x-extremes cx − R and cx + R.
+    pub fn x_extremes(&self) -> (SqrtSum, SqrtSum) {
+        (
+            &k1(&self.center[0]) - &self.radius,
+            &k1(&self.center[0]) + &self.radius,
+        )
+    }
+}
+
+/// How a line or segment meets a circle.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // short-lived results, matched at once
+pub enum LineCircle {
+    NoIntersect,
+    /// One common point where the line touches the circle (tangent).
+    Tangent(RootPoint),
+    /// One crossing (a segment whose line is a secant, with one end inside the circle).
+    OneIntersect(RootPoint),
+    /// Two points, ordered along the line's direction.
+    TwoIntersects(RootPoint, RootPoint),
+}
+
+/// How two circles meet.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // short-lived results, matched at once
+pub enum CircleCircle {
+    NoIntersect,
+    /// Internally or externally tangent: one point.
+    Tangent(RootPoint),
+    /// Two points, the first on the left of the line from the first centre to the second.
+    TwoIntersects(RootPoint, RootPoint),
+    /// The same circle.
+    Overlapping,
+}
+
+/// The points of the line p + t (q − p) (p ≠ q) on the circle, with their parameters t.
+fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootPoint)> {
+    let d = [&q[0] - &p[0], &q[1] - &p[1]];
+    let w = [&p[0] - &c.center[0], &p[1] - &c.center[1]];
+    // |w + t d|² = R²: A t² + B t + C = 0 with A = |d|², B = 2 d·w, C = |w|² − R².
+    let a = &d[0] * &d[0] + &d[1] * &d[1];
+    if a.is_zero() {
+        return Vec::new();
+    }
+    let b = (&d[0] * &w[0] + &d[1] * &w[1]) * two();
+    let cc = k1(&(&w[0] * &w[0] + &w[1] * &w[1])) - &c.radius * &c.radius;
+    // Δ = B² − 4AC ∈ K1; t = (−B ± √Δ) / (2A).
+    let disc = k1(&(&b * &b)) - cc.mul_rational(&(&a * Rational::from_integer(BigInt::from(4))));
+    let two_a = &a * two();
+    let t0 = -&b / &two_a;
+    let inv = Rational::from_integer(BigInt::from(1)) / &two_a;
+    let point = |sign: i64| -> (OneRoot, RootPoint) {
+        let beta = &inv * Rational::from_integer(BigInt::from(sign));
+        let t = OneRoot::new(k1(&t0), k1(&beta), disc.clone())
+            .unwrap_or_else(|_| OneRoot::from_rational(t0.clone()));
+        let pt = RootPoint {
+            ax: k1(&(&p[0] + &t0 * &d[0])),
+            ay: k1(&(&p[1] + &t0 * &d[1])),
+            bx: k1(&(&beta * &d[0])),
+            by: k1(&(&beta * &d[1])),
+            gamma: disc.clone(),
+        };
+        (t, pt)
+    };
+    match disc.sign() {
+        Sign::Negative => Vec::new(),
+        Sign::Zero => {
+            let t = OneRoot::from_rational(t0.clone());
+            let pt = RootPoint::from_rational(&[&p[0] + &t0 * &d[0], &p[1] + &t0 * &d[1]]);
+            vec![(t, pt)]
+        }
+        // β < 0 first: t0 − √Δ/(2A) < t0 + √Δ/(2A) since A > 0.
+        Sign::Positive => vec![point(-1), point(1)],
+    }
+}
+
+/// The infinite line through p and q (p ≠ q) against a circle.
+pub fn line_circle(p: &QPoint, q: &QPoint, c: &Circle) -> LineCircle {
+    let mut v = line_circle_params(p, q, c);
+    match v.len() {
+        2 => {
+            let b = v.pop().map(|x| x.1);
+            let a = v.pop().map(|x| x.1);
+            match (a, b) {
+                (Some(a), Some(b)) => LineCircle::TwoIntersects(a, b),
+                _ => LineCircle::NoIntersect,
+            }
+        }
+        1 => v
+            .pop()
+            .map_or(LineCircle::NoIntersect, |x| LineCircle::Tangent(x.1)),
+        _ => LineCircle::NoIntersect,
+    }
+}
+
+/// The closed segment [p, q] against a circle: the line's points with parameter in [0, 1].
+pub fn segment_circle(p: &QPoint, q: &QPoint, c: &Circle) -> LineCircle {
+    let (zero, one) = (Rational::zero(), Rational::from_integer(BigInt::from(1)));
+    let all = line_circle_params(p, q, c);
+    let tangent = all.len() == 1;
+    let mut inside: Vec<RootPoint> = all
+        .into_iter()
+        .filter(|(t, _)| {
+            t.cmp_rational(&zero) != Ordering::Less && t.cmp_rational(&one) != Ordering::Greater
+        })
+        .map(|x| x.1)
+        .collect();
+    match (inside.len(), tangent) {
+        (2, _) => {
+            let b = inside.pop();
+            let a = inside.pop();
+            match (a, b) {
+                (Some(a), Some(b)) => LineCircle::TwoIntersects(a, b),
+                _ => LineCircle::NoIntersect,
+            }
+        }
+        (1, true) => inside
+            .pop()
+            .map_or(LineCircle::NoIntersect, LineCircle::Tangent),
+        (1, false) => inside
+            .pop()
+            .map_or(LineCircle::NoIntersect, LineCircle::OneIntersect),
+        _ => LineCircle::NoIntersect,
+    }
+}
+
+/// Two circles.
+pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
+    let d = [&c2.center[0] - &c1.center[0], &c2.center[1] - &c1.center[1]];
+    let l = &d[0] * &d[0] + &d[1] * &d[1];
+    let (r1, r2) = (&c1.radius * &c1.radius, &c2.radius * &c2.radius);
+    if l.is_zero() {
+        return if c1.radius == c2.radius {
+            CircleCircle::Overlapping
+        } else {
+            CircleCircle::NoIntersect
+        };
+    }
+    // Points c1 + s d + t d⊥ with s = (L + R1² − R2²) / (2L) and t² = R1²/L − s².
+    let s = (k1(&l) + &r1 - &r2)
+        .div_rational(&(&l * two()))
+        .unwrap_or_else(|_| SqrtSum::zero());
+    let t2 = r1.div_rational(&l).unwrap_or_else(|_| SqrtSum::zero()) - &s * &s;
+    let base_x = k1(&c1.center[0]) + s.mul_rational(&d[0]);
+    let base_y = k1(&c1.center[1]) + s.mul_rational(&d[1]);
+    let perp = [-&d[1], d[0].clone()];
+    let point = |sign: i64| RootPoint {
+        ax: base_x.clone(),
+        ay: base_y.clone(),
+        bx: k1(&(&perp[0] * Rational::from_integer(BigInt::from(sign)))),
+        by: k1(&(&perp[1] * Rational::from_integer(BigInt::from(sign)))),
+        gamma: t2.clone(),
+    };
+    match t2.sign() {
+        Sign::Negative => CircleCircle::NoIntersect,
+        Sign::Zero => CircleCircle::Tangent(RootPoint {
+            ax: base_x.clone(),
+            ay: base_y.clone(),
+            bx: SqrtSum::zero(),
+            by: SqrtSum::zero(),
+            gamma: SqrtSum::zero(),
+        }),
+        // +t: to the left of c1 → c2 (d⊥ is d turned counter-clockwise).
+        Sign::Positive => CircleCircle::TwoIntersects(point(1), point(-1)),
+    }
+}
+
+/// The circle's points on the vertical line x = c: y-values, ascending.
+pub fn vertical_crossings(circle: &Circle, c: &Rational) -> Vec<OneRoot> {
+    let dx = c - &circle.center[0];
+    let h = &circle.radius * &circle.radius - k1(&(&dx * &dx));
+    let cy = k1(&circle.center[1]);
+    match h.sign() {
+        Sign::Negative => Vec::new(),
+        Sign::Zero => vec![OneRoot::from_sqrt_sum(cy)],
+        Sign::Positive => {
+            let lo = OneRoot::new(cy.clone(), SqrtSum::from_integer(-1), h.clone());
+            let hi = OneRoot::new(cy, SqrtSum::from_integer(1), h);
+            lo.into_iter().chain(hi).collect()
+        }
+    }
+}
+
+/// The segment [p, q] on the vertical line x = c: the y-value(s) (one point, or the whole
+/// segment's two endpoints when it is vertical on the line).
+pub fn segment_vertical_crossing(p: &QPoint, q: &QPoint, c: &Rational) -> Vec<Rational> {
+    let (lo, hi) = if p[0] <= q[0] { (p, q) } else { (q, p) };
+    if *c < lo[0] || *c > hi[0] {
+        return Vec::new();
+    }
+    if lo[0] == hi[0] {
+        let mut ys = vec![p[1].clone(), q[1].clone()];
+        ys.sort();
+        return ys;
+    }
+    let t = (c - &lo[0]) / (&hi[0] - &lo[0]);
+    vec![&lo[1] + t * (&hi[1] - &lo[1])]
+}
+
+/// Order points known to lie on the line p → q by their position along it.
+pub fn cmp_along(p: &QPoint, q: &QPoint, a: &RootPoint, b: &RootPoint) -> Ordering {
+    // Project on d = q − p: d·a vs d·b; the larger coordinate of |d| decides sign conventions.
+    let d = [&q[0] - &p[0], &q[1] - &p[1]];
+    let zero = Rational::zero();
+    let pa = a.linear(&zero, &d[0], &d[1]);
+    let pb = b.linear(&zero, &d[0], &d[1]);
+    pa.cmp_exact(&pb)
+}
+
+/// |v| as a K1 value (for tests and callers building radii from lengths).
+pub fn length(v: &QPoint) -> SqrtSum {
+    SqrtSum::sqrt(&(&v[0] * &v[0] + &v[1] * &v[1])).unwrap_or_else(|_| SqrtSum::zero())
+}
