@@ -12,11 +12,14 @@ pub mod decimal;
 pub mod oneroot;
 pub mod predicates;
 pub mod rational;
+pub mod real;
 pub mod sqrtsum;
 pub mod stats;
+pub mod syntax;
 
 pub use num_bigint::BigInt;
 pub use oneroot::OneRoot;
+pub use real::Real;
 pub use sqrtsum::SqrtSum;
 
 /// Exact rational numbers. Points of P, sample points and the speed ratio are rational.
