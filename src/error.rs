@@ -70,12 +70,21 @@ pub enum SceneError {
 
 /// A limit that protects the machine was exceeded (exit status 3).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("limit exceeded: {what} is {value}, more than the limit {limit} (raise it with {flag})")]
+#[error("limit exceeded: {what} is {value}, more than the limit {limit} ({})", raise(flag))]
 pub struct LimitExceeded {
     pub what: String,
     pub value: String,
     pub limit: String,
+    /// The flag that raises the limit (`--max-vertices`), or why none does (`a fixed limit`).
     pub flag: &'static str,
+}
+
+fn raise(flag: &str) -> String {
+    if flag.starts_with("--") {
+        format!("raise it with {flag}")
+    } else {
+        flag.to_string()
+    }
 }
 
 /// A syntax or content error in an input file, with where it happened.

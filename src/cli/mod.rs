@@ -147,6 +147,23 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
     },
+    /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
+    /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
+    /// rounded digits after the decimal point (ties to even).
+    Exact {
+        /// The expression, e.g. "sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)" (quote it for the shell).
+        #[arg(allow_hyphen_values = true)]
+        expr: String,
+        /// Digits after the decimal point (at most 10000).
+        #[arg(long, default_value_t = 30)]
+        digits: usize,
+        /// Most bits of precision spent on deciding one sign exactly (refinement up to the
+        /// separation bound); beyond it the answer is refused with exit status 3.
+        #[arg(long, default_value_t = crate::exact::syntax::PRECISION_LIMIT_BITS)]
+        max_bits: u64,
+        #[arg(long)]
+        json: bool,
+    },
     /// Convert a scene file to vigil-scene/1 JSON (validating it).
     Convert {
         #[command(flatten)]
@@ -191,6 +208,7 @@ pub fn run() -> i32 {
             | Command::Triangulate { json: true, .. }
             | Command::Deploy { json: true, .. }
             | Command::Classify { json: true, .. }
+            | Command::Exact { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
     let result = execute(&cli, &mut out);
@@ -291,6 +309,16 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 _ => w(out, text)?,
             }
         }
+        Command::Exact {
+            expr,
+            digits,
+            max_bits,
+            json,
+        } => {
+            let report = crate::exact::syntax::evaluate_within(expr, *digits, *max_bits)
+                .map_err(|e| exact_error(&e, *digits, *max_bits))?;
+            w(out, exact_report(&report, *json))?;
+        }
         Command::Convert { input, output } => {
             let (raw, scene) = load(input, &limits)?;
             if scene.diagonals.is_some() || scene.guards.is_some() {
@@ -306,6 +334,59 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         }
     }
     Ok(0)
+}
+
+/// `vigil exact`'s errors: syntax, division by zero and negative radicands are bad input
+/// (exit status 2); sizes and precision beyond the parser's bounds are limits (exit status 3).
+fn exact_error(e: &crate::exact::syntax::SyntaxError, digits: usize, max_bits: u64) -> Error {
+    use crate::error::{LimitExceeded, ParseError};
+    use crate::exact::syntax::{SyntaxErrorKind as K, MAX_DEPTH, MAX_DIGITS, MAX_LEN};
+    let limit = |what: &str, value: String, limit: String, flag: &'static str| {
+        Error::Limit(LimitExceeded {
+            what: what.to_string(),
+            value,
+            limit,
+            flag,
+        })
+    };
+    match e.kind {
+        K::TooLong => limit(
+            "the expression's length",
+            format!("over {MAX_LEN} bytes"),
+            format!("{MAX_LEN} bytes"),
+            "a fixed limit",
+        ),
+        K::TooDeep => limit(
+            "the expression's nesting depth",
+            format!("over {MAX_DEPTH}"),
+            MAX_DEPTH.to_string(),
+            "a fixed limit",
+        ),
+        K::TooManyDigits => limit(
+            "--digits",
+            digits.to_string(),
+            MAX_DIGITS.to_string(),
+            "a fixed limit",
+        ),
+        K::TooExpensive(_) => limit(
+            "the precision needed to decide a sign exactly",
+            format!("over {max_bits} bits"),
+            format!("{max_bits} bits"),
+            "--max-bits",
+        ),
+        _ => Error::Parse(ParseError::at(
+            format_args!("expression, byte {}", e.position),
+            e.message(),
+        )),
+    }
+}
+
+fn exact_report(r: &crate::exact::syntax::ExactReport, json: bool) -> String {
+    if json {
+        return format!("{}\n", r.to_json());
+    }
+    let zero = if r.zero { " (exactly zero)" } else { "" };
+    format!("sign: {}{zero}\ndecimal: {}\n", r.sign, r.decimal)
 }
 
 /// The deployment a command works with: `--guards`, else the scene's guards (both checked),

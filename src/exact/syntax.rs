@@ -16,7 +16,8 @@
 //! Untrusted input is safe: expressions longer than [`MAX_LEN`] bytes or nested deeper than
 //! [`MAX_DEPTH`] are refused with a typed error (the recursion depth is bounded by the nesting,
 //! and runs of unary minus are parsed in a loop), and the exact sign tests behind `/` and
-//! `sqrt` refine to at most [`PRECISION_LIMIT_BITS`] bits.
+//! `sqrt` refine to at most [`PRECISION_LIMIT_BITS`] bits by default (a caller may choose
+//! another cap with [`parse_real_within`] and [`evaluate_within`]).
 
 use std::fmt;
 
@@ -61,8 +62,8 @@ pub enum SyntaxErrorKind {
     TooLong,
     /// Nested deeper than [`MAX_DEPTH`].
     TooDeep,
-    /// Deciding a sign exactly needs more than [`PRECISION_LIMIT_BITS`] bits.
-    TooExpensive,
+    /// Deciding a sign exactly needs more than this many bits of precision.
+    TooExpensive(u64),
     /// More than [`MAX_DIGITS`] digits were requested.
     TooManyDigits,
 }
@@ -94,9 +95,9 @@ impl SyntaxError {
             SyntaxErrorKind::NegativeRadicand => "square root of a negative number".to_string(),
             SyntaxErrorKind::TooLong => format!("expression longer than {MAX_LEN} bytes"),
             SyntaxErrorKind::TooDeep => format!("expression nested deeper than {MAX_DEPTH}"),
-            SyntaxErrorKind::TooExpensive => format!(
-                "deciding this exactly needs more than {PRECISION_LIMIT_BITS} bits of precision"
-            ),
+            SyntaxErrorKind::TooExpensive(bits) => {
+                format!("deciding this exactly needs more than {bits} bits of precision")
+            }
             SyntaxErrorKind::TooManyDigits => format!("more than {MAX_DIGITS} digits requested"),
         }
     }
@@ -113,6 +114,12 @@ impl std::error::Error for SyntaxError {}
 
 /// Parse an exact number in the project's syntax.
 pub fn parse_real(s: &str) -> Result<Real, SyntaxError> {
+    parse_real_within(s, PRECISION_LIMIT_BITS)
+}
+
+/// [`parse_real`] whose exact sign tests (of divisors and radicands) refine to at most
+/// `max_bits` bits; beyond that, [`SyntaxErrorKind::TooExpensive`].
+pub fn parse_real_within(s: &str, max_bits: u64) -> Result<Real, SyntaxError> {
     if s.len() > MAX_LEN {
         return Err(SyntaxError::new(MAX_LEN, SyntaxErrorKind::TooLong));
     }
@@ -120,6 +127,7 @@ pub fn parse_real(s: &str) -> Result<Real, SyntaxError> {
         s: s.as_bytes(),
         text: s,
         pos: 0,
+        cap: max_bits,
     };
     p.skip_ws();
     if p.pos == p.s.len() {
@@ -156,16 +164,25 @@ impl ExactReport {
 
 /// Parse `expr` and report its exact sign and its value to `digits` decimals.
 pub fn evaluate(expr: &str, digits: usize) -> Result<ExactReport, SyntaxError> {
+    evaluate_within(expr, digits, PRECISION_LIMIT_BITS)
+}
+
+/// [`evaluate`] with every refinement capped at `max_bits` bits.
+pub fn evaluate_within(
+    expr: &str,
+    digits: usize,
+    max_bits: u64,
+) -> Result<ExactReport, SyntaxError> {
     if digits > MAX_DIGITS {
         return Err(SyntaxError::new(0, SyntaxErrorKind::TooManyDigits));
     }
-    let value = parse_real(expr)?;
-    let expensive = |_| SyntaxError::new(0, SyntaxErrorKind::TooExpensive);
+    let value = parse_real_within(expr, max_bits)?;
+    let expensive = |_| SyntaxError::new(0, SyntaxErrorKind::TooExpensive(max_bits));
     let sign = value
-        .try_sign_within(PRECISION_LIMIT_BITS)
+        .try_sign_within(max_bits)
         .map_err(expensive)?;
     let decimal = value
-        .to_decimal_within(digits, PRECISION_LIMIT_BITS)
+        .to_decimal_within(digits, max_bits)
         .map_err(expensive)?;
     Ok(ExactReport {
         sign: sign.to_i32(),
@@ -178,6 +195,8 @@ struct Parser<'a> {
     s: &'a [u8],
     text: &'a str,
     pos: usize,
+    /// Precision cap of the exact sign tests behind `/` and `sqrt`.
+    cap: u64,
 }
 
 impl Parser<'_> {
@@ -239,8 +258,8 @@ impl Parser<'_> {
                     self.pos += 1;
                     let rhs = self.unary(depth)?;
                     acc = acc
-                        .div_within(&rhs, PRECISION_LIMIT_BITS)
-                        .map_err(|e| refusal(at, e))?;
+                        .div_within(&rhs, self.cap)
+                        .map_err(|e| refusal(at, e, self.cap))?;
                 }
                 _ => return Ok(acc),
             }
@@ -297,8 +316,8 @@ impl Parser<'_> {
                     ));
                 }
                 let arg = self.parenthesised(depth)?;
-                arg.sqrt_within(PRECISION_LIMIT_BITS)
-                    .map_err(|e| refusal(start, e))
+                arg.sqrt_within(self.cap)
+                    .map_err(|e| refusal(start, e, self.cap))
             }
             Some(_) => Err(self.unexpected()),
         }
@@ -353,11 +372,11 @@ impl Parser<'_> {
     }
 }
 
-fn refusal(at: usize, e: Refusal) -> SyntaxError {
+fn refusal(at: usize, e: Refusal, cap: u64) -> SyntaxError {
     let kind = match e {
         Refusal::Exact(ExactError::DivisionByZero) => SyntaxErrorKind::DivisionByZero,
         Refusal::Exact(ExactError::NegativeRadicand(_)) => SyntaxErrorKind::NegativeRadicand,
-        Refusal::Limit(_) => SyntaxErrorKind::TooExpensive,
+        Refusal::Limit(_) => SyntaxErrorKind::TooExpensive(cap),
     };
     SyntaxError::new(at, kind)
 }
