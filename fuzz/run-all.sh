@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 secs=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints)
+[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves exact_syntax)
 corpus=../../shared/corpus
 seed() { # target, files...
     local t=$1; shift
@@ -20,6 +20,9 @@ seed read_pol $(ls $corpus/agplib/*/*-20-*.pol $corpus/agplib/*/*-40-*.pol 2>/de
 mkdir -p corpus/read_geojson
 printf '{"type":"Polygon","coordinates":[[[0,0],[4,0],[4,4],[0,4],[0,0]]]}' > corpus/read_geojson/square.geojson
 printf '{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[0,0],[4,0],[2,1],[4,4],[0,4]]]}}' > corpus/read_geojson/feature.geojson
+mkdir -p corpus/exact_syntax
+printf '\005sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)' > corpus/exact_syntax/nested
+printf '\0201/3 - (2.5*sqrt(7) - -sqrt(sqrt(2)))/(1 + sqrt(5))' > corpus/exact_syntax/mixed
 mkdir -p corpus/validate_triangulate
 for f in corpus/read_wkt/* ; do { printf '\002'; cat "$f"; } > "corpus/validate_triangulate/w-$(basename "$f")"; done
 for f in corpus/read_pol/* ; do { printf '\003'; cat "$f"; } > "corpus/validate_triangulate/p-$(basename "$f")"; done

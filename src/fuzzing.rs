@@ -9,6 +9,38 @@ use crate::io::{self, Format};
 use crate::limits::Limits;
 use crate::scene::Scene;
 
+/// Arbitrary text through the exact-number parser and `evaluate` (small caps keep each input
+/// fast): errors are fine; a panic is a bug, and so is an accepted expression whose printed
+/// form does not read back to the same value, or a decimal that contradicts the sign.
+pub fn exact_syntax(data: &[u8]) {
+    use crate::exact::syntax::{evaluate_within, parse_real_within};
+    use crate::exact::Sign;
+    const CAP: u64 = 4096;
+    let Some((&d, rest)) = data.split_first() else {
+        return;
+    };
+    if rest.len() > 512 {
+        return;
+    }
+    let text = String::from_utf8_lossy(rest);
+    let Ok(x) = parse_real_within(&text, CAP) else {
+        return;
+    };
+    let printed = x.to_string();
+    let y = parse_real_within(&printed, CAP)
+        .unwrap_or_else(|e| panic!("{text:?} printed as {printed:?}, which does not parse: {e}"));
+    if let Ok(s) = x.sub(&y).try_sign_within(CAP) {
+        assert_eq!(s, Sign::Zero, "{text:?} printed as {printed:?}, another value");
+    }
+    let digits = usize::from(d % 40);
+    if let Ok(r) = evaluate_within(&text, digits, CAP) {
+        let magnitude_zero = r.decimal.chars().all(|c| c == '0' || c == '.' || c == '-');
+        assert!(!r.decimal.starts_with('-') || r.sign < 0, "{text:?}: {r:?}");
+        assert!(!r.zero || magnitude_zero, "{text:?}: {r:?}");
+        assert_eq!(r.zero, r.sign == 0, "{text:?}: {r:?}");
+    }
+}
+
 /// Small limits keep each fuzz input fast.
 pub fn fuzz_limits() -> Limits {
     Limits {

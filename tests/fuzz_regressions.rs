@@ -37,5 +37,41 @@ fn frozen_fuzz_inputs_do_not_panic() {
         }
     });
     total += run("ring_ints", vigil::fuzzing::ring_ints);
+    total += run("curves", vigil::fuzzing::curves);
+    total += run("exact_syntax", vigil::fuzzing::exact_syntax);
     assert!(total >= 3, "the frozen inputs are there ({total})");
+}
+
+/// Hand-made inputs for the syntax target: each must print in a form that reads back to the
+/// same value (negative operands, nested quotients and roots are where parentheses matter).
+#[test]
+fn printed_expressions_read_back_to_their_value() {
+    for expr in [
+        "-(-1)",
+        "1 - -1",
+        "2/(3/4)",
+        "1/2*3",
+        "1/(2*3)",
+        "-sqrt(2)*-sqrt(3)",
+        "sqrt(2) - (1 - sqrt(3))",
+        "sqrt(2) - (-sqrt(3))",
+        "--1/--2",
+        "1/(2 - 1/2)",
+        "(sqrt(2) - 1)/(sqrt(3) - 1)/(sqrt(5) - 2)",
+        "-(sqrt(2) + 1)*-(sqrt(3) - 1)",
+        "sqrt(-(1 - sqrt(2)))",
+        "0.5 - 1/2 + sqrt(0.25)",
+        "1 - (2 - (3 - (4 - sqrt(5))))",
+        "sqrt(2)*(1/3)/(-1/7)",
+    ] {
+        let x = vigil::exact::syntax::parse_real(expr).expect(expr);
+        let printed = x.to_string();
+        let y = vigil::exact::syntax::parse_real(&printed).expect(&printed);
+        assert!(x == y, "{expr} printed as {printed}");
+        for d in [0u8, 7, 33] {
+            let mut data = vec![d];
+            data.extend_from_slice(expr.as_bytes());
+            vigil::fuzzing::exact_syntax(&data);
+        }
+    }
 }
