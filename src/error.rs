@@ -70,7 +70,10 @@ pub enum SceneError {
 
 /// A limit that protects the machine was exceeded (exit status 3).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("limit exceeded: {what} is {value}, more than the limit {limit} ({})", raise(flag))]
+#[error(
+    "limit exceeded: {what} is {value}, more than the limit {limit} ({})",
+    raise(flag)
+)]
 pub struct LimitExceeded {
     pub what: String,
     pub value: String,

@@ -30,7 +30,11 @@ pub fn exact_syntax(data: &[u8]) {
     let y = parse_real_within(&printed, CAP)
         .unwrap_or_else(|e| panic!("{text:?} printed as {printed:?}, which does not parse: {e}"));
     if let Ok(s) = x.sub(&y).try_sign_within(CAP) {
-        assert_eq!(s, Sign::Zero, "{text:?} printed as {printed:?}, another value");
+        assert_eq!(
+            s,
+            Sign::Zero,
+            "{text:?} printed as {printed:?}, another value"
+        );
     }
     let digits = usize::from(d % 40);
     if let Ok(r) = evaluate_within(&text, digits, CAP) {

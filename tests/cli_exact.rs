@@ -175,7 +175,10 @@ fn stats_report_how_signs_were_settled() {
     assert_eq!(code, 0, "{err}");
     let line = err.lines().last().unwrap();
     let v: Value = serde_json::from_str(line).unwrap();
-    assert!(v["stats"]["real"]["separation_bound"].as_u64().unwrap() >= 1, "{v}");
+    assert!(
+        v["stats"]["real"]["separation_bound"].as_u64().unwrap() >= 1,
+        "{v}"
+    );
     // A rational expression needs no Real decision beyond its leaves.
     let (_, _, err) = vigil(&["--stats", "exact", "1/3 - 1/3"]);
     let v: Value = serde_json::from_str(err.lines().last().unwrap()).unwrap();

@@ -178,9 +178,7 @@ pub fn evaluate_within(
     }
     let value = parse_real_within(expr, max_bits)?;
     let expensive = |_| SyntaxError::new(0, SyntaxErrorKind::TooExpensive(max_bits));
-    let sign = value
-        .try_sign_within(max_bits)
-        .map_err(expensive)?;
+    let sign = value.try_sign_within(max_bits).map_err(expensive)?;
     let decimal = value
         .to_decimal_within(digits, max_bits)
         .map_err(expensive)?;
