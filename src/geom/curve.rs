@@ -3,7 +3,9 @@
 //! cavalier_contours: each routine returns an enum of outcomes (`NoIntersect`, `Tangent`,
 //! `TwoIntersects`, `Overlapping`), separate from any data structure.
 //!
-//! Every intersection point is a [`RootPoint`]: both coordinates in Q(K1)(√γ) for one
+//! Segment–segment intersection ([`segment_segment`]) stays rational.
+//!
+//! Every other intersection point is a [`RootPoint`]: both coordinates in Q(K1)(√γ) for one
 //! radicand γ ∈ K1 (`SqrtSum`), i.e. `OneRoot` coordinates sharing γ. Linear and quadratic
 //! tests of such a point (side of a line, inside a circle, order along a line) stay in
 //! `OneRoot`, whose signs are exact without a separation bound. Arcs, whose endpoint tests mix
@@ -318,4 +320,104 @@ pub fn cmp_along(p: &QPoint, q: &QPoint, a: &RootPoint, b: &RootPoint) -> Orderi
 /// |v| as a K1 value (for tests and callers building radii from lengths).
 pub fn length(v: &QPoint) -> SqrtSum {
     SqrtSum::sqrt(&(&v[0] * &v[0] + &v[1] * &v[1])).unwrap_or_else(|_| SqrtSum::zero())
+}
+
+/// How two closed segments with rational endpoints meet, with the common points (rational).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SegmentSegment {
+    NoIntersect,
+    /// One common point that is an endpoint of at least one segment (including a segment of
+    /// length zero lying on the other).
+    Touch(QPoint),
+    /// One common point, interior to both segments: a proper crossing.
+    OneIntersect(QPoint),
+    /// Collinear with a common sub-segment of positive length, its ends ordered along the
+    /// first segment (along the second when the first has length zero, which cannot overlap).
+    Overlapping(QPoint, QPoint),
+}
+
+fn cross(u: &QPoint, v: &QPoint) -> Rational {
+    &u[0] * &v[1] - &u[1] * &v[0]
+}
+
+fn dot(u: &QPoint, v: &QPoint) -> Rational {
+    &u[0] * &v[0] + &u[1] * &v[1]
+}
+
+fn sub(a: &QPoint, b: &QPoint) -> QPoint {
+    [&a[0] - &b[0], &a[1] - &b[1]]
+}
+
+/// `p + t·d`.
+fn at(p: &QPoint, d: &QPoint, t: &Rational) -> QPoint {
+    [&p[0] + t * &d[0], &p[1] + t * &d[1]]
+}
+
+/// The closed segments [p, q] and [r, s] (either may have length zero), exactly.
+pub fn segment_segment(p: &QPoint, q: &QPoint, r: &QPoint, s: &QPoint) -> SegmentSegment {
+    let (zero, one) = (Rational::zero(), Rational::from_integer(BigInt::from(1)));
+    let unit = |t: &Rational| *t >= zero && *t <= one;
+    let d1 = sub(q, p);
+    let d2 = sub(s, r);
+    let w = sub(r, p);
+    let den = cross(&d1, &d2);
+    if !den.is_zero() {
+        // p + t d1 = r + u d2: t = (w × d2)/(d1 × d2), u = (w × d1)/(d1 × d2).
+        let t = cross(&w, &d2) / &den;
+        let u = cross(&w, &d1) / &den;
+        if !unit(&t) || !unit(&u) {
+            return SegmentSegment::NoIntersect;
+        }
+        let end = |x: &Rational| x.is_zero() || *x == one;
+        let point = at(p, &d1, &t);
+        return if end(&t) || end(&u) {
+            SegmentSegment::Touch(point)
+        } else {
+            SegmentSegment::OneIntersect(point)
+        };
+    }
+    // Parallel (or a zero-length segment): they meet only if collinear.
+    let l1 = dot(&d1, &d1);
+    let l2 = dot(&d2, &d2);
+    match (l1.is_zero(), l2.is_zero()) {
+        (true, true) => {
+            if p == r {
+                SegmentSegment::Touch(p.clone())
+            } else {
+                SegmentSegment::NoIntersect
+            }
+        }
+        // A point against a segment: on it iff collinear with a parameter in [0, 1].
+        (true, false) => {
+            let wp = sub(p, r);
+            if cross(&wp, &d2).is_zero() && unit(&(dot(&wp, &d2) / &l2)) {
+                SegmentSegment::Touch(p.clone())
+            } else {
+                SegmentSegment::NoIntersect
+            }
+        }
+        (false, true) => {
+            if cross(&w, &d1).is_zero() && unit(&(dot(&w, &d1) / &l1)) {
+                SegmentSegment::Touch(r.clone())
+            } else {
+                SegmentSegment::NoIntersect
+            }
+        }
+        (false, false) => {
+            if !cross(&w, &d1).is_zero() {
+                return SegmentSegment::NoIntersect; // parallel lines, distinct
+            }
+            // Collinear: [r, s] is [tr, ts] in p → q's parameter; intersect with [0, 1].
+            let tr = dot(&w, &d1) / &l1;
+            let ts = dot(&sub(s, p), &d1) / &l1;
+            let (lo, hi) = if tr <= ts { (tr, ts) } else { (ts, tr) };
+            let lo = lo.max(zero);
+            let hi = hi.min(one);
+            match lo.cmp(&hi) {
+                Ordering::Greater => SegmentSegment::NoIntersect,
+                Ordering::Equal => SegmentSegment::Touch(at(p, &d1, &lo)),
+                Ordering::Less => SegmentSegment::Overlapping(at(p, &d1, &lo), at(p, &d1, &hi)),
+            }
+        }
+    }
 }
