@@ -31,7 +31,7 @@ fn on_segment(x: &QPoint, a: &QPoint, b: &QPoint) -> bool {
 }
 
 fn is_end(x: &QPoint, ends: [&QPoint; 4]) -> bool {
-    ends.iter().any(|e| *e == x)
+    ends.contains(&x)
 }
 
 #[test]
