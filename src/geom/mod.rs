@@ -4,6 +4,7 @@
 pub mod coords;
 pub mod curve;
 pub mod polygon;
+pub mod real_curve;
 pub mod sweep_tree;
 pub mod triangulate;
 pub mod triangulation;
