@@ -154,7 +154,7 @@ impl Fx {
     }
     fn sqrt_sum(s: &SqrtSum) -> Fx {
         s.terms().fold(Fx::int(0), |acc, (c, k)| {
-            let r = Fx(BigInt::from(k.clone()) << F).sqrt();
+            let r = Fx(k.clone() << F).sqrt();
             acc.add(&Fx::rat(c).mul(&r))
         })
     }
