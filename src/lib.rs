@@ -8,6 +8,7 @@ pub mod cli;
 pub mod deploy;
 pub mod error;
 pub mod exact;
+pub mod geodesic;
 pub mod geom;
 pub mod io;
 pub mod limits;

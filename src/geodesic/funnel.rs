@@ -1,0 +1,226 @@
+//! Funnels of a segment source (`../shared/research/verdict-design.md` §1.2): the shortest
+//! path map of a diagonal e inside the part of P beyond it, propagated triangle by triangle
+//! through the dual tree.
+//!
+//! A funnel on a diagonal d = (u, v) (the triangle beyond d on the left of u → v) is a list of
+//! sites σ_0 = u, …, σ_m = v and m boundary rays; ray k separates σ_{k−1} (u's side) from
+//! σ_k (v's side). A point site `(c, g)` has value `|p − c| + g`; the line site has value
+//! `(n·p − k)/|n|`, the distance to e's line. Every ray has a rational origin and a rational
+//! direction, so locating a rational point is a few rational orientation tests, and every value
+//! at a rational point is a `SqrtSum` (K1).
+
+use crate::exact::predicates::orient2d_rational;
+use crate::exact::{Rational, Sign, SqrtSum};
+use crate::geom::curve::QPoint;
+
+/// An index into a field's site arena.
+pub type SiteId = u32;
+
+/// What a site measures.
+#[derive(Clone, Debug)]
+pub enum SiteKind {
+    /// `|p − c| + g`: a vertex of P (a bend of the geodesic, or an endpoint of e with g = 0).
+    Point {
+        vertex: usize,
+        c: QPoint,
+        g: SqrtSum,
+    },
+    /// `(n·p − k)/|n|`: the perpendicular distance to e's line; n points away from the
+    /// source, `k = n·e_0`.
+    Line {
+        n: QPoint,
+        k: Rational,
+        /// `1/|n|²`, so the value is `(n·p − k)·√(1/|n|²)`.
+        inv_n2: Rational,
+    },
+}
+
+/// A site and the site it was created from (the chain of parents is the geodesic).
+#[derive(Clone, Debug)]
+pub struct Site {
+    pub kind: SiteKind,
+    pub parent: Option<SiteId>,
+}
+
+impl Site {
+    /// The site's value at a rational point.
+    pub fn value(&self, p: &QPoint) -> SqrtSum {
+        match &self.kind {
+            SiteKind::Point { c, g, .. } => {
+                let d2 = dist2(p, c);
+                // d2 >= 0, so the root exists; `sqrt` of a square folds to a rational.
+                SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()) + g
+            }
+            SiteKind::Line { n, k, inv_n2 } => {
+                let s = dot(n, p) - k;
+                SqrtSum::scaled_sqrt(s, inv_n2).unwrap_or_else(|_| SqrtSum::zero())
+            }
+        }
+    }
+}
+
+/// A boundary ray: `origin + t·dir`, t >= 0.
+#[derive(Clone, Debug)]
+pub struct Ray {
+    pub origin: QPoint,
+    pub dir: QPoint,
+    /// The side of a point on the ray's line *behind* the origin. The ray leaves the site
+    /// created at its origin away from that site's parent, so the segment back to the parent
+    /// (and beyond) is seen from the parent: those points take the parent's side. Without
+    /// this, a diagonal lying on the line of a ray (a vertex seen exactly along a diagonal)
+    /// sends its endpoint to the wrong site.
+    pub behind: Sign,
+}
+
+impl Ray {
+    /// Negative when p is on the right of the ray (the v side of a funnel), Positive on the
+    /// left (u's side), Zero on the ray itself.
+    fn side(&self, p: &QPoint) -> Sign {
+        let tip = [&self.origin[0] + &self.dir[0], &self.origin[1] + &self.dir[1]];
+        match orient2d_rational(&self.origin, &tip, p) {
+            Sign::Zero if dot(&sub(p, &self.origin), &self.dir) < Rational::from_integer(0.into()) => {
+                self.behind
+            }
+            s => s,
+        }
+    }
+}
+
+/// Sites from u's side to v's side, and the rays between them.
+#[derive(Clone, Debug)]
+pub struct Funnel {
+    pub sites: Vec<SiteId>,
+    pub rays: Vec<Ray>,
+}
+
+impl Funnel {
+    /// The position of the site whose region holds p (p beyond the funnel's diagonal). On a
+    /// ray, either neighbour is right (their values agree there); the u-side one is chosen.
+    pub fn locate(&self, p: &QPoint) -> usize {
+        // Rays do not cross beyond the diagonal (they bound the regions of a shortest path
+        // map), so "p is strictly on the v side of ray k" holds for a prefix of the rays.
+        self.rays.partition_point(|r| r.side(p) == Sign::Negative)
+    }
+}
+
+pub(crate) fn dot(a: &QPoint, b: &QPoint) -> Rational {
+    &a[0] * &b[0] + &a[1] * &b[1]
+}
+
+pub(crate) fn sub(a: &QPoint, b: &QPoint) -> QPoint {
+    [&a[0] - &b[0], &a[1] - &b[1]]
+}
+
+pub(crate) fn dist2(a: &QPoint, b: &QPoint) -> Rational {
+    let d = sub(a, b);
+    dot(&d, &d)
+}
+
+/// The initial funnel of the segment source e = (u, v) (the triangle beyond on the left of
+/// u → v): `[u (g = 0), LINE(e), v (g = 0)]` with the perpendiculars at u and v. The three new
+/// sites are pushed on `arena`.
+pub fn initial(arena: &mut Vec<Site>, ui: usize, u: &QPoint, vi: usize, v: &QPoint) -> Funnel {
+    let d = sub(v, u);
+    // Left normal of u → v: into the triangle beyond e.
+    let n = [-d[1].clone(), d[0].clone()];
+    let n2 = dot(&n, &n);
+    let k = dot(&n, u);
+    let base = arena.len() as SiteId;
+    arena.push(Site {
+        kind: SiteKind::Point {
+            vertex: ui,
+            c: u.clone(),
+            g: SqrtSum::zero(),
+        },
+        parent: None,
+    });
+    arena.push(Site {
+        kind: SiteKind::Line {
+            n: n.clone(),
+            k,
+            // e has positive length (an edge of a triangulation), so |n|² > 0.
+            inv_n2: if n2 == Rational::from_integer(0.into()) {
+                n2
+            } else {
+                n2.recip()
+            },
+        },
+        parent: None,
+    });
+    arena.push(Site {
+        kind: SiteKind::Point {
+            vertex: vi,
+            c: v.clone(),
+            g: SqrtSum::zero(),
+        },
+        parent: None,
+    });
+    Funnel {
+        sites: vec![base, base + 1, base + 2],
+        rays: vec![
+            // Behind these origins is the source side, never queried.
+            Ray {
+                origin: u.clone(),
+                dir: n.clone(),
+                behind: Sign::Zero,
+            },
+            Ray {
+                origin: v.clone(),
+                dir: n,
+                behind: Sign::Zero,
+            },
+        ],
+    }
+}
+
+/// Split the funnel on (u, v) at the third vertex x of the triangle beyond: the new point
+/// site X = (x, f_σ(x)) with σ the site whose region holds x, and the funnels on (u, x) and
+/// (x, v). The sites beyond σ on the far side fall off (they are not visible from the child
+/// diagonal).
+pub fn split(arena: &mut Vec<Site>, f: &Funnel, xi: usize, x: &QPoint) -> (Funnel, Funnel) {
+    let i = f.locate(x);
+    let parent = f.sites[i];
+    let gx = arena[parent as usize].value(x);
+    // The ray between σ_i and X leaves x away from σ_i (perpendicular to e for the line).
+    let dir = match &arena[parent as usize].kind {
+        SiteKind::Point { c, .. } => sub(x, c),
+        SiteKind::Line { n, .. } => n.clone(),
+    };
+    let xs = arena.len() as SiteId;
+    arena.push(Site {
+        kind: SiteKind::Point {
+            vertex: xi,
+            c: x.clone(),
+            g: gx,
+        },
+        parent: Some(parent),
+    });
+    // On (u, x), X is last and its parent σ_i is on u's side (Positive); on (x, v), X is first
+    // and σ_i on v's side (Negative).
+    let mut ux_sites = f.sites[..=i].to_vec();
+    ux_sites.push(xs);
+    let mut ux_rays = f.rays[..i].to_vec();
+    ux_rays.push(Ray {
+        origin: x.clone(),
+        dir: dir.clone(),
+        behind: Sign::Positive,
+    });
+    let mut xv_sites = vec![xs];
+    xv_sites.extend_from_slice(&f.sites[i..]);
+    let mut xv_rays = vec![Ray {
+        origin: x.clone(),
+        dir,
+        behind: Sign::Negative,
+    }];
+    xv_rays.extend_from_slice(&f.rays[i..]);
+    (
+        Funnel {
+            sites: ux_sites,
+            rays: ux_rays,
+        },
+        Funnel {
+            sites: xv_sites,
+            rays: xv_rays,
+        },
+    )
+}

@@ -1,0 +1,329 @@
+//! Distance fields `δ(p) = dist(p, D)` from a closed source set D made of triangles of the
+//! triangulation (the P_R pieces of SPEC §5, or whole triangles under `--type2 triangle`), in
+//! the geodesic metric (shortest paths inside P, the default) or the Euclidean one.
+//!
+//! Geodesic: by the cut lemma (`verdict-design.md` L1), a point outside D first meets D on a
+//! diagonal of D's boundary, so `δ = min over those diagonals e of dist(p, e)` taken inside the
+//! component beyond e. Each such segment source is propagated through the dual tree by funnels
+//! ([`funnel`]); a triangle's entry funnel locates a rational point by rational orientation
+//! tests and evaluates δ there as a `SqrtSum`, exactly. The chain of parent sites is the
+//! shortest path, with rational bends at reflex vertices and a rational foot on e.
+//!
+//! Euclidean: the minimum over D's boundary segments of the point-segment distance (one square
+//! root of a rational).
+
+pub mod funnel;
+
+use crate::exact::predicates::orient2d_rational;
+use crate::exact::{Rational, Sign, SqrtSum};
+use crate::geom::curve::QPoint;
+use crate::geom::triangulation::NONE;
+use crate::geom::{Polygon, Triangulation};
+use funnel::{dist2, dot, sub, Funnel, Site, SiteKind};
+
+/// Which distance the law measures (SPEC §6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Metric {
+    /// Shortest paths inside P.
+    #[default]
+    Geodesic,
+    /// Straight-line distance, walls ignored.
+    Euclidean,
+}
+
+/// Why a field could not be built.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FieldError {
+    #[error("source triangle {0} does not exist (the triangulation has {1} triangles)")]
+    NoSuchTriangle(usize, usize),
+}
+
+/// The field of one segment source: e = (u, v) with the component beyond it on the left of
+/// u → v, and every reached triangle's entry funnel.
+#[derive(Clone, Debug)]
+struct SegmentField {
+    edge: [usize; 2],
+    arena: Vec<Site>,
+    entry: Vec<Option<Funnel>>,
+}
+
+/// `δ(p) = dist(p, D)` for D a union of closed triangles.
+#[derive(Clone, Debug)]
+pub struct DistanceField {
+    metric: Metric,
+    points: Vec<QPoint>,
+    triangles: Vec<[u32; 3]>,
+    in_source: Vec<bool>,
+    /// Geodesic: one per boundary diagonal of D.
+    segments: Vec<SegmentField>,
+    /// Euclidean: D's boundary segments (vertex pairs).
+    boundary: Vec<[usize; 2]>,
+}
+
+/// Where δ was found: inside D, through a site of a segment source, or unreachable.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Distance {
+    /// p lies in D.
+    Inside,
+    /// δ(p) > 0, exactly.
+    Outside(SqrtSum),
+    /// D is empty (or, geodesically, p's component does not meet D): δ = ∞.
+    Unreachable,
+}
+
+impl Distance {
+    /// δ as a number (0 inside), `None` when unreachable.
+    pub fn value(&self) -> Option<SqrtSum> {
+        match self {
+            Distance::Inside => Some(SqrtSum::zero()),
+            Distance::Outside(d) => Some(d.clone()),
+            Distance::Unreachable => None,
+        }
+    }
+}
+
+impl DistanceField {
+    /// The field of the union of the given triangles (positions in `tri.triangles()`).
+    pub fn new(
+        poly: &Polygon,
+        tri: &Triangulation,
+        source: &[usize],
+        metric: Metric,
+    ) -> Result<DistanceField, FieldError> {
+        let nt = tri.triangles().len();
+        let mut in_source = vec![false; nt];
+        for &t in source {
+            *in_source
+                .get_mut(t)
+                .ok_or(FieldError::NoSuchTriangle(t, nt))? = true;
+        }
+        let points: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let mut field = DistanceField {
+            metric,
+            points,
+            triangles: tri.triangles().to_vec(),
+            in_source,
+            segments: Vec::new(),
+            boundary: Vec::new(),
+        };
+        for t in 0..nt {
+            if !field.in_source[t] {
+                continue;
+            }
+            let tv = field.triangles[t];
+            let nb = tri.neighbors(t);
+            for k in 0..3 {
+                let (a, b) = (tv[k] as usize, tv[(k + 1) % 3] as usize);
+                let beyond = nb[k];
+                let outside = beyond == NONE || !field.in_source[beyond as usize];
+                if !outside {
+                    continue;
+                }
+                field.boundary.push([a, b]);
+                if beyond != NONE && metric == Metric::Geodesic {
+                    // t is on the left of a → b, so the triangle beyond is on the left of b → a.
+                    let seg = field.propagate(tri, b, a, beyond as usize);
+                    field.segments.push(seg);
+                }
+            }
+        }
+        Ok(field)
+    }
+
+    pub fn metric(&self) -> Metric {
+        self.metric
+    }
+
+    /// Propagate the segment source (u, v) into the component beyond it, starting at `first`.
+    fn propagate(&self, tri: &Triangulation, u: usize, v: usize, first: usize) -> SegmentField {
+        let nt = self.triangles.len();
+        let mut arena = Vec::new();
+        let mut entry: Vec<Option<Funnel>> = vec![None; nt];
+        let f0 = funnel::initial(&mut arena, u, &self.points[u], v, &self.points[v]);
+        // Depth-first over the dual tree; each triangle is entered once (it is a tree).
+        let mut stack = vec![(first, u, v, f0)];
+        while let Some((t, u, v, f)) = stack.pop() {
+            let tv = self.triangles[t];
+            let Some(k) = (0..3).find(|&k| tv[k] as usize == u && tv[(k + 1) % 3] as usize == v)
+            else {
+                continue; // not reachable for a valid triangulation: (u, v) is an edge of t
+            };
+            let x = tv[(k + 2) % 3] as usize;
+            let (f_ux, f_xv) = funnel::split(&mut arena, &f, x, &self.points[x]);
+            entry[t] = Some(f);
+            let nb = tri.neighbors(t);
+            for (child, a, b, cf) in [(nb[(k + 1) % 3], x, v, f_xv), (nb[(k + 2) % 3], u, x, f_ux)]
+            {
+                if child != NONE && !self.in_source[child as usize] {
+                    stack.push((child as usize, a, b, cf));
+                }
+            }
+        }
+        SegmentField {
+            edge: [u, v],
+            arena,
+            entry,
+        }
+    }
+
+    /// A closed triangle holding p (the first in canonical order), or `None` outside P.
+    pub fn locate(&self, p: &QPoint) -> Option<usize> {
+        self.triangles.iter().position(|t| {
+            let [a, b, c] = t.map(|v| &self.points[v as usize]);
+            orient2d_rational(a, b, p) != Sign::Negative
+                && orient2d_rational(b, c, p) != Sign::Negative
+                && orient2d_rational(c, a, p) != Sign::Negative
+        })
+    }
+
+    /// Is p in D (closed)?
+    fn in_d(&self, p: &QPoint) -> bool {
+        self.triangles.iter().enumerate().any(|(t, tv)| {
+            self.in_source[t] && {
+                let [a, b, c] = tv.map(|v| &self.points[v as usize]);
+                orient2d_rational(a, b, p) != Sign::Negative
+                    && orient2d_rational(b, c, p) != Sign::Negative
+                    && orient2d_rational(c, a, p) != Sign::Negative
+            }
+        })
+    }
+
+    /// δ(p) exactly, for a rational point p of P (`None` when p is outside P).
+    pub fn distance(&self, p: &QPoint) -> Option<Distance> {
+        let t = self.locate(p)?;
+        if self.in_d(p) {
+            return Some(Distance::Inside);
+        }
+        Some(match self.metric {
+            Metric::Geodesic => self.best_site(t, p).map_or(Distance::Unreachable, |b| {
+                Distance::Outside(b.0)
+            }),
+            Metric::Euclidean => self
+                .boundary
+                .iter()
+                .map(|&[a, b]| point_segment_dist2(p, &self.points[a], &self.points[b]))
+                .min()
+                .map_or(Distance::Unreachable, |d2| {
+                    Distance::Outside(SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
+                }),
+        })
+    }
+
+    /// The smallest site value at p over the segment sources reaching triangle t:
+    /// (value, source index, site).
+    fn best_site(&self, t: usize, p: &QPoint) -> Option<(SqrtSum, usize, funnel::SiteId)> {
+        let mut best: Option<(SqrtSum, usize, funnel::SiteId)> = None;
+        for (s, seg) in self.segments.iter().enumerate() {
+            let Some(f) = &seg.entry[t] else { continue };
+            let site = f.sites[f.locate(p)];
+            let v = seg.arena[site as usize].value(p);
+            if best.as_ref().is_none_or(|b| v < b.0) {
+                best = Some((v, s, site));
+            }
+        }
+        best
+    }
+
+    /// A shortest path from p to D: p, the bends (vertices of P), and the point where it
+    /// meets D. `None` outside P or when D is unreachable; `[p]` when p is in D.
+    pub fn shortest_path(&self, p: &QPoint) -> Option<Vec<QPoint>> {
+        let t = self.locate(p)?;
+        if self.in_d(p) {
+            return Some(vec![p.clone()]);
+        }
+        match self.metric {
+            Metric::Euclidean => {
+                let [a, b] = *self.boundary.iter().min_by(|x, y| {
+                    let dx = point_segment_dist2(p, &self.points[x[0]], &self.points[x[1]]);
+                    let dy = point_segment_dist2(p, &self.points[y[0]], &self.points[y[1]]);
+                    dx.cmp(&dy)
+                })?;
+                let foot = closest_on_segment(p, &self.points[a], &self.points[b]);
+                Some(vec![p.clone(), foot])
+            }
+            Metric::Geodesic => {
+                let (_, s, mut site) = self.best_site(t, p)?;
+                let seg = &self.segments[s];
+                let mut path = vec![p.clone()];
+                loop {
+                    let here = &seg.arena[site as usize];
+                    match &here.kind {
+                        SiteKind::Point { c, .. } => {
+                            if path.last() != Some(c) {
+                                path.push(c.clone());
+                            }
+                        }
+                        SiteKind::Line { .. } => {
+                            let [u, v] = seg.edge;
+                            let last = path.last().cloned().unwrap_or_else(|| p.clone());
+                            let foot = closest_on_segment(&last, &self.points[u], &self.points[v]);
+                            if path.last() != Some(&foot) {
+                                path.push(foot);
+                            }
+                        }
+                    }
+                    match here.parent {
+                        Some(up) => site = up,
+                        None => break,
+                    }
+                }
+                Some(path)
+            }
+        }
+    }
+
+    #[doc(hidden)]
+    pub fn debug_dump(&self) -> String {
+        let mut out = String::new();
+        for seg in &self.segments {
+            out += &format!("segment {:?}\n", seg.edge);
+            for (i, s) in seg.arena.iter().enumerate() {
+                let what = match &s.kind {
+                    SiteKind::Point { vertex, g, .. } => format!("P{vertex} g={g}"),
+                    SiteKind::Line { .. } => "LINE".to_string(),
+                };
+                out += &format!("  site {i}: {what} parent {:?}\n", s.parent);
+            }
+            for (t, f) in seg.entry.iter().enumerate() {
+                if let Some(f) = f {
+                    let rays: Vec<String> = f
+                        .rays
+                        .iter()
+                        .map(|r| format!("({},{})+({},{})", r.origin[0], r.origin[1], r.dir[0], r.dir[1]))
+                        .collect();
+                    out += &format!("  tri {t} {:?}: sites {:?} rays {:?}\n", self.triangles[t], f.sites, rays);
+                }
+            }
+        }
+        out
+    }
+
+    /// How many sites the geodesic propagation created (for benchmarks).
+    pub fn site_count(&self) -> usize {
+        self.segments.iter().map(|s| s.arena.len()).sum()
+    }
+}
+
+/// Squared distance from p to the closed segment [a, b].
+pub fn point_segment_dist2(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
+    dist2(p, &closest_on_segment(p, a, b))
+}
+
+/// The point of [a, b] nearest to p (rational).
+pub fn closest_on_segment(p: &QPoint, a: &QPoint, b: &QPoint) -> QPoint {
+    let d = sub(b, a);
+    let l2 = dot(&d, &d);
+    let zero = Rational::from_integer(0.into());
+    if l2 == zero {
+        return a.clone();
+    }
+    let t = dot(&sub(p, a), &d) / &l2;
+    if t <= zero {
+        a.clone()
+    } else if t >= Rational::from_integer(1.into()) {
+        b.clone()
+    } else {
+        [&a[0] + &t * &d[0], &a[1] + &t * &d[1]]
+    }
+}

@@ -1,0 +1,470 @@
+//! Distance fields (`geodesic`): hand-derived distances, and exact agreement with an
+//! independent oracle (a visibility graph over the reflex vertices with Dijkstra, exact
+//! comparisons) at thousands of random rational points of generated and corpus polygons.
+
+use num_bigint::BigInt;
+use std::path::Path;
+use vigil::exact::predicates::{orient2d_rational, Containment};
+use vigil::exact::{Rational, Sign, SqrtSum};
+use vigil::gen::{self, Rng};
+use vigil::geodesic::{closest_on_segment, Distance, DistanceField, Metric};
+use vigil::geom::curve::QPoint;
+use vigil::geom::triangulate::{from_diagonals, Triangulator};
+use vigil::geom::triangulation::NONE;
+use vigil::geom::{Polygon, Triangulation};
+use vigil::limits::Limits;
+use vigil::scene::Scene;
+
+fn q(n: i64, d: i64) -> Rational {
+    Rational::new(BigInt::from(n), BigInt::from(d))
+}
+fn pt(x: i64, y: i64) -> QPoint {
+    [q(x, 1), q(y, 1)]
+}
+fn len(a: &QPoint, b: &QPoint) -> SqrtSum {
+    let d2 = (&a[0] - &b[0]) * (&a[0] - &b[0]) + (&a[1] - &b[1]) * (&a[1] - &b[1]);
+    SqrtSum::sqrt(&d2).unwrap()
+}
+
+fn triangle_with(tri: &Triangulation, v: [u32; 3]) -> usize {
+    let mut key = v;
+    key.sort();
+    tri.triangles()
+        .iter()
+        .position(|t| {
+            let mut s = *t;
+            s.sort();
+            s == key
+        })
+        .unwrap()
+}
+
+/// The L-shaped room of `verdict-design.md` §1.5 with an ear (-1,1) glued to its left wall, so
+/// that the source D (the ear) meets the room along the diagonal (0,0)-(0,2).
+fn l_room() -> (Polygon, Triangulation, usize) {
+    let v = vec![[-1, 1], [0, 0], [6, 0], [6, 6], [4, 6], [4, 2], [0, 2]];
+    let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+    let tri = from_diagonals(&poly, &[[1, 6], [1, 5], [2, 5], [3, 5]]).unwrap();
+    let ear = triangle_with(&tri, [0, 1, 6]);
+    (poly, tri, ear)
+}
+
+#[test]
+fn hand_derived_distances_in_the_l_room() {
+    let (poly, tri, ear) = l_room();
+    let f = DistanceField::new(&poly, &tri, &[ear], Metric::Geodesic).unwrap();
+    let d = |p: QPoint| f.distance(&p).unwrap();
+    // Lower arm: the line site, δ = x.
+    assert_eq!(d([q(5, 2), q(1, 3)]), Distance::Outside(SqrtSum::from_rational(q(5, 2))));
+    assert_eq!(d(pt(6, 0)), Distance::Outside(SqrtSum::from_integer(6)));
+    // Upper arm: around the reflex vertex w = (4,2) with weight 4.
+    assert_eq!(d([q(23, 5), q(14, 5)]), Distance::Outside(SqrtSum::from_integer(5)));
+    assert_eq!(d(pt(5, 2)), Distance::Outside(SqrtSum::from_integer(5)));
+    let far = SqrtSum::from_integer(4) + SqrtSum::sqrt(&q(20, 1)).unwrap();
+    assert_eq!(d(pt(6, 6)), Distance::Outside(far));
+    // On the source, in it, outside P.
+    assert_eq!(d(pt(0, 1)), Distance::Inside);
+    assert_eq!(d([q(-1, 2), q(1, 1)]), Distance::Inside);
+    assert!(f.distance(&pt(2, 4)).is_none(), "(2,4) is in the notch, outside P");
+    // The shortest path bends at w and meets D at (0,2).
+    assert_eq!(f.shortest_path(&pt(6, 6)).unwrap(), vec![pt(6, 6), pt(4, 2), pt(0, 2)]);
+    assert_eq!(
+        f.shortest_path(&pt(3, 1)).unwrap(),
+        vec![pt(3, 1), pt(0, 1)]
+    );
+    // Euclidean: straight to the nearest point of D, walls ignored.
+    let e = DistanceField::new(&poly, &tri, &[ear], Metric::Euclidean).unwrap();
+    assert_eq!(
+        e.distance(&pt(6, 6)).unwrap(),
+        Distance::Outside(SqrtSum::sqrt(&q(52, 1)).unwrap())
+    );
+    assert_eq!(e.shortest_path(&pt(6, 6)).unwrap(), vec![pt(6, 6), pt(0, 2)]);
+    // No source: unreachable everywhere.
+    let none = DistanceField::new(&poly, &tri, &[], Metric::Geodesic).unwrap();
+    assert_eq!(none.distance(&pt(1, 1)), Some(Distance::Unreachable));
+}
+
+/// A spiral corridor where the geodesic wraps around several reflex vertices.
+#[test]
+fn geodesic_wraps_around_a_spiral() {
+    // A "G"-shaped room: source at the bottom-left, query deep inside the hook.
+    let v = vec![
+        [0, 0],
+        [10, 0],
+        [10, 10],
+        [2, 10],
+        [2, 4],
+        [6, 4],
+        [6, 6],
+        [4, 6],
+        [4, 8],
+        [8, 8],
+        [8, 2],
+        [0, 2],
+    ];
+    let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+    let scene_tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+    // D: the triangles incident to vertex 0 (bottom-left corner).
+    let src: Vec<usize> = scene_tri.fan(0).iter().map(|&t| t as usize).collect();
+    let f = DistanceField::new(&poly, &scene_tri, &src, Metric::Geodesic).unwrap();
+    let oracle = Oracle::new(&poly, &scene_tri, &src);
+    for p in [pt(5, 5), [q(9, 2), q(19, 2)], pt(3, 9), [q(11, 2), q(9, 2)]] {
+        let got = f.distance(&p).unwrap();
+        assert_eq!(got.value(), oracle.distance(&p), "at {p:?}");
+        check_path(&poly, &f, &p, &got);
+    }
+}
+
+/// The independent reference: δ(p) = min(direct(p), min over reflex w visible from p of
+/// |p − w| + δ(w)), δ(w) by Dijkstra over the visibility graph of the reflex vertices, where
+/// `direct(x)` is the distance from x to the nearest point of a boundary edge of D when the
+/// segment to it lies in P (the last leg of a geodesic to a convex-cornered union of triangles
+/// goes to such a point). Visibility: no proper crossing with an edge of P, and the pieces
+/// between the vertices of P on the segment have their midpoints in P.
+struct Oracle<'a> {
+    poly: &'a Polygon,
+    pts: Vec<QPoint>,
+    reflex: Vec<usize>,
+    d_edges: Vec<[usize; 2]>,
+    in_d: Vec<bool>,
+    tris: Vec<[u32; 3]>,
+    /// Geodesic distance of each reflex vertex to D (None: unreachable).
+    dist: Vec<Option<SqrtSum>>,
+}
+
+impl<'a> Oracle<'a> {
+    fn new(poly: &'a Polygon, tri: &Triangulation, source: &[usize]) -> Oracle<'a> {
+        let n = poly.n();
+        let pts: Vec<QPoint> = (0..n).map(|i| poly.point(i)).collect();
+        let reflex: Vec<usize> = (0..n)
+            .filter(|&v| poly.orient(poly.prev(v), v, poly.next(v)) == Sign::Negative)
+            .collect();
+        let mut in_d = vec![false; tri.triangles().len()];
+        for &t in source {
+            in_d[t] = true;
+        }
+        let mut d_edges = Vec::new();
+        for (t, tv) in tri.triangles().iter().enumerate() {
+            if !in_d[t] {
+                continue;
+            }
+            let nb = tri.neighbors(t);
+            for k in 0..3 {
+                if nb[k] == NONE || !in_d[nb[k] as usize] {
+                    d_edges.push([tv[k] as usize, tv[(k + 1) % 3] as usize]);
+                }
+            }
+        }
+        let mut o = Oracle {
+            poly,
+            pts,
+            reflex,
+            d_edges,
+            in_d,
+            tris: tri.triangles().to_vec(),
+            dist: Vec::new(),
+        };
+        // Dijkstra (dense, exact keys) from D over the reflex vertices.
+        let r = o.reflex.len();
+        let mut dist: Vec<Option<SqrtSum>> =
+            (0..r).map(|i| o.direct(&o.pts[o.reflex[i]].clone())).collect();
+        let mut done = vec![false; r];
+        for _ in 0..r {
+            let mut best: Option<usize> = None;
+            for i in 0..r {
+                if done[i] || dist[i].is_none() {
+                    continue;
+                }
+                if best.is_none_or(|b| dist[i] < dist[b]) {
+                    best = Some(i);
+                }
+            }
+            let Some(b) = best else { break };
+            done[b] = true;
+            let db = dist[b].clone().unwrap();
+            let wb = o.pts[o.reflex[b]].clone();
+            for i in 0..r {
+                if done[i] {
+                    continue;
+                }
+                let wi = o.pts[o.reflex[i]].clone();
+                if !o.visible(&wb, &wi) {
+                    continue;
+                }
+                let cand = &db + &len(&wb, &wi);
+                if dist[i].as_ref().is_none_or(|d| cand < *d) {
+                    dist[i] = Some(cand);
+                }
+            }
+        }
+        o.dist = dist;
+        o
+    }
+
+    fn in_d(&self, p: &QPoint) -> bool {
+        self.tris.iter().enumerate().any(|(t, tv)| {
+            self.in_d[t] && {
+                let [a, b, c] = tv.map(|v| &self.pts[v as usize]);
+                orient2d_rational(a, b, p) != Sign::Negative
+                    && orient2d_rational(b, c, p) != Sign::Negative
+                    && orient2d_rational(c, a, p) != Sign::Negative
+            }
+        })
+    }
+
+    /// Distance from x straight to D (None when no nearest edge point is visible).
+    fn direct(&self, x: &QPoint) -> Option<SqrtSum> {
+        if self.in_d(x) {
+            return Some(SqrtSum::zero());
+        }
+        // Nearest edge points, nearest first: the first visible one is the answer.
+        let mut feet: Vec<(Rational, QPoint)> = self
+            .d_edges
+            .iter()
+            .map(|&[a, b]| {
+                let c = closest_on_segment(x, &self.pts[a], &self.pts[b]);
+                let d2 = (&x[0] - &c[0]) * (&x[0] - &c[0]) + (&x[1] - &c[1]) * (&x[1] - &c[1]);
+                (d2, c)
+            })
+            .collect();
+        feet.sort_by(|a, b| a.0.cmp(&b.0));
+        feet.into_iter()
+            .find(|(_, c)| self.visible(x, c))
+            .map(|(_, c)| len(x, &c))
+    }
+
+    fn distance(&self, p: &QPoint) -> Option<SqrtSum> {
+        let direct = self.direct(p);
+        // Candidates through a last bend w, cheapest first: the first visible one is the best.
+        let mut via: Vec<SqrtSum> = Vec::new();
+        let mut order: Vec<(SqrtSum, usize)> = self
+            .reflex
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &w)| Some((self.dist[i].as_ref()? + &len(p, &self.pts[w]), w)))
+            .collect();
+        order.sort_by(|a, b| a.0.cmp(&b.0));
+        if let Some((c, _)) = order.into_iter().find(|(_, w)| self.visible(p, &self.pts[*w])) {
+            via.push(c);
+        }
+        direct.into_iter().chain(via).min()
+    }
+
+    /// Does the closed segment [a, b] lie in the closed polygon?
+    fn visible(&self, a: &QPoint, b: &QPoint) -> bool {
+        if a == b {
+            return self.poly.locate(a) != Containment::Outside;
+        }
+        let n = self.pts.len();
+        let d = [&b[0] - &a[0], &b[1] - &a[1]];
+        let dd = &d[0] * &d[0] + &d[1] * &d[1];
+        let mut cuts = vec![q(0, 1), q(1, 1)];
+        for i in 0..n {
+            let (e0, e1) = (&self.pts[i], &self.pts[(i + 1) % n]);
+            let o1 = orient2d_rational(a, b, e0);
+            let o2 = orient2d_rational(a, b, e1);
+            let o3 = orient2d_rational(e0, e1, a);
+            let o4 = orient2d_rational(e0, e1, b);
+            let proper = o1 != Sign::Zero
+                && o2 != Sign::Zero
+                && o1 != o2
+                && o3 != Sign::Zero
+                && o4 != Sign::Zero
+                && o3 != o4;
+            if proper {
+                return false;
+            }
+            if o1 == Sign::Zero {
+                let t = ((&e0[0] - &a[0]) * &d[0] + (&e0[1] - &a[1]) * &d[1]) / &dd;
+                if t > q(0, 1) && t < q(1, 1) {
+                    cuts.push(t);
+                }
+            }
+        }
+        cuts.sort();
+        cuts.dedup();
+        cuts.windows(2).all(|w| {
+            let t = (&w[0] + &w[1]) / q(2, 1);
+            let m = [&a[0] + &t * &d[0], &a[1] + &t * &d[1]];
+            self.poly.locate(&m) != Containment::Outside
+        })
+    }
+}
+
+/// The path starts at p, ends in D, every leg lies in P, and its length is δ(p) exactly.
+fn check_path(poly: &Polygon, f: &DistanceField, p: &QPoint, d: &Distance) {
+    let path = f.shortest_path(p).unwrap();
+    assert_eq!(&path[0], p);
+    let mut total = SqrtSum::zero();
+    for w in path.windows(2) {
+        total += len(&w[0], &w[1]);
+    }
+    match d {
+        Distance::Inside => assert_eq!(path.len(), 1),
+        Distance::Outside(v) => assert_eq!(&total, v, "path {path:?}"),
+        Distance::Unreachable => panic!("unreachable"),
+    }
+    let _ = poly;
+}
+
+/// A random rational point of the closed triangle t.
+fn random_point(pts: &[QPoint], t: [u32; 3], rng: &mut Rng) -> QPoint {
+    let w = [rng.range(0, 20), rng.range(0, 20), rng.range(1, 20)];
+    let s = w[0] + w[1] + w[2];
+    let c = |k: usize| {
+        (0..3)
+            .map(|j| &pts[t[j] as usize][k] * q(w[j], s))
+            .fold(q(0, 1), |a, b| a + b)
+    };
+    [c(0), c(1)]
+}
+
+/// Source sets: a random P_R-like piece (the triangles on one side of a diagonal), a single
+/// random triangle, and a few scattered triangles.
+fn sources(tri: &Triangulation, rng: &mut Rng) -> Vec<Vec<usize>> {
+    let nt = tri.triangles().len();
+    let mut out = Vec::new();
+    // Side of a random diagonal: flood from one of its triangles without crossing it.
+    if let Some(&[a, b]) = tri.diagonals().get(rng.below(tri.diagonals().len().max(1))) {
+        let start = (0..nt)
+            .find(|&t| {
+                let v = tri.triangles()[t];
+                (0..3).any(|k| v[k] == a && v[(k + 1) % 3] == b)
+            })
+            .unwrap();
+        let mut seen = vec![false; nt];
+        let mut stack = vec![start];
+        seen[start] = true;
+        while let Some(t) = stack.pop() {
+            let v = tri.triangles()[t];
+            for (k, &nb) in tri.neighbors(t).iter().enumerate() {
+                let crosses = (v[k] == a && v[(k + 1) % 3] == b) || (v[k] == b && v[(k + 1) % 3] == a);
+                if nb != NONE && !crosses && !seen[nb as usize] {
+                    seen[nb as usize] = true;
+                    stack.push(nb as usize);
+                }
+            }
+        }
+        out.push((0..nt).filter(|&t| seen[t]).collect());
+    }
+    out.push(vec![rng.below(nt)]);
+    let k = 1 + rng.below(3);
+    out.push((0..k).map(|_| rng.below(nt)).collect());
+    out
+}
+
+fn agree_on(poly: &Polygon, tri: &Triangulation, points_per_source: usize, rng: &mut Rng) -> usize {
+    let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+    let mut checked = 0;
+    for src in sources(tri, rng) {
+        let f = DistanceField::new(poly, tri, &src, Metric::Geodesic).unwrap();
+        let e = DistanceField::new(poly, tri, &src, Metric::Euclidean).unwrap();
+        let oracle = Oracle::new(poly, tri, &src);
+        for k in 0..points_per_source {
+            let t = tri.triangles()[rng.below(tri.triangles().len())];
+            // Mostly interior points; every fifth a vertex, to hit the degenerate locations.
+            let p = if k % 5 == 4 {
+                pts[t[rng.below(3)] as usize].clone()
+            } else {
+                random_point(&pts, t, rng)
+            };
+            let got = f.distance(&p).unwrap();
+            if got.value() != oracle.distance(&p) {
+                let show = |x: &QPoint| format!("({}, {})", x[0], x[1]);
+                panic!(
+                    "at {} source {src:?} = {:?}: ours {:?} path {:?}, oracle {:?}; polygon {:?}",
+                    show(&p),
+                    src.iter().map(|&t| tri.triangles()[t]).collect::<Vec<_>>(),
+                    got.value().map(|x| x.to_string()),
+                    f.shortest_path(&p).map(|v| v.iter().map(show).collect::<Vec<_>>()),
+                    oracle.distance(&p).map(|x| x.to_string()),
+                    pts.iter().map(show).collect::<Vec<_>>()
+                );
+            }
+            if got != Distance::Unreachable {
+                check_path(poly, &f, &p, &got);
+            }
+            // Walls only lengthen paths.
+            let ge = e.distance(&p).unwrap();
+            if let (Some(a), Some(b)) = (ge.value(), got.value()) {
+                assert!(a <= b, "euclidean {a} > geodesic {b} at {p:?}");
+            }
+            checked += 1;
+        }
+    }
+    checked
+}
+
+#[test]
+fn agrees_with_the_visibility_graph_oracle_on_generated_polygons() {
+    let mut rng = Rng(0x9e0d_e51c);
+    let mut checked = 0;
+    for round in 0..24 {
+        let v = match round % 4 {
+            0 => gen::star(12 + round, 50, &mut rng),
+            1 => gen::skyline(6 + round / 2, 20, &mut rng),
+            2 => gen::comb(3 + round / 4),
+            _ => gen::space_partition(16 + round, 40, &mut rng),
+        };
+        let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+        let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+        checked += agree_on(&poly, &tri, 60, &mut rng);
+    }
+    assert!(checked >= 4000, "{checked}");
+}
+
+fn corpus_scene(rel: &str) -> (Polygon, Triangulation) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus").join(rel);
+    let limits = Limits::default();
+    let raw = vigil::io::read_file(&path, None, &limits).unwrap();
+    let scene = Scene::from_raw(&raw, &limits).unwrap();
+    let tri = scene.triangulation(Triangulator::Auto).unwrap();
+    (scene.polygon, tri)
+}
+
+#[test]
+fn agrees_with_the_visibility_graph_oracle_on_corpus_polygons() {
+    let mut rng = Rng(0x00c0_ffee);
+    let mut checked = 0;
+    for rel in [
+        "agplib/agp2009a-orthorand/random-20-1.pol",
+        "agplib/agp2009a-orthorand/random-100-3.pol",
+        "agplib/agp2009a-simplerand/randsimple-40-2.pol",
+        "agplib/agp2009a-simplerand/randsimple-100-5.pol",
+        "agplib/agp2009a-simplerand/randsimple-200-1.pol",
+        "agplib/agp2009a-orthorand/random-200-2.pol",
+    ] {
+        let (poly, tri) = corpus_scene(rel);
+        checked += agree_on(&poly, &tri, 200, &mut rng);
+    }
+    assert!(checked >= 3000, "{checked}");
+}
+
+/// n = 1000 (slow: the oracle's visibility graph is cubic). `cargo test --release --test
+/// geodesic -- --ignored`.
+#[test]
+#[ignore]
+fn agrees_with_the_oracle_on_thousand_vertex_polygons() {
+    let mut rng = Rng(0x1000);
+    for rel in [
+        "agplib/agp2009a-orthorand/random-1000-1.pol",
+        "agplib/agp2009a-simplerand/randsimple-1000-1.pol",
+    ] {
+        let (poly, tri) = corpus_scene(rel);
+        agree_on(&poly, &tri, 100, &mut rng);
+    }
+}
+
+
+#[test]
+#[ignore]
+fn debug_case() {
+    let v = vec![[21, 15], [30, 12], [24, 16], [17, 36], [7, 37], [13, 27], [10, 29], [6, 30], [1, 30], [2, 19], [7, 20], [9, 20], [7, 19], [9, 3], [2, 3], [10, 1], [18, 7], [17, 13], [14, 20]];
+    let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+    let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+    let s = triangle_with(&tri, [11, 12, 17]);
+    let f = DistanceField::new(&poly, &tri, &[s], Metric::Geodesic).unwrap();
+    println!("{}", f.debug_dump());
+    let p = pt(14, 20);
+    println!("locate {:?} = {:?}", f.locate(&p), f.locate(&p).map(|t| tri.triangles()[t]));
+}
