@@ -306,15 +306,23 @@ enum Op {
 #[derive(Clone, Debug)]
 struct Spec {
     leaves: Vec<(i64, i64)>,
+    /// A non-square whose root is always among the first nodes (random small leaves are
+    /// often squares, and their roots fold to rationals).
+    radicand: i64,
     steps: Vec<(u8, u16, u16)>,
 }
 
 fn spec(max_leaves: usize, max_steps: usize) -> impl Strategy<Value = Spec> {
     (
         prop::collection::vec((-9i64..=12, 1i64..=4), 1..=max_leaves),
+        prop::sample::select(vec![2i64, 3, 5, 6, 7, 10, 12]),
         prop::collection::vec((0u8..11, any::<u16>(), any::<u16>()), 1..=max_steps),
     )
-        .prop_map(|(leaves, steps)| Spec { leaves, steps })
+        .prop_map(|(leaves, radicand, steps)| Spec {
+            leaves,
+            radicand,
+            steps,
+        })
 }
 
 /// What a refused operation claimed about its operand (checked against the references).
@@ -355,12 +363,26 @@ impl Dag {
                 Some(Iv::rational(&r)),
             );
         }
-        let mut sqrts = 0;
+        let r = q(spec.radicand, 1);
+        d.push(
+            Op::Leaf(spec.radicand, 1),
+            Real::from_rational(r.clone()),
+            Some(Iv::rational(&r)),
+        );
+        let k = d.ops.len() - 1;
+        let iv = d.ivs[k].as_ref().and_then(Iv::sqrt);
+        d.push(Op::Sqrt(k), root(&d.reals[k]), iv);
+        let mut sqrts = 1;
         for &(kind, a, b) in &spec.steps {
             let eligible: Vec<usize> = (0..d.ops.len())
                 .filter(|&i| d.depth[i] < max_depth)
                 .collect();
-            let mut i = eligible[a as usize % eligible.len()];
+            // The first operand is usually one of the latest nodes, so that chains grow deep.
+            let mut i = if a % 4 == 0 {
+                eligible[a as usize % eligible.len()]
+            } else {
+                eligible[eligible.len() - 1 - (a as usize / 4) % eligible.len().min(3)]
+            };
             let j = eligible[b as usize % eligible.len()];
             let kind = if kind >= 6 && sqrts >= max_sqrts {
                 1
@@ -461,6 +483,16 @@ impl Dag {
                 }
             }
         }
+        // A rational root (all leaves, or roots of squares) tests little: add the latest node
+        // with a root, when there is one.
+        let last = d.ops.len() - 1;
+        if d.reals[last].as_rational().is_some() {
+            if let Some(k) = (0..last).rev().find(|&k| d.has_root[k]) {
+                let r = d.reals[last].add(&d.reals[k]);
+                let iv = both(d.ivs[last].clone(), d.ivs[k].clone()).map(|(a, b)| a.add(&b));
+                d.push(Op::Add(last, k), r, iv);
+            }
+        }
         d
     }
 
@@ -532,6 +564,10 @@ fn alg_sign(x: &Alg) -> Sign {
     Sign::from_ordering(x.cmp_with_zero())
 }
 
+/// Bits kept from the interval reference when narrowing (smaller ends keep `algebraics` fast;
+/// 600-bit ends made the test ten times slower).
+const TIGHT_BITS: usize = 128;
+
 /// Narrow the isolating interval of `x` to its intersection with the (independent, rigorous)
 /// interval reference.
 ///
@@ -539,8 +575,10 @@ fn alg_sign(x: &Alg) -> Sign {
 /// end of the current interval as soon as *any* factor of the resultant vanishes there. For
 /// `√(1/2) + √(1/2)` the operands' intervals are `[0, 3]`, the sum's is `[0, 6]`, and the
 /// resultant also has the root `√(1/2) − √(1/2) = 0`, so the crate answers `0`. Intervals
-/// with 600-bit ends are not hit by such small rational roots. The intersection contains the
-/// number (both intervals are sound) and no other root (the old interval isolated it).
+/// with 128-bit ends are not hit by such small rational roots (in practice; a spurious root
+/// exactly at such an end would show up as a disagreement, not pass silently). The
+/// intersection contains the number (both intervals are sound) and no other root (the old
+/// interval isolated it).
 fn tighten(x: Alg, iv: Option<&Iv>) -> Alg {
     let Some(iv) = iv else {
         return x;
@@ -548,10 +586,16 @@ fn tighten(x: Alg, iv: Option<&Iv>) -> Alg {
     if x.is_rational() {
         return x;
     }
+    // The reference rounded outwards to TIGHT_BITS: ends with small denominators make the
+    // crate's polynomial evaluations cheaper.
+    let (rlo, rhi) = (
+        &iv.lo >> (PREC - TIGHT_BITS),
+        ceil_shr(&iv.hi, PREC - TIGHT_BITS),
+    );
     let (lo, hi, d) = x.interval().clone().destructure();
-    let e = d.max(PREC);
+    let e = d.max(TIGHT_BITS);
     let (lo, hi) = (lo << (e - d), hi << (e - d));
-    let (rlo, rhi) = (&iv.lo << (e - PREC), &iv.hi << (e - PREC));
+    let (rlo, rhi) = (rlo << (e - TIGHT_BITS), rhi << (e - TIGHT_BITS));
     let (lo, hi) = (lo.max(rlo), hi.min(rhi));
     assert!(lo <= hi, "the references disagree: {x:?} vs {iv:?}");
     Alg::new_unchecked(
@@ -572,10 +616,35 @@ fn algebraics_workaround_is_needed_and_works() {
     assert_eq!(&h + &h, alg_rational(2, 1).checked_pow((1, 2)).unwrap());
 }
 
-/// Every node of the DAG as an exact real algebraic number.
-fn algebraic(d: &Dag) -> Vec<Alg> {
+/// The largest degree the `algebraics` reference is asked to reach: its cost (resultants,
+/// factoring) grows steeply with the degree.
+const MAX_DEGREE: usize = 8;
+
+/// A bound on the degree of `a ∘ b` for `∘` in `+ − × ÷`.
+fn degree_bound(a: &Alg, b: &Alg) -> usize {
+    if a.is_rational() || b.is_rational() {
+        a.degree().max(b.degree())
+    } else {
+        a.degree() * b.degree()
+    }
+}
+
+/// Every node of the DAG as an exact real algebraic number; `None` when some node could
+/// exceed [`MAX_DEGREE`].
+fn algebraic(d: &Dag) -> Option<Vec<Alg>> {
     let mut v: Vec<Alg> = Vec::with_capacity(d.ops.len());
     for (op, iv) in d.ops.iter().zip(&d.ivs) {
+        let bound = match *op {
+            Op::Leaf(..) => 1,
+            Op::Neg(a) => v[a].degree(),
+            Op::Sqrt(a) => 2 * v[a].degree(),
+            Op::Add(a, b) | Op::Sub(a, b) | Op::Mul(a, b) | Op::Div(a, b) => {
+                degree_bound(&v[a], &v[b])
+            }
+        };
+        if bound > MAX_DEGREE {
+            return None;
+        }
         let x = match *op {
             Op::Leaf(n, d) => alg_rational(n, d),
             Op::Neg(a) => -&v[a],
@@ -596,7 +665,7 @@ fn algebraic(d: &Dag) -> Vec<Alg> {
         };
         v.push(tighten(x, iv.as_ref()));
     }
-    v
+    Some(v)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -878,8 +947,11 @@ proptest! {
     fn random_dags_agree_with_algebraics(sx in spec(3, 5), sy in spec(3, 5)) {
         let x = Dag::build(&sx, 3, 3);
         let y = Dag::build(&sy, 3, 3);
-        let ax = algebraic(&x);
-        let ay = algebraic(&y);
+        let (ax, ay) = (algebraic(&x), algebraic(&y));
+        // Too expensive for the reference: proptest draws another case (and fails the test
+        // if it has to reject too many).
+        prop_assume!(ax.is_some() && ay.is_some());
+        let (ax, ay) = (ax.unwrap(), ay.unwrap());
         for (d, a) in [(&x, &ax), (&y, &ay)] {
             for (r, v) in d.reals.iter().zip(a) {
                 prop_assert_eq!(r.sign(), alg_sign(v), "{}", r);
@@ -895,13 +967,13 @@ proptest! {
         }
         let (a, b) = (x.root(), y.root());
         let (va, vb) = (ax.last().unwrap(), ay.last().unwrap());
-        let want = va.cmp(vb);
-        prop_assert_eq!(a.cmp(b), want, "{} vs {}", a, b);
-        prop_assert_eq!(b.cmp(a), want.reverse());
-        prop_assert_eq!(a == b, want == Ordering::Equal);
-        // A sum and a difference that algebraics evaluates exactly.
-        prop_assert_eq!((a + b).sign(), alg_sign(&(va + vb)));
-        prop_assert_eq!((a - b).sign(), alg_sign(&(va - vb)));
+        if degree_bound(va, vb) <= 2 * MAX_DEGREE {
+            let want = alg_sign(&(va - vb)).to_ordering();
+            prop_assert_eq!(a.cmp(b), want, "{} vs {}", a, b);
+            prop_assert_eq!(b.cmp(a), want.reverse());
+            prop_assert_eq!(a == b, want == Ordering::Equal);
+            prop_assert_eq!((a + b).sign(), alg_sign(&(va + vb)), "{} + {}", a, b);
+        }
     }
 }
 
