@@ -1389,3 +1389,45 @@ fn edge_values() {
     assert!(z.try_sign_within(0).is_err());
     assert_eq!(parse("0.000").to_string(), "0");
 }
+
+#[test]
+fn cost_guards_refuse_instead_of_guessing() {
+    // Sums of denesting zeros √(a + b + 2√(ab)) − √a − √b: every term brings new radicals, and
+    // the separation bound grows like 2^(number of radicals).
+    let zeros = |n: i64| -> String {
+        (1..=n)
+            .map(|i| {
+                let (a, b) = (i + 1, i + 20);
+                format!("(sqrt({a} + {b} + 2*sqrt({a}*{b})) - sqrt({a}) - sqrt({b}))")
+            })
+            .collect::<Vec<_>>()
+            .join(" + ")
+    };
+    // Two terms: eight radicals, decided exactly.
+    let two = zeros(2);
+    let r = evaluate(&two, 5).unwrap();
+    assert_eq!((r.sign, r.zero, r.decimal.as_str()), (0, true, "0.00000"));
+    assert!(parse(&two).is_zero());
+    // Eight terms: about thirty radicals; an exact zero is out of reach within a cap, and the
+    // answer is a typed refusal, not a guess.
+    let eight = zeros(8);
+    let x = parse(&eight);
+    let e = x.try_sign_within(1 << 12).unwrap_err();
+    assert_eq!(e.limit_bits, 1 << 12);
+    assert!(e.bound_bits > 1 << 18, "{e:?}");
+    // A non-zero value of the same shape is decided within the cap.
+    let y = parse(&format!("{eight} + 1/10^30").replace("10^30", &pow10(30).to_string()));
+    assert_eq!(y.try_sign_within(1 << 12), Ok(Sign::Positive));
+    assert_eq!(evaluate(&y.to_string(), 3).unwrap().sign, 1);
+    // `evaluate` refuses past its cap (2^18 bits): one denesting zero with 14000-digit
+    // integers has a bound beyond it (but refining to the cap takes a moment).
+    let a = pow10(14_000) + 1u32;
+    let b = pow10(14_000) * 3u32 + 7u32;
+    let big = format!("sqrt({a} + {b} + 2*sqrt({a}*{b})) - sqrt({a}) - sqrt({b})");
+    let e = parse(&big).try_sign_within(1 << 10).unwrap_err();
+    assert!(e.bound_bits > 1 << 18, "{e:?}");
+    assert_eq!(
+        evaluate(&big, 5).unwrap_err().kind,
+        SyntaxErrorKind::TooExpensive
+    );
+}
