@@ -1,6 +1,7 @@
 //! Geometry on exact coordinates: representations, the validated polygon, the simplicity
 //! sweep, and the triangulation with its dual tree and fans.
 
+pub mod arc;
 pub mod coords;
 pub mod curve;
 pub mod polygon;
