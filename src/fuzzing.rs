@@ -167,3 +167,164 @@ pub fn curves(data: &[u8]) {
     }
     let _ = vertical_crossings(&c1, &v(2));
 }
+
+/// Two random arcs (small rational centres, radii `a + √b`, endpoints in rational directions
+/// or on random lines, so with and without radicands of their own) and a segment through
+/// every arc primitive: intersection points lie exactly on both curves with the places
+/// reported, swapping the arcs gives the same points, extremes and crossings are consistent.
+pub fn arcs(data: &[u8]) {
+    use crate::exact::{Rational, Sign, SqrtSum};
+    use crate::geom::arc::{
+        arc_arc, cmp_along_arc, line_arc, segment_arc, vertical_crossings, x_extremes, Arc, ArcArc,
+        Hit, LineArc, Overlap, Place,
+    };
+    use crate::geom::curve::{line_circle, Circle, LineCircle, QPoint, RootPoint};
+    use crate::geom::Orientation;
+    use std::cmp::Ordering;
+
+    let byte = |i: usize| data.get(i).copied().unwrap_or(0);
+    let small = |i: usize| {
+        Rational::new(
+            (i64::from(byte(i) % 32) - 16).into(),
+            (1 + i64::from(byte(i + 1) % 4)).into(),
+        )
+    };
+    let radius = |i: usize| {
+        let a = SqrtSum::from_integer(i64::from(byte(i) % 8));
+        let b = SqrtSum::sqrt(&Rational::from_integer(
+            (i64::from(byte(i + 1)) % 24).into(),
+        ))
+        .unwrap_or_else(|_| SqrtSum::zero());
+        a + b
+    };
+    // A point of `c`: in the rational direction (n² − m², 2mn)/(n² + m²) turned by quarters,
+    // or the crossing of `c` with the line through its centre offset and a small point.
+    let endpoint = |c: &Circle, i: usize| -> RootPoint {
+        let (m, n) = (i64::from(byte(i) % 5), 1 + i64::from(byte(i + 1) % 5));
+        let quarter = byte(i + 2) % 4;
+        if byte(i + 3) % 3 == 0 {
+            let p: QPoint = [&c.center[0] + small(i + 4), &c.center[1] + small(i + 5)];
+            let q: QPoint = [small(i + 6), small(i + 7)];
+            if p != q {
+                if let LineCircle::TwoIntersects(a, b) = line_circle(&p, &q, c) {
+                    return if quarter % 2 == 0 { a } else { b };
+                }
+            }
+        }
+        let d = Rational::from_integer((n * n + m * m).into());
+        let (mut u, mut v) = (
+            Rational::from_integer((n * n - m * m).into()) / &d,
+            Rational::from_integer((2 * m * n).into()) / &d,
+        );
+        for _ in 0..quarter {
+            (u, v) = (-v, u);
+        }
+        RootPoint {
+            ax: SqrtSum::from_rational(c.center[0].clone()) + c.radius.mul_rational(&u),
+            ay: SqrtSum::from_rational(c.center[1].clone()) + c.radius.mul_rational(&v),
+            bx: SqrtSum::zero(),
+            by: SqrtSum::zero(),
+            gamma: SqrtSum::zero(),
+        }
+    };
+    let make = |i: usize, same_as: Option<&Circle>| -> Option<Arc> {
+        let c = match same_as {
+            Some(c) => c.clone(),
+            None => Circle::new([small(i), small(i + 2)], radius(i + 4))?,
+        };
+        let (s, e) = (endpoint(&c, i + 6), endpoint(&c, i + 14));
+        let o = if byte(i + 22) % 2 == 0 {
+            Orientation::Ccw
+        } else {
+            Orientation::Cw
+        };
+        let arc = Arc::new(c, s, e, o);
+        assert!(arc.is_ok(), "constructed endpoints are on the circle");
+        arc.ok()
+    };
+    let Some(a) = make(0, None) else {
+        return;
+    };
+    // Sometimes the second arc is on the same circle (the overlapping case).
+    let same = (byte(23) % 4 == 0).then(|| a.circle().clone());
+    let Some(b) = make(24, same.as_ref()) else {
+        return;
+    };
+
+    let check = |h: &Hit, first: Option<&Arc>, second: &Arc| {
+        assert_eq!(h.point.side_of_circle(second.circle()), Sign::Zero);
+        assert_eq!(second.place(&h.point), Some(h.on_second));
+        if let Some(f) = first {
+            assert_eq!(h.point.side_of_circle(f.circle()), Sign::Zero);
+            assert_eq!(f.place(&h.point), Some(h.on_first));
+        }
+    };
+    let hits = |r: &ArcArc| -> Vec<Hit> {
+        match r {
+            ArcArc::Tangent(h) | ArcArc::OneIntersect(h) => vec![h.clone()],
+            ArcArc::TwoIntersects(x, y) => vec![x.clone(), y.clone()],
+            ArcArc::NoIntersect | ArcArc::Overlapping(_) => Vec::new(),
+        }
+    };
+    let r = arc_arc(&a, &b);
+    let swapped = arc_arc(&b, &a);
+    let (hr, hs) = (hits(&r), hits(&swapped));
+    assert_eq!(hr.len(), hs.len());
+    for h in &hr {
+        check(h, Some(&a), &b);
+        assert!(hs.iter().any(|g| g.point.same_point(&h.point)
+            && (g.on_first, g.on_second) == (h.on_second, h.on_first)));
+    }
+    if let ArcArc::Overlapping(pieces) = &r {
+        assert!(!pieces.is_empty() && pieces.len() <= 2);
+        assert!(matches!(swapped, ArcArc::Overlapping(_)));
+        for p in pieces {
+            let ends = match p {
+                Overlap::Point(x) => vec![x.clone()],
+                Overlap::Arc(x) => vec![x.start().clone(), x.end().clone()],
+            };
+            for x in ends {
+                assert!(a.contains(&x) && b.contains(&x));
+            }
+        }
+    }
+
+    let (p, q) = ([small(48), small(50)], [small(52), small(54)]);
+    if p != q {
+        for (res, is_segment) in [
+            (segment_arc(&p, &q, &a), true),
+            (line_arc(&p, &q, &a), false),
+        ] {
+            let hs = match res {
+                LineArc::Tangent(h) | LineArc::OneIntersect(h) => vec![h],
+                LineArc::TwoIntersects(x, y) => vec![x, y],
+                LineArc::NoIntersect => Vec::new(),
+            };
+            for h in &hs {
+                check(h, None, &a);
+                assert_eq!(h.point.orient(&p, &q), Sign::Zero);
+                let at_p = h.point.same_point(&RootPoint::from_rational(&p));
+                assert_eq!(is_segment && at_p, h.on_first == Place::Start);
+            }
+        }
+    }
+
+    let (lo, hi) = x_extremes(&a);
+    assert!(lo <= hi);
+    for e in [a.start(), a.end()] {
+        assert!(lo <= e.x() && e.x() <= hi);
+    }
+    let c = small(56);
+    let ys = vertical_crossings(&a, &c);
+    assert!(ys.len() <= 2);
+    assert!(ys.windows(2).all(|w| w[0] < w[1]));
+    if !ys.is_empty() {
+        // The arc has points with x = c, so c is within its x-range.
+        assert!(lo.cmp_rational(&c) != Ordering::Greater && hi.cmp_rational(&c) != Ordering::Less);
+    }
+    if let [x, y, ..] = &hr[..] {
+        let o = cmp_along_arc(&a, &x.point, &y.point);
+        assert_eq!(o.reverse(), cmp_along_arc(&a, &y.point, &x.point));
+        assert_ne!(o, Ordering::Equal);
+    }
+}

@@ -1150,3 +1150,21 @@ proptest! {
         prop_assert_eq!(kind(&sw), kind(&r));
     }
 }
+
+/// The fuzz entry point on deterministic pseudo-random inputs (the fuzz target itself needs
+/// cargo-fuzz; this keeps its invariants exercised by `cargo test`).
+#[test]
+fn fuzz_entry_point_on_pseudo_random_inputs() {
+    let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+    for len in [0usize, 5, 30, 60, 64, 80].into_iter().cycle().take(1500) {
+        let data: Vec<u8> = (0..len)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 24) as u8
+            })
+            .collect();
+        vigil::fuzzing::arcs(&data);
+    }
+}

@@ -37,5 +37,6 @@ fn frozen_fuzz_inputs_do_not_panic() {
         }
     });
     total += run("ring_ints", vigil::fuzzing::ring_ints);
+    total += run("arcs", vigil::fuzzing::arcs);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }

@@ -1,0 +1,7 @@
+//! Random arc pairs and segments with small rational data through every arc primitive.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    vigil::fuzzing::arcs(data);
+});
