@@ -102,6 +102,21 @@ impl OneRoot {
         )
     }
 
+    /// A certified f64 enclosure from the cheap enclosures of α, β, γ (no big integers; see
+    /// [`SqrtSum::filter_f64`]). The sign and comparison filters use it: tightening the parts
+    /// first (as [`OneRoot::enclose_f64`] does) costs big-integer refinement on every call,
+    /// which is the exact path's job once the filter fails.
+    pub fn filter_f64(&self) -> (f64, f64) {
+        let a = self.alpha.filter_f64();
+        if self.root_part_vanishes() {
+            return a;
+        }
+        iv::add(
+            a,
+            iv::mul(self.beta.filter_f64(), iv::sqrt(self.gamma.filter_f64())),
+        )
+    }
+
     /// For drawing only.
     pub fn to_f64_approx(&self) -> f64 {
         if self.root_part_vanishes() {
@@ -113,7 +128,7 @@ impl OneRoot {
 
     /// The exact sign.
     pub fn sign(&self) -> Sign {
-        let (lo, hi) = self.enclose_f64();
+        let (lo, hi) = self.filter_f64();
         if lo > 0.0 {
             stats::record(Rung::OneRoot, Settled::Filter);
             return Sign::Positive;
@@ -140,7 +155,7 @@ impl OneRoot {
 
     /// Exact comparison, also between different radicands (reduces to one `OneRoot` sign).
     pub fn cmp_exact(&self, other: &OneRoot) -> Ordering {
-        let (a, b) = (self.enclose_f64(), other.enclose_f64());
+        let (a, b) = (self.filter_f64(), other.filter_f64());
         if a.0 > b.1 {
             stats::record(Rung::OneRoot, Settled::Filter);
             return Ordering::Greater;

@@ -601,6 +601,16 @@ impl SqrtSum {
         Ok(self.mul_rational(&q.recip()))
     }
 
+    /// A certified enclosure by doubles from the cached roots of the terms: a few float
+    /// operations and no big integers, so it is what filters use. Under cancellation it can be
+    /// wider than [`SqrtSum::enclose_f64`], which tightens it by refinement.
+    pub fn filter_f64(&self) -> (f64, f64) {
+        if self.terms.is_empty() {
+            return rational::enclose_f64(&self.rational);
+        }
+        self.filter_interval()
+    }
+
     /// A certified enclosure `lo <= self <= hi` by doubles, at most two ulps wide (with an
     /// infinite bound on the far side beyond the double range).
     ///

@@ -47,6 +47,10 @@ impl RootPoint {
     }
 
     fn coord(&self, a: &SqrtSum, b: &SqrtSum) -> OneRoot {
+        // No root part (structurally, for free): no radicand to test.
+        if b.is_zero() || self.gamma.is_zero() {
+            return OneRoot::from_sqrt_sum(a.clone());
+        }
         // γ >= 0 is an invariant of every constructor here.
         OneRoot::new(a.clone(), b.clone(), self.gamma.clone())
             .unwrap_or_else(|_| OneRoot::from_sqrt_sum(a.clone()))
