@@ -613,7 +613,6 @@ fn arcs_meeting_exactly_at_an_endpoint() {
     // from p to p2.
     let a = arc(&d1, pyth(&d1, 0, 1, 0), pe.clone(), Ccw);
     let b = arc(&d2, pe.clone(), p2e.clone(), Cw);
-    reset_real_fallbacks();
     stats::reset();
     let r = arc_arc(&a, &b);
     let hs = hits(&r);
@@ -637,8 +636,45 @@ fn arcs_meeting_exactly_at_an_endpoint() {
         (Place::Interior, Place::End)
     );
     assert_eq!(float_on_arc(&a, &p2), Some(true));
-    assert!(real_fallbacks() > 0, "mixed radicands need Real");
+    // Mixed radicands: decided on the Real rung (by its filter here).
     assert!(stats::snapshot().real.total() > 0);
+}
+
+#[test]
+fn nearly_coincident_points_with_different_radicands() {
+    // S = (5, 0); E and P are where the lines y = m x meet the circle of radius 5, for
+    // slopes m = 1/3 and 1/3 ± 10^-20: about 5·10^-20 apart, each with its own radicand.
+    // Orientation signs that small defeat the double filter, so the exact Real path decides.
+    let c = circle(0, 0, int(5));
+    let tiny = Rational::new(BigInt::from(1), BigInt::from(10).pow(20));
+    let crossing = |m: Rational| {
+        let LineCircle::TwoIntersects(_, x) = line_circle(&pt(0, 0), &[q(3), q(3) * m], &c) else {
+            panic!("the line through the centre crosses")
+        };
+        x
+    };
+    let third = qq(1, 3);
+    let e = crossing(third.clone());
+    let (above, below) = (crossing(&third + &tiny), crossing(&third - &tiny));
+    assert!(e.gamma != above.gamma && e.gamma != below.gamma);
+    let a = arc(&c, rp(5, 0), e.clone(), Ccw);
+    reset_real_fallbacks();
+    stats::reset();
+    assert_eq!(a.place(&below), Some(Place::Interior));
+    assert_eq!(a.place(&above), None);
+    assert_eq!(a.place(&e), Some(Place::End));
+    assert_eq!(cmp_along_arc(&a, &below, &e), Ordering::Less);
+    assert_eq!(cmp_along_arc(&a, &above, &e), Ordering::Greater);
+    assert!(real_fallbacks() >= 2, "built as Real: {}", real_fallbacks());
+    assert!(
+        stats::snapshot().real.refinement > 0,
+        "{:?}",
+        stats::snapshot()
+    );
+    // The reversed arc agrees, and the clockwise arc from E to S is the same set.
+    let b = arc(&c, e.clone(), rp(5, 0), Cw);
+    assert_eq!(b.place(&below), Some(Place::Interior));
+    assert_eq!(b.place(&above), None);
 }
 
 #[test]

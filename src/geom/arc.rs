@@ -13,8 +13,9 @@
 //! intersection point from another). Each sign is computed in the lowest rung that can express
 //! it: when the coordinates share one radicand (or have none), the determinant is a `OneRoot`
 //! and its sign is exact without a separation bound; otherwise it is built as a [`Real`] from
-//! the `OneRoot` coordinates. Those decisions appear in [`crate::exact::stats`] under rung
-//! `Real`, and [`real_fallbacks`] counts the determinants that needed it.
+//! the `OneRoot` coordinates. A double-interval filter on the coordinates comes first and is
+//! recorded in [`crate::exact::stats`] as a filter decision of the rung that would otherwise
+//! decide; [`real_fallbacks`] counts the determinants that had to be built as `Real`.
 //!
 //! Three distinct points on a circle are never collinear, so every orientation sign taken here
 //! (after the exact equality tests with the endpoints) is non-zero: `Real` never has to prove a
@@ -23,6 +24,7 @@
 use super::curve::{circle_circle, line_circle, segment_circle, Circle, CircleCircle, LineCircle};
 use super::curve::{QPoint, RootPoint};
 use super::Orientation;
+use crate::exact::stats::{self, Rung, Settled};
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 use std::cell::Cell;
 use std::cmp::Ordering;
@@ -284,17 +286,81 @@ fn k1_point(x: SqrtSum, y: SqrtSum) -> RootPoint {
     }
 }
 
-/// The exact sign of (b − a) × (c − a), in `OneRoot` when the coordinates share a radicand,
-/// else in `Real`.
+/// Certified interval arithmetic on doubles: each bound is rounded to nearest and then moved
+/// one ulp outwards, which covers the rounding error. Non-finite bounds make the filter fail.
+mod iv {
+    pub type I = (f64, f64);
+
+    pub fn sub(a: I, b: I) -> I {
+        ((a.0 - b.1).next_down(), (a.1 - b.0).next_up())
+    }
+
+    pub fn mul(a: I, b: I) -> I {
+        let p = [a.0 * b.0, a.0 * b.1, a.1 * b.0, a.1 * b.1];
+        let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo.next_down(), hi.next_up())
+    }
+
+    /// The sign when the interval excludes zero (and is finite).
+    pub fn sign(a: I) -> Option<crate::exact::Sign> {
+        if !(a.0.is_finite() && a.1.is_finite()) {
+            None
+        } else if a.0 > 0.0 {
+            Some(crate::exact::Sign::Positive)
+        } else if a.1 < 0.0 {
+            Some(crate::exact::Sign::Negative)
+        } else {
+            None
+        }
+    }
+}
+
+/// The radicand shared by all coordinates with a root part, if there is one (or none has a
+/// root part): then the determinant of these coordinates is a `OneRoot`.
+fn shared_radicand(coords: &[&OneRoot]) -> bool {
+    let mut shared: Option<&SqrtSum> = None;
+    for c in coords {
+        if c.as_sqrt_sum().is_some() {
+            continue;
+        }
+        match shared {
+            None => shared = Some(c.gamma()),
+            Some(g) if g == c.gamma() => {}
+            Some(_) => return false,
+        }
+    }
+    true
+}
+
+/// The exact sign of (b − a) × (c − a).
+///
+/// First a double-interval filter on the coordinates' cheap enclosures (no exact arithmetic
+/// at all), recorded as a filter decision of the rung that would otherwise decide; then the
+/// exact determinant in `OneRoot` when the coordinates share a radicand, else in `Real`.
 pub fn orient(a: &RootPoint, b: &RootPoint, c: &RootPoint) -> Sign {
     let (ax, ay, bx, by, cx, cy) = (a.x(), a.y(), b.x(), b.y(), c.x(), c.y());
+    let one_root = shared_radicand(&[&ax, &ay, &bx, &by, &cx, &cy]);
+    let rung = if one_root { Rung::OneRoot } else { Rung::Real };
+    let e = |v: &OneRoot| v.filter_f64();
+    let (exx, exy) = (e(&ax), e(&ay));
+    let det = iv::sub(
+        iv::mul(iv::sub(e(&bx), exx), iv::sub(e(&cy), exy)),
+        iv::mul(iv::sub(e(&by), exy), iv::sub(e(&cx), exx)),
+    );
+    if let Some(s) = iv::sign(det) {
+        stats::record(rung, Settled::Filter);
+        return s;
+    }
     let same_radicand = || -> Option<OneRoot> {
         let (ux, uy) = (bx.checked_sub(&ax)?, by.checked_sub(&ay)?);
         let (vx, vy) = (cx.checked_sub(&ax)?, cy.checked_sub(&ay)?);
         ux.checked_mul(&vy)?.checked_sub(&uy.checked_mul(&vx)?)
     };
-    if let Some(d) = same_radicand() {
-        return d.sign();
+    if one_root {
+        if let Some(d) = same_radicand() {
+            return d.sign();
+        }
     }
     REAL_FALLBACKS.with(|n| n.set(n.get() + 1));
     let r = Real::from_one_root;
