@@ -297,6 +297,10 @@ mod iv {
 
     pub fn mul(a: I, b: I) -> I {
         let p = [a.0 * b.0, a.0 * b.1, a.1 * b.0, a.1 * b.1];
+        // 0 · ∞: give up rather than let min/max skip the NaN.
+        if p.iter().any(|x| x.is_nan()) {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
         let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         (lo.next_down(), hi.next_up())

@@ -6,8 +6,8 @@
 //! Every intersection point is a [`RootPoint`]: both coordinates in Q(K1)(√γ) for one
 //! radicand γ ∈ K1 (`SqrtSum`), i.e. `OneRoot` coordinates sharing γ. Linear and quadratic
 //! tests of such a point (side of a line, inside a circle, order along a line) stay in
-//! `OneRoot`, whose signs are exact without a separation bound. Arcs, whose endpoint tests mix
-//! points with different radicands, need the `Real` rung (planned).
+//! `OneRoot`, whose signs are exact without a separation bound. Arcs ([`super::arc`]), whose
+//! endpoint tests mix points with different radicands, fall back to the `Real` rung.
 
 use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
 use num_bigint::BigInt;
