@@ -642,10 +642,12 @@ fn arcs_meeting_exactly_at_an_endpoint() {
 
 #[test]
 fn nearly_coincident_points_with_different_radicands() {
-    // S = (5, 0); E and P are where the lines y = m x meet the circle of radius 5, for
-    // slopes m = 1/3 and 1/3 ± 10^-20: about 5·10^-20 apart, each with its own radicand.
-    // Orientation signs that small defeat the double filter, so the exact Real path decides.
-    let c = circle(0, 0, int(5));
+    // S = (R, 0) with R = 3 + √2; E and P are where the lines y = m x meet the circle, for
+    // slopes m = 1/3 and 1/3 ± 10^-20: about 5·10^-20 apart, each with its own radicand
+    // (irrational, in K1). Orientation signs that small defeat the double filter, so the
+    // exact Real path decides.
+    let c = circle(0, 0, int(3) + root(2));
+    let s0 = pyth(&c, 0, 1, 0);
     let tiny = Rational::new(BigInt::from(1), BigInt::from(10).pow(20));
     let crossing = |m: Rational| {
         let LineCircle::TwoIntersects(_, x) = line_circle(&pt(0, 0), &[q(3), q(3) * m], &c) else {
@@ -656,8 +658,8 @@ fn nearly_coincident_points_with_different_radicands() {
     let third = qq(1, 3);
     let e = crossing(third.clone());
     let (above, below) = (crossing(&third + &tiny), crossing(&third - &tiny));
-    assert!(e.gamma != above.gamma && e.gamma != below.gamma);
-    let a = arc(&c, rp(5, 0), e.clone(), Ccw);
+    assert!(e.gamma != above.gamma && e.gamma != below.gamma && !e.gamma.is_rational());
+    let a = arc(&c, s0.clone(), e.clone(), Ccw);
     reset_real_fallbacks();
     stats::reset();
     assert_eq!(a.place(&below), Some(Place::Interior));
@@ -672,9 +674,73 @@ fn nearly_coincident_points_with_different_radicands() {
         stats::snapshot()
     );
     // The reversed arc agrees, and the clockwise arc from E to S is the same set.
-    let b = arc(&c, e.clone(), rp(5, 0), Cw);
+    let b = arc(&c, e.clone(), s0.clone(), Cw);
     assert_eq!(b.place(&below), Some(Place::Interior));
     assert_eq!(b.place(&above), None);
+}
+
+#[test]
+fn near_degenerate_configurations_with_one_radicand() {
+    // The vertical line x = 5 − 10^-40 nearly touches the circle of radius 5: its crossings
+    // (c, ±√h), h ≈ 10^-39, share the radicand h and are about 6·10^-20 apart, so the filter
+    // cannot separate them and the OneRoot exact path decides.
+    let c = circle(0, 0, int(5));
+    let delta = Rational::new(BigInt::from(1), BigInt::from(10).pow(40));
+    let x = q(5) - &delta;
+    let h = SqrtSum::from_rational(q(25) - &x * &x);
+    let at = |s: i64| RootPoint {
+        ax: SqrtSum::from_rational(x.clone()),
+        ay: int(0),
+        bx: int(0),
+        by: int(s),
+        gamma: h.clone(),
+    };
+    let (down, up) = (at(-1), at(1));
+    stats::reset();
+    reset_real_fallbacks();
+    let tiny = arc(&c, down.clone(), up.clone(), Ccw); // through (5, 0)
+    let big = arc(&c, up.clone(), down.clone(), Ccw); // through (−5, 0)
+    assert!(tiny.contains(&rp(5, 0)) && !big.contains(&rp(5, 0)));
+    assert!(!tiny.contains(&rp(-5, 0)) && big.contains(&rp(-5, 0)));
+    assert!(!tiny.contains(&rp(3, 4)) && big.contains(&rp(3, 4)));
+    assert_eq!(cmp_along_arc(&tiny, &rp(5, 0), &up), Ordering::Less);
+    assert_eq!(cmp_along_arc(&big, &rp(-5, 0), &down), Ordering::Less);
+    assert_eq!(vertical_crossings(&tiny, &x).len(), 2);
+    assert_eq!(vertical_crossings(&big, &x).len(), 2);
+    assert_eq!(vertical_crossings(&tiny, &q(5)).len(), 1);
+    assert!(vertical_crossings(&big, &q(5)).is_empty());
+    assert!(vertical_crossings(&tiny, &q(4)).is_empty());
+    let (lo, hi) = x_extremes(&tiny);
+    assert_eq!(lo.cmp_rational(&x), Ordering::Equal);
+    assert_eq!(hi.cmp_rational(&q(5)), Ordering::Equal);
+    let (lo, hi) = x_extremes(&big);
+    assert_eq!(lo.cmp_rational(&q(-5)), Ordering::Equal);
+    assert_eq!(hi.cmp_rational(&x), Ordering::Equal);
+    let s = stats::snapshot();
+    assert!(s.one_root.refinement > 0, "{s:?}");
+    assert_eq!(real_fallbacks(), 0, "one radicand never needs Real");
+
+    // Circles of radius 5 with centres 10 − 10^-30 apart cross twice, 10 + 10^-30 apart not
+    // at all; the two crossings are about 10^-15 apart, one on each side of y = 0.
+    let eps = Rational::new(BigInt::from(1), BigInt::from(10).pow(30));
+    let near = Circle::new([q(10) - &eps, q(0)], int(5)).unwrap();
+    let far = Circle::new([q(10) + &eps, q(0)], int(5)).unwrap();
+    let upper_right = arc(&c, rp(5, 0), rp(0, 5), Ccw);
+    let lower_right = arc(&c, rp(5, 0), rp(0, -5), Cw);
+    assert!(matches!(
+        arc_arc(&upper_right, &Arc::full_circle(far)),
+        ArcArc::NoIntersect
+    ));
+    for (a, up_side) in [(&upper_right, true), (&lower_right, false)] {
+        match arc_arc(a, &Arc::full_circle(near.clone())) {
+            ArcArc::OneIntersect(hit) => {
+                let side = hit.point.y().cmp_rational(&q(0));
+                assert_eq!(side == Ordering::Greater, up_side);
+                assert_eq!(hit.on_first, Place::Interior);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
 }
 
 #[test]

@@ -320,12 +320,24 @@ mod iv {
     }
 }
 
-/// The radicand shared by all coordinates with a root part, if there is one (or none has a
-/// root part): then the determinant of these coordinates is a `OneRoot`.
+/// A coordinate whose radicand is rational is in K1 (√γ is a `SqrtSum` term): rewrite it
+/// without a root part, so that it combines with any other radicand.
+fn lowered(v: OneRoot) -> OneRoot {
+    if v.as_sqrt_sum().is_some() {
+        return v;
+    }
+    match v.gamma().as_rational().map(|g| SqrtSum::sqrt(&g)) {
+        Some(Ok(root)) => OneRoot::from_sqrt_sum(v.alpha() + &(v.beta() * &root)),
+        _ => v,
+    }
+}
+
+/// Whether all coordinates with a root part that is not in K1 share one radicand (or there
+/// are none): then, lowered, the determinant of these coordinates is a `OneRoot`.
 fn shared_radicand(coords: &[&OneRoot]) -> bool {
     let mut shared: Option<&SqrtSum> = None;
     for c in coords {
-        if c.as_sqrt_sum().is_some() {
+        if c.as_sqrt_sum().is_some() || c.gamma().is_rational() {
             continue;
         }
         match shared {
@@ -356,6 +368,7 @@ pub fn orient(a: &RootPoint, b: &RootPoint, c: &RootPoint) -> Sign {
         stats::record(rung, Settled::Filter);
         return s;
     }
+    let [ax, ay, bx, by, cx, cy] = [ax, ay, bx, by, cx, cy].map(lowered);
     let same_radicand = || -> Option<OneRoot> {
         let (ux, uy) = (bx.checked_sub(&ax)?, by.checked_sub(&ay)?);
         let (vx, vy) = (cx.checked_sub(&ax)?, cy.checked_sub(&ay)?);
