@@ -1053,6 +1053,16 @@ proptest! {
                 prop_assert_eq!((g.on_first, g.on_second), (h.on_second, h.on_first));
             }
         }
+        // Extremes and vertical crossings mirror too: x ↦ −x swaps min and max.
+        let ((lo, hi), (mlo, mhi)) = (x_extremes(&a), x_extremes(&ma));
+        prop_assert_eq!(mlo.cmp_exact(&-&hi), Ordering::Equal);
+        prop_assert_eq!(mhi.cmp_exact(&-&lo), Ordering::Equal);
+        let c = qq(sa.cx * 2 + 1, 2);
+        let (ys, mys) = (vertical_crossings(&a, &c), vertical_crossings(&ma, &-&c));
+        prop_assert_eq!(ys.len(), mys.len());
+        for (y, my) in ys.iter().zip(&mys) {
+            prop_assert_eq!(y.cmp_exact(my), Ordering::Equal);
+        }
         if let (ArcArc::TwoIntersects(x, _), ArcArc::TwoIntersects(_, my)) = (&r, &m) {
             // Mirroring swaps left and right of the centre line.
             prop_assert!(my.point.same_point(&mirror(&x.point)));
@@ -1248,8 +1258,20 @@ proptest! {
                 }
             }
         }
+        // Swapped: the same common part (membership of every probe).
         let sw = arc_arc(&b, &a);
         prop_assert_eq!(kind(&sw), kind(&r));
+        let swapped_pieces: Vec<Overlap> = match &sw {
+            ArcArc::Overlapping(p) => p.clone(),
+            _ => Vec::new(),
+        };
+        for x in &probes {
+            let n = swapped_pieces.iter().filter(|p| match p {
+                Overlap::Point(y) => y.same_point(x),
+                Overlap::Arc(y) => y.contains(x),
+            }).count();
+            prop_assert_eq!(n, in_pieces(x));
+        }
     }
 }
 
