@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 secs=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints)
+[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints arcs)
 corpus=../../shared/corpus
 seed() { # target, files...
     local t=$1; shift
