@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 secs=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves exact_syntax)
+[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves arcs exact_syntax)
 corpus=../../shared/corpus
 seed() { # target, files...
     local t=$1; shift

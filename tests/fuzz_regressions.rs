@@ -39,6 +39,7 @@ fn frozen_fuzz_inputs_do_not_panic() {
     total += run("ring_ints", vigil::fuzzing::ring_ints);
     total += run("curves", vigil::fuzzing::curves);
     total += run("exact_syntax", vigil::fuzzing::exact_syntax);
+    total += run("arcs", vigil::fuzzing::arcs);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }
 

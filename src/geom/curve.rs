@@ -8,8 +8,8 @@
 //! Every other intersection point is a [`RootPoint`]: both coordinates in Q(K1)(√γ) for one
 //! radicand γ ∈ K1 (`SqrtSum`), i.e. `OneRoot` coordinates sharing γ. Linear and quadratic
 //! tests of such a point (side of a line, inside a circle, order along a line) stay in
-//! `OneRoot`, whose signs are exact without a separation bound. Arcs, whose endpoint tests mix
-//! points with different radicands, need the `Real` rung (planned).
+//! `OneRoot`, whose signs are exact without a separation bound. Arcs ([`super::arc`]), whose
+//! endpoint tests mix points with different radicands, fall back to the `Real` rung.
 
 use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
 use num_bigint::BigInt;
@@ -49,6 +49,10 @@ impl RootPoint {
     }
 
     fn coord(&self, a: &SqrtSum, b: &SqrtSum) -> OneRoot {
+        // No root part (structurally, for free): no radicand to test.
+        if b.is_zero() || self.gamma.is_zero() {
+            return OneRoot::from_sqrt_sum(a.clone());
+        }
         // γ >= 0 is an invariant of every constructor here.
         OneRoot::new(a.clone(), b.clone(), self.gamma.clone())
             .unwrap_or_else(|_| OneRoot::from_sqrt_sum(a.clone()))
