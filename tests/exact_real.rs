@@ -1428,6 +1428,6 @@ fn cost_guards_refuse_instead_of_guessing() {
     assert!(e.bound_bits > 1 << 18, "{e:?}");
     assert_eq!(
         evaluate(&big, 5).unwrap_err().kind,
-        SyntaxErrorKind::TooExpensive
+        SyntaxErrorKind::TooExpensive(vigil::exact::syntax::PRECISION_LIMIT_BITS)
     );
 }

@@ -55,19 +55,31 @@ fn hand_derived_distances_in_the_l_room() {
     let f = DistanceField::new(&poly, &tri, &[ear], Metric::Geodesic).unwrap();
     let d = |p: QPoint| f.distance(&p).unwrap();
     // Lower arm: the line site, δ = x.
-    assert_eq!(d([q(5, 2), q(1, 3)]), Distance::Outside(SqrtSum::from_rational(q(5, 2))));
+    assert_eq!(
+        d([q(5, 2), q(1, 3)]),
+        Distance::Outside(SqrtSum::from_rational(q(5, 2)))
+    );
     assert_eq!(d(pt(6, 0)), Distance::Outside(SqrtSum::from_integer(6)));
     // Upper arm: around the reflex vertex w = (4,2) with weight 4.
-    assert_eq!(d([q(23, 5), q(14, 5)]), Distance::Outside(SqrtSum::from_integer(5)));
+    assert_eq!(
+        d([q(23, 5), q(14, 5)]),
+        Distance::Outside(SqrtSum::from_integer(5))
+    );
     assert_eq!(d(pt(5, 2)), Distance::Outside(SqrtSum::from_integer(5)));
     let far = SqrtSum::from_integer(4) + SqrtSum::sqrt(&q(20, 1)).unwrap();
     assert_eq!(d(pt(6, 6)), Distance::Outside(far));
     // On the source, in it, outside P.
     assert_eq!(d(pt(0, 1)), Distance::Inside);
     assert_eq!(d([q(-1, 2), q(1, 1)]), Distance::Inside);
-    assert!(f.distance(&pt(2, 4)).is_none(), "(2,4) is in the notch, outside P");
+    assert!(
+        f.distance(&pt(2, 4)).is_none(),
+        "(2,4) is in the notch, outside P"
+    );
     // The shortest path bends at w and meets D at (0,2).
-    assert_eq!(f.shortest_path(&pt(6, 6)).unwrap(), vec![pt(6, 6), pt(4, 2), pt(0, 2)]);
+    assert_eq!(
+        f.shortest_path(&pt(6, 6)).unwrap(),
+        vec![pt(6, 6), pt(4, 2), pt(0, 2)]
+    );
     assert_eq!(
         f.shortest_path(&pt(3, 1)).unwrap(),
         vec![pt(3, 1), pt(0, 1)]
@@ -78,7 +90,10 @@ fn hand_derived_distances_in_the_l_room() {
         e.distance(&pt(6, 6)).unwrap(),
         Distance::Outside(SqrtSum::sqrt(&q(52, 1)).unwrap())
     );
-    assert_eq!(e.shortest_path(&pt(6, 6)).unwrap(), vec![pt(6, 6), pt(0, 2)]);
+    assert_eq!(
+        e.shortest_path(&pt(6, 6)).unwrap(),
+        vec![pt(6, 6), pt(0, 2)]
+    );
     // No source: unreachable everywhere.
     let none = DistanceField::new(&poly, &tri, &[], Metric::Geodesic).unwrap();
     assert_eq!(none.distance(&pt(1, 1)), Some(Distance::Unreachable));
@@ -166,8 +181,9 @@ impl<'a> Oracle<'a> {
         };
         // Dijkstra (dense, exact keys) from D over the reflex vertices.
         let r = o.reflex.len();
-        let mut dist: Vec<Option<SqrtSum>> =
-            (0..r).map(|i| o.direct(&o.pts[o.reflex[i]].clone())).collect();
+        let mut dist: Vec<Option<SqrtSum>> = (0..r)
+            .map(|i| o.direct(&o.pts[o.reflex[i]].clone()))
+            .collect();
         let mut done = vec![false; r];
         for _ in 0..r {
             let mut best: Option<usize> = None;
@@ -244,7 +260,10 @@ impl<'a> Oracle<'a> {
             .filter_map(|(i, &w)| Some((self.dist[i].as_ref()? + &len(p, &self.pts[w]), w)))
             .collect();
         order.sort_by(|a, b| a.0.cmp(&b.0));
-        if let Some((c, _)) = order.into_iter().find(|(_, w)| self.visible(p, &self.pts[*w])) {
+        if let Some((c, _)) = order
+            .into_iter()
+            .find(|(_, w)| self.visible(p, &self.pts[*w]))
+        {
             via.push(c);
         }
         direct.into_iter().chain(via).min()
@@ -338,7 +357,8 @@ fn sources(tri: &Triangulation, rng: &mut Rng) -> Vec<Vec<usize>> {
         while let Some(t) = stack.pop() {
             let v = tri.triangles()[t];
             for (k, &nb) in tri.neighbors(t).iter().enumerate() {
-                let crosses = (v[k] == a && v[(k + 1) % 3] == b) || (v[k] == b && v[(k + 1) % 3] == a);
+                let crosses =
+                    (v[k] == a && v[(k + 1) % 3] == b) || (v[k] == b && v[(k + 1) % 3] == a);
                 if nb != NONE && !crosses && !seen[nb as usize] {
                     seen[nb as usize] = true;
                     stack.push(nb as usize);
@@ -376,7 +396,8 @@ fn agree_on(poly: &Polygon, tri: &Triangulation, points_per_source: usize, rng: 
                     show(&p),
                     src.iter().map(|&t| tri.triangles()[t]).collect::<Vec<_>>(),
                     got.value().map(|x| x.to_string()),
-                    f.shortest_path(&p).map(|v| v.iter().map(show).collect::<Vec<_>>()),
+                    f.shortest_path(&p)
+                        .map(|v| v.iter().map(show).collect::<Vec<_>>()),
                     oracle.distance(&p).map(|x| x.to_string()),
                     pts.iter().map(show).collect::<Vec<_>>()
                 );
@@ -414,7 +435,9 @@ fn agrees_with_the_visibility_graph_oracle_on_generated_polygons() {
 }
 
 fn corpus_scene(rel: &str) -> (Polygon, Triangulation) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus").join(rel);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/corpus")
+        .join(rel);
     let limits = Limits::default();
     let raw = vigil::io::read_file(&path, None, &limits).unwrap();
     let scene = Scene::from_raw(&raw, &limits).unwrap();
@@ -455,16 +478,39 @@ fn agrees_with_the_oracle_on_thousand_vertex_polygons() {
     }
 }
 
-
 #[test]
 #[ignore]
 fn debug_case() {
-    let v = vec![[21, 15], [30, 12], [24, 16], [17, 36], [7, 37], [13, 27], [10, 29], [6, 30], [1, 30], [2, 19], [7, 20], [9, 20], [7, 19], [9, 3], [2, 3], [10, 1], [18, 7], [17, 13], [14, 20]];
+    let v = vec![
+        [21, 15],
+        [30, 12],
+        [24, 16],
+        [17, 36],
+        [7, 37],
+        [13, 27],
+        [10, 29],
+        [6, 30],
+        [1, 30],
+        [2, 19],
+        [7, 20],
+        [9, 20],
+        [7, 19],
+        [9, 3],
+        [2, 3],
+        [10, 1],
+        [18, 7],
+        [17, 13],
+        [14, 20],
+    ];
     let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
     let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
     let s = triangle_with(&tri, [11, 12, 17]);
     let f = DistanceField::new(&poly, &tri, &[s], Metric::Geodesic).unwrap();
     println!("{}", f.debug_dump());
     let p = pt(14, 20);
-    println!("locate {:?} = {:?}", f.locate(&p), f.locate(&p).map(|t| tri.triangles()[t]));
+    println!(
+        "locate {:?} = {:?}",
+        f.locate(&p),
+        f.locate(&p).map(|t| tri.triangles()[t])
+    );
 }

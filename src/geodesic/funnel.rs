@@ -76,9 +76,14 @@ impl Ray {
     /// Negative when p is on the right of the ray (the v side of a funnel), Positive on the
     /// left (u's side), Zero on the ray itself.
     fn side(&self, p: &QPoint) -> Sign {
-        let tip = [&self.origin[0] + &self.dir[0], &self.origin[1] + &self.dir[1]];
+        let tip = [
+            &self.origin[0] + &self.dir[0],
+            &self.origin[1] + &self.dir[1],
+        ];
         match orient2d_rational(&self.origin, &tip, p) {
-            Sign::Zero if dot(&sub(p, &self.origin), &self.dir) < Rational::from_integer(0.into()) => {
+            Sign::Zero
+                if dot(&sub(p, &self.origin), &self.dir) < Rational::from_integer(0.into()) =>
+            {
                 self.behind
             }
             s => s,

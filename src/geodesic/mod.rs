@@ -196,9 +196,9 @@ impl DistanceField {
             return Some(Distance::Inside);
         }
         Some(match self.metric {
-            Metric::Geodesic => self.best_site(t, p).map_or(Distance::Unreachable, |b| {
-                Distance::Outside(b.0)
-            }),
+            Metric::Geodesic => self
+                .best_site(t, p)
+                .map_or(Distance::Unreachable, |b| Distance::Outside(b.0)),
             Metric::Euclidean => self
                 .boundary
                 .iter()
@@ -290,9 +290,17 @@ impl DistanceField {
                     let rays: Vec<String> = f
                         .rays
                         .iter()
-                        .map(|r| format!("({},{})+({},{})", r.origin[0], r.origin[1], r.dir[0], r.dir[1]))
+                        .map(|r| {
+                            format!(
+                                "({},{})+({},{})",
+                                r.origin[0], r.origin[1], r.dir[0], r.dir[1]
+                            )
+                        })
                         .collect();
-                    out += &format!("  tri {t} {:?}: sites {:?} rays {:?}\n", self.triangles[t], f.sites, rays);
+                    out += &format!(
+                        "  tri {t} {:?}: sites {:?} rays {:?}\n",
+                        self.triangles[t], f.sites, rays
+                    );
                 }
             }
         }
