@@ -478,9 +478,11 @@ fn agrees_with_the_oracle_on_thousand_vertex_polygons() {
     }
 }
 
+/// Found by the oracle suite: the diagonal (2, 18) lies on the line of the ray between the
+/// sites at vertices 2 and 18, and vertex 18, behind that ray's origin, was sent to the site
+/// at 2 (`Ray::behind`, `proofs/funnel.md` §3).
 #[test]
-#[ignore]
-fn debug_case() {
+fn a_vertex_behind_a_ray_origin_takes_the_parent_side() {
     let v = vec![
         [21, 15],
         [30, 12],
@@ -506,11 +508,13 @@ fn debug_case() {
     let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
     let s = triangle_with(&tri, [11, 12, 17]);
     let f = DistanceField::new(&poly, &tri, &[s], Metric::Geodesic).unwrap();
-    println!("{}", f.debug_dump());
-    let p = pt(14, 20);
-    println!(
-        "locate {:?} = {:?}",
-        f.locate(&p),
-        f.locate(&p).map(|t| tri.triangles()[t])
-    );
+    let oracle = Oracle::new(&poly, &tri, &[s]);
+    for (k, w) in v.iter().enumerate() {
+        let p = pt(w[0], w[1]);
+        let got = f.distance(&p).unwrap();
+        assert_eq!(got.value(), oracle.distance(&p), "vertex {k}");
+        check_path(&poly, &f, &p, &got);
+    }
+    let want = SqrtSum::scaled_sqrt(q(35, 113), &q(113, 1)).unwrap();
+    assert_eq!(f.distance(&pt(14, 20)).unwrap(), Distance::Outside(want));
 }
