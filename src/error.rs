@@ -128,6 +128,9 @@ pub enum Error {
     Scene(#[from] SceneError),
     #[error(transparent)]
     Limit(#[from] LimitExceeded),
+    /// A case this version does not handle yet (exit status 3, like a limit).
+    #[error("not supported yet: {0}")]
+    Unsupported(String),
     #[error("internal error (a bug in vigil, please report it): {0}")]
     Internal(String),
 }
@@ -137,7 +140,7 @@ impl Error {
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Io(_) | Error::Parse(_) | Error::Polygon(_) | Error::Scene(_) => 2,
-            Error::Limit(_) => 3,
+            Error::Limit(_) | Error::Unsupported(_) => 3,
             Error::Internal(_) => 4,
         }
     }
@@ -150,6 +153,7 @@ impl Error {
             Error::Polygon(_) => "polygon",
             Error::Scene(_) => "scene",
             Error::Limit(_) => "limit",
+            Error::Unsupported(_) => "unsupported",
             Error::Internal(_) => "internal",
         }
     }

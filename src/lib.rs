@@ -14,6 +14,7 @@ pub mod io;
 pub mod limits;
 pub mod render;
 pub mod scene;
+pub mod strategy;
 
 pub use error::{Error, Result};
 #[doc(hidden)]

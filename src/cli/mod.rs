@@ -147,6 +147,32 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
     },
+    /// The guards' reactive law at one intruder position: every guard's state and exact
+    /// position, the covered triangles, and whether the point is uncovered.
+    Law {
+        #[command(flatten)]
+        input: Input,
+        /// The speed ratio r = v_e/v_g, exact (e.g. 1/2); else the scene's.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        /// The intruder position X,Y, exact rationals (e.g. 7/3,-1).
+        #[arg(long, allow_hyphen_values = true)]
+        at: String,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        /// Digits after the decimal point of the decimal companions.
+        #[arg(long, default_value_t = 20)]
+        digits: usize,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
     /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
     /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
     /// rounded digits after the decimal point (ties to even).
@@ -209,6 +235,7 @@ pub fn run() -> i32 {
             | Command::Deploy { json: true, .. }
             | Command::Classify { json: true, .. }
             | Command::Exact { json: true, .. }
+            | Command::Law { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
     let result = execute(&cli, &mut out);
@@ -309,6 +336,44 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 _ => w(out, text)?,
             }
         }
+        Command::Law {
+            input,
+            ratio,
+            at,
+            metric,
+            type2,
+            guards,
+            digits,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let r = match ratio {
+                Some(text) => parse_rational_arg("--ratio", text, &limits)?,
+                None => scene.ratio.clone().ok_or_else(|| {
+                    Error::Parse(crate::error::ParseError::new(
+                        "no speed ratio: give --ratio R (or \"ratio\" in the scene)",
+                    ))
+                })?,
+            };
+            let p = parse_point_arg("--at", at, &limits)?;
+            if scene.polygon.locate(&p) == crate::exact::predicates::Containment::Outside {
+                return Err(Error::Parse(crate::error::ParseError::new(format!(
+                    "--at {}: the point ({}, {}) is outside the polygon",
+                    at,
+                    crate::exact::rational::format_rational(&p[0]),
+                    crate::exact::rational::format_rational(&p[1])
+                ))));
+            }
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+            let strategy =
+                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
+                    .map_err(strategy_error)?;
+            w(out, law_report(&strategy, &tri, &p, *digits, *json)?)?;
+        }
         Command::Exact {
             expr,
             digits,
@@ -334,6 +399,120 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         }
     }
     Ok(0)
+}
+
+fn parse_rational_arg(
+    flag: &str,
+    text: &str,
+    limits: &Limits,
+) -> Result<crate::exact::Rational, Error> {
+    crate::io::number::parse_num(text, limits)
+        .map(|n| n.to_rational())
+        .map_err(|e| match e {
+            crate::io::number::NumberError::Limit(l) => Error::Limit(l),
+            crate::io::number::NumberError::Bad(m) => {
+                Error::Parse(crate::error::ParseError::new(format!("{flag} {text}: {m}")))
+            }
+        })
+}
+
+fn parse_point_arg(
+    flag: &str,
+    text: &str,
+    limits: &Limits,
+) -> Result<[crate::exact::Rational; 2], Error> {
+    let Some((x, y)) = text.split_once(',') else {
+        return Err(Error::Parse(crate::error::ParseError::new(format!(
+            "{flag} {text}: expected X,Y (two exact numbers separated by a comma)"
+        ))));
+    };
+    Ok([
+        parse_rational_arg(flag, x, limits)?,
+        parse_rational_arg(flag, y, limits)?,
+    ])
+}
+
+fn strategy_error(e: crate::strategy::StrategyError) -> Error {
+    use crate::strategy::StrategyError as S;
+    match e {
+        S::Ratio(_) => Error::Parse(crate::error::ParseError::new(e.to_string())),
+        S::Type2Unsupported { .. } => Error::Unsupported(e.to_string()),
+        S::Field(f) => Error::Internal(f.to_string()),
+    }
+}
+
+fn law_report(
+    s: &crate::strategy::Strategy,
+    tri: &Triangulation,
+    p: &[crate::exact::Rational; 2],
+    digits: usize,
+    json: bool,
+) -> Result<String, Error> {
+    use crate::exact::rational::format_rational;
+    let placements: Vec<crate::strategy::Placement> = (0..s.guards.len())
+        .map(|i| {
+            s.placement(i, p)
+                .ok_or_else(|| Error::Internal("a point inside P was not located".into()))
+        })
+        .collect::<Result<_, _>>()?;
+    let covered = s.covered(tri, &placements);
+    let uncovered = s.uncovered(tri, &covered, p);
+    let point = [format_rational(&p[0]), format_rational(&p[1])];
+    if json {
+        let guards: Vec<serde_json::Value> = s
+            .guards
+            .iter()
+            .zip(&placements)
+            .map(|(g, pl)| {
+                json!({
+                    "segment": g.segment,
+                    "type": g.gtype,
+                    "state": pl.state,
+                    "position": [pl.position[0].to_decimal(digits), pl.position[1].to_decimal(digits)],
+                    "position_exact": [pl.position[0].to_string(), pl.position[1].to_string()],
+                    "a": {"exact": pl.a.to_string(), "decimal": pl.a.to_decimal(digits)},
+                    "delta": pl.delta.as_ref().map(|d| json!({"exact": d.to_string(), "decimal": d.to_decimal(digits)})),
+                    "d_m": {"exact": g.d_m.to_string(), "decimal": g.d_m.to_decimal(digits)},
+                })
+            })
+            .collect();
+        let v = json!({
+            "point": point,
+            "ratio": format_rational(&s.ratio),
+            "metric": s.metric,
+            "guards": guards,
+            "covered": covered,
+            "uncovered_point": uncovered,
+        });
+        return Ok(format!("{v}\n"));
+    }
+    let mut out = format!(
+        "intruder at ({}, {}), r = {}, {:?} metric\n",
+        point[0],
+        point[1],
+        format_rational(&s.ratio),
+        s.metric
+    );
+    for (g, pl) in s.guards.iter().zip(&placements) {
+        let state = match pl.state {
+            crate::strategy::State::AtV1 => format!("at {}", g.segment[0]),
+            crate::strategy::State::AtV2 => format!("at {}", g.segment[1]),
+            crate::strategy::State::Moving => "moving".to_string(),
+        };
+        out += &format!(
+            "guard {}-{} (type {}): {state}, position ({}, {})\n",
+            g.segment[0],
+            g.segment[1],
+            g.gtype,
+            pl.position[0].to_decimal(digits),
+            pl.position[1].to_decimal(digits)
+        );
+    }
+    out += &format!(
+        "covered triangles: {covered:?}\npoint {}\n",
+        if uncovered { "UNCOVERED" } else { "covered" }
+    );
+    Ok(out)
 }
 
 /// `vigil exact`'s errors: syntax, division by zero and negative radicands are bad input

@@ -1,0 +1,273 @@
+//! The guards' reactive law (SPEC §6), exact at rational points.
+//!
+//! Guard i with active endpoint α and rest endpoint ρ stands at `v_ρ + a (v_α − v_ρ)` with
+//! `a = clamp(1 − δ_i^α(p)/d_M^i, 0, 1)`, `d_M^i = r·|h_i|` and `δ_i^α = dist(·, D_i^α)`. So it
+//! is at v_α exactly on D_i^α (δ = 0), at v_ρ exactly where δ ≥ d_M, and moving in between.
+//! δ and d_M are `SqrtSum`s, so the state is decided exactly and the position has `SqrtSum`
+//! coordinates.
+//!
+//! Demand sets built here: `D_i^j = P_R^j(i)` for guards of types 1 and 3 (a union of
+//! triangles). Type-2 demand sets also hold the sets B_t, whose geometry (the co-coverers'
+//! NotAt sets) is not built yet: a type-2 guard with a regular triangle at its active endpoint
+//! is refused with [`StrategyError::Type2Unsupported`] rather than given a wrong law.
+
+use crate::classify::Classification;
+use crate::exact::{Rational, Sign, SqrtSum};
+use crate::geodesic::{Distance, DistanceField, FieldError, Metric};
+use crate::geom::curve::QPoint;
+use crate::geom::{Polygon, Triangulation};
+
+/// How a type-2 guard's demand takes a regular triangle t (SPEC §5.4(b)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Type2 {
+    /// B_t itself.
+    #[default]
+    Exact,
+    /// The whole triangle t whenever B_t is non-empty.
+    Triangle,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum StrategyError {
+    #[error("the speed ratio must be positive, got {0}")]
+    Ratio(String),
+    #[error(
+        "guard {guard} ({a}-{b}) is type 2 with regular triangles at its active endpoint {active}; \
+         the type-2 demand sets B_t are not implemented yet (--type2 {})",
+        mode.as_str()
+    )]
+    Type2Unsupported {
+        guard: usize,
+        a: usize,
+        b: usize,
+        active: usize,
+        mode: Type2,
+    },
+    #[error(transparent)]
+    Field(#[from] FieldError),
+}
+
+/// Where a guard stands for one intruder position.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum State {
+    /// At v_1 (the first endpoint as listed).
+    AtV1,
+    Moving,
+    AtV2,
+}
+
+impl Type2 {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Type2::Exact => "exact",
+            Type2::Triangle => "triangle",
+        }
+    }
+}
+
+/// One guard's law.
+#[derive(Clone, Debug)]
+pub struct GuardLaw {
+    pub segment: [usize; 2],
+    /// The classification's type (0-3).
+    pub gtype: u8,
+    pub rest: usize,
+    pub active: Option<usize>,
+    /// `|h_i|²`.
+    pub length2: Rational,
+    /// `d_M = r·|h_i|`.
+    pub d_m: SqrtSum,
+    /// The triangles of D_i^α (sorted), empty for a static guard.
+    pub demand: Vec<usize>,
+    field: Option<DistanceField>,
+}
+
+/// A guard's position at an intruder position.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Placement {
+    pub state: State,
+    /// `a`, the fraction of the way from v_ρ to v_α (0 at rest, 1 at the active endpoint).
+    pub a: SqrtSum,
+    pub position: [SqrtSum; 2],
+    /// `δ_i^α(p)`; `None` for a static guard or when D is unreachable.
+    pub delta: Option<SqrtSum>,
+}
+
+/// Every guard's law for one ratio and metric.
+#[derive(Clone, Debug)]
+pub struct Strategy {
+    pub ratio: Rational,
+    pub metric: Metric,
+    pub type2: Type2,
+    pub guards: Vec<GuardLaw>,
+    points: Vec<QPoint>,
+}
+
+impl Strategy {
+    pub fn new(
+        poly: &Polygon,
+        tri: &Triangulation,
+        c: &Classification,
+        ratio: &Rational,
+        metric: Metric,
+        type2: Type2,
+    ) -> Result<Strategy, StrategyError> {
+        if *ratio <= Rational::from_integer(0.into()) {
+            return Err(StrategyError::Ratio(
+                crate::exact::rational::format_rational(ratio),
+            ));
+        }
+        let points: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let mut guards = Vec::with_capacity(c.guards.len());
+        for (i, g) in c.guards.iter().enumerate() {
+            let [a, b] = g.segment;
+            let d = [&points[b][0] - &points[a][0], &points[b][1] - &points[a][1]];
+            let length2 = &d[0] * &d[0] + &d[1] * &d[1];
+            let d_m =
+                SqrtSum::scaled_sqrt(ratio.clone(), &length2).unwrap_or_else(|_| SqrtSum::zero());
+            let (demand, field) = match g.active {
+                None => (Vec::new(), None),
+                Some(alpha) => {
+                    let j = usize::from(g.segment[1] == alpha);
+                    if g.gtype == 2 && !g.regular[j].is_empty() {
+                        return Err(StrategyError::Type2Unsupported {
+                            guard: i,
+                            a,
+                            b,
+                            active: alpha,
+                            mode: type2,
+                        });
+                    }
+                    let demand = g.p_r[j].clone();
+                    let field = DistanceField::new(poly, tri, &demand, metric)?;
+                    (demand, Some(field))
+                }
+            };
+            guards.push(GuardLaw {
+                segment: g.segment,
+                gtype: g.gtype,
+                rest: g.rest,
+                active: g.active,
+                length2,
+                d_m,
+                demand,
+                field,
+            });
+        }
+        Ok(Strategy {
+            ratio: ratio.clone(),
+            metric,
+            type2,
+            guards,
+            points,
+        })
+    }
+
+    /// Guard `i`'s placement for the intruder at p (a rational point of P); `None` when p is
+    /// outside P.
+    pub fn placement(&self, i: usize, p: &QPoint) -> Option<Placement> {
+        let g = self.guards.get(i)?;
+        let at = |v: usize| -> [SqrtSum; 2] {
+            let q = &self.points[v];
+            [
+                SqrtSum::from_rational(q[0].clone()),
+                SqrtSum::from_rational(q[1].clone()),
+            ]
+        };
+        let state_at = |v: usize| {
+            if v == g.segment[0] {
+                State::AtV1
+            } else {
+                State::AtV2
+            }
+        };
+        let (Some(alpha), Some(field)) = (g.active, &g.field) else {
+            return Some(Placement {
+                state: state_at(g.rest),
+                a: SqrtSum::zero(),
+                position: at(g.rest),
+                delta: None,
+            });
+        };
+        let delta = field.distance(p)?;
+        let rest = Placement {
+            state: state_at(g.rest),
+            a: SqrtSum::zero(),
+            position: at(g.rest),
+            delta: delta.value(),
+        };
+        let d = match delta {
+            Distance::Inside => {
+                return Some(Placement {
+                    state: state_at(alpha),
+                    a: SqrtSum::one(),
+                    position: at(alpha),
+                    delta: Some(SqrtSum::zero()),
+                })
+            }
+            Distance::Unreachable => return Some(rest),
+            Distance::Outside(d) => d,
+        };
+        if (&d - &g.d_m).sign() != Sign::Negative {
+            return Some(rest);
+        }
+        // a = 1 − δ/(r|h|) = 1 − δ·|h|/(r|h|²): division by a rational only.
+        let h = SqrtSum::sqrt(&g.length2).unwrap_or_else(|_| SqrtSum::zero());
+        let a = SqrtSum::one()
+            - (&d * &h)
+                .div_rational(&(&self.ratio * &g.length2))
+                .unwrap_or_else(|_| SqrtSum::zero());
+        let (vr, va) = (&self.points[g.rest], &self.points[alpha]);
+        let position = [
+            SqrtSum::from_rational(vr[0].clone()) + a.mul_rational(&(&va[0] - &vr[0])),
+            SqrtSum::from_rational(vr[1].clone()) + a.mul_rational(&(&va[1] - &vr[1])),
+        ];
+        Some(Placement {
+            state: State::Moving,
+            a,
+            position,
+            delta: Some(d),
+        })
+    }
+
+    /// Triangles covered when the guards stand as placed (SPEC §5.5): a guard at a vertex
+    /// covers the triangles at that vertex; a guard anywhere on h_i covers the triangles having
+    /// h_i as an edge.
+    pub fn covered(&self, tri: &Triangulation, placements: &[Placement]) -> Vec<usize> {
+        let mut covered = vec![false; tri.triangles().len()];
+        for (g, pl) in self.guards.iter().zip(placements) {
+            let [a, b] = g.segment;
+            let at = match pl.state {
+                State::AtV1 => Some(a),
+                State::AtV2 => Some(b),
+                State::Moving => None,
+            };
+            if let Some(v) = at {
+                for &t in tri.fan(v) {
+                    covered[t as usize] = true;
+                }
+            }
+            for (t, tv) in tri.triangles().iter().enumerate() {
+                let has = |x: usize| tv.contains(&(x as u32));
+                if has(a) && has(b) {
+                    covered[t] = true;
+                }
+            }
+        }
+        (0..covered.len()).filter(|&t| covered[t]).collect()
+    }
+
+    /// Is p uncovered: no closed triangle holding p is covered?
+    pub fn uncovered(&self, tri: &Triangulation, covered: &[usize], p: &QPoint) -> bool {
+        use crate::exact::predicates::orient2d_rational;
+        !tri.triangles().iter().enumerate().any(|(t, tv)| {
+            let [a, b, c] = tv.map(|v| &self.points[v as usize]);
+            covered.binary_search(&t).is_ok()
+                && orient2d_rational(a, b, p) != Sign::Negative
+                && orient2d_rational(b, c, p) != Sign::Negative
+                && orient2d_rational(c, a, p) != Sign::Negative
+        })
+    }
+}

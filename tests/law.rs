@@ -1,0 +1,326 @@
+//! The reactive law (SPEC §6) at rational points: hand-derived placements on the paper's
+//! figure-3 hexagon (convex, so geodesic = Euclidean and δ is a point–triangle distance computed
+//! here independently), the law's invariants on corpus polygons, and `vigil law` end to end.
+
+mod common;
+
+use common::vigil;
+use num_bigint::BigInt;
+use serde_json::Value;
+use std::path::Path;
+use vigil::classify::classify;
+use vigil::exact::{Rational, Sign, SqrtSum};
+use vigil::gen::Rng;
+use vigil::geodesic::{point_segment_dist2, Metric};
+use vigil::geom::curve::QPoint;
+use vigil::geom::triangulate::Triangulator;
+use vigil::limits::Limits;
+use vigil::scene::Scene;
+use vigil::strategy::{State, Strategy, Type2};
+
+fn q(n: i64, d: i64) -> Rational {
+    Rational::new(BigInt::from(n), BigInt::from(d))
+}
+
+fn load(rel: &str) -> Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
+    let limits = Limits::default();
+    Scene::from_raw(
+        &vigil::io::read_file(&path, None, &limits).unwrap(),
+        &limits,
+    )
+    .unwrap()
+}
+
+fn strategy(scene: &Scene, r: &Rational, metric: Metric) -> (Strategy, vigil::geom::Triangulation) {
+    let tri = scene.triangulation(Triangulator::Auto).unwrap();
+    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let c = classify(&scene.polygon, &tri, &d).unwrap();
+    (
+        Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap(),
+        tri,
+    )
+}
+
+fn in_triangle(p: &QPoint, t: [&QPoint; 3]) -> bool {
+    use vigil::exact::predicates::orient2d_rational as o;
+    o(t[0], t[1], p) != Sign::Negative
+        && o(t[1], t[2], p) != Sign::Negative
+        && o(t[2], t[0], p) != Sign::Negative
+}
+
+#[test]
+fn figure_three_hexagon_by_hand() {
+    // Guard 2-5 rests at 2 and is pulled towards 5 by D = P_R at 5 = triangle (3, 4, 5).
+    let scene = load("examples/fig3-type1.json");
+    let r = q(1, 2);
+    let (s, _) = strategy(&scene, &r, Metric::Geodesic);
+    let g = &s.guards[0];
+    assert_eq!((g.segment, g.rest, g.active), ([2, 5], 2, Some(5)));
+    let pts: Vec<QPoint> = (0..6).map(|i| scene.polygon.point(i)).collect();
+    let d_tri = [&pts[3], &pts[4], &pts[5]];
+    // d_M = r |h| = (1/2)·sqrt(1000² + 1732²).
+    let h2 = q(1000 * 1000 + 1732 * 1732, 1);
+    assert_eq!(g.d_m, SqrtSum::scaled_sqrt(r.clone(), &h2).unwrap());
+    let mut rng = Rng(7);
+    let mut states = [0usize; 3];
+    for _ in 0..300 {
+        let p = [q(rng.range(-1000, 1000), 1), q(rng.range(-866, 866), 1)];
+        if scene.polygon.locate(&p) == vigil::exact::predicates::Containment::Outside {
+            continue;
+        }
+        // δ by hand: 0 in the triangle, else the nearest of its three sides (it is convex).
+        let delta = if in_triangle(&p, d_tri) {
+            SqrtSum::zero()
+        } else {
+            let d2 = [(3, 4), (4, 5), (5, 3)]
+                .iter()
+                .map(|&(a, b)| point_segment_dist2(&p, &pts[a], &pts[b]))
+                .min()
+                .unwrap();
+            SqrtSum::sqrt(&d2).unwrap()
+        };
+        let pl = s.placement(0, &p).unwrap();
+        assert_eq!(pl.delta.as_ref(), Some(&delta));
+        // a = clamp(1 − δ/d_M, 0, 1), decided by squaring (δ, d_M >= 0).
+        let expect_state = if delta.sign() == Sign::Zero {
+            State::AtV2
+        } else if delta >= g.d_m {
+            State::AtV1
+        } else {
+            State::Moving
+        };
+        assert_eq!(pl.state, expect_state, "at {p:?}");
+        // The position is v_ρ + a (v_α − v_ρ), and a·d_M = d_M − δ while moving.
+        let pos = |a: &SqrtSum, k: usize| {
+            SqrtSum::from_rational(pts[2][k].clone()) + a.mul_rational(&(&pts[5][k] - &pts[2][k]))
+        };
+        assert_eq!(pl.position, [pos(&pl.a, 0), pos(&pl.a, 1)]);
+        match pl.state {
+            State::Moving => assert_eq!(&pl.a * &g.d_m, &g.d_m - &delta),
+            State::AtV1 => assert_eq!(pl.a, SqrtSum::zero()),
+            State::AtV2 => assert_eq!(pl.a, SqrtSum::one()),
+        }
+        states[pl.state as usize] += 1;
+    }
+    assert!(
+        states.iter().all(|&k| k > 0),
+        "every state occurs: {states:?}"
+    );
+}
+
+/// δ is 1-Lipschitz along segments inside P (two points of one triangle), so the law moves a
+/// guard at most |p − q|/d_M: SPEC §6's speed bound, checked exactly.
+#[test]
+fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
+    let mut rng = Rng(0x1a3);
+    // Scenes whose laws need no type-2 set B_t (not built yet); at least four are found.
+    let mut candidates = vec!["examples/floorplan.json".to_string()];
+    for k in 1..=20 {
+        candidates.push(format!(
+            "../shared/corpus/agplib/agp2009a-orthorand/random-100-{k}.pol"
+        ));
+        candidates.push(format!(
+            "../shared/corpus/agplib/agp2009a-simplerand/randsimple-60-{k}.pol"
+        ));
+    }
+    let mut tested = 0;
+    for rel in &candidates {
+        let scene = load(rel);
+        let tri = scene.triangulation(Triangulator::Auto).unwrap();
+        let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+        let c = classify(&scene.polygon, &tri, &d).unwrap();
+        if Strategy::new(
+            &scene.polygon,
+            &tri,
+            &c,
+            &q(1, 3),
+            Metric::Geodesic,
+            Type2::Exact,
+        )
+        .is_err()
+        {
+            continue;
+        }
+        tested += 1;
+        if tested > 4 {
+            break;
+        }
+        for metric in [Metric::Geodesic, Metric::Euclidean] {
+            let (s, tri) = strategy(&scene, &q(1, 3), metric);
+            let pts: Vec<QPoint> = (0..scene.polygon.n())
+                .map(|i| scene.polygon.point(i))
+                .collect();
+            let random_in = |t: [u32; 3], rng: &mut Rng| -> QPoint {
+                let w = [rng.range(0, 9), rng.range(0, 9), rng.range(1, 9)];
+                let sum = w[0] + w[1] + w[2];
+                let c = |k: usize| {
+                    (0..3).fold(q(0, 1), |acc, j| {
+                        acc + &pts[t[j] as usize][k] * q(w[j], sum)
+                    })
+                };
+                [c(0), c(1)]
+            };
+            for (i, g) in s.guards.iter().enumerate() {
+                let Some(alpha) = g.active else { continue };
+                // On D the guard is at its active endpoint.
+                for &t in g.demand.iter().take(5) {
+                    let p = random_in(tri.triangles()[t], &mut rng);
+                    let pl = s.placement(i, &p).unwrap();
+                    assert_eq!(pl.a, SqrtSum::one());
+                    let want = if alpha == g.segment[0] {
+                        State::AtV1
+                    } else {
+                        State::AtV2
+                    };
+                    assert_eq!(pl.state, want);
+                }
+                for _ in 0..40 {
+                    let t = tri.triangles()[rng.below(tri.triangles().len())];
+                    let (p, r) = (random_in(t, &mut rng), random_in(t, &mut rng));
+                    let (a, b) = (s.placement(i, &p).unwrap(), s.placement(i, &r).unwrap());
+                    let d2 = (&p[0] - &r[0]) * (&p[0] - &r[0]) + (&p[1] - &r[1]) * (&p[1] - &r[1]);
+                    let pr = SqrtSum::sqrt(&d2).unwrap();
+                    if let (Some(x), Some(y)) = (&a.delta, &b.delta) {
+                        assert!((x - y).abs() <= pr, "δ jumps between {p:?} and {r:?}");
+                    }
+                    // |a(p) − a(r)|·d_M <= |p − r|.
+                    assert!((&a.a - &b.a).abs() * &g.d_m <= pr);
+                }
+            }
+        }
+    }
+    assert!(tested >= 4, "only {tested} scenes without type-2 demands");
+}
+
+fn law_json(args: &[&str]) -> Value {
+    let (code, out, err) = vigil(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+#[test]
+fn law_command_end_to_end() {
+    let v = law_json(&[
+        "law",
+        "examples/fig3-type1.json",
+        "--ratio",
+        "1/2",
+        "--at",
+        "-1,1/3",
+        "--json",
+    ]);
+    assert_eq!(v["point"], serde_json::json!(["-1", "1/3"]));
+    let g = &v["guards"][0];
+    assert_eq!(g["segment"], serde_json::json!([2, 5]));
+    assert_eq!(g["state"], "moving");
+    // The exact strings read back with `vigil exact` to the printed decimals.
+    for k in 0..2 {
+        let exact = g["position_exact"][k].as_str().unwrap();
+        let e = law_json(&["exact", exact, "--digits", "20", "--json"]);
+        assert_eq!(e["decimal"], g["position"][k], "{exact}");
+    }
+    // Covered: a moving guard covers A(i), the two triangles on 2-5 (t1, t2).
+    assert_eq!(v["covered"], serde_json::json!([1, 2]));
+    assert_eq!(v["uncovered_point"], false);
+    // Inside D (triangle 3-4-5): at v2 = 5, whose fan is t1, t2, t3.
+    let v = law_json(&[
+        "law",
+        "examples/fig3-type1.json",
+        "--ratio",
+        "1/2",
+        "--at",
+        "-500,-500",
+        "--json",
+    ]);
+    assert_eq!(v["guards"][0]["state"], "at_v2");
+    assert_eq!(v["covered"], serde_json::json!([1, 2, 3]));
+    // Far from D with a small ratio: at rest, v1 = 2.
+    let v = law_json(&[
+        "law",
+        "examples/fig3-type1.json",
+        "--ratio",
+        "1/100",
+        "--at",
+        "900,100",
+        "--json",
+    ]);
+    assert_eq!(v["guards"][0]["state"], "at_v1");
+    assert_eq!(
+        v["guards"][0]["position"],
+        serde_json::json!(["-500.00000000000000000000", "866.00000000000000000000"])
+    );
+    // The scene's own ratio is used without --ratio.
+    let v = law_json(&["law", "examples/fig3-type1.json", "--at", "0,0", "--json"]);
+    assert_eq!(v["ratio"], "1/2");
+}
+
+#[test]
+fn law_command_errors() {
+    for (args, code, needle) in [
+        (
+            vec![
+                "law",
+                "examples/fig3-type1.json",
+                "--ratio",
+                "0",
+                "--at",
+                "0,0",
+            ],
+            2,
+            "ratio must be positive",
+        ),
+        (
+            vec![
+                "law",
+                "examples/fig3-type1.json",
+                "--ratio",
+                "1/2",
+                "--at",
+                "5000,0",
+            ],
+            2,
+            "outside the polygon",
+        ),
+        (
+            vec![
+                "law",
+                "examples/fig3-type1.json",
+                "--ratio",
+                "1/2",
+                "--at",
+                "1;2",
+            ],
+            2,
+            "expected X,Y",
+        ),
+        (
+            vec![
+                "law",
+                "examples/fig3-type1.json",
+                "--ratio",
+                "x",
+                "--at",
+                "1,2",
+            ],
+            2,
+            "--ratio x",
+        ),
+        (
+            vec![
+                "law",
+                "examples/fig4-type2.json",
+                "--ratio",
+                "1/2",
+                "--at",
+                "0,0",
+            ],
+            3,
+            "type 2",
+        ),
+    ] {
+        let (c, _, err) = vigil(&args);
+        assert_eq!(c, code, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
