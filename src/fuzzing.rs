@@ -45,6 +45,82 @@ pub fn exact_syntax(data: &[u8]) {
     }
 }
 
+/// A scene (any format, chosen by the first byte), a ratio and an intruder point (from the
+/// next bytes) through the law: errors are fine; a panic is a bug, and so is a placement that
+/// breaks the law's invariants (a in [0, 1], at the active endpoint exactly when δ = 0).
+pub fn law(data: &[u8]) {
+    use crate::exact::{Rational, SqrtSum};
+    use crate::geodesic::Metric;
+    use crate::strategy::{State, Strategy, Type2};
+    if data.len() < 6 || data.len() > 4096 {
+        return;
+    }
+    let format =
+        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let ratio = Rational::new(
+        (1 + i64::from(data[1] % 16)).into(),
+        (1 + i64::from(data[2] % 8)).into(),
+    );
+    let metric = if data[3].is_multiple_of(2) {
+        Metric::Geodesic
+    } else {
+        Metric::Euclidean
+    };
+    let w = [i64::from(data[4] % 7), i64::from(data[5] % 7), 1];
+    let limits = Limits {
+        max_vertices: 200,
+        ..fuzz_limits()
+    };
+    let Ok(raw) = io::parse(&data[6..], format, &limits) else {
+        return;
+    };
+    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
+        return;
+    };
+    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
+        return;
+    };
+    let Ok(d) = crate::deploy::minimum(&scene.polygon, &tri) else {
+        return;
+    };
+    let Ok(c) = crate::classify::classify(&scene.polygon, &tri, &d) else {
+        return;
+    };
+    let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, Type2::Exact) else {
+        return;
+    };
+    // A rational point of a triangle chosen by the data.
+    let t = tri.triangles()[usize::from(data[4]) % tri.triangles().len()];
+    let sum = w[0] + w[1] + w[2];
+    let coord = |k: usize| {
+        (0..3).fold(Rational::from_integer(0.into()), |acc, j| {
+            acc + scene.polygon.point(t[j] as usize)[k].clone()
+                * Rational::new(w[j].into(), sum.into())
+        })
+    };
+    let p = [coord(0), coord(1)];
+    let placements: Vec<_> = (0..s.guards.len())
+        .map(|i| s.placement(i, &p).expect("a point of a triangle is in P"))
+        .collect();
+    for (g, pl) in s.guards.iter().zip(&placements) {
+        assert!(
+            pl.a >= SqrtSum::zero() && pl.a <= SqrtSum::one(),
+            "a = {}",
+            pl.a
+        );
+        if let (Some(alpha), Some(delta)) = (g.active, &pl.delta) {
+            let at_alpha = match pl.state {
+                State::AtV1 => g.segment[0] == alpha,
+                State::AtV2 => g.segment[1] == alpha,
+                State::Moving => false,
+            };
+            assert_eq!(at_alpha, delta.is_zero(), "guard {:?}", g.segment);
+        }
+    }
+    let covered = s.covered(&tri, &placements);
+    let _ = s.uncovered(&tri, &covered, &p);
+}
+
 /// Small limits keep each fuzz input fast.
 pub fn fuzz_limits() -> Limits {
     Limits {

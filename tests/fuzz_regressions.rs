@@ -40,6 +40,7 @@ fn frozen_fuzz_inputs_do_not_panic() {
     total += run("curves", vigil::fuzzing::curves);
     total += run("exact_syntax", vigil::fuzzing::exact_syntax);
     total += run("arcs", vigil::fuzzing::arcs);
+    total += run("law", vigil::fuzzing::law);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }
 
@@ -75,4 +76,28 @@ fn printed_expressions_read_back_to_their_value() {
             vigil::fuzzing::exact_syntax(&data);
         }
     }
+}
+
+/// The law target on the example scenes (every format byte, both metrics, a few ratios).
+#[test]
+fn law_entry_point_on_the_examples() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut ran = 0;
+    for e in std::fs::read_dir(dir).expect("examples") {
+        let p = e.expect("entry").path();
+        if p.extension().is_some_and(|x| x == "json") {
+            let text = std::fs::read(&p).expect("read");
+            for head in [
+                [0u8, 1, 2, 0, 3, 4],
+                [0, 15, 0, 1, 6, 1],
+                [0, 0, 7, 0, 0, 0],
+            ] {
+                let mut data = head.to_vec();
+                data.extend_from_slice(&text);
+                vigil::fuzzing::law(&data);
+                ran += 1;
+            }
+        }
+    }
+    assert!(ran >= 15);
 }
