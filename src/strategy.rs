@@ -91,7 +91,8 @@ pub struct Placement {
     /// `a`, the fraction of the way from v_ρ to v_α (0 at rest, 1 at the active endpoint).
     pub a: SqrtSum,
     pub position: [SqrtSum; 2],
-    /// `δ_i^α(p)`; `None` for a static guard or when D is unreachable.
+    /// `δ_i^α(p)`; `None` for a static guard, when D is unreachable, or where δ >= d_M was
+    /// certified without computing δ (the field stops at d_M).
     pub delta: Option<SqrtSum>,
 }
 
@@ -120,6 +121,7 @@ impl Strategy {
             ));
         }
         let points: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let vertices = crate::geodesic::Vertices::of(poly);
         let mut guards = Vec::with_capacity(c.guards.len());
         for (i, g) in c.guards.iter().enumerate() {
             let [a, b] = g.segment;
@@ -141,7 +143,14 @@ impl Strategy {
                         });
                     }
                     let demand = g.p_r[j].clone();
-                    let field = DistanceField::new(poly, tri, &demand, metric)?;
+                    // δ matters only below d_M: beyond it the guard rests.
+                    let field = DistanceField::with_vertices(
+                        &vertices,
+                        tri,
+                        &demand,
+                        metric,
+                        Some(d_m.clone()),
+                    )?;
                     (demand, Some(field))
                 }
             };
@@ -207,7 +216,7 @@ impl Strategy {
                     delta: Some(SqrtSum::zero()),
                 })
             }
-            Distance::Unreachable => return Some(rest),
+            Distance::Unreachable | Distance::AtLeastBound => return Some(rest),
             Distance::Outside(d) => d,
         };
         if (&d - &g.d_m).sign() != Sign::Negative {

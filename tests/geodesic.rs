@@ -321,7 +321,7 @@ fn check_path(poly: &Polygon, f: &DistanceField, p: &QPoint, d: &Distance) {
     match d {
         Distance::Inside => assert_eq!(path.len(), 1),
         Distance::Outside(v) => assert_eq!(&total, v, "path {path:?}"),
-        Distance::Unreachable => panic!("unreachable"),
+        Distance::Unreachable | Distance::AtLeastBound => panic!("no finite distance: {d:?}"),
     }
     let _ = poly;
 }
@@ -380,6 +380,16 @@ fn agree_on(poly: &Polygon, tri: &Triangulation, points_per_source: usize, rng: 
         let f = DistanceField::new(poly, tri, &src, Metric::Geodesic).unwrap();
         let e = DistanceField::new(poly, tri, &src, Metric::Euclidean).unwrap();
         let oracle = Oracle::new(poly, tri, &src);
+        // A bounded field (R = δ at a random vertex, when finite and positive) agrees below R
+        // and certifies δ >= R beyond.
+        let probe = &pts[rng.below(pts.len())];
+        let bound = f
+            .distance(probe)
+            .and_then(|d| d.value())
+            .filter(|v| !v.is_zero());
+        let bounded = bound.clone().map(|r| {
+            DistanceField::with_bound(poly, tri, &src, Metric::Geodesic, Some(r)).unwrap()
+        });
         for k in 0..points_per_source {
             let t = tri.triangles()[rng.below(tri.triangles().len())];
             // Mostly interior points; every fifth a vertex, to hit the degenerate locations.
@@ -404,6 +414,17 @@ fn agree_on(poly: &Polygon, tri: &Triangulation, points_per_source: usize, rng: 
             }
             if got != Distance::Unreachable {
                 check_path(poly, &f, &p, &got);
+            }
+            if let (Some(bf), Some(r)) = (&bounded, &bound) {
+                match bf.distance(&p).unwrap() {
+                    Distance::AtLeastBound => {
+                        assert!(
+                            got.value().is_none_or(|v| v >= *r),
+                            "cut below the bound at {p:?}"
+                        )
+                    }
+                    other => assert_eq!(other, got, "bounded field at {p:?}"),
+                }
             }
             // Walls only lengthen paths.
             let ge = e.distance(&p).unwrap();

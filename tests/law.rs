@@ -81,7 +81,11 @@ fn figure_three_hexagon_by_hand() {
             SqrtSum::sqrt(&d2).unwrap()
         };
         let pl = s.placement(0, &p).unwrap();
-        assert_eq!(pl.delta.as_ref(), Some(&delta));
+        // δ itself is computed below d_M; beyond, the field may only certify δ >= d_M.
+        match &pl.delta {
+            Some(d) => assert_eq!(d, &delta),
+            None => assert!(delta >= g.d_m, "δ = {delta} < d_M not computed at {p:?}"),
+        }
         // a = clamp(1 − δ/d_M, 0, 1), decided by squaring (δ, d_M >= 0).
         let expect_state = if delta.sign() == Sign::Zero {
             State::AtV2

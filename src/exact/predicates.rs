@@ -9,7 +9,7 @@
 
 use super::{Rational, Sign};
 use num_bigint::BigInt;
-use num_traits::Zero;
+
 use std::cmp::Ordering;
 
 /// Largest magnitude of a non-zero double for which `robust::orient2d` is exact: products of
@@ -168,13 +168,57 @@ pub fn orient2d_rational(a: &[Rational; 2], b: &[Rational; 2], c: &[Rational; 2]
     if let (Some(fa), Some(fb), Some(fc)) = (f(a), f(b), f(c)) {
         return orient2d_f64(fa, fb, fc);
     }
-    let d = (&b[0] - &a[0]) * (&c[1] - &a[1]) - (&b[1] - &a[1]) * (&c[0] - &a[0]);
-    if d.is_zero() {
-        Sign::Zero
-    } else if d > Rational::zero() {
-        Sign::Positive
+    if let Some(s) = orient2d_rational_filter(a, b, c) {
+        return s;
+    }
+    // Exact, on unreduced fractions: no gcd on the way (that dominated profiles).
+    let diff = |p: &Rational, q: &Rational| -> (BigInt, BigInt) {
+        (
+            p.numer() * q.denom() - q.numer() * p.denom(),
+            p.denom() * q.denom(),
+        )
+    };
+    let (n1, d1) = diff(&b[0], &a[0]);
+    let (n2, d2) = diff(&c[1], &a[1]);
+    let (n3, d3) = diff(&b[1], &a[1]);
+    let (n4, d4) = diff(&c[0], &a[0]);
+    // n1 n2 / (d1 d2) − n3 n4 / (d3 d4), denominators positive.
+    let lhs = n1 * n2 * (&d3 * &d4);
+    let rhs = n3 * n4 * (d1 * d2);
+    match lhs.cmp(&rhs) {
+        Ordering::Greater => Sign::Positive,
+        Ordering::Less => Sign::Negative,
+        Ordering::Equal => Sign::Zero,
+    }
+}
+
+/// The orientation's sign by certified double intervals, when they decide it.
+fn orient2d_rational_filter(
+    a: &[Rational; 2],
+    b: &[Rational; 2],
+    c: &[Rational; 2],
+) -> Option<Sign> {
+    use super::rational::enclose_f64 as e;
+    fn sub((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
+        ((al - bh).next_down(), (ah - bl).next_up())
+    }
+    fn mul((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
+        let p = [al * bl, al * bh, ah * bl, ah * bh];
+        if p.iter().any(|x| x.is_nan()) {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo.next_down(), hi.next_up())
+    }
+    let (ax, ay, bx, by, cx, cy) = (e(&a[0]), e(&a[1]), e(&b[0]), e(&b[1]), e(&c[0]), e(&c[1]));
+    let d = sub(mul(sub(bx, ax), sub(cy, ay)), mul(sub(by, ay), sub(cx, ax)));
+    if d.0 > 0.0 {
+        Some(Sign::Positive)
+    } else if d.1 < 0.0 {
+        Some(Sign::Negative)
     } else {
-        Sign::Negative
+        None
     }
 }
 

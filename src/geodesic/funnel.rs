@@ -229,3 +229,40 @@ pub fn split(arena: &mut Vec<Site>, f: &Funnel, xi: usize, x: &QPoint) -> (Funne
         },
     )
 }
+
+/// Is every point beyond the diagonal (a, b) of this funnel at distance >= `bound`? A sound
+/// lower bound: a point p beyond the diagonal has δ(p) = f_σ(p) for some site σ of the funnel,
+/// and the segment from σ's centre to p crosses the diagonal, so `f_σ(p) >= g + dist(c, [a, b])`
+/// (for the line site, its value is linear along the diagonal, so the smaller end value bounds
+/// it). Used to stop the propagation at a radius bound R (`verdict-design.md` §1.2).
+pub fn beyond_bound(arena: &[Site], f: &Funnel, a: &QPoint, b: &QPoint, bound: &SqrtSum) -> bool {
+    f.sites.iter().all(|&s| {
+        let site = &arena[s as usize];
+        let lower = match &site.kind {
+            SiteKind::Point { c, g, .. } => {
+                let d2 = dist2(c, &closest(c, a, b));
+                SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()) + g
+            }
+            SiteKind::Line { .. } => site.value(a).min(site.value(b)),
+        };
+        lower >= *bound
+    })
+}
+
+/// The point of [a, b] nearest to p.
+fn closest(p: &QPoint, a: &QPoint, b: &QPoint) -> QPoint {
+    let d = sub(b, a);
+    let l2 = dot(&d, &d);
+    let zero = Rational::from_integer(0.into());
+    if l2 == zero {
+        return a.clone();
+    }
+    let t = dot(&sub(p, a), &d) / &l2;
+    if t <= zero {
+        a.clone()
+    } else if t >= Rational::from_integer(1.into()) {
+        b.clone()
+    } else {
+        [&a[0] + &t * &d[0], &a[1] + &t * &d[1]]
+    }
+}

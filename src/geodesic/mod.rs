@@ -15,11 +15,77 @@
 pub mod funnel;
 
 use crate::exact::predicates::orient2d_rational;
+use crate::exact::rational::enclose_f64;
 use crate::exact::{Rational, Sign, SqrtSum};
 use crate::geom::curve::QPoint;
 use crate::geom::triangulation::NONE;
 use crate::geom::{Polygon, Triangulation};
 use funnel::{dist2, dot, sub, Funnel, Site, SiteKind};
+use std::sync::Arc;
+
+/// P's vertices in input coordinates with certified double enclosures, shared by fields.
+#[derive(Clone, Debug)]
+pub struct Vertices {
+    pts: Vec<QPoint>,
+    enc: Vec<[(f64, f64); 2]>,
+}
+
+impl Vertices {
+    pub fn of(poly: &Polygon) -> Arc<Vertices> {
+        let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let enc = pts
+            .iter()
+            .map(|p| [enclose_f64(&p[0]), enclose_f64(&p[1])])
+            .collect();
+        Arc::new(Vertices { pts, enc })
+    }
+
+    /// Is p in the closed counter-clockwise triangle t? Certified double intervals first.
+    fn in_triangle(&self, t: [u32; 3], p: &QPoint, pe: &[(f64, f64); 2]) -> bool {
+        let side = |a: usize, b: usize| -> bool {
+            match orient_filter(&self.enc[a], &self.enc[b], pe) {
+                Some(s) => s != Sign::Negative,
+                None => orient2d_rational(&self.pts[a], &self.pts[b], p) != Sign::Negative,
+            }
+        };
+        let [a, b, c] = t.map(|v| v as usize);
+        side(a, b) && side(b, c) && side(c, a)
+    }
+}
+
+impl std::ops::Index<usize> for Vertices {
+    type Output = QPoint;
+    fn index(&self, i: usize) -> &QPoint {
+        &self.pts[i]
+    }
+}
+
+/// The sign of orient(a, b, c) from double enclosures of the coordinates, when decided.
+fn orient_filter(a: &[(f64, f64); 2], b: &[(f64, f64); 2], c: &[(f64, f64); 2]) -> Option<Sign> {
+    fn sub((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
+        ((al - bh).next_down(), (ah - bl).next_up())
+    }
+    fn mul((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
+        let p = [al * bl, al * bh, ah * bl, ah * bh];
+        if p.iter().any(|x| x.is_nan()) {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo.next_down(), hi.next_up())
+    }
+    let d = sub(
+        mul(sub(b[0], a[0]), sub(c[1], a[1])),
+        mul(sub(b[1], a[1]), sub(c[0], a[0])),
+    );
+    if d.0 > 0.0 {
+        Some(Sign::Positive)
+    } else if d.1 < 0.0 {
+        Some(Sign::Negative)
+    } else {
+        None
+    }
+}
 
 /// Which distance the law measures (SPEC §6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, clap::ValueEnum, serde::Serialize)]
@@ -52,13 +118,17 @@ struct SegmentField {
 #[derive(Clone, Debug)]
 pub struct DistanceField {
     metric: Metric,
-    points: Vec<QPoint>,
+    points: Arc<Vertices>,
     triangles: Vec<[u32; 3]>,
     in_source: Vec<bool>,
     /// Geodesic: one per boundary diagonal of D.
     segments: Vec<SegmentField>,
     /// Euclidean: D's boundary segments (vertex pairs).
     boundary: Vec<[usize; 2]>,
+    /// Geodesic propagation stops where δ >= bound is certain.
+    bound: Option<SqrtSum>,
+    /// Triangles some propagation skipped because of the bound.
+    cut: Vec<bool>,
 }
 
 /// Where δ was found: inside D, through a site of a segment source, or unreachable.
@@ -70,6 +140,8 @@ pub enum Distance {
     Outside(SqrtSum),
     /// D is empty (or, geodesically, p's component does not meet D): δ = ∞.
     Unreachable,
+    /// δ(p) >= the field's radius bound (the propagation stopped before p's triangle).
+    AtLeastBound,
 }
 
 impl Distance {
@@ -78,7 +150,7 @@ impl Distance {
         match self {
             Distance::Inside => Some(SqrtSum::zero()),
             Distance::Outside(d) => Some(d.clone()),
-            Distance::Unreachable => None,
+            Distance::Unreachable | Distance::AtLeastBound => None,
         }
     }
 }
@@ -91,6 +163,30 @@ impl DistanceField {
         source: &[usize],
         metric: Metric,
     ) -> Result<DistanceField, FieldError> {
+        DistanceField::with_bound(poly, tri, source, metric, None)
+    }
+
+    /// [`DistanceField::new`], computing δ only where it is below `bound` (elsewhere
+    /// [`Distance::AtLeastBound`]); the law needs δ only up to d_M.
+    pub fn with_bound(
+        poly: &Polygon,
+        tri: &Triangulation,
+        source: &[usize],
+        metric: Metric,
+        bound: Option<SqrtSum>,
+    ) -> Result<DistanceField, FieldError> {
+        DistanceField::with_vertices(&Vertices::of(poly), tri, source, metric, bound)
+    }
+
+    /// [`DistanceField::with_bound`] on vertices shared between fields (converting P's
+    /// vertices to input coordinates costs a rational division each).
+    pub fn with_vertices(
+        points: &Arc<Vertices>,
+        tri: &Triangulation,
+        source: &[usize],
+        metric: Metric,
+        bound: Option<SqrtSum>,
+    ) -> Result<DistanceField, FieldError> {
         let nt = tri.triangles().len();
         let mut in_source = vec![false; nt];
         for &t in source {
@@ -98,14 +194,19 @@ impl DistanceField {
                 .get_mut(t)
                 .ok_or(FieldError::NoSuchTriangle(t, nt))? = true;
         }
-        let points: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
         let mut field = DistanceField {
             metric,
-            points,
+            points: Arc::clone(points),
             triangles: tri.triangles().to_vec(),
             in_source,
             segments: Vec::new(),
             boundary: Vec::new(),
+            bound: if metric == Metric::Geodesic {
+                bound
+            } else {
+                None
+            },
+            cut: vec![false; nt],
         };
         for t in 0..nt {
             if !field.in_source[t] {
@@ -123,7 +224,10 @@ impl DistanceField {
                 field.boundary.push([a, b]);
                 if beyond != NONE && metric == Metric::Geodesic {
                     // t is on the left of a → b, so the triangle beyond is on the left of b → a.
-                    let seg = field.propagate(tri, b, a, beyond as usize);
+                    let (seg, cut) = field.propagate(tri, b, a, beyond as usize);
+                    for t in cut {
+                        field.cut[t] = true;
+                    }
                     field.segments.push(seg);
                 }
             }
@@ -136,10 +240,17 @@ impl DistanceField {
     }
 
     /// Propagate the segment source (u, v) into the component beyond it, starting at `first`.
-    fn propagate(&self, tri: &Triangulation, u: usize, v: usize, first: usize) -> SegmentField {
+    fn propagate(
+        &self,
+        tri: &Triangulation,
+        u: usize,
+        v: usize,
+        first: usize,
+    ) -> (SegmentField, Vec<usize>) {
         let nt = self.triangles.len();
         let mut arena = Vec::new();
         let mut entry: Vec<Option<Funnel>> = vec![None; nt];
+        let mut cut = Vec::new();
         let f0 = funnel::initial(&mut arena, u, &self.points[u], v, &self.points[v]);
         // Depth-first over the dual tree; each triangle is entered once (it is a tree).
         let mut stack = vec![(first, u, v, f0)];
@@ -155,38 +266,57 @@ impl DistanceField {
             let nb = tri.neighbors(t);
             for (child, a, b, cf) in [(nb[(k + 1) % 3], x, v, f_xv), (nb[(k + 2) % 3], u, x, f_ux)]
             {
-                if child != NONE && !self.in_source[child as usize] {
+                if child == NONE || self.in_source[child as usize] {
+                    continue;
+                }
+                let far = self.bound.as_ref().is_some_and(|r| {
+                    funnel::beyond_bound(&arena, &cf, &self.points[a], &self.points[b], r)
+                });
+                if far {
+                    self.mark_subtree(tri, child as usize, t, &mut cut);
+                } else {
                     stack.push((child as usize, a, b, cf));
                 }
             }
         }
-        SegmentField {
-            edge: [u, v],
-            arena,
-            entry,
+        (
+            SegmentField {
+                edge: [u, v],
+                arena,
+                entry,
+            },
+            cut,
+        )
+    }
+
+    /// The triangles of the subtree hanging from `t` away from `parent` (not entering D).
+    fn mark_subtree(&self, tri: &Triangulation, t: usize, parent: usize, out: &mut Vec<usize>) {
+        let mut stack = vec![(t, parent)];
+        while let Some((t, from)) = stack.pop() {
+            out.push(t);
+            for nb in tri.neighbors(t) {
+                if nb != NONE && nb as usize != from && !self.in_source[nb as usize] {
+                    stack.push((nb as usize, t));
+                }
+            }
         }
     }
 
     /// A closed triangle holding p (the first in canonical order), or `None` outside P.
     pub fn locate(&self, p: &QPoint) -> Option<usize> {
-        self.triangles.iter().position(|t| {
-            let [a, b, c] = t.map(|v| &self.points[v as usize]);
-            orient2d_rational(a, b, p) != Sign::Negative
-                && orient2d_rational(b, c, p) != Sign::Negative
-                && orient2d_rational(c, a, p) != Sign::Negative
-        })
+        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        self.triangles
+            .iter()
+            .position(|t| self.points.in_triangle(*t, p, &pe))
     }
 
     /// Is p in D (closed)?
     fn in_d(&self, p: &QPoint) -> bool {
-        self.triangles.iter().enumerate().any(|(t, tv)| {
-            self.in_source[t] && {
-                let [a, b, c] = tv.map(|v| &self.points[v as usize]);
-                orient2d_rational(a, b, p) != Sign::Negative
-                    && orient2d_rational(b, c, p) != Sign::Negative
-                    && orient2d_rational(c, a, p) != Sign::Negative
-            }
-        })
+        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        self.triangles
+            .iter()
+            .enumerate()
+            .any(|(t, tv)| self.in_source[t] && self.points.in_triangle(*tv, p, &pe))
     }
 
     /// δ(p) exactly, for a rational point p of P (`None` when p is outside P).
@@ -196,9 +326,16 @@ impl DistanceField {
             return Some(Distance::Inside);
         }
         Some(match self.metric {
-            Metric::Geodesic => self
-                .best_site(t, p)
-                .map_or(Distance::Unreachable, |b| Distance::Outside(b.0)),
+            Metric::Geodesic => match self.best_site(t, p) {
+                // A field reaching t may still be beaten by one cut off before t, whose value
+                // is >= the bound: keep the found value only when it is below the bound.
+                Some((v, ..)) if !self.cut[t] || self.bound.as_ref().is_none_or(|r| v < *r) => {
+                    Distance::Outside(v)
+                }
+                Some(_) => Distance::AtLeastBound,
+                None if self.cut[t] => Distance::AtLeastBound,
+                None => Distance::Unreachable,
+            },
             Metric::Euclidean => self
                 .boundary
                 .iter()
