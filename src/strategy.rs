@@ -13,7 +13,7 @@
 
 use crate::classify::Classification;
 use crate::exact::{Rational, Sign, SqrtSum};
-use crate::geodesic::{Distance, DistanceField, FieldError, Metric};
+use crate::geodesic::{Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
 
@@ -81,7 +81,20 @@ pub struct GuardLaw {
     pub d_m: SqrtSum,
     /// The triangles of D_i^α (sorted), empty for a static guard.
     pub demand: Vec<usize>,
+    /// For a two-sided guard: whether it also serves its rest demand D_i^ρ, i.e.
+    /// `dist(D^ρ, D^α) >= d_M` (SPEC §6, `proofs/law.md` §3), with the closest pair.
+    pub rest_check: Option<RestCheck>,
     field: Option<DistanceField>,
+}
+
+/// The two-sided check of one guard.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RestCheck {
+    /// The triangles of D_i^ρ.
+    pub rest_demand: Vec<usize>,
+    pub distance: SetDistance,
+    /// `dist(D^ρ, D^α) >= d_M`.
+    pub serves: bool,
 }
 
 /// A guard's position at an intruder position.
@@ -129,8 +142,8 @@ impl Strategy {
             let length2 = &d[0] * &d[0] + &d[1] * &d[1];
             let d_m =
                 SqrtSum::scaled_sqrt(ratio.clone(), &length2).unwrap_or_else(|_| SqrtSum::zero());
-            let (demand, field) = match g.active {
-                None => (Vec::new(), None),
+            let (demand, field, rest_check) = match g.active {
+                None => (Vec::new(), None, None),
                 Some(alpha) => {
                     let j = usize::from(g.segment[1] == alpha);
                     if g.gtype == 2 && !g.regular[j].is_empty() {
@@ -151,7 +164,26 @@ impl Strategy {
                         metric,
                         Some(d_m.clone()),
                     )?;
-                    (demand, Some(field))
+                    // Two-sided: the rest endpoint has an unsafe zone too (its demand is P_R;
+                    // a type-2 rest demand with regular triangles also holds B_t sets, not
+                    // built yet, so it is not checked).
+                    let k = 1 - j;
+                    let rest_check = (!g.p_r[k].is_empty()
+                        && (g.gtype != 2 || g.regular[k].is_empty()))
+                    .then(|| {
+                        let distance = field.distance_to_triangles(&g.p_r[k]);
+                        let serves = match &distance {
+                            SetDistance::Touching(_) => false,
+                            SetDistance::Apart { distance, .. } => *distance >= d_m,
+                            SetDistance::AtLeastBound | SetDistance::Unreachable => true,
+                        };
+                        RestCheck {
+                            rest_demand: g.p_r[k].clone(),
+                            distance,
+                            serves,
+                        }
+                    });
+                    (demand, Some(field), rest_check)
                 }
             };
             guards.push(GuardLaw {
@@ -162,6 +194,7 @@ impl Strategy {
                 length2,
                 d_m,
                 demand,
+                rest_check,
                 field,
             });
         }

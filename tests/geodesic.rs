@@ -539,3 +539,128 @@ fn a_vertex_behind_a_ray_origin_takes_the_parent_side() {
     let want = SqrtSum::scaled_sqrt(q(35, 113), &q(113, 1)).unwrap();
     assert_eq!(f.distance(&pt(14, 20)).unwrap(), Distance::Outside(want));
 }
+
+/// dist(X, D) for a second union of triangles X: attained at the reported point (whose δ, by
+/// the oracle, is the distance), a lower bound of δ at random points and vertices of X, and
+/// the pair's far end is in D at that path length. Euclidean: against the minimum over
+/// triangle pairs of segment–segment distances computed here.
+#[test]
+fn distance_between_two_sets_with_a_closest_pair() {
+    use vigil::geodesic::SetDistance;
+    let mut rng = Rng(0xd15_7a9c3);
+    let mut apart = 0;
+    let mut touching = 0;
+    for round in 0..16 {
+        let v = match round % 3 {
+            0 => gen::star(14 + round, 50, &mut rng),
+            1 => gen::skyline(6 + round / 2, 20, &mut rng),
+            _ => gen::space_partition(18 + round, 40, &mut rng),
+        };
+        let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+        let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+        let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let nt = tri.triangles().len();
+        for _ in 0..4 {
+            let d: Vec<usize> = (0..1 + rng.below(3)).map(|_| rng.below(nt)).collect();
+            let x: Vec<usize> = (0..1 + rng.below(3)).map(|_| rng.below(nt)).collect();
+            let f = DistanceField::new(&poly, &tri, &d, Metric::Geodesic).unwrap();
+            let oracle = Oracle::new(&poly, &tri, &d);
+            match f.distance_to_triangles(&x) {
+                SetDistance::Touching(p) => {
+                    assert_eq!(oracle.distance(&p), Some(SqrtSum::zero()));
+                    assert!(x.iter().any(|&t| in_closed(&pts, tri.triangles()[t], &p)));
+                    touching += 1;
+                }
+                SetDistance::Apart { distance, from, to } => {
+                    assert!(x
+                        .iter()
+                        .any(|&t| in_closed(&pts, tri.triangles()[t], &from)));
+                    assert_eq!(oracle.distance(&from), Some(distance.clone()));
+                    assert!(d.iter().any(|&t| in_closed(&pts, tri.triangles()[t], &to)));
+                    // Lower bound of δ over X.
+                    for &t in &x {
+                        let tv = tri.triangles()[t];
+                        for k in 0..6 {
+                            let p = if k < 3 {
+                                pts[tv[k] as usize].clone()
+                            } else {
+                                random_point(&pts, tv, &mut rng)
+                            };
+                            let dp = oracle.distance(&p).unwrap();
+                            assert!(dp >= distance, "δ({p:?}) = {dp} < {distance}");
+                        }
+                    }
+                    apart += 1;
+                }
+                other => panic!("{other:?}"),
+            }
+            // Euclidean against triangle pairs.
+            let e = DistanceField::new(&poly, &tri, &d, Metric::Euclidean).unwrap();
+            let want = x
+                .iter()
+                .flat_map(|&a| d.iter().map(move |&b| (a, b)))
+                .map(|(a, b)| triangle_distance2(&pts, tri.triangles()[a], tri.triangles()[b]))
+                .min()
+                .unwrap();
+            match e.distance_to_triangles(&x) {
+                SetDistance::Touching(_) => assert_eq!(want, q(0, 1)),
+                SetDistance::Apart { distance, from, to } => {
+                    assert_eq!(distance, SqrtSum::sqrt(&want).unwrap());
+                    assert_eq!(len(&from, &to), distance);
+                }
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+    assert!(
+        apart >= 20 && touching >= 3,
+        "apart {apart}, touching {touching}"
+    );
+}
+
+fn in_closed(pts: &[QPoint], t: [u32; 3], p: &QPoint) -> bool {
+    let [a, b, c] = t.map(|v| &pts[v as usize]);
+    orient2d_rational(a, b, p) != Sign::Negative
+        && orient2d_rational(b, c, p) != Sign::Negative
+        && orient2d_rational(c, a, p) != Sign::Negative
+}
+
+/// Squared distance between two closed triangles: 0 if they meet, else the minimum over
+/// vertex–edge pairs (disjoint convex polygons are closest at a vertex of one of them).
+fn triangle_distance2(pts: &[QPoint], a: [u32; 3], b: [u32; 3]) -> Rational {
+    use vigil::geodesic::point_segment_dist2;
+    let pa = a.map(|v| pts[v as usize].clone());
+    let pb = b.map(|v| pts[v as usize].clone());
+    let meets = pa.iter().any(|p| in_closed(pts, b, p))
+        || pb.iter().any(|p| in_closed(pts, a, p))
+        || (0..3).any(|i| {
+            (0..3).any(|j| {
+                !matches!(
+                    vigil::geom::curve::segment_segment(
+                        &pa[i],
+                        &pa[(i + 1) % 3],
+                        &pb[j],
+                        &pb[(j + 1) % 3]
+                    ),
+                    vigil::geom::curve::SegmentSegment::NoIntersect
+                )
+            })
+        });
+    if meets {
+        return q(0, 1);
+    }
+    let mut best: Option<Rational> = None;
+    for (p, other) in pa
+        .iter()
+        .map(|p| (p, &pb))
+        .chain(pb.iter().map(|p| (p, &pa)))
+    {
+        for k in 0..3 {
+            let d2 = point_segment_dist2(p, &other[k], &other[(k + 1) % 3]);
+            if best.as_ref().is_none_or(|b| d2 < *b) {
+                best = Some(d2);
+            }
+        }
+    }
+    best.unwrap()
+}

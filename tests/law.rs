@@ -328,3 +328,46 @@ fn law_command_errors() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// The two-sided check on the hexagon: D^ρ = triangle (0,1,2) at the rest endpoint 2, D^α =
+/// triangle (3,4,5); the hexagon is convex, so the distance is the Euclidean distance between
+/// the triangles, computed here from vertex–edge distances. It is just below |h|/2, so the
+/// guard serves its rest demand at r = 49/100 and not at r = 1/2.
+#[test]
+fn two_sided_guard_serves_its_rest_demand_iff_far_enough() {
+    use vigil::geodesic::SetDistance;
+    let scene = load("examples/fig3-type1.json");
+    let pts: Vec<QPoint> = (0..6).map(|i| scene.polygon.point(i)).collect();
+    let (a, b) = ([0usize, 1, 2], [3usize, 4, 5]);
+    let mut d2: Option<Rational> = None;
+    for (p, other) in a.iter().map(|&p| (p, b)).chain(b.iter().map(|&p| (p, a))) {
+        for k in 0..3 {
+            let x = point_segment_dist2(&pts[p], &pts[other[k]], &pts[other[(k + 1) % 3]]);
+            if d2.as_ref().is_none_or(|d| x < *d) {
+                d2 = Some(x);
+            }
+        }
+    }
+    let want = SqrtSum::sqrt(&d2.unwrap()).unwrap();
+    for metric in [Metric::Geodesic, Metric::Euclidean] {
+        for (r, serves) in [(q(1, 2), false), (q(49, 100), true), (q(1, 10), true)] {
+            let (s, _) = strategy(&scene, &r, metric);
+            let check = s.guards[0].rest_check.as_ref().expect("two-sided");
+            assert_eq!(check.serves, serves, "r = {r}, {metric:?}");
+            assert_eq!(check.serves, want >= s.guards[0].d_m);
+            if let SetDistance::Apart { distance, from, to } = &check.distance {
+                assert_eq!(distance, &want);
+                let d2 = (&from[0] - &to[0]) * (&from[0] - &to[0])
+                    + (&from[1] - &to[1]) * (&from[1] - &to[1]);
+                assert_eq!(SqrtSum::sqrt(&d2).unwrap(), want);
+            } else {
+                // Only allowed when the field stopped at d_M, i.e. the guard serves.
+                assert!(
+                    serves && check.distance == SetDistance::AtLeastBound,
+                    "{:?}",
+                    check.distance
+                );
+            }
+        }
+    }
+}

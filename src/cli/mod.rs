@@ -441,6 +441,27 @@ fn strategy_error(e: crate::strategy::StrategyError) -> Error {
     }
 }
 
+/// `{"triangles", "serves", "distance", "closest_pair"}` of a two-sided guard's check.
+fn rest_check_json(c: &crate::strategy::RestCheck, digits: usize) -> serde_json::Value {
+    use crate::exact::rational::format_rational;
+    use crate::geodesic::SetDistance;
+    let pt =
+        |p: &[crate::exact::Rational; 2]| json!([format_rational(&p[0]), format_rational(&p[1])]);
+    let (distance, pair) = match &c.distance {
+        SetDistance::Touching(p) => (
+            json!({"exact": "0", "decimal": crate::exact::SqrtSum::zero().to_decimal(digits)}),
+            json!([pt(p), pt(p)]),
+        ),
+        SetDistance::Apart { distance, from, to } => (
+            json!({"exact": distance.to_string(), "decimal": distance.to_decimal(digits)}),
+            json!([pt(from), pt(to)]),
+        ),
+        SetDistance::AtLeastBound => (json!("at least d_m"), serde_json::Value::Null),
+        SetDistance::Unreachable => (json!("unreachable"), serde_json::Value::Null),
+    };
+    json!({"triangles": c.rest_demand, "serves": c.serves, "distance": distance, "closest_pair": pair})
+}
+
 fn law_report(
     s: &crate::strategy::Strategy,
     tri: &Triangulation,
@@ -473,6 +494,7 @@ fn law_report(
                     "a": {"exact": pl.a.to_string(), "decimal": pl.a.to_decimal(digits)},
                     "delta": pl.delta.as_ref().map(|d| json!({"exact": d.to_string(), "decimal": d.to_decimal(digits)})),
                     "d_m": {"exact": g.d_m.to_string(), "decimal": g.d_m.to_decimal(digits)},
+                    "rest_demand": g.rest_check.as_ref().map(|c| rest_check_json(c, digits)),
                 })
             })
             .collect();

@@ -144,6 +144,31 @@ pub enum Distance {
     AtLeastBound,
 }
 
+/// The minimum of δ over a segment, and where.
+#[allow(clippy::large_enum_variant)] // short-lived, matched at once
+enum Distance2 {
+    At(SqrtSum, QPoint),
+    AtLeastBound,
+    Unreachable,
+}
+
+/// `dist(X, D)` for a second set X, with a closest pair.
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[allow(clippy::large_enum_variant)] // one per guard, matched at once
+pub enum SetDistance {
+    /// X and D share this point.
+    Touching(QPoint),
+    /// The distance, attained from `from` (in X) to `to` (in D).
+    Apart {
+        distance: SqrtSum,
+        from: QPoint,
+        to: QPoint,
+    },
+    /// At least the field's radius bound.
+    AtLeastBound,
+    Unreachable,
+}
+
 impl Distance {
     /// δ as a number (0 inside), `None` when unreachable.
     pub fn value(&self) -> Option<SqrtSum> {
@@ -360,6 +385,156 @@ impl DistanceField {
             }
         }
         best
+    }
+
+    /// The minimum of δ over the closed segment [a, b], which lies in the closed triangle t,
+    /// and a rational point where it is attained (geodesic fields). Each funnel reaching t
+    /// cuts [a, b] at its rays' crossings; on each piece one site holds, and a site's minimum
+    /// over a segment is at the foot of its centre (point site) or at an end (line site).
+    fn min_on_segment(&self, t: usize, a: &QPoint, b: &QPoint) -> Distance2 {
+        let d = sub(b, a);
+        let zero = Rational::from_integer(0.into());
+        let one = Rational::from_integer(1.into());
+        let at = |l: &Rational| -> QPoint { [&a[0] + l * &d[0], &a[1] + l * &d[1]] };
+        let mut best: Option<(SqrtSum, QPoint)> = None;
+        for seg in &self.segments {
+            let Some(f) = &seg.entry[t] else { continue };
+            let mut cuts = vec![zero.clone(), one.clone()];
+            for r in &f.rays {
+                // origin + s·dir = a + λ d: λ = cross(origin − a, dir) / cross(d, dir).
+                let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
+                if den == zero {
+                    continue;
+                }
+                let w = sub(&r.origin, a);
+                let l = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / &den;
+                if l > zero && l < one {
+                    cuts.push(l);
+                }
+            }
+            cuts.sort();
+            cuts.dedup();
+            for w in cuts.windows(2) {
+                let (p0, p1) = (at(&w[0]), at(&w[1]));
+                let mid = at(&((&w[0] + &w[1]) / Rational::from_integer(2.into())));
+                let site = &seg.arena[f.sites[f.locate(&mid)] as usize];
+                let q = match &site.kind {
+                    SiteKind::Point { c, .. } => closest_on_segment(c, &p0, &p1),
+                    SiteKind::Line { .. } => {
+                        if site.value(&p0) <= site.value(&p1) {
+                            p0
+                        } else {
+                            p1
+                        }
+                    }
+                };
+                let v = site.value(&q);
+                if best.as_ref().is_none_or(|(bv, _)| v < *bv) {
+                    best = Some((v, q));
+                }
+            }
+        }
+        match best {
+            Some((v, q)) if !self.cut[t] || self.bound.as_ref().is_none_or(|r| v < *r) => {
+                Distance2::At(v, q)
+            }
+            Some(_) => Distance2::AtLeastBound,
+            None if self.cut[t] => Distance2::AtLeastBound,
+            None => Distance2::Unreachable,
+        }
+    }
+
+    /// `dist(X, D)` for X a union of closed triangles, with a closest pair: the minimum of δ
+    /// over X is attained on the triangles' edges (a path from an interior point to D leaves
+    /// X through its boundary), at a rational point.
+    pub fn distance_to_triangles(&self, set: &[usize]) -> SetDistance {
+        let mut best: Option<(SqrtSum, QPoint)> = None;
+        let mut beyond = false;
+        for &s in set {
+            let Some(tv) = self.triangles.get(s).copied() else {
+                continue;
+            };
+            if self.in_source[s] {
+                return SetDistance::Touching(self.points[tv[0] as usize].clone());
+            }
+            for k in 0..3 {
+                let (a, b) = (
+                    &self.points[tv[k] as usize],
+                    &self.points[tv[(k + 1) % 3] as usize],
+                );
+                let found = match self.metric {
+                    Metric::Geodesic => self.min_on_segment(s, a, b),
+                    Metric::Euclidean => self.euclidean_min_on_segment(a, b),
+                };
+                match found {
+                    Distance2::At(v, q) => {
+                        if best.as_ref().is_none_or(|(bv, _)| v < *bv) {
+                            best = Some((v, q));
+                        }
+                    }
+                    Distance2::AtLeastBound => beyond = true,
+                    Distance2::Unreachable => {}
+                }
+            }
+        }
+        match best {
+            Some((v, q)) if v.is_zero() => SetDistance::Touching(q),
+            Some((v, q)) => {
+                let to = self
+                    .shortest_path(&q)
+                    .and_then(|p| p.last().cloned())
+                    .unwrap_or_else(|| q.clone());
+                SetDistance::Apart {
+                    distance: v,
+                    from: q,
+                    to,
+                }
+            }
+            None if beyond => SetDistance::AtLeastBound,
+            None => SetDistance::Unreachable,
+        }
+    }
+
+    /// Euclidean: the minimum over D's boundary segments of the segment–segment distance.
+    fn euclidean_min_on_segment(&self, a: &QPoint, b: &QPoint) -> Distance2 {
+        use crate::geom::curve::{segment_segment, SegmentSegment};
+        let mut best: Option<(Rational, QPoint)> = None;
+        for &[u, v] in &self.boundary {
+            let (c, d) = (&self.points[u], &self.points[v]);
+            let cand = match segment_segment(a, b, c, d) {
+                SegmentSegment::Touch(x) | SegmentSegment::OneIntersect(x) => {
+                    (Rational::from_integer(0.into()), x)
+                }
+                SegmentSegment::Overlapping(x, _) => (Rational::from_integer(0.into()), x),
+                SegmentSegment::NoIntersect => {
+                    // Disjoint segments: the closest pair has an endpoint of one of them.
+                    let opts = [
+                        (point_segment_dist2(a, c, d), a.clone()),
+                        (point_segment_dist2(b, c, d), b.clone()),
+                        {
+                            let x = closest_on_segment(c, a, b);
+                            (dist2(c, &x), x)
+                        },
+                        {
+                            let x = closest_on_segment(d, a, b);
+                            (dist2(d, &x), x)
+                        },
+                    ];
+                    opts.into_iter()
+                        .min_by(|x, y| x.0.cmp(&y.0))
+                        .unwrap_or((Rational::from_integer(0.into()), a.clone()))
+                }
+            };
+            if best.as_ref().is_none_or(|(bv, _)| cand.0 < *bv) {
+                best = Some(cand);
+            }
+        }
+        match best {
+            Some((d2, q)) => {
+                Distance2::At(SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()), q)
+            }
+            None => Distance2::Unreachable,
+        }
     }
 
     /// A shortest path from p to D: p, the bends (vertices of P), and the point where it
