@@ -664,3 +664,142 @@ fn triangle_distance2(pts: &[QPoint], a: [u32; 3], b: [u32; 3]) -> Rational {
     }
     best.unwrap()
 }
+
+#[test]
+fn level_set_of_the_l_room() {
+    use vigil::geodesic::level::LevelPiece;
+    use vigil::geom::curve::RootPoint;
+    let (poly, tri, ear) = l_room();
+    let f = DistanceField::new(&poly, &tri, &[ear], Metric::Geodesic).unwrap();
+    let five = SqrtSum::from_integer(5);
+    let mut arcs = Vec::new();
+    let mut seg_len = q(0, 1);
+    for t in 0..tri.triangles().len() {
+        for piece in f.level_set(t, &five) {
+            match piece {
+                LevelPiece::Arc(a) => arcs.push(a),
+                LevelPiece::Segment(p, r) => {
+                    // On x = 5, rational here.
+                    let (px, py) = (p.x().as_sqrt_sum().unwrap(), p.y().as_sqrt_sum().unwrap());
+                    let (rx, ry) = (r.x().as_sqrt_sum().unwrap(), r.y().as_sqrt_sum().unwrap());
+                    assert_eq!(px, SqrtSum::from_integer(5));
+                    assert_eq!(rx, SqrtSum::from_integer(5));
+                    seg_len += (py - ry).abs().as_rational().unwrap();
+                }
+            }
+        }
+    }
+    assert_eq!(seg_len, q(2, 1), "the segment x = 5, 0 <= y <= 2");
+    assert!(!arcs.is_empty());
+    for a in &arcs {
+        assert_eq!(a.circle().center, pt(4, 2));
+        assert_eq!(a.circle().radius, SqrtSum::one());
+    }
+    // The rational point (23/5, 14/5) and the ends (5,2), (4,3) of the quarter arc are on it.
+    for p in [[q(23, 5), q(14, 5)], pt(5, 2), pt(4, 3)] {
+        let rp = RootPoint::from_rational(&p);
+        assert!(arcs.iter().any(|a| a.contains(&rp)), "{p:?}");
+    }
+    // A point of the circle outside the upper arm is not.
+    let outside = RootPoint::from_rational(&pt(3, 2));
+    assert!(!arcs.iter().any(|a| a.contains(&outside)));
+}
+
+/// Along random segments inside triangles, δ − c changes sign only where a level piece
+/// crosses (δ from the field's evaluation, pieces from `level_set`); every piece lies in its
+/// triangle.
+#[test]
+fn level_sets_bracket_every_sign_change() {
+    use vigil::geodesic::level::LevelPiece;
+    use vigil::geom::arc::{orient, segment_arc, LineArc};
+    use vigil::geom::curve::RootPoint;
+    let mut rng = Rng(0x1e7e1);
+    let mut changes = 0;
+    let mut pieces_seen = 0;
+    for round in 0..24 {
+        let v = match round % 3 {
+            0 => gen::star(12 + round, 40, &mut rng),
+            1 => gen::skyline(5 + round / 2, 16, &mut rng),
+            _ => gen::space_partition(14 + round, 30, &mut rng),
+        };
+        let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+        let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+        let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let nt = tri.triangles().len();
+        let src = vec![rng.below(nt)];
+        let f = DistanceField::new(&poly, &tri, &src, Metric::Geodesic).unwrap();
+        // A level through a random point, so that it meets P.
+        let probe = random_point(&pts, tri.triangles()[rng.below(nt)], &mut rng);
+        let Some(c) = f
+            .distance(&probe)
+            .and_then(|d| d.value())
+            .filter(|c| !c.is_zero())
+        else {
+            continue;
+        };
+        for t in 0..nt {
+            let tv = tri.triangles()[t];
+            let pieces = f.level_set(t, &c);
+            pieces_seen += pieces.len();
+            let corner: Vec<RootPoint> = tv
+                .iter()
+                .map(|&v| RootPoint::from_rational(&pts[v as usize]))
+                .collect();
+            let in_t = |p: &RootPoint| {
+                (0..3).all(|k| orient(&corner[k], &corner[(k + 1) % 3], p) != Sign::Negative)
+            };
+            for piece in &pieces {
+                let (a, b) = match piece {
+                    LevelPiece::Arc(a) => (a.start().clone(), a.end().clone()),
+                    LevelPiece::Segment(a, b) => (a.clone(), b.clone()),
+                };
+                assert!(in_t(&a) && in_t(&b), "piece outside its triangle {t}");
+            }
+            for _ in 0..4 {
+                let (p0, p1) = (
+                    random_point(&pts, tv, &mut rng),
+                    random_point(&pts, tv, &mut rng),
+                );
+                let at = |k: i64| -> QPoint {
+                    let s = q(k, 16);
+                    [
+                        &p0[0] + &s * (&p1[0] - &p0[0]),
+                        &p0[1] + &s * (&p1[1] - &p0[1]),
+                    ]
+                };
+                let sign_at = |p: &QPoint| match f.distance(p).unwrap() {
+                    Distance::Outside(d) => (d - &c).sign(),
+                    Distance::Inside => Sign::Negative,
+                    _ => Sign::Positive,
+                };
+                for k in 0..16 {
+                    let (a, b) = (at(k), at(k + 1));
+                    let (sa, sb) = (sign_at(&a), sign_at(&b));
+                    if sa == Sign::Zero || sb == Sign::Zero || sa == sb {
+                        continue;
+                    }
+                    changes += 1;
+                    let (ra, rb) = (RootPoint::from_rational(&a), RootPoint::from_rational(&b));
+                    let crossed = pieces.iter().any(|piece| match piece {
+                        LevelPiece::Arc(arc) => {
+                            !matches!(segment_arc(&a, &b, arc), LineArc::NoIntersect)
+                        }
+                        LevelPiece::Segment(p, r) => {
+                            let (o1, o2) = (orient(p, r, &ra), orient(p, r, &rb));
+                            let (o3, o4) = (orient(&ra, &rb, p), orient(&ra, &rb, r));
+                            o1 != o2 && o3 != o4 || [o1, o2, o3, o4].contains(&Sign::Zero)
+                        }
+                    });
+                    assert!(
+                    crossed,
+                    "δ − c changes sign on [{a:?}, {b:?}] in triangle {t} but no piece crosses it"
+                );
+                }
+            }
+        }
+    }
+    assert!(
+        changes >= 20 && pieces_seen >= 50,
+        "changes {changes}, pieces {pieces_seen}"
+    );
+}

@@ -13,6 +13,7 @@
 //! root of a rational).
 
 pub mod funnel;
+pub mod level;
 
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::rational::enclose_f64;

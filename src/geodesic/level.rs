@@ -1,0 +1,230 @@
+//! Level sets `{δ = c}` inside one triangle (`verdict-design.md` §1.5): per region of the
+//! triangle's entry funnel, the level curve of the region's site clipped to the region. A point
+//! site `(c₀, g)` gives arcs of the circle of centre c₀ and radius `c − g` (a `SqrtSum`), the
+//! line site a segment of the line `n·p = k + c|n|`. Pieces are exact: arc endpoints are
+//! `RootPoint`s (crossings of a K1-circle with rational edges), segment endpoints have `SqrtSum`
+//! coordinates.
+//!
+//! A triangle reached by several segment sources (a component of P \ D touching D through
+//! several diagonals) gets the pieces of each source's field separately; the level set of
+//! their minimum is contained in the union.
+
+use super::funnel::{Funnel, Ray, SiteKind};
+use super::DistanceField;
+use crate::exact::predicates::orient2d_rational;
+use crate::exact::{Rational, Sign, SqrtSum};
+use crate::geom::arc::Arc;
+use crate::geom::curve::{segment_circle, Circle, LineCircle, QPoint, RootPoint};
+use crate::geom::Orientation;
+
+/// One piece of a level curve.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // built once per region, matched at once
+pub enum LevelPiece {
+    /// A segment of a line site's level line, endpoints in K1.
+    Segment(RootPoint, RootPoint),
+    /// An arc of a point site's level circle, counter-clockwise.
+    Arc(Arc),
+}
+
+fn zero() -> Rational {
+    Rational::from_integer(0.into())
+}
+
+fn k1_point(x: SqrtSum, y: SqrtSum) -> RootPoint {
+    RootPoint {
+        ax: x,
+        ay: y,
+        bx: SqrtSum::zero(),
+        by: SqrtSum::zero(),
+        gamma: SqrtSum::zero(),
+    }
+}
+
+/// Keep the part of the convex polygon where `orient(ray) * keep >= 0` (Sutherland–Hodgman on
+/// one line, rational).
+fn clip(poly: &[QPoint], r: &Ray, keep: Sign) -> Vec<QPoint> {
+    let tip = [&r.origin[0] + &r.dir[0], &r.origin[1] + &r.dir[1]];
+    let side = |p: &QPoint| orient2d_rational(&r.origin, &tip, p).mul(keep);
+    let mut out = Vec::new();
+    for k in 0..poly.len() {
+        let (a, b) = (&poly[k], &poly[(k + 1) % poly.len()]);
+        let (sa, sb) = (side(a), side(b));
+        if sa != Sign::Negative {
+            out.push(a.clone());
+        }
+        if (sa == Sign::Negative && sb == Sign::Positive)
+            || (sa == Sign::Positive && sb == Sign::Negative)
+        {
+            // The crossing of [a, b] with the line: a + t(b − a), t = cross(o − a, dir)/cross(b − a, dir).
+            let d = [&b[0] - &a[0], &b[1] - &a[1]];
+            let w = [&r.origin[0] - &a[0], &r.origin[1] - &a[1]];
+            let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
+            if den != zero() {
+                let t = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / den;
+                out.push([&a[0] + &t * &d[0], &a[1] + &t * &d[1]]);
+            }
+        }
+    }
+    out.dedup();
+    if out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
+    out
+}
+
+/// Twice the signed area (to drop regions of zero area).
+fn area2(poly: &[QPoint]) -> Rational {
+    let mut s = zero();
+    for k in 0..poly.len() {
+        let (a, b) = (&poly[k], &poly[(k + 1) % poly.len()]);
+        s += &a[0] * &b[1] - &a[1] * &b[0];
+    }
+    s
+}
+
+/// The region of site position i inside triangle `tri` (counter-clockwise, rational).
+fn region(f: &Funnel, i: usize, tri: &[QPoint]) -> Vec<QPoint> {
+    let mut w = tri.to_vec();
+    if i > 0 {
+        w = clip(&w, &f.rays[i - 1], Sign::Negative); // v side of ρ_i
+    }
+    if i < f.rays.len() && w.len() >= 3 {
+        w = clip(&w, &f.rays[i], Sign::Positive); // u side of ρ_{i+1}
+    }
+    w
+}
+
+/// The arcs of the circle inside the convex counter-clockwise polygon `w`: walk the edges,
+/// keep each edge's part inside the closed disc; between leaving the disc on one edge and
+/// entering it on a later one, the boundary of `w ∩ disc` follows the circle counter-clockwise.
+fn circle_in_polygon(circle: &Circle, w: &[QPoint]) -> Vec<Arc> {
+    // (entry, exit) of each edge's part inside the disc, in boundary order.
+    let mut parts: Vec<(RootPoint, RootPoint)> = Vec::new();
+    let inside = |p: &QPoint| RootPoint::from_rational(p).side_of_circle(circle) != Sign::Positive;
+    for k in 0..w.len() {
+        let (a, b) = (&w[k], &w[(k + 1) % w.len()]);
+        let (ai, bi) = (inside(a), inside(b));
+        let crossings: Vec<RootPoint> = match segment_circle(a, b, circle) {
+            LineCircle::NoIntersect => vec![],
+            LineCircle::Tangent(x) | LineCircle::OneIntersect(x) => vec![x],
+            LineCircle::TwoIntersects(x, y) => vec![x, y],
+        };
+        let part = match (ai, bi) {
+            (true, true) => Some((RootPoint::from_rational(a), RootPoint::from_rational(b))),
+            (true, false) => crossings
+                .last()
+                .map(|x| (RootPoint::from_rational(a), x.clone())),
+            (false, true) => crossings
+                .first()
+                .map(|x| (x.clone(), RootPoint::from_rational(b))),
+            (false, false) => match (crossings.first(), crossings.last()) {
+                (Some(x), Some(y)) => Some((x.clone(), y.clone())),
+                _ => None,
+            },
+        };
+        parts.extend(part);
+    }
+    if parts.is_empty() {
+        // No boundary point in the disc: the circle is inside w iff its centre is (w convex).
+        let c = &circle.center;
+        let strictly = (0..w.len())
+            .all(|k| orient2d_rational(&w[k], &w[(k + 1) % w.len()], c) == Sign::Positive);
+        return if strictly {
+            vec![Arc::full_circle(circle.clone())]
+        } else {
+            Vec::new()
+        };
+    }
+    let mut arcs = Vec::new();
+    for k in 0..parts.len() {
+        let exit = &parts[k].1;
+        let entry = &parts[(k + 1) % parts.len()].0;
+        if exit.same_point(entry) {
+            continue;
+        }
+        if let Ok(a) = Arc::new(
+            circle.clone(),
+            exit.clone(),
+            entry.clone(),
+            Orientation::Ccw,
+        ) {
+            arcs.push(a);
+        }
+    }
+    arcs
+}
+
+/// The segment of the line `n·p = level` (level ∈ K1) inside the convex polygon `w`.
+fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPiece> {
+    let f = |p: &QPoint| SqrtSum::from_rational(&n[0] * &p[0] + &n[1] * &p[1]) - level;
+    let mut pts: Vec<RootPoint> = Vec::new();
+    for k in 0..w.len() {
+        let (a, b) = (&w[k], &w[(k + 1) % w.len()]);
+        let (fa, fb) = (f(a), f(b));
+        let (sa, sb) = (fa.sign(), fb.sign());
+        if sa == Sign::Zero {
+            pts.push(RootPoint::from_rational(a));
+        }
+        if sa != Sign::Zero && sb != Sign::Zero && sa != sb {
+            // t = f(a) / (f(a) − f(b)), and f(a) − f(b) = n·(a − b) is rational.
+            let den = &n[0] * (&a[0] - &b[0]) + &n[1] * (&a[1] - &b[1]);
+            let t = fa.div_rational(&den).ok()?;
+            let x = SqrtSum::from_rational(a[0].clone()) + t.mul_rational(&(&b[0] - &a[0]));
+            let y = SqrtSum::from_rational(a[1].clone()) + t.mul_rational(&(&b[1] - &a[1]));
+            pts.push(k1_point(x, y));
+        }
+    }
+    let first = pts.first()?.clone();
+    let last = pts.iter().rev().find(|p| !p.same_point(&first))?.clone();
+    Some(LevelPiece::Segment(first, last))
+}
+
+impl DistanceField {
+    /// The level set `{δ = c}` inside triangle t (geodesic fields; positions in
+    /// `tri.triangles()`), per segment source and funnel region. Empty inside D (δ = 0 < c
+    /// there unless c = 0) and in triangles the propagation never reached.
+    pub fn level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
+        let mut out = Vec::new();
+        if c.sign() != Sign::Positive || self.in_source.get(t).copied().unwrap_or(true) {
+            return out;
+        }
+        let tv = self.triangles[t];
+        let tri: Vec<QPoint> = tv
+            .iter()
+            .map(|&v| self.points[v as usize].clone())
+            .collect();
+        for seg in &self.segments {
+            let Some(f) = &seg.entry[t] else { continue };
+            for (i, &s) in f.sites.iter().enumerate() {
+                let w = region(f, i, &tri);
+                if w.len() < 3 || area2(&w) == zero() {
+                    continue;
+                }
+                match &seg.arena[s as usize].kind {
+                    SiteKind::Point { c: centre, g, .. } => {
+                        let radius = c - g;
+                        if let Some(circle) = Circle::new(centre.clone(), radius) {
+                            out.extend(
+                                circle_in_polygon(&circle, &w)
+                                    .into_iter()
+                                    .map(LevelPiece::Arc),
+                            );
+                        }
+                    }
+                    SiteKind::Line { n, k, inv_n2 } => {
+                        // The level line is n·p = k + c·|n|, with |n| = √(n·n).
+                        if *inv_n2 == zero() {
+                            continue; // a zero-length source edge: not in a triangulation
+                        }
+                        let norm =
+                            SqrtSum::sqrt(&inv_n2.recip()).unwrap_or_else(|_| SqrtSum::zero());
+                        let level = SqrtSum::from_rational(k.clone()) + c * &norm;
+                        out.extend(line_in_polygon(n, &level, &w));
+                    }
+                }
+            }
+        }
+        out
+    }
+}
