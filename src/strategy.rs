@@ -6,10 +6,12 @@
 //! δ and d_M are `SqrtSum`s, so the state is decided exactly and the position has `SqrtSum`
 //! coordinates.
 //!
-//! Demand sets built here: `D_i^j = P_R^j(i)` for guards of types 1 and 3 (a union of
-//! triangles). Type-2 demand sets also hold the sets B_t, whose geometry (the co-coverers'
-//! NotAt sets) is not built yet: a type-2 guard with a regular triangle at its active endpoint
-//! is refused with [`StrategyError::Type2Unsupported`] rather than given a wrong law.
+//! Demand sets: `D_i^j = P_R^j(i)` for guards of types 1 and 3 (a union of triangles); a
+//! type-2 guard adds, for each regular triangle t at its active endpoint, the set B_t (see
+//! `b_t`): built exactly when it is empty or all of t; a proper part of t is taken whole
+//! with `--type2 triangle` and refused ([`StrategyError::Type2Unsupported`]) with `--type2
+//! exact`, as is a B_t cut by two or more co-coverers' level sets, rather than giving a wrong
+//! law.
 
 use crate::classify::Classification;
 use crate::exact::{Rational, Sign, SqrtSum};
@@ -33,9 +35,11 @@ pub enum StrategyError {
     #[error("the speed ratio must be positive, got {0}")]
     Ratio(String),
     #[error(
-        "guard {guard} ({a}-{b}) is type 2 with regular triangles at its active endpoint {active}; \
-         the type-2 demand sets B_t are not implemented yet (--type2 {})",
-        mode.as_str()
+        "guard {guard} ({a}-{b}) is type 2 and its demand set B_t in triangle {triangle} (at \
+         endpoint {active}) is {}; this version builds B_t only when it is empty or the whole \
+         triangle{}",
+        if *mode == Type2::Exact { "a proper part of the triangle" } else { "cut by two or more co-coverers' level sets" },
+        if *mode == Type2::Exact { " (--type2 triangle takes whole triangles)" } else { "" }
     )]
     Type2Unsupported {
         guard: usize,
@@ -43,6 +47,7 @@ pub enum StrategyError {
         b: usize,
         active: usize,
         mode: Type2,
+        triangle: usize,
     },
     #[error(transparent)]
     Field(#[from] FieldError),
@@ -65,6 +70,76 @@ impl Type2 {
             Type2::Triangle => "triangle",
         }
     }
+}
+
+/// What B_t = closure(t ∩ ⋂ NotAt(l, a)) is, for a regular triangle t.
+enum BT {
+    Empty,
+    /// B_t = t.
+    Whole,
+    /// A non-empty proper part of t (one co-coverer's level set cuts t).
+    Partial,
+    /// Two or more co-coverers' level sets meet t: not decided by this version.
+    Unknown,
+}
+
+/// B_t from the co-coverers' laws (SPEC §5.4(b)). For a co-coverer l and vertex v = v_a(l):
+/// a static l is never away from its rest, so NotAt is empty at its rest and vacuous at the
+/// other end; at l's active endpoint NotAt = {δ_l > 0}, which holds on all of t's interior
+/// unless t ⊂ D_l (D_l is a union of triangles); at l's rest NotAt = {δ_l < d_M^l}. With one
+/// such sublevel set, `int t ∩ {δ < c}` is non-empty iff min over t of δ < c, and dense in t
+/// iff δ <= c at t's vertices (δ is convex along segments inside t, a distance to a
+/// geodesically convex set, so its maximum over t is at a vertex).
+fn b_t(
+    laws: &[Option<GuardLaw>],
+    tri: &Triangulation,
+    rd: &crate::classify::RegularDemand,
+) -> Result<BT, StrategyError> {
+    let t = rd.triangle;
+    let mut sublevel: Vec<&GuardLaw> = Vec::new();
+    for &(l, a) in &rd.co_coverers {
+        let Some(law) = laws.get(l).and_then(|x| x.as_ref()) else {
+            return Ok(BT::Unknown); // a co-coverer resolved later: not a valid type-2 input
+        };
+        let v = law.segment[a.min(1)];
+        match law.active {
+            None if v == law.rest => return Ok(BT::Empty),
+            None => {}
+            Some(alpha) if v == alpha => {
+                if law.demand.binary_search(&t).is_ok() {
+                    return Ok(BT::Empty);
+                }
+            }
+            Some(_) => sublevel.push(law),
+        }
+    }
+    let Some(law) = (match sublevel.len() {
+        0 => return Ok(BT::Whole),
+        1 => sublevel.first().copied(),
+        _ => return Ok(BT::Unknown),
+    }) else {
+        return Ok(BT::Unknown);
+    };
+    let Some(field) = &law.field else {
+        return Ok(BT::Unknown);
+    };
+    let below = match field.distance_to_triangles(&[t]) {
+        SetDistance::Touching(_) => true,
+        SetDistance::Apart { distance, .. } => distance < law.d_m,
+        SetDistance::AtLeastBound | SetDistance::Unreachable => false,
+    };
+    if !below {
+        return Ok(BT::Empty);
+    }
+    let whole = tri.triangles()[t].iter().all(|&v| {
+        let p = field.vertex(v as usize);
+        match field.distance(&p) {
+            Some(Distance::Inside) => true,
+            Some(Distance::Outside(d)) => d <= law.d_m,
+            _ => false,
+        }
+    });
+    Ok(if whole { BT::Whole } else { BT::Partial })
 }
 
 /// One guard's law.
@@ -135,8 +210,20 @@ impl Strategy {
         }
         let points: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
         let vertices = crate::geodesic::Vertices::of(poly);
-        let mut guards = Vec::with_capacity(c.guards.len());
-        for (i, g) in c.guards.iter().enumerate() {
+        // Type-2 demands read their co-coverers' laws, which are resolved earlier (SPEC §5.4):
+        // build every other law first, then the type-2 ones in resolution order.
+        let n = c.guards.len();
+        let mut build_order: Vec<usize> = (0..n).filter(|&i| c.guards[i].gtype != 2).collect();
+        build_order.extend(
+            c.order
+                .iter()
+                .copied()
+                .filter(|&i| c.guards.get(i).is_some_and(|g| g.gtype == 2)),
+        );
+        build_order.extend((0..n).filter(|&i| c.guards[i].gtype == 2 && !c.order.contains(&i)));
+        let mut laws: Vec<Option<GuardLaw>> = vec![None; n];
+        for &i in &build_order {
+            let g = &c.guards[i];
             let [a, b] = g.segment;
             let d = [&points[b][0] - &points[a][0], &points[b][1] - &points[a][1]];
             let length2 = &d[0] * &d[0] + &d[1] * &d[1];
@@ -146,16 +233,26 @@ impl Strategy {
                 None => (Vec::new(), None, None),
                 Some(alpha) => {
                     let j = usize::from(g.segment[1] == alpha);
-                    if g.gtype == 2 && !g.regular[j].is_empty() {
-                        return Err(StrategyError::Type2Unsupported {
-                            guard: i,
-                            a,
-                            b,
-                            active: alpha,
-                            mode: type2,
-                        });
+                    let mut demand = g.p_r[j].clone();
+                    for rd in &g.regular[j] {
+                        match b_t(&laws, tri, rd)? {
+                            BT::Empty => {}
+                            BT::Whole => demand.push(rd.triangle),
+                            BT::Partial if type2 == Type2::Triangle => demand.push(rd.triangle),
+                            BT::Partial | BT::Unknown => {
+                                return Err(StrategyError::Type2Unsupported {
+                                    guard: i,
+                                    a,
+                                    b,
+                                    active: alpha,
+                                    mode: type2,
+                                    triangle: rd.triangle,
+                                })
+                            }
+                        }
                     }
-                    let demand = g.p_r[j].clone();
+                    demand.sort_unstable();
+                    demand.dedup();
                     // δ matters only below d_M: beyond it the guard rests.
                     let field = DistanceField::with_vertices(
                         &vertices,
@@ -166,7 +263,7 @@ impl Strategy {
                     )?;
                     // Two-sided: the rest endpoint has an unsafe zone too (its demand is P_R;
                     // a type-2 rest demand with regular triangles also holds B_t sets, not
-                    // built yet, so it is not checked).
+                    // checked here).
                     let k = 1 - j;
                     let rest_check = (!g.p_r[k].is_empty()
                         && (g.gtype != 2 || g.regular[k].is_empty()))
@@ -186,7 +283,7 @@ impl Strategy {
                     (demand, Some(field), rest_check)
                 }
             };
-            guards.push(GuardLaw {
+            laws[i] = Some(GuardLaw {
                 segment: g.segment,
                 gtype: g.gtype,
                 rest: g.rest,
@@ -198,6 +295,7 @@ impl Strategy {
                 field,
             });
         }
+        let guards: Vec<GuardLaw> = laws.into_iter().flatten().collect();
         Ok(Strategy {
             ratio: ratio.clone(),
             metric,

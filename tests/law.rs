@@ -371,3 +371,81 @@ fn two_sided_guard_serves_its_rest_demand_iff_far_enough() {
         }
     }
 }
+
+/// Figure 4's type-2 guard (9-3): for each regular triangle t at its active endpoint, t joins
+/// the demand exactly as B_t says, checked against the co-coverers' own placements at sample
+/// points of t: if t is left out, every co-coverer stands at its vertex of t everywhere in t
+/// (B_t empty); with `--type2 exact`, t taken means B_t = t, so inside t the co-coverers are
+/// away from their vertices of t. `--type2 exact` may refuse only a proper part.
+#[test]
+fn type_two_demands_follow_the_co_coverers_laws() {
+    use vigil::strategy::StrategyError;
+    let scene = load("examples/fig4-type2.json");
+    let tri = scene.triangulation(Triangulator::Auto).unwrap();
+    let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+    let c = classify(&scene.polygon, &tri, &d).unwrap();
+    let i = c.guards.iter().position(|g| g.gtype == 2).unwrap();
+    let g = &c.guards[i];
+    let j = usize::from(g.segment[1] == g.active.unwrap());
+    assert!(!g.regular[j].is_empty());
+    let pts: Vec<QPoint> = (0..scene.polygon.n())
+        .map(|v| scene.polygon.point(v))
+        .collect();
+    let mut rng = Rng(99);
+    let mut seen = [0usize; 3]; // left out, taken, refused
+    for r in [
+        q(1, 20),
+        q(1, 10),
+        q(1, 4),
+        q(1, 2),
+        q(1, 1),
+        q(2, 1),
+        q(10, 1),
+    ] {
+        for mode in [Type2::Exact, Type2::Triangle] {
+            let s = match Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, mode) {
+                Ok(s) => s,
+                Err(StrategyError::Type2Unsupported { .. }) => {
+                    assert_eq!(mode, Type2::Exact, "triangle mode refused at r = {r}");
+                    seen[2] += 1;
+                    continue;
+                }
+                Err(e) => panic!("{e}"),
+            };
+            for rd in &g.regular[j] {
+                let tv = tri.triangles()[rd.triangle];
+                let taken = s.guards[i].demand.contains(&rd.triangle);
+                let samples: Vec<QPoint> = (0..24)
+                    .map(|_| {
+                        let w = [rng.range(1, 9), rng.range(1, 9), rng.range(1, 9)];
+                        let sum = w[0] + w[1] + w[2];
+                        let co = |k: usize| {
+                            (0..3).fold(q(0, 1), |a, m| a + &pts[tv[m] as usize][k] * q(w[m], sum))
+                        };
+                        [co(0), co(1)]
+                    })
+                    .collect();
+                for p in &samples {
+                    let away = rd.co_coverers.iter().all(|&(l, a)| {
+                        let pl = s.placement(l, p).unwrap();
+                        let at = if a == 0 { State::AtV1 } else { State::AtV2 };
+                        pl.state != at
+                    });
+                    if !taken {
+                        assert!(!away, "r = {r}: B_t empty but co-coverers away at {p:?}");
+                    } else if mode == Type2::Exact {
+                        assert!(
+                            away,
+                            "r = {r}: B_t = t but a co-coverer at its vertex at {p:?}"
+                        );
+                    }
+                }
+                seen[usize::from(taken)] += 1;
+            }
+        }
+    }
+    assert!(
+        seen.iter().all(|&k| k > 0),
+        "left out / taken / refused all occur: {seen:?}"
+    );
+}

@@ -261,6 +261,11 @@ impl DistanceField {
         Ok(field)
     }
 
+    /// Vertex v of P in input coordinates.
+    pub fn vertex(&self, v: usize) -> QPoint {
+        self.points[v].clone()
+    }
+
     pub fn metric(&self) -> Metric {
         self.metric
     }
