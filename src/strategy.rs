@@ -105,11 +105,11 @@ fn b_t(
         match law.active {
             None if v == law.rest => return Ok(BT::Empty),
             None => {}
-            Some(alpha) if v == alpha => {
-                if law.demand.binary_search(&t).is_ok() {
-                    return Ok(BT::Empty);
-                }
+            // At l's active endpoint: NotAt misses t's interior only when t ⊂ D_l.
+            Some(alpha) if v == alpha && law.demand.binary_search(&t).is_ok() => {
+                return Ok(BT::Empty)
             }
+            Some(alpha) if v == alpha => {}
             Some(_) => sublevel.push(law),
         }
     }
