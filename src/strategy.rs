@@ -172,6 +172,23 @@ pub struct RestCheck {
     pub serves: bool,
 }
 
+impl GuardLaw {
+    /// The distance field of D_i^α (None for a static guard).
+    pub fn field(&self) -> Option<&DistanceField> {
+        self.field.as_ref()
+    }
+
+    /// s_ext: the level set δ_i^α = d_M, piece by piece, with the triangle each lies in.
+    pub fn s_ext(&self, tri: &Triangulation) -> Vec<(usize, crate::geodesic::level::LevelPiece)> {
+        let Some(f) = &self.field else {
+            return Vec::new();
+        };
+        (0..tri.triangles().len())
+            .flat_map(|t| f.level_set(t, &self.d_m).into_iter().map(move |p| (t, p)))
+            .collect()
+    }
+}
+
 /// A guard's position at an intruder position.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Placement {

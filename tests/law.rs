@@ -449,3 +449,68 @@ fn type_two_demands_follow_the_co_coverers_laws() {
         "left out / taken / refused all occur: {seen:?}"
     );
 }
+
+#[test]
+fn curves_command_end_to_end() {
+    let v = law_json(&[
+        "curves",
+        "examples/fig3-type1.json",
+        "--ratio",
+        "1/2",
+        "--json",
+        "--digits",
+        "12",
+    ]);
+    assert_eq!(v["ratio"], "1/2");
+    let g = &v["guards"][0];
+    assert_eq!(g["segment"], serde_json::json!([2, 5]));
+    assert_eq!(
+        (g["rest"].as_u64(), g["active"].as_u64()),
+        (Some(2), Some(5))
+    );
+    assert_eq!(g["demand"], serde_json::json!([3]));
+    assert_eq!(g["s_int"], serde_json::json!([[5, 3]]));
+    let ext = g["s_ext"].as_array().unwrap();
+    assert!(!ext.is_empty());
+    // Every exact coordinate reads back with `vigil exact` to its decimal companion.
+    for piece in ext {
+        let ends: Vec<&Value> = match piece["kind"].as_str().unwrap() {
+            "segment" => vec![&piece["from"], &piece["to"]],
+            "arc" => {
+                assert_eq!(piece["orientation"], "ccw");
+                vec![&piece["start"], &piece["end"]]
+            }
+            other => panic!("{other}"),
+        };
+        for p in ends {
+            for k in 0..2 {
+                let e = law_json(&[
+                    "exact",
+                    p[k]["exact"].as_str().unwrap(),
+                    "--digits",
+                    "12",
+                    "--json",
+                ]);
+                assert_eq!(e["decimal"], p[k]["decimal"]);
+            }
+        }
+    }
+    assert_eq!(g["rest_demand"]["serves"], false);
+    // The built-in example, both metrics: a report for every guard.
+    for metric in ["geodesic", "euclidean"] {
+        let v = law_json(&["curves", "--ratio", "1/3", "--metric", metric, "--json"]);
+        assert_eq!(v["metric"], metric);
+        assert!(v["guards"].as_array().unwrap().len() >= 2);
+    }
+    let (code, _, err) = vigil(&["curves", "examples/fig4-type2.json", "--ratio", "1/2"]);
+    assert_eq!(code, 3, "{err}");
+    let (code, _, _) = vigil(&[
+        "curves",
+        "examples/fig4-type2.json",
+        "--ratio",
+        "1/2",
+        "--type2",
+        "triangle",
+    ]);
+    assert_eq!(code, 0);
+}

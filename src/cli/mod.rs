@@ -147,6 +147,30 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
     },
+    /// Every guard's demand sets and critical curves at a ratio: active and rest endpoints,
+    /// D (triangles), s_int (segments), s_ext (the level set δ = d_M: exact segments and arcs),
+    /// and the two-sided check.
+    Curves {
+        #[command(flatten)]
+        input: Input,
+        /// The speed ratio r = v_e/v_g, exact (e.g. 1/2); else the scene's.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        /// Digits after the decimal point of the decimal companions.
+        #[arg(long, default_value_t = 20)]
+        digits: usize,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
     /// The guards' reactive law at one intruder position: every guard's state and exact
     /// position, the covered triangles, and whether the point is uncovered.
     Law {
@@ -236,6 +260,7 @@ pub fn run() -> i32 {
             | Command::Classify { json: true, .. }
             | Command::Exact { json: true, .. }
             | Command::Law { json: true, .. }
+            | Command::Curves { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
     let result = execute(&cli, &mut out);
@@ -336,6 +361,27 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 _ => w(out, text)?,
             }
         }
+        Command::Curves {
+            input,
+            ratio,
+            metric,
+            type2,
+            guards,
+            digits,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let r = scene_ratio(&scene, ratio.as_deref(), &limits)?;
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+            let strategy =
+                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
+                    .map_err(strategy_error)?;
+            w(out, curves_report(&strategy, &c, &tri, *digits, *json))?;
+        }
         Command::Law {
             input,
             ratio,
@@ -350,14 +396,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let (_, scene) = load(input, &limits)?;
             let tri = scene.triangulation(*triangulator)?;
             scene.check_guards(&tri)?;
-            let r = match ratio {
-                Some(text) => parse_rational_arg("--ratio", text, &limits)?,
-                None => scene.ratio.clone().ok_or_else(|| {
-                    Error::Parse(crate::error::ParseError::new(
-                        "no speed ratio: give --ratio R (or \"ratio\" in the scene)",
-                    ))
-                })?,
-            };
+            let r = scene_ratio(&scene, ratio.as_deref(), &limits)?;
             let p = parse_point_arg("--at", at, &limits)?;
             if scene.polygon.locate(&p) == crate::exact::predicates::Containment::Outside {
                 return Err(Error::Parse(crate::error::ParseError::new(format!(
@@ -399,6 +438,119 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         }
     }
     Ok(0)
+}
+
+/// `--ratio`, else the scene's ratio.
+fn scene_ratio(
+    scene: &Scene,
+    flag: Option<&str>,
+    limits: &Limits,
+) -> Result<crate::exact::Rational, Error> {
+    match flag {
+        Some(text) => parse_rational_arg("--ratio", text, limits),
+        None => scene.ratio.clone().ok_or_else(|| {
+            Error::Parse(crate::error::ParseError::new(
+                "no speed ratio: give --ratio R (or \"ratio\" in the scene)",
+            ))
+        }),
+    }
+}
+
+/// An exact number as `{"exact", "decimal"}`.
+fn exact_json<T: std::fmt::Display>(x: &T, decimal: String) -> serde_json::Value {
+    json!({"exact": x.to_string(), "decimal": decimal})
+}
+
+fn root_point_json(p: &crate::geom::curve::RootPoint, digits: usize) -> serde_json::Value {
+    let (x, y) = (p.x(), p.y());
+    json!([
+        exact_json(&x, x.to_decimal(digits)),
+        exact_json(&y, y.to_decimal(digits))
+    ])
+}
+
+fn curves_report(
+    s: &crate::strategy::Strategy,
+    c: &crate::classify::Classification,
+    tri: &Triangulation,
+    digits: usize,
+    json: bool,
+) -> String {
+    use crate::exact::rational::format_rational;
+    use crate::geodesic::level::LevelPiece;
+    let mut guards = Vec::new();
+    let mut text = format!(
+        "r = {}, {:?} metric, --type2 {}\n",
+        format_rational(&s.ratio),
+        s.metric,
+        s.type2.as_str()
+    );
+    for (g, gc) in s.guards.iter().zip(&c.guards) {
+        let pieces = g.s_ext(tri);
+        let ext: Vec<serde_json::Value> = pieces
+            .iter()
+            .map(|(t, p)| match p {
+                LevelPiece::Segment(a, b) => json!({
+                    "kind": "segment", "triangle": t,
+                    "from": root_point_json(a, digits), "to": root_point_json(b, digits),
+                }),
+                LevelPiece::Arc(a) => json!({
+                    "kind": "arc", "triangle": t,
+                    "center": [format_rational(&a.circle().center[0]), format_rational(&a.circle().center[1])],
+                    "radius": exact_json(&a.circle().radius, a.circle().radius.to_decimal(digits)),
+                    "start": root_point_json(a.start(), digits),
+                    "end": root_point_json(a.end(), digits),
+                    "orientation": a.orientation().as_str(),
+                    "full_circle": a.is_full(),
+                }),
+            })
+            .collect();
+        let j = g.active.map(|alpha| usize::from(g.segment[1] == alpha));
+        let s_int = j.map_or_else(Vec::new, |j| gc.s_int[j].clone());
+        text += &format!(
+            "guard {}-{} (type {}): rest {}, active {}, d_M = {}; D: {} triangles; s_int {:?}; s_ext: {} pieces\n",
+            g.segment[0],
+            g.segment[1],
+            g.gtype,
+            g.rest,
+            g.active.map_or("-".to_string(), |a| a.to_string()),
+            g.d_m.to_decimal(6),
+            g.demand.len(),
+            s_int,
+            pieces.len()
+        );
+        if let Some(rc) = &g.rest_check {
+            text += &format!(
+                "  two-sided: {} its rest demand\n",
+                if rc.serves {
+                    "serves"
+                } else {
+                    "does not serve"
+                }
+            );
+        }
+        guards.push(json!({
+            "segment": g.segment,
+            "type": g.gtype,
+            "rest": g.rest,
+            "active": g.active,
+            "d_m": exact_json(&g.d_m, g.d_m.to_decimal(digits)),
+            "demand": g.demand,
+            "s_int": s_int,
+            "s_ext": ext,
+            "rest_demand": g.rest_check.as_ref().map(|rc| rest_check_json(rc, digits)),
+        }));
+    }
+    if json {
+        let v = json!({
+            "ratio": format_rational(&s.ratio),
+            "metric": s.metric,
+            "type2": s.type2,
+            "guards": guards,
+        });
+        return format!("{v}\n");
+    }
+    text
 }
 
 fn parse_rational_arg(
