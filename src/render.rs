@@ -1,6 +1,7 @@
 //! Pictures (SPEC §11): an SVG of the polygon, its triangulation coloured by class (safe pale
 //! blue, unsafe orange, regular white, as in the paper), guard segments red and labelled g_i
-//! with their type, s_int blue, and optionally vertex indices. Coordinates are converted to
+//! with their type, s_int blue, and optionally vertex indices; with a ratio, s_ext black and
+//! the critical regions shaded grey. Coordinates are converted to
 //! f64 here and only here: drawing is the one place floating point is allowed to decide
 //! nothing.
 
@@ -27,6 +28,28 @@ pub fn render(
     tri: &Triangulation,
     c: &Classification,
     opts: &RenderOptions,
+) -> String {
+    render_inner(poly, tri, c, opts, None)
+}
+
+/// [`render`] plus the law at a ratio: each guard's critical region `{0 < δ < d_M}` shaded
+/// grey and s_ext (the level set δ = d_M) in black, arcs drawn as fine polylines.
+pub fn render_law(
+    poly: &Polygon,
+    tri: &Triangulation,
+    c: &Classification,
+    opts: &RenderOptions,
+    law: &crate::strategy::Strategy,
+) -> String {
+    render_inner(poly, tri, c, opts, Some(law))
+}
+
+fn render_inner(
+    poly: &Polygon,
+    tri: &Triangulation,
+    c: &Classification,
+    opts: &RenderOptions,
+    law: Option<&crate::strategy::Strategy>,
 ) -> String {
     let n = poly.n();
     let pts: Vec<[f64; 2]> = (0..n)
@@ -126,12 +149,56 @@ pub fn render(
                 .set("fill", "#a00000"),
         );
     }
+    let mut critical = Group::new().set("id", "critical_regions");
+    let mut s_ext = Group::new().set("id", "s_ext");
+    if let Some(s) = law {
+        use crate::geodesic::level::{arc_polyline_f64, LevelPiece};
+        let path = |ps: &[[f64; 2]]| {
+            ps.iter()
+                .map(|&p| {
+                    let q = map(p);
+                    format!("{:.3},{:.3}", q[0], q[1])
+                })
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        let rp = |p: &crate::geom::curve::RootPoint| [p.x().to_f64_approx(), p.y().to_f64_approx()];
+        for g in &s.guards {
+            let Some(f) = g.field() else { continue };
+            for t in 0..tri.triangles().len() {
+                for region in f.sublevel_polygons_f64(t, &g.d_m) {
+                    critical = critical.add(
+                        SvgPolygon::new()
+                            .set("points", path(&region))
+                            .set("fill", "#6b6b6b")
+                            .set("fill-opacity", 0.22)
+                            .set("stroke", "none"),
+                    );
+                }
+            }
+            for (_, piece) in g.s_ext(tri) {
+                let pts = match &piece {
+                    LevelPiece::Segment(a, b) => vec![rp(a), rp(b)],
+                    LevelPiece::Arc(a) => arc_polyline_f64(a, 32),
+                };
+                s_ext = s_ext.add(
+                    svg::node::element::Polyline::new()
+                        .set("points", path(&pts))
+                        .set("fill", "none")
+                        .set("stroke", "#000000")
+                        .set("stroke-width", stroke * 1.5),
+                );
+            }
+        }
+    }
     let mut doc = Document::new()
         .set("viewBox", (0.0, 0.0, width, height))
         .set("width", width.round())
         .set("height", height.round())
         .add(triangles)
+        .add(critical)
         .add(outline)
+        .add(s_ext)
         .add(curves)
         .add(guards);
     if opts.vertex_labels {

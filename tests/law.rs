@@ -514,3 +514,31 @@ fn curves_command_end_to_end() {
     ]);
     assert_eq!(code, 0);
 }
+
+#[test]
+fn render_with_a_ratio_draws_s_ext_and_critical_regions() {
+    let (code, plain, err) = vigil(&["render", "examples/fig3-type1.json"]);
+    assert_eq!(code, 0, "{err}");
+    let (code, svg, err) = vigil(&["render", "examples/fig3-type1.json", "--ratio", "1/2"]);
+    assert_eq!(code, 0, "{err}");
+    let count = |doc: &str, group: &str, tag: &str| -> usize {
+        let Some(start) = doc.find(&format!("id=\"{group}\"")) else {
+            return 0;
+        };
+        let rest = &doc[start..];
+        let end = rest.find("</g>").unwrap_or(rest.len());
+        rest[..end].matches(&format!("<{tag}")).count()
+    };
+    assert_eq!(count(&plain, "s_ext", "polyline"), 0);
+    // One s_ext piece per level piece of the law (2 for this guard at r = 1/2).
+    let v = law_json(&[
+        "curves",
+        "examples/fig3-type1.json",
+        "--ratio",
+        "1/2",
+        "--json",
+    ]);
+    let pieces = v["guards"][0]["s_ext"].as_array().unwrap().len();
+    assert_eq!(count(&svg, "s_ext", "polyline"), pieces);
+    assert!(count(&svg, "critical_regions", "polygon") >= 1);
+}

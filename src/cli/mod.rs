@@ -144,6 +144,13 @@ pub enum Command {
         /// Label the vertices with their input indices.
         #[arg(long)]
         vertex_labels: bool,
+        /// Also draw the law at this speed ratio: s_ext (black) and shaded critical regions.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
     },
@@ -344,6 +351,9 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             output,
             guards,
             vertex_labels,
+            ratio,
+            metric,
+            type2,
             triangulator,
         } => {
             let (_, scene) = load(input, &limits)?;
@@ -354,7 +364,22 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let opts = crate::render::RenderOptions {
                 vertex_labels: *vertex_labels,
             };
-            let text = crate::render::render(&scene.polygon, &tri, &c, &opts);
+            let text = match ratio {
+                None => crate::render::render(&scene.polygon, &tri, &c, &opts),
+                Some(r) => {
+                    let r = parse_rational_arg("--ratio", r, &limits)?;
+                    let s = crate::strategy::Strategy::new(
+                        &scene.polygon,
+                        &tri,
+                        &c,
+                        &r,
+                        *metric,
+                        *type2,
+                    )
+                    .map_err(strategy_error)?;
+                    crate::render::render_law(&scene.polygon, &tri, &c, &opts, &s)
+                }
+            };
             match output {
                 Some(p) if p.as_os_str() != "-" => std::fs::write(p, text)
                     .map_err(|e| Error::Io(format!("{}: {e}", p.display())))?,

@@ -99,6 +99,14 @@ fn region(f: &Funnel, i: usize, tri: &[QPoint]) -> Vec<QPoint> {
 /// keep each edge's part inside the closed disc; between leaving the disc on one edge and
 /// entering it on a later one, the boundary of `w ∩ disc` follows the circle counter-clockwise.
 fn circle_in_polygon(circle: &Circle, w: &[QPoint]) -> Vec<Arc> {
+    disc_walk(circle, w).1.into_iter().flatten().collect()
+}
+
+/// The boundary of `w ∩ disc` in counter-clockwise order: each edge's part inside the disc
+/// (entry, exit), and after part k the arc to part k + 1 (None when they meet). With no part,
+/// the single arc is the full circle when the circle lies inside w.
+#[allow(clippy::type_complexity)]
+fn disc_walk(circle: &Circle, w: &[QPoint]) -> (Vec<(RootPoint, RootPoint)>, Vec<Option<Arc>>) {
     // (entry, exit) of each edge's part inside the disc, in boundary order.
     let mut parts: Vec<(RootPoint, RootPoint)> = Vec::new();
     let inside = |p: &QPoint| RootPoint::from_rational(p).side_of_circle(circle) != Sign::Positive;
@@ -130,29 +138,32 @@ fn circle_in_polygon(circle: &Circle, w: &[QPoint]) -> Vec<Arc> {
         let c = &circle.center;
         let strictly = (0..w.len())
             .all(|k| orient2d_rational(&w[k], &w[(k + 1) % w.len()], c) == Sign::Positive);
-        return if strictly {
-            vec![Arc::full_circle(circle.clone())]
+        let arcs = if strictly {
+            vec![Some(Arc::full_circle(circle.clone()))]
         } else {
             Vec::new()
         };
+        return (parts, arcs);
     }
     let mut arcs = Vec::new();
     for k in 0..parts.len() {
         let exit = &parts[k].1;
         let entry = &parts[(k + 1) % parts.len()].0;
         if exit.same_point(entry) {
+            arcs.push(None);
             continue;
         }
-        if let Ok(a) = Arc::new(
-            circle.clone(),
-            exit.clone(),
-            entry.clone(),
-            Orientation::Ccw,
-        ) {
-            arcs.push(a);
-        }
+        arcs.push(
+            Arc::new(
+                circle.clone(),
+                exit.clone(),
+                entry.clone(),
+                Orientation::Ccw,
+            )
+            .ok(),
+        );
     }
-    arcs
+    (parts, arcs)
 }
 
 /// The segment of the line `n·p = level` (level ∈ K1) inside the convex polygon `w`.
@@ -222,6 +233,117 @@ impl DistanceField {
                         let level = SqrtSum::from_rational(k.clone()) + c * &norm;
                         out.extend(line_in_polygon(n, &level, &w));
                     }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Points of a counter-clockwise arc in doubles (drawing only), `steps` segments.
+pub fn arc_polyline_f64(a: &Arc, steps: usize) -> Vec<[f64; 2]> {
+    let c = [
+        crate::exact::rational::to_f64_approx(&a.circle().center[0]),
+        crate::exact::rational::to_f64_approx(&a.circle().center[1]),
+    ];
+    let r = a.circle().radius.to_f64_approx();
+    let angle = |p: &RootPoint| (p.y().to_f64_approx() - c[1]).atan2(p.x().to_f64_approx() - c[0]);
+    let (s, mut e) = (angle(a.start()), angle(a.end()));
+    if a.is_full() {
+        e = s + std::f64::consts::TAU;
+    } else {
+        while e <= s {
+            e += std::f64::consts::TAU;
+        }
+    }
+    let steps = steps.max(1);
+    (0..=steps)
+        .map(|k| {
+            let t = s + (e - s) * k as f64 / steps as f64;
+            [c[0] + r * t.cos(), c[1] + r * t.sin()]
+        })
+        .collect()
+}
+
+impl DistanceField {
+    /// The sublevel set `{δ < c}` inside triangle t as polygons in doubles, one per funnel
+    /// region (arcs sampled): **for drawing only** (the critical regions of `vigil render`).
+    pub fn sublevel_polygons_f64(&self, t: usize, c: &SqrtSum) -> Vec<Vec<[f64; 2]>> {
+        let f64p = |p: &RootPoint| [p.x().to_f64_approx(), p.y().to_f64_approx()];
+        let q64 = |p: &QPoint| {
+            [
+                crate::exact::rational::to_f64_approx(&p[0]),
+                crate::exact::rational::to_f64_approx(&p[1]),
+            ]
+        };
+        let mut out = Vec::new();
+        if c.sign() != Sign::Positive || self.in_source.get(t).copied().unwrap_or(true) {
+            return out;
+        }
+        let tv = self.triangles[t];
+        let tri: Vec<QPoint> = tv
+            .iter()
+            .map(|&v| self.points[v as usize].clone())
+            .collect();
+        for seg in &self.segments {
+            let Some(f) = &seg.entry[t] else { continue };
+            for (i, &s) in f.sites.iter().enumerate() {
+                let w = region(f, i, &tri);
+                if w.len() < 3 || area2(&w) == zero() {
+                    continue;
+                }
+                let mut poly: Vec<[f64; 2]> = Vec::new();
+                match &seg.arena[s as usize].kind {
+                    SiteKind::Point { c: centre, g, .. } => {
+                        let Some(circle) = Circle::new(centre.clone(), c - g) else {
+                            continue;
+                        };
+                        let (parts, arcs) = disc_walk(&circle, &w);
+                        if parts.is_empty() {
+                            if let Some(Some(a)) = arcs.first() {
+                                poly.extend(arc_polyline_f64(a, 48));
+                            }
+                        }
+                        for (k, (entry, exit)) in parts.iter().enumerate() {
+                            poly.push(f64p(entry));
+                            poly.push(f64p(exit));
+                            if let Some(Some(a)) = arcs.get(k) {
+                                poly.extend(arc_polyline_f64(a, 24));
+                            }
+                        }
+                    }
+                    SiteKind::Line { n, k, inv_n2 } => {
+                        if *inv_n2 == zero() {
+                            continue;
+                        }
+                        let norm =
+                            SqrtSum::sqrt(&inv_n2.recip()).unwrap_or_else(|_| SqrtSum::zero());
+                        let level = SqrtSum::from_rational(k.clone()) + c * &norm;
+                        let val = |p: &QPoint| {
+                            SqrtSum::from_rational(&n[0] * &p[0] + &n[1] * &p[1]) - &level
+                        };
+                        for m in 0..w.len() {
+                            let (a, b) = (&w[m], &w[(m + 1) % w.len()]);
+                            let (fa, fb) = (val(a), val(b));
+                            let (na, nb) =
+                                (fa.sign() == Sign::Negative, fb.sign() == Sign::Negative);
+                            if na {
+                                poly.push(q64(a));
+                            }
+                            if na != nb {
+                                let (x, y) = (fa.to_f64_approx(), fb.to_f64_approx());
+                                let t = if x == y { 0.0 } else { x / (x - y) };
+                                let (pa, pb) = (q64(a), q64(b));
+                                poly.push([
+                                    pa[0] + t * (pb[0] - pa[0]),
+                                    pa[1] + t * (pb[1] - pa[1]),
+                                ]);
+                            }
+                        }
+                    }
+                }
+                if poly.len() >= 3 {
+                    out.push(poly);
                 }
             }
         }
