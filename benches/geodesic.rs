@@ -100,7 +100,35 @@ fn one_shot() {
             }
         }
         let eval = t1.elapsed();
+        // The curves: s_ext = {δ = d_M} in every triangle, for every field.
+        let t2 = Instant::now();
+        let r = Rational::new(1.into(), 2.into());
+        let mut pieces = 0;
+        let vertices = vigil::geodesic::Vertices::of(&poly);
+        for g in c.guards.iter().filter(|g| g.active.is_some()) {
+            let [a, b] = g.segment.map(|v| poly.point(v));
+            let h2 = (&a[0] - &b[0]) * (&a[0] - &b[0]) + (&a[1] - &b[1]) * (&a[1] - &b[1]);
+            let d_m = SqrtSum::scaled_sqrt(r.clone(), &h2).expect("h > 0");
+            let alpha = g.active.expect("filtered");
+            let j = usize::from(g.segment[1] == alpha);
+            let f = DistanceField::with_vertices(
+                &vertices,
+                &tri,
+                &g.p_r[j],
+                Metric::Geodesic,
+                Some(d_m.clone()),
+            )
+            .expect("field");
+            for t in 0..tri.triangles().len() {
+                pieces += f.level_set(t, &d_m).len();
+            }
+        }
+        let curves = t2.elapsed();
         let s = stats::snapshot();
+        println!(
+            "{name}: s_ext of every guard: {pieces} pieces in {:.1} ms (fields rebuilt on shared vertices)",
+            curves.as_secs_f64() * 1e3
+        );
         println!(
             "{name}: {} guards with a demand set, fields built in {:.1} ms ({sites} sites), {evals} evaluations in {:.1} ms ({:.1} µs each)",
             fs.len(),

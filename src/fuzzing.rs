@@ -119,6 +119,28 @@ pub fn law(data: &[u8]) {
     }
     let covered = s.covered(&tri, &placements);
     let _ = s.uncovered(&tri, &covered, &p);
+    // The critical curves: every s_ext arc lies on its circle (checked by `Arc::new`) and in
+    // its triangle.
+    for g in &s.guards {
+        for (t, piece) in g.s_ext(&tri) {
+            let (a, b) = match &piece {
+                crate::geodesic::level::LevelPiece::Arc(a) => (a.start().clone(), a.end().clone()),
+                crate::geodesic::level::LevelPiece::Segment(a, b) => (a.clone(), b.clone()),
+            };
+            let tv = tri.triangles()[t];
+            for x in [&a, &b] {
+                for k in 0..3 {
+                    let (u, v) = (tv[k] as usize, tv[(k + 1) % 3] as usize);
+                    let o = x.orient(&scene.polygon.point(u), &scene.polygon.point(v));
+                    assert_ne!(
+                        o,
+                        crate::exact::Sign::Negative,
+                        "s_ext piece outside triangle {t}"
+                    );
+                }
+            }
+        }
+    }
 }
 
 /// Small limits keep each fuzz input fast.

@@ -450,9 +450,9 @@ fn agrees_with_the_visibility_graph_oracle_on_generated_polygons() {
         };
         let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
         let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
-        checked += agree_on(&poly, &tri, 60, &mut rng);
+        checked += agree_on(&poly, &tri, 100, &mut rng);
     }
-    assert!(checked >= 4000, "{checked}");
+    assert!(checked >= 7000, "{checked}");
 }
 
 fn corpus_scene(rel: &str) -> (Polygon, Triangulation) {
