@@ -542,3 +542,107 @@ fn render_with_a_ratio_draws_s_ext_and_critical_regions() {
     assert_eq!(count(&svg, "s_ext", "polyline"), pieces);
     assert!(count(&svg, "critical_regions", "polygon") >= 1);
 }
+
+fn q2(x: i64, y: i64) -> QPoint {
+    [q(x, 1), q(y, 1)]
+}
+
+/// A room split by a thin wall whose tip w = (50, 80) is a reflex vertex with an interior
+/// angle of 360° − 2·atan(1/80) ≈ 358.6°. D is the triangle (0,0), (49,0), (0,100); behind the
+/// wall the geodesic bends at w: δ(p) = δ(w) + |p − w| with δ(w) = 4020/√12401, the distance
+/// from w to D's diagonal (its foot is visible from w).
+#[test]
+fn hand_derived_distances_around_a_358_degree_reflex_vertex() {
+    use vigil::geodesic::{Distance, DistanceField};
+    use vigil::geom::triangulate::from_diagonals;
+    use vigil::geom::Polygon;
+    let v = vec![
+        [0, 0],
+        [49, 0],
+        [50, 80],
+        [51, 0],
+        [100, 0],
+        [100, 100],
+        [0, 100],
+    ];
+    let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+    // The reflex tip: its interior angle exceeds 300° (cos of the wedge outside is > cos 60°).
+    assert_eq!(poly.orient(1, 2, 3), Sign::Negative);
+    let tri = from_diagonals(&poly, &[[1, 6], [2, 6], [2, 5], [3, 5]]).unwrap();
+    let d = tri
+        .triangles()
+        .iter()
+        .position(|t| {
+            let mut s = *t;
+            s.sort();
+            s == [0, 1, 6]
+        })
+        .unwrap();
+    let f = DistanceField::new(&poly, &tri, &[d], Metric::Geodesic).unwrap();
+    let dw = SqrtSum::scaled_sqrt(q(4020, 12401), &q(12401, 1)).unwrap(); // 4020/√12401
+    assert_eq!(
+        f.distance(&q2(50, 80)).unwrap(),
+        Distance::Outside(dw.clone())
+    );
+    for (p, d2) in [
+        (q2(60, 10), 100 + 4900),
+        (q2(99, 1), 49 * 49 + 79 * 79),
+        (q2(51, 0), 1 + 6400),
+    ] {
+        let want = &dw + &SqrtSum::sqrt(&q(d2, 1)).unwrap();
+        assert_eq!(f.distance(&p).unwrap(), Distance::Outside(want), "at {p:?}");
+        assert_eq!(
+            f.shortest_path(&p).unwrap()[1],
+            q2(50, 80),
+            "bends at the tip"
+        );
+    }
+    // Left of the wall the source is seen directly: δ = distance to the diagonal (49,0)-(0,100).
+    let p = q2(30, 50);
+    // |(b − a) × (p − a)| with a = (49, 0), b = (0, 100): |(−49)(50) − (100)(−19)| = 550.
+    let cross = ((-49) * 50 - 100 * (30 - 49)).abs();
+    let want = SqrtSum::scaled_sqrt(q(cross, 12401), &q(12401, 1)).unwrap();
+    assert_eq!(f.distance(&p).unwrap(), Distance::Outside(want));
+}
+
+/// A two-sided type-1 guard on the edge a-b whose demand sets, the triangles beyond (a, c)
+/// and (b, c), touch at the apex c of its triangle: it can never serve both (SPEC §6:
+/// r_max = 0), and the check reports the touching point. Distances derived by hand.
+#[test]
+fn a_two_sided_guard_whose_demand_sets_touch() {
+    use vigil::geodesic::SetDistance;
+    use vigil::geom::triangulate::from_diagonals;
+    use vigil::geom::Polygon;
+    let v = vec![[0, 0], [10, 0], [12, 9], [5, 4], [-2, 9]]; // a, b, y, c (reflex), x
+    let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+    let tri = from_diagonals(&poly, &[[0, 3], [1, 3]]).unwrap();
+    let d = vigil::deploy::check_given(&poly, &tri, &[[0, 1]]).unwrap();
+    let c = classify(&poly, &tri, &d).unwrap();
+    let g = &c.guards[0];
+    assert_eq!((g.gtype, g.rest, g.active), (1, 0, Some(1)));
+    for r in [q(1, 100), q(1, 2), q(3, 1)] {
+        let s = Strategy::new(&poly, &tri, &c, &r, Metric::Geodesic, Type2::Exact).unwrap();
+        let check = s.guards[0].rest_check.as_ref().expect("two-sided");
+        assert!(!check.serves, "r = {r}");
+        assert_eq!(check.distance, SetDistance::Touching(q2(5, 4)));
+        // δ to D^α = triangle (b, y, c): x = (-2, 9) and a = (0, 0) are nearest to c.
+        let at = |p: QPoint| s.placement(0, &p).unwrap().delta;
+        if r == q(3, 1) {
+            assert_eq!(at(q2(-2, 9)), Some(SqrtSum::sqrt(&q(74, 1)).unwrap()));
+            assert_eq!(at(q2(0, 0)), Some(SqrtSum::sqrt(&q(41, 1)).unwrap()));
+            let mid = [q(-1, 1), q(9, 2)];
+            assert_eq!(
+                at(mid),
+                Some(SqrtSum::scaled_sqrt(q(1, 2), &q(145, 1)).unwrap())
+            );
+        }
+    }
+    // Static guards (figure 2, type 0) never move and have no demand.
+    let scene = load("examples/fig2-type0.json");
+    let (s, _) = strategy(&scene, &q(1, 2), Metric::Geodesic);
+    for (i, g) in s.guards.iter().enumerate() {
+        assert_eq!(g.gtype, 0);
+        let pl = s.placement(i, &scene.polygon.point(1)).unwrap();
+        assert_eq!((pl.a.clone(), pl.delta.clone()), (SqrtSum::zero(), None));
+    }
+}
