@@ -600,7 +600,7 @@ fn hand_derived_distances_around_a_358_degree_reflex_vertex() {
     // Left of the wall the source is seen directly: δ = distance to the diagonal (49,0)-(0,100).
     let p = q2(30, 50);
     // |(b − a) × (p − a)| with a = (49, 0), b = (0, 100): |(−49)(50) − (100)(−19)| = 550.
-    let cross = ((-49) * 50 - 100 * (30 - 49)).abs();
+    let cross = ((-49i64) * 50 - 100 * (30 - 49)).abs();
     let want = SqrtSum::scaled_sqrt(q(cross, 12401), &q(12401, 1)).unwrap();
     assert_eq!(f.distance(&p).unwrap(), Distance::Outside(want));
 }
