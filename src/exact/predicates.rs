@@ -199,6 +199,20 @@ fn orient2d_rational_filter(
     c: &[Rational; 2],
 ) -> Option<Sign> {
     use super::rational::enclose_f64 as e;
+    orient2d_enclosed(
+        &[e(&a[0]), e(&a[1])],
+        &[e(&b[0]), e(&b[1])],
+        &[e(&c[0]), e(&c[1])],
+    )
+}
+
+/// The sign of orient(a, b, c) from certified enclosures `(lo, hi)` of the coordinates, when
+/// the outward-rounded interval of the determinant excludes zero.
+pub fn orient2d_enclosed(
+    a: &[(f64, f64); 2],
+    b: &[(f64, f64); 2],
+    c: &[(f64, f64); 2],
+) -> Option<Sign> {
     fn sub((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
         ((al - bh).next_down(), (ah - bl).next_up())
     }
@@ -211,8 +225,10 @@ fn orient2d_rational_filter(
         let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         (lo.next_down(), hi.next_up())
     }
-    let (ax, ay, bx, by, cx, cy) = (e(&a[0]), e(&a[1]), e(&b[0]), e(&b[1]), e(&c[0]), e(&c[1]));
-    let d = sub(mul(sub(bx, ax), sub(cy, ay)), mul(sub(by, ay), sub(cx, ax)));
+    let d = sub(
+        mul(sub(b[0], a[0]), sub(c[1], a[1])),
+        mul(sub(b[1], a[1]), sub(c[0], a[0])),
+    );
     if d.0 > 0.0 {
         Some(Sign::Positive)
     } else if d.1 < 0.0 {

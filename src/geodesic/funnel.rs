@@ -240,29 +240,11 @@ pub fn beyond_bound(arena: &[Site], f: &Funnel, a: &QPoint, b: &QPoint, bound: &
         let site = &arena[s as usize];
         let lower = match &site.kind {
             SiteKind::Point { c, g, .. } => {
-                let d2 = dist2(c, &closest(c, a, b));
+                let d2 = dist2(c, &super::closest_on_segment(c, a, b));
                 SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()) + g
             }
             SiteKind::Line { .. } => site.value(a).min(site.value(b)),
         };
         lower >= *bound
     })
-}
-
-/// The point of [a, b] nearest to p.
-fn closest(p: &QPoint, a: &QPoint, b: &QPoint) -> QPoint {
-    let d = sub(b, a);
-    let l2 = dot(&d, &d);
-    let zero = Rational::from_integer(0.into());
-    if l2 == zero {
-        return a.clone();
-    }
-    let t = dot(&sub(p, a), &d) / &l2;
-    if t <= zero {
-        a.clone()
-    } else if t >= Rational::from_integer(1.into()) {
-        b.clone()
-    } else {
-        [&a[0] + &t * &d[0], &a[1] + &t * &d[1]]
-    }
 }

@@ -44,7 +44,7 @@ impl Vertices {
     /// Is p in the closed counter-clockwise triangle t? Certified double intervals first.
     fn in_triangle(&self, t: [u32; 3], p: &QPoint, pe: &[(f64, f64); 2]) -> bool {
         let side = |a: usize, b: usize| -> bool {
-            match orient_filter(&self.enc[a], &self.enc[b], pe) {
+            match crate::exact::predicates::orient2d_enclosed(&self.enc[a], &self.enc[b], pe) {
                 Some(s) => s != Sign::Negative,
                 None => orient2d_rational(&self.pts[a], &self.pts[b], p) != Sign::Negative,
             }
@@ -58,33 +58,6 @@ impl std::ops::Index<usize> for Vertices {
     type Output = QPoint;
     fn index(&self, i: usize) -> &QPoint {
         &self.pts[i]
-    }
-}
-
-/// The sign of orient(a, b, c) from double enclosures of the coordinates, when decided.
-fn orient_filter(a: &[(f64, f64); 2], b: &[(f64, f64); 2], c: &[(f64, f64); 2]) -> Option<Sign> {
-    fn sub((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
-        ((al - bh).next_down(), (ah - bl).next_up())
-    }
-    fn mul((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
-        let p = [al * bl, al * bh, ah * bl, ah * bh];
-        if p.iter().any(|x| x.is_nan()) {
-            return (f64::NEG_INFINITY, f64::INFINITY);
-        }
-        let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        (lo.next_down(), hi.next_up())
-    }
-    let d = sub(
-        mul(sub(b[0], a[0]), sub(c[1], a[1])),
-        mul(sub(b[1], a[1]), sub(c[0], a[0])),
-    );
-    if d.0 > 0.0 {
-        Some(Sign::Positive)
-    } else if d.1 < 0.0 {
-        Some(Sign::Negative)
-    } else {
-        None
     }
 }
 
