@@ -534,6 +534,38 @@ pub fn point_on_segment<P: ExactPoints + ?Sized>(p: &P, u: usize, v: usize, q: u
 mod tests {
     use super::*;
 
+    /// Rational orientation beyond the filter: collinear points with 200-bit denominators
+    /// (the filter cannot decide them) are exactly collinear, and moving one by 2^-300 gives
+    /// the sign a direct rational computation gives.
+    #[test]
+    fn rational_orientation_decides_what_the_filter_cannot() {
+        use num_bigint::BigInt;
+        let big = BigInt::from(3).pow(127);
+        let q = |n: i64, d: &BigInt| Rational::new(BigInt::from(n) * d + 1, d.clone());
+        // a, b, c on the line y = 2x + 1/d·(…): points (t, 2t + k) with rational t.
+        let t = |k: i64| q(k, &big);
+        let line = |x: &Rational| -> Rational {
+            x * Rational::from_integer(2.into()) + Rational::new(1.into(), 7.into())
+        };
+        let pts: Vec<[Rational; 2]> = [1, 5, 9]
+            .iter()
+            .map(|&k| {
+                let x = t(k);
+                [x.clone(), line(&x)]
+            })
+            .collect();
+        assert!(orient2d_rational_filter(&pts[0], &pts[1], &pts[2]).is_none());
+        assert_eq!(orient2d_rational(&pts[0], &pts[1], &pts[2]), Sign::Zero);
+        let eps = Rational::new(1.into(), BigInt::from(2).pow(300));
+        for (shift, want) in [(eps.clone(), Sign::Positive), (-eps, Sign::Negative)] {
+            let c = [pts[2][0].clone(), &pts[2][1] + &shift];
+            let d = (&pts[1][0] - &pts[0][0]) * (&c[1] - &pts[0][1])
+                - (&pts[1][1] - &pts[0][1]) * (&c[0] - &pts[0][0]);
+            assert_eq!(Sign::of(d), want);
+            assert_eq!(orient2d_rational(&pts[0], &pts[1], &c), want);
+        }
+    }
+
     fn pts(v: &[[i128; 2]]) -> Vec<[i128; 2]> {
         v.to_vec()
     }
