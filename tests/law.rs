@@ -496,6 +496,10 @@ fn curves_command_end_to_end() {
         }
     }
     assert_eq!(g["rest_demand"]["serves"], false);
+    // The README's main job: the built-in example at its own ratio.
+    let (code, out, err) = vigil(&["curves"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("s_ext"), "{out}");
     // The built-in example, both metrics: a report for every guard.
     for metric in ["geodesic", "euclidean"] {
         let v = law_json(&["curves", "--ratio", "1/3", "--metric", metric, "--json"]);
