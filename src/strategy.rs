@@ -94,6 +94,8 @@ fn b_t(
     laws: &[Option<GuardLaw>],
     tri: &Triangulation,
     rd: &crate::classify::RegularDemand,
+    vertices: &std::sync::Arc<crate::geodesic::Vertices>,
+    metric: Metric,
 ) -> Result<BT, StrategyError> {
     let t = rd.triangle;
     let mut sublevel: Vec<&GuardLaw> = Vec::new();
@@ -131,15 +133,47 @@ fn b_t(
     if !below {
         return Ok(BT::Empty);
     }
-    let whole = tri.triangles()[t].iter().all(|&v| {
-        let p = field.vertex(v as usize);
-        match field.distance(&p) {
-            Some(Distance::Inside) => true,
-            Some(Distance::Outside(d)) => d <= law.d_m,
-            _ => false,
-        }
+    // Dense in t: δ is a minimum over D's convex pieces, so convexity holds piece by piece
+    // only; one piece within d_M at all three vertices is within d_M on all of t.
+    let whole = law.pieces.iter().any(|piece| {
+        let Ok(f) = DistanceField::with_vertices(vertices, tri, piece, metric, None) else {
+            return false;
+        };
+        tri.triangles()[t]
+            .iter()
+            .all(|&v| match f.distance(&f.vertex(v as usize)) {
+                Some(Distance::Inside) => true,
+                Some(Distance::Outside(d)) => d <= law.d_m,
+                _ => false,
+            })
     });
     Ok(if whole { BT::Whole } else { BT::Partial })
+}
+
+/// The edge-connected components of a set of triangles.
+fn components(tri: &Triangulation, set: &[usize]) -> Vec<Vec<usize>> {
+    let mut seen: std::collections::BTreeSet<usize> = std::collections::BTreeSet::new();
+    let member: std::collections::BTreeSet<usize> = set.iter().copied().collect();
+    let mut out = Vec::new();
+    for &start in set {
+        if !seen.insert(start) {
+            continue;
+        }
+        let mut comp = vec![start];
+        let mut stack = vec![start];
+        while let Some(t) = stack.pop() {
+            for nb in tri.neighbors(t) {
+                let nb = nb as usize;
+                if member.contains(&nb) && seen.insert(nb) {
+                    comp.push(nb);
+                    stack.push(nb);
+                }
+            }
+        }
+        comp.sort_unstable();
+        out.push(comp);
+    }
+    out
 }
 
 /// One guard's law.
@@ -156,6 +190,9 @@ pub struct GuardLaw {
     pub d_m: SqrtSum,
     /// The triangles of D_i^α (sorted), empty for a static guard.
     pub demand: Vec<usize>,
+    /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex) and each
+    /// triangle added for a set B_t.
+    pub pieces: Vec<Vec<usize>>,
     /// For a two-sided guard: whether it also serves its rest demand D_i^ρ, i.e.
     /// `dist(D^ρ, D^α) >= d_M` (SPEC §6, `proofs/law.md` §3), with the closest pair.
     pub rest_check: Option<RestCheck>,
@@ -246,16 +283,23 @@ impl Strategy {
             let length2 = &d[0] * &d[0] + &d[1] * &d[1];
             let d_m =
                 SqrtSum::scaled_sqrt(ratio.clone(), &length2).unwrap_or_else(|_| SqrtSum::zero());
-            let (demand, field, rest_check) = match g.active {
-                None => (Vec::new(), None, None),
+            let (demand, pieces, field, rest_check) = match g.active {
+                None => (Vec::new(), Vec::new(), None, None),
                 Some(alpha) => {
                     let j = usize::from(g.segment[1] == alpha);
                     let mut demand = g.p_r[j].clone();
+                    let mut pieces = components(tri, &g.p_r[j]);
                     for rd in &g.regular[j] {
-                        match b_t(&laws, tri, rd)? {
+                        match b_t(&laws, tri, rd, &vertices, metric)? {
                             BT::Empty => {}
-                            BT::Whole => demand.push(rd.triangle),
-                            BT::Partial if type2 == Type2::Triangle => demand.push(rd.triangle),
+                            BT::Whole => {
+                                demand.push(rd.triangle);
+                                pieces.push(vec![rd.triangle]);
+                            }
+                            BT::Partial if type2 == Type2::Triangle => {
+                                demand.push(rd.triangle);
+                                pieces.push(vec![rd.triangle]);
+                            }
                             BT::Partial | BT::Unknown => {
                                 return Err(StrategyError::Type2Unsupported {
                                     guard: i,
@@ -297,7 +341,7 @@ impl Strategy {
                             serves,
                         }
                     });
-                    (demand, Some(field), rest_check)
+                    (demand, pieces, Some(field), rest_check)
                 }
             };
             laws[i] = Some(GuardLaw {
@@ -308,6 +352,7 @@ impl Strategy {
                 length2,
                 d_m,
                 demand,
+                pieces,
                 rest_check,
                 field,
             });
