@@ -38,7 +38,7 @@ pub enum StrategyError {
         "guard {guard} ({a}-{b}) is type 2 and its demand set B_t in triangle {triangle} (at \
          endpoint {active}) is {}; this version builds B_t only when it is empty or the whole \
          triangle{}",
-        if *mode == Type2::Exact { "a proper part of the triangle" } else { "cut by two or more co-coverers' level sets" },
+        if *mode == Type2::Exact { "a proper part of the triangle" } else { "cut by three or more co-coverers' level sets (or two, in the Euclidean metric)" },
         if *mode == Type2::Exact { " (--type2 triangle takes whole triangles)" } else { "" }
     )]
     Type2Unsupported {
@@ -79,7 +79,8 @@ enum BT {
     Whole,
     /// A non-empty proper part of t (one co-coverer's level set cuts t).
     Partial,
-    /// Two or more co-coverers' level sets meet t: not decided by this version.
+    /// Three or more co-coverers' level sets meet t (or two, in the Euclidean metric): not
+    /// decided by this version.
     Unknown,
 }
 
@@ -118,6 +119,7 @@ fn b_t(
     let Some(law) = (match sublevel.len() {
         0 => return Ok(BT::Whole),
         1 => sublevel.first().copied(),
+        2 => return Ok(b_t_pair(tri, t, sublevel[0], sublevel[1], vertices, metric)),
         _ => return Ok(BT::Unknown),
     }) else {
         return Ok(BT::Unknown);
@@ -148,6 +150,66 @@ fn b_t(
             })
     });
     Ok(if whole { BT::Whole } else { BT::Partial })
+}
+
+/// B_t under two sublevel constraints: non-empty iff some pair of convex pieces passes the
+/// edge or split-point test (`geodesic::pair`, geodesic metric only); the whole of t when
+/// each constraint has a piece within its d_M at all three vertices.
+fn b_t_pair(
+    tri: &Triangulation,
+    t: usize,
+    l1: &GuardLaw,
+    l2: &GuardLaw,
+    vertices: &std::sync::Arc<crate::geodesic::Vertices>,
+    metric: Metric,
+) -> BT {
+    use crate::geodesic::pair::{pair_nonempty, Constraint};
+    if metric != Metric::Geodesic {
+        return BT::Unknown; // the pair test relies on geodesic convexity
+    }
+    let fields = |law: &GuardLaw| -> Option<Vec<DistanceField>> {
+        law.pieces
+            .iter()
+            .map(|p| DistanceField::with_vertices(vertices, tri, p, metric, None).ok())
+            .collect()
+    };
+    let (Some(f1), Some(f2)) = (fields(l1), fields(l2)) else {
+        return BT::Unknown;
+    };
+    let dense = |law: &GuardLaw, fs: &[DistanceField]| {
+        fs.iter().any(|f| {
+            tri.triangles()[t]
+                .iter()
+                .all(|&v| match f.distance(&f.vertex(v as usize)) {
+                    Some(Distance::Inside) => true,
+                    Some(Distance::Outside(d)) => d <= law.d_m,
+                    _ => false,
+                })
+        })
+    };
+    if dense(l1, &f1) && dense(l2, &f2) {
+        return BT::Whole;
+    }
+    for (fa, pa) in f1.iter().zip(&l1.pieces) {
+        for (fb, pb) in f2.iter().zip(&l2.pieces) {
+            let a = Constraint {
+                field: fa,
+                piece: pa,
+                c: &l1.d_m,
+                w: &l1.length2,
+            };
+            let b = Constraint {
+                field: fb,
+                piece: pb,
+                c: &l2.d_m,
+                w: &l2.length2,
+            };
+            if pair_nonempty(t, &a, &b) {
+                return BT::Partial;
+            }
+        }
+    }
+    BT::Empty
 }
 
 /// The edge-connected components of a set of triangles.
@@ -289,7 +351,10 @@ impl Strategy {
                     let j = usize::from(g.segment[1] == alpha);
                     let mut demand = g.p_r[j].clone();
                     let mut pieces = components(tri, &g.p_r[j]);
-                    for rd in &g.regular[j] {
+                    // Only type-2 demands hold sets B_t (SPEC §5.4(b)); types 1 and 3 demand P_R.
+                    let regular: &[crate::classify::RegularDemand] =
+                        if g.gtype == 2 { &g.regular[j] } else { &[] };
+                    for rd in regular {
                         match b_t(&laws, tri, rd, &vertices, metric)? {
                             BT::Empty => {}
                             BT::Whole => {

@@ -803,3 +803,146 @@ fn level_sets_bracket_every_sign_change() {
         "changes {changes}, pieces {pieces_seen}"
     );
 }
+
+/// The pair test (`geodesic::pair`): a "no" is checked at 300 rational points of the closed
+/// triangle and its vertices (none may satisfy both strict inequalities), a "yes" is counted
+/// as witnessed when sampling finds such a point (thin sets can escape sampling, so most, not
+/// all, must be witnessed).
+#[test]
+fn pair_test_against_sampling() {
+    use vigil::geodesic::pair::{pair_nonempty, Constraint};
+    let mut rng = Rng(0x9a1_7e57);
+    let (mut yes, mut witnessed, mut no) = (0, 0, 0);
+    for round in 0..30 {
+        let v = match round % 3 {
+            0 => gen::star(10 + round, 40, &mut rng),
+            1 => gen::skyline(5 + round / 3, 16, &mut rng),
+            _ => gen::space_partition(12 + round, 30, &mut rng),
+        };
+        let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+        let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+        let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let nt = tri.triangles().len();
+        for _ in 0..6 {
+            // Two convex pieces: single triangles (convex), weights from δ at random points.
+            let (da, db, t) = (rng.below(nt), rng.below(nt), rng.below(nt));
+            if da == t || db == t || da == db {
+                continue;
+            }
+            let fa = DistanceField::new(&poly, &tri, &[da], Metric::Geodesic).unwrap();
+            let fb = DistanceField::new(&poly, &tri, &[db], Metric::Geodesic).unwrap();
+            let tv = tri.triangles()[t];
+            let probe = random_point(&pts, tv, &mut rng);
+            let (Some(va), Some(vb)) = (
+                fa.distance(&probe).and_then(|d| d.value()),
+                fb.distance(&probe).and_then(|d| d.value()),
+            ) else {
+                continue;
+            };
+            // Weights around the probe's values, as guard lengths w with c = √w (r = 1).
+            let w = |x: &SqrtSum, k: i64| {
+                let f = x.to_f64_approx() * (0.6 + 0.1 * k as f64);
+                q((f * f * 64.0).round() as i64 + 1, 64)
+            };
+            let (wa, wb) = (w(&va, rng.range(0, 8)), w(&vb, rng.range(0, 8)));
+            let (ca, cb) = (SqrtSum::sqrt(&wa).unwrap(), SqrtSum::sqrt(&wb).unwrap());
+            let a = Constraint {
+                field: &fa,
+                piece: &[da],
+                c: &ca,
+                w: &wa,
+            };
+            let b = Constraint {
+                field: &fb,
+                piece: &[db],
+                c: &cb,
+                w: &wb,
+            };
+            let got = pair_nonempty(t, &a, &b);
+            let inside_both = |p: &QPoint| {
+                let below = |f: &DistanceField, c: &SqrtSum| match f.distance(p).unwrap() {
+                    Distance::Inside => true,
+                    Distance::Outside(d) => d < *c,
+                    _ => false,
+                };
+                below(&fa, &ca) && below(&fb, &cb)
+            };
+            // Points of the closed triangle, its vertices included: a point of t's boundary
+            // meeting both strict inequalities has interior points nearby that do too.
+            let mut samples: Vec<QPoint> =
+                (0..300).map(|_| random_point(&pts, tv, &mut rng)).collect();
+            samples.extend(tv.iter().map(|&v| pts[v as usize].clone()));
+            let found = samples.iter().any(inside_both);
+            if got {
+                yes += 1;
+                witnessed += usize::from(found);
+            } else {
+                no += 1;
+                assert!(
+                    !found,
+                    "pair test says empty, but a sample satisfies both (t = {t})"
+                );
+            }
+        }
+    }
+    println!("pair test: {yes} non-empty ({witnessed} witnessed by sampling), {no} empty");
+    assert!(yes >= 10 && no >= 10, "yes {yes}, no {no}");
+    assert!(
+        witnessed * 10 >= yes * 7,
+        "only {witnessed} of {yes} non-empty answers witnessed"
+    );
+}
+
+/// `verdict-design.md` §2.4's octagon: guards (6,7) of length √50 and (2,3) of length √10
+/// pull towards D_a = tri(0,1,7) and D_b = tri(3,4,5), 8 apart; the regular triangle
+/// (1,2,6) fails where δ_a < r√50 and δ_b < r√10, which first happens at
+/// r = 8/(√50 + √10) ≈ 0.78176 (on the split segment x = 11 − 2√5). Probed at 39/50 (empty)
+/// and 79/100 (not).
+#[test]
+fn pair_test_on_the_octagon_of_the_design_note() {
+    use vigil::geodesic::pair::{pair_nonempty, Constraint};
+    let v = vec![
+        [0, 2],
+        [2, 0],
+        [12, -2],
+        [18, 0],
+        [20, 2],
+        [18, 5],
+        [16, 6],
+        [2, 4],
+    ]; // ×2
+    let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+    let tri = from_diagonals(&poly, &[[1, 7], [1, 6], [2, 6], [2, 5], [3, 5]]).unwrap();
+    let (da, db) = (
+        triangle_with(&tri, [0, 1, 7]),
+        triangle_with(&tri, [3, 4, 5]),
+    );
+    let t = triangle_with(&tri, [1, 2, 6]);
+    let fa = DistanceField::new(&poly, &tri, &[da], Metric::Geodesic).unwrap();
+    let fb = DistanceField::new(&poly, &tri, &[db], Metric::Geodesic).unwrap();
+    // Coordinates doubled: lengths √200 and √40, distance 16.
+    let (wa, wb) = (q(200, 1), q(40, 1));
+    for (r, want) in [
+        (q(39, 50), false),
+        (q(79, 100), true),
+        (q(1, 2), false),
+        (q(1, 1), true),
+    ] {
+        let ca = SqrtSum::scaled_sqrt(r.clone(), &wa).unwrap();
+        let cb = SqrtSum::scaled_sqrt(r.clone(), &wb).unwrap();
+        let a = Constraint {
+            field: &fa,
+            piece: &[da],
+            c: &ca,
+            w: &wa,
+        };
+        let b = Constraint {
+            field: &fb,
+            piece: &[db],
+            c: &cb,
+            w: &wb,
+        };
+        assert_eq!(pair_nonempty(t, &a, &b), want, "r = {r}");
+        assert_eq!(pair_nonempty(t, &b, &a), want, "r = {r}, swapped");
+    }
+}

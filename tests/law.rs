@@ -167,6 +167,22 @@ fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
             };
             for (i, g) in s.guards.iter().enumerate() {
                 let Some(alpha) = g.active else { continue };
+                // Types 1 and 3 demand exactly P_R at α; type 2 adds B-triangles of its fan.
+                let gc = &c.guards[i];
+                let j = usize::from(gc.segment[1] == alpha);
+                if g.gtype != 2 {
+                    assert_eq!(g.demand, gc.p_r[j], "guard {i} type {}", g.gtype);
+                } else {
+                    let extra: Vec<usize> = g
+                        .demand
+                        .iter()
+                        .copied()
+                        .filter(|t| !gc.p_r[j].contains(t))
+                        .collect();
+                    assert!(extra
+                        .iter()
+                        .all(|t| gc.regular[j].iter().any(|r| r.triangle == *t)));
+                }
                 // On D the guard is at its active endpoint.
                 for &t in g.demand.iter().take(5) {
                     let p = random_in(tri.triangles()[t], &mut rng);
@@ -649,4 +665,30 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
         let pl = s.placement(i, &scene.polygon.point(1)).unwrap();
         assert_eq!((pl.a.clone(), pl.delta.clone()), (SqrtSum::zero(), None));
     }
+}
+
+/// Types 1 and 3 demand exactly P_R at α even when regular triangles sit at α (SPEC §5.4(a));
+/// only type-2 demands take B-triangles. random-100-5 has type-1 guards of that kind.
+#[test]
+fn type_one_demands_ignore_regular_triangles() {
+    let scene = load("../shared/corpus/agplib/agp2009a-orthorand/random-100-5.pol");
+    let tri = scene.triangulation(Triangulator::Auto).unwrap();
+    let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+    let c = classify(&scene.polygon, &tri, &d).unwrap();
+    let mut with_regular = 0;
+    for mode in [Type2::Exact, Type2::Triangle] {
+        let s = Strategy::new(&scene.polygon, &tri, &c, &q(1, 2), Metric::Geodesic, mode).unwrap();
+        for (g, gc) in s.guards.iter().zip(&c.guards) {
+            let Some(alpha) = g.active else { continue };
+            let j = usize::from(gc.segment[1] == alpha);
+            if g.gtype != 2 {
+                assert_eq!(g.demand, gc.p_r[j]);
+                with_regular += usize::from(!gc.regular[j].is_empty());
+            }
+        }
+    }
+    assert!(
+        with_regular > 0,
+        "the scene has type-1 guards with regular triangles at α"
+    );
 }

@@ -14,6 +14,7 @@
 
 pub mod funnel;
 pub mod level;
+pub mod pair;
 
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::rational::enclose_f64;

@@ -1,0 +1,268 @@
+//! Two sublevel constraints on one triangle (`verdict-design.md` §2.3–2.4): is
+//! `int t ∩ {φ_a < c_a} ∩ {φ_b < c_b}` non-empty, for φ_a, φ_b the distance fields of two
+//! convex pieces? By convexity (L4) and the pairwise minimax lemma (L5) it is iff
+//!
+//! - (i) the *edge test* succeeds on some edge of t: the intervals `J_k = {s : φ_k(q(s)) <
+//!   c_k}` along the edge (one interval each, φ_k being convex there) overlap; or
+//! - (ii) `d_ab = dist(D_a, D_b) < c_a + c_b` and the *split point*, at distance
+//!   `d_ab·c_a/(c_a + c_b)` from D_a along a shortest D_a–D_b path, lies in int t.
+//!
+//! Interval ends are `OneRoot`s (roots of quadratics with K1 coefficients) compared exactly;
+//! the split point has K1 coordinates.
+
+use super::funnel::SiteKind;
+use super::{dot, sub, DistanceField, SetDistance};
+use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
+use crate::geom::curve::{QPoint, RootPoint};
+use std::cmp::Ordering;
+
+fn zero() -> Rational {
+    Rational::from_integer(0.into())
+}
+
+fn one() -> Rational {
+    Rational::from_integer(1.into())
+}
+
+fn k1_point(x: SqrtSum, y: SqrtSum) -> RootPoint {
+    RootPoint {
+        ax: x,
+        ay: y,
+        bx: SqrtSum::zero(),
+        by: SqrtSum::zero(),
+        gamma: SqrtSum::zero(),
+    }
+}
+
+fn max(a: OneRoot, b: OneRoot) -> OneRoot {
+    if a.cmp_exact(&b) == Ordering::Less {
+        b
+    } else {
+        a
+    }
+}
+
+fn min(a: OneRoot, b: OneRoot) -> OneRoot {
+    if a.cmp_exact(&b) == Ordering::Greater {
+        b
+    } else {
+        a
+    }
+}
+
+impl DistanceField {
+    /// `inf` and `sup` of `{s ∈ [0, 1] : δ(a + s(b − a)) < c}` for the edge [a, b] of the
+    /// triangle t (geodesic fields of a convex piece: the set is an interval). `None` when
+    /// empty.
+    fn sublevel_interval(
+        &self,
+        t: usize,
+        a: &QPoint,
+        b: &QPoint,
+        c: &SqrtSum,
+    ) -> Option<(OneRoot, OneRoot)> {
+        if self.in_source.get(t).copied().unwrap_or(false) {
+            return Some((
+                OneRoot::from_rational(zero()),
+                OneRoot::from_rational(one()),
+            ));
+        }
+        let d = sub(b, a);
+        let at = |l: &Rational| -> QPoint { [&a[0] + l * &d[0], &a[1] + l * &d[1]] };
+        let mut out: Option<(OneRoot, OneRoot)> = None;
+        for seg in &self.segments {
+            let Some(f) = seg.entry.get(t).and_then(|e| e.as_ref()) else {
+                continue;
+            };
+            let mut cuts = vec![zero(), one()];
+            for r in &f.rays {
+                let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
+                if den == zero() {
+                    continue;
+                }
+                let w = sub(&r.origin, a);
+                let l = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / &den;
+                if l > zero() && l < one() {
+                    cuts.push(l);
+                }
+            }
+            cuts.sort();
+            cuts.dedup();
+            for win in cuts.windows(2) {
+                let (s0, s1) = (&win[0], &win[1]);
+                let mid = at(&((s0 + s1) / Rational::from_integer(2.into())));
+                let site = &seg.arena[f.sites[f.locate(&mid)] as usize];
+                let piece = match &site.kind {
+                    SiteKind::Point { c: c0, g, .. } => {
+                        // |a + s d − c0|² < ρ², ρ = c − g: A s² + B s + C < 0.
+                        let rho = c - g;
+                        if rho.sign() != Sign::Positive {
+                            continue;
+                        }
+                        let pa = sub(a, c0);
+                        let qa = dot(&d, &d);
+                        let qb = dot(&pa, &d) * Rational::from_integer(2.into());
+                        let qc = SqrtSum::from_rational(dot(&pa, &pa)) - &rho * &rho;
+                        let disc = SqrtSum::from_rational(&qb * &qb)
+                            - qc.mul_rational(&(&qa * Rational::from_integer(4.into())));
+                        if disc.sign() != Sign::Positive || qa == zero() {
+                            continue;
+                        }
+                        let centre =
+                            SqrtSum::from_rational(-&qb / (&qa * Rational::from_integer(2.into())));
+                        let half = SqrtSum::from_rational(
+                            one() / (&qa * Rational::from_integer(2.into())),
+                        );
+                        let (Ok(lo), Ok(hi)) = (
+                            OneRoot::new(centre.clone(), -&half, disc.clone()),
+                            OneRoot::new(centre, half, disc),
+                        ) else {
+                            continue;
+                        };
+                        (
+                            max(lo, OneRoot::from_rational(s0.clone())),
+                            min(hi, OneRoot::from_rational(s1.clone())),
+                        )
+                    }
+                    SiteKind::Line { n, k, inv_n2 } => {
+                        // (n·q(s) − k)/|n| < c  ⟺  s·m < K with m = n·d, K = c|n| + k − n·a.
+                        if *inv_n2 == zero() {
+                            continue;
+                        }
+                        let norm =
+                            SqrtSum::sqrt(&inv_n2.recip()).unwrap_or_else(|_| SqrtSum::zero());
+                        let kk = c * &norm + SqrtSum::from_rational(k - dot(n, a));
+                        let m = dot(n, &d);
+                        let (lo, hi) = (
+                            OneRoot::from_rational(s0.clone()),
+                            OneRoot::from_rational(s1.clone()),
+                        );
+                        match m.cmp(&zero()) {
+                            Ordering::Equal if kk.sign() == Sign::Positive => (lo, hi),
+                            Ordering::Equal => continue,
+                            Ordering::Greater => {
+                                let root = kk.div_rational(&m).unwrap_or_else(|_| SqrtSum::zero());
+                                (lo, min(hi, OneRoot::from_sqrt_sum(root)))
+                            }
+                            Ordering::Less => {
+                                let root = kk.div_rational(&m).unwrap_or_else(|_| SqrtSum::zero());
+                                (max(lo, OneRoot::from_sqrt_sum(root)), hi)
+                            }
+                        }
+                    }
+                };
+                if piece.0.cmp_exact(&piece.1) != Ordering::Less {
+                    continue;
+                }
+                out = Some(match out {
+                    None => piece,
+                    Some((lo, hi)) => (min(lo, piece.0), max(hi, piece.1)),
+                });
+            }
+        }
+        out
+    }
+
+    /// The split point of D (this field's source, weight `c_self`) and the triangles
+    /// `other` (weight `c_other`): the point at distance `d·c_self/(c_self + c_other)` from D
+    /// on a shortest path between them, or `None` when `d >= c_self + c_other` (or unreachable).
+    /// `w_self`, `w_other` are the squared guard lengths (c = r·√w).
+    fn split_point(
+        &self,
+        other: &[usize],
+        w_self: &Rational,
+        w_other: &Rational,
+        c_sum: &SqrtSum,
+    ) -> Option<RootPoint> {
+        let (d, from, to) = match self.distance_to_triangles(other) {
+            SetDistance::Touching(p) => {
+                let s = SqrtSum::from_rational;
+                return Some(k1_point(s(p[0].clone()), s(p[1].clone())));
+            }
+            SetDistance::Apart { distance, from, to } => (distance, from, to),
+            SetDistance::AtLeastBound | SetDistance::Unreachable => return None,
+        };
+        if d >= *c_sum {
+            return None;
+        }
+        // λ = d·√w_self/(√w_self + √w_other), with 1/(√A + √B) = (√A − √B)/(A − B), or
+        // 1/(2√A) = √A/(2A) when A = B.
+        let ra = SqrtSum::sqrt(w_self).ok()?;
+        let rb = SqrtSum::sqrt(w_other).ok()?;
+        let inv = if w_self == w_other {
+            ra.div_rational(&(w_self * Rational::from_integer(2.into())))
+                .ok()?
+        } else {
+            (&ra - &rb).div_rational(&(w_self - w_other)).ok()?
+        };
+        let lambda = &(&d * &ra) * &inv;
+        // The path from D's end: reverse the path of `from` (which ends at `to` in D).
+        let mut path = self.shortest_path(&from)?;
+        path.reverse();
+        if path.first() != Some(&to) {
+            return None;
+        }
+        let mut walked = SqrtSum::zero();
+        let legs = path.len().saturating_sub(1);
+        for (j, leg) in path.windows(2).enumerate() {
+            let v = sub(&leg[1], &leg[0]);
+            let l2 = dot(&v, &v);
+            let len = SqrtSum::sqrt(&l2).ok()?;
+            let next = &walked + &len;
+            if lambda <= next || j + 1 == legs {
+                // p = leg0 + (λ − walked)/|v| · v, and 1/|v| = |v|/|v|².
+                let frac = (&(&lambda - &walked) * &len).div_rational(&l2).ok()?;
+                let x = SqrtSum::from_rational(leg[0][0].clone()) + frac.mul_rational(&v[0]);
+                let y = SqrtSum::from_rational(leg[0][1].clone()) + frac.mul_rational(&v[1]);
+                return Some(k1_point(x, y));
+            }
+            walked = next;
+        }
+        // A path of one point: D and the other set touch there (d = 0).
+        let p = path.first()?;
+        let s = SqrtSum::from_rational;
+        Some(k1_point(s(p[0].clone()), s(p[1].clone())))
+    }
+}
+
+/// One convex piece of a sublevel constraint `{φ < c}`: its field (unbounded), triangles,
+/// weight c = r·√w and w.
+pub struct Constraint<'a> {
+    pub field: &'a DistanceField,
+    pub piece: &'a [usize],
+    pub c: &'a SqrtSum,
+    pub w: &'a Rational,
+}
+
+/// Is `int t ∩ {φ_a < c_a} ∩ {φ_b < c_b}` non-empty (t a triangle of the fields'
+/// triangulation, the two pieces convex)?
+pub fn pair_nonempty(t: usize, a: &Constraint<'_>, b: &Constraint<'_>) -> bool {
+    let Some(tv) = a.field.triangles.get(t).copied() else {
+        return false;
+    };
+    let pts: Vec<QPoint> = tv
+        .iter()
+        .map(|&v| a.field.points[v as usize].clone())
+        .collect();
+    // (i) The edge test.
+    for k in 0..3 {
+        let (p, q) = (&pts[k], &pts[(k + 1) % 3]);
+        let (Some(ja), Some(jb)) = (
+            a.field.sublevel_interval(t, p, q, a.c),
+            b.field.sublevel_interval(t, p, q, b.c),
+        ) else {
+            continue;
+        };
+        let lo = max(ja.0, jb.0);
+        let hi = min(ja.1, jb.1);
+        if lo.cmp_exact(&hi) == Ordering::Less {
+            return true;
+        }
+    }
+    // (ii) The split point, strictly inside t.
+    let c_sum = a.c + b.c;
+    let Some(ps) = a.field.split_point(b.piece, a.w, b.w, &c_sum) else {
+        return false;
+    };
+    (0..3).all(|k| ps.orient(&pts[k], &pts[(k + 1) % 3]) == Sign::Positive)
+}
