@@ -10,7 +10,7 @@
 //! type-2 guard adds, for each regular triangle t at its active endpoint, the set B_t (see
 //! `b_t`): built exactly when it is empty or all of t; a proper part of t is taken whole
 //! with `--type2 triangle` and refused ([`StrategyError::Type2Unsupported`]) with `--type2
-//! exact`, as is a B_t cut by two or more co-coverers' level sets, rather than giving a wrong
+//! exact`, as is a B_t cut by three or more co-coverers' level sets, rather than giving a wrong
 //! law.
 
 use crate::classify::Classification;
@@ -36,10 +36,9 @@ pub enum StrategyError {
     Ratio(String),
     #[error(
         "guard {guard} ({a}-{b}) is type 2 and its demand set B_t in triangle {triangle} (at \
-         endpoint {active}) is {}; this version builds B_t only when it is empty or the whole \
-         triangle{}",
-        if *mode == Type2::Exact { "a proper part of the triangle" } else { "cut by three or more co-coverers' level sets (or two, in the Euclidean metric)" },
-        if *mode == Type2::Exact { " (--type2 triangle takes whole triangles)" } else { "" }
+         endpoint {active}) is {reason}; this version builds B_t when it is empty or the whole \
+         triangle (--type2 {})",
+        mode.as_str()
     )]
     Type2Unsupported {
         guard: usize,
@@ -48,6 +47,7 @@ pub enum StrategyError {
         active: usize,
         mode: Type2,
         triangle: usize,
+        reason: &'static str,
     },
     #[error(transparent)]
     Field(#[from] FieldError),
@@ -355,7 +355,8 @@ impl Strategy {
                     let regular: &[crate::classify::RegularDemand] =
                         if g.gtype == 2 { &g.regular[j] } else { &[] };
                     for rd in regular {
-                        match b_t(&laws, tri, rd, &vertices, metric)? {
+                        let bt = b_t(&laws, tri, rd, &vertices, metric)?;
+                        match bt {
                             BT::Empty => {}
                             BT::Whole => {
                                 demand.push(rd.triangle);
@@ -366,6 +367,12 @@ impl Strategy {
                                 pieces.push(vec![rd.triangle]);
                             }
                             BT::Partial | BT::Unknown => {
+                                let reason = if type2 == Type2::Exact && !matches!(bt, BT::Unknown)
+                                {
+                                    "a proper part of the triangle (--type2 triangle takes whole triangles)"
+                                } else {
+                                    "cut by three or more co-coverers' level sets (or two, in the Euclidean metric)"
+                                };
                                 return Err(StrategyError::Type2Unsupported {
                                     guard: i,
                                     a,
@@ -373,7 +380,8 @@ impl Strategy {
                                     active: alpha,
                                     mode: type2,
                                     triangle: rd.triangle,
-                                })
+                                    reason,
+                                });
                             }
                         }
                     }
