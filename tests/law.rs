@@ -692,3 +692,41 @@ fn type_one_demands_ignore_regular_triangles() {
         "the scene has type-1 guards with regular triangles at α"
     );
 }
+
+/// Figure 5's type-3 guard (2-5, active at 2): its demand P_R at 2 is the part of the convex
+/// decagon beyond the chord 2-9 (triangles (1,2,9), converted, and (0,1,9)), so δ is the
+/// distance to that chord on the near side and 0 beyond, derived here without the engine.
+#[test]
+fn type_three_guard_distances_by_hand() {
+    let scene = load("examples/fig5-type3.json");
+    let r = q(1, 2);
+    let (s, _) = strategy(&scene, &r, Metric::Geodesic);
+    let g = &s.guards[0];
+    assert_eq!((g.gtype, g.active, g.demand.len()), (3, Some(2), 2));
+    let pts: Vec<QPoint> = (0..10).map(|i| scene.polygon.point(i)).collect();
+    let (v2, v9) = (&pts[2], &pts[9]);
+    use vigil::exact::predicates::orient2d_rational as o;
+    let far_side = o(v2, v9, &pts[1]); // the side of P_R
+    let mut rng = Rng(5);
+    let (mut inside, mut moving) = (0, 0);
+    for _ in 0..300 {
+        let p = [q(rng.range(-1000, 1000), 1), q(rng.range(-951, 951), 1)];
+        if scene.polygon.locate(&p) == vigil::exact::predicates::Containment::Outside {
+            continue;
+        }
+        let side = o(v2, v9, &p);
+        let want = if side == far_side || side == Sign::Zero {
+            SqrtSum::zero()
+        } else {
+            SqrtSum::sqrt(&point_segment_dist2(&p, v2, v9)).unwrap()
+        };
+        let pl = s.placement(0, &p).unwrap();
+        match &pl.delta {
+            Some(d) => assert_eq!(d, &want, "at {p:?}"),
+            None => assert!(want >= g.d_m, "δ = {want} < d_M not computed at {p:?}"),
+        }
+        inside += usize::from(want.is_zero());
+        moving += usize::from(pl.state == State::Moving);
+    }
+    assert!(inside > 0 && moving > 0, "inside {inside}, moving {moving}");
+}
