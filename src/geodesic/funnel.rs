@@ -59,6 +59,20 @@ impl Site {
     }
 }
 
+impl SiteKind {
+    /// For the line site, the constant K of its level line `n·p = K` at level c:
+    /// `K = k + c·|n|`. `None` for a point site.
+    pub fn line_level(&self, c: &SqrtSum) -> Option<SqrtSum> {
+        match self {
+            SiteKind::Line { k, inv_n2, .. } if *inv_n2 != Rational::from_integer(0.into()) => {
+                let norm = SqrtSum::sqrt(&inv_n2.recip()).ok()?;
+                Some(SqrtSum::from_rational(k.clone()) + c * &norm)
+            }
+            _ => None,
+        }
+    }
+}
+
 /// A boundary ray: `origin + t·dir`, t >= 0.
 #[derive(Clone, Debug)]
 pub struct Ray {
@@ -105,6 +119,39 @@ impl Funnel {
         // Rays do not cross beyond the diagonal (they bound the regions of a shortest path
         // map), so "p is strictly on the v side of ray k" holds for a prefix of the rays.
         self.rays.partition_point(|r| r.side(p) == Sign::Negative)
+    }
+}
+
+impl Funnel {
+    /// The segment [a, b] (beyond the funnel's diagonal) cut where it crosses the rays:
+    /// pieces `(s0, s1, site id)` in the parameter s of `a + s(b − a)`, each held by one site
+    /// (located at the piece's midpoint). The ends are rational, the rays being rational.
+    pub fn pieces_along(&self, a: &QPoint, b: &QPoint) -> Vec<(Rational, Rational, SiteId)> {
+        let zero = Rational::from_integer(0.into());
+        let one = Rational::from_integer(1.into());
+        let d = sub(b, a);
+        let mut cuts = vec![zero.clone(), one.clone()];
+        for r in &self.rays {
+            // origin + t·dir = a + s d: s = cross(origin − a, dir) / cross(d, dir).
+            let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
+            if den == zero {
+                continue;
+            }
+            let w = sub(&r.origin, a);
+            let s = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / &den;
+            if s > zero && s < one {
+                cuts.push(s);
+            }
+        }
+        cuts.sort();
+        cuts.dedup();
+        cuts.windows(2)
+            .map(|w| {
+                let m = (&w[0] + &w[1]) / Rational::from_integer(2.into());
+                let mid = [&a[0] + &m * &d[0], &a[1] + &m * &d[1]];
+                (w[0].clone(), w[1].clone(), self.sites[self.locate(&mid)])
+            })
+            .collect()
     }
 }
 

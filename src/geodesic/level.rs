@@ -31,16 +31,6 @@ fn zero() -> Rational {
     Rational::from_integer(0.into())
 }
 
-fn k1_point(x: SqrtSum, y: SqrtSum) -> RootPoint {
-    RootPoint {
-        ax: x,
-        ay: y,
-        bx: SqrtSum::zero(),
-        by: SqrtSum::zero(),
-        gamma: SqrtSum::zero(),
-    }
-}
-
 /// Keep the part of the convex polygon where `orient(ray) * keep >= 0` (Sutherland–Hodgman on
 /// one line, rational).
 fn clip(poly: &[QPoint], r: &Ray, keep: Sign) -> Vec<QPoint> {
@@ -183,7 +173,7 @@ fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPie
             let t = fa.div_rational(&den).ok()?;
             let x = SqrtSum::from_rational(a[0].clone()) + t.mul_rational(&(&b[0] - &a[0]));
             let y = SqrtSum::from_rational(a[1].clone()) + t.mul_rational(&(&b[1] - &a[1]));
-            pts.push(k1_point(x, y));
+            pts.push(RootPoint::from_k1(x, y));
         }
     }
     let first = pts.first()?.clone();
@@ -192,16 +182,14 @@ fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPie
 }
 
 impl DistanceField {
-    /// The level set `{δ = c}` inside triangle t (geodesic fields; positions in
-    /// `tri.triangles()`), per segment source and funnel region. Empty inside D (δ = 0 < c
-    /// there unless c = 0) and in triangles the propagation never reached.
-    pub fn level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
+    /// The funnel regions inside triangle t that have positive area, with their sites, over
+    /// every segment source reaching t; empty when t is in D (or out of range) or c <= 0.
+    fn regions_for_level(&self, t: usize, c: &SqrtSum) -> Vec<(Vec<QPoint>, &SiteKind)> {
         let mut out = Vec::new();
         if c.sign() != Sign::Positive || self.in_source.get(t).copied().unwrap_or(true) {
             return out;
         }
-        let tv = self.triangles[t];
-        let tri: Vec<QPoint> = tv
+        let tri: Vec<QPoint> = self.triangles[t]
             .iter()
             .map(|&v| self.points[v as usize].clone())
             .collect();
@@ -209,28 +197,32 @@ impl DistanceField {
             let Some(f) = &seg.entry[t] else { continue };
             for (i, &s) in f.sites.iter().enumerate() {
                 let w = region(f, i, &tri);
-                if w.len() < 3 || area2(&w) == zero() {
-                    continue;
+                if w.len() >= 3 && area2(&w) != zero() {
+                    out.push((w, &seg.arena[s as usize].kind));
                 }
-                match &seg.arena[s as usize].kind {
-                    SiteKind::Point { c: centre, g, .. } => {
-                        let radius = c - g;
-                        if let Some(circle) = Circle::new(centre.clone(), radius) {
-                            out.extend(
-                                circle_in_polygon(&circle, &w)
-                                    .into_iter()
-                                    .map(LevelPiece::Arc),
-                            );
-                        }
+            }
+        }
+        out
+    }
+
+    /// The level set `{δ = c}` inside triangle t (geodesic fields; positions in
+    /// `tri.triangles()`), per segment source and funnel region. Empty inside D (δ = 0 < c
+    /// there unless c = 0) and in triangles the propagation never reached.
+    pub fn level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
+        let mut out = Vec::new();
+        for (w, kind) in self.regions_for_level(t, c) {
+            match kind {
+                SiteKind::Point { c: centre, g, .. } => {
+                    if let Some(circle) = Circle::new(centre.clone(), c - g) {
+                        out.extend(
+                            circle_in_polygon(&circle, &w)
+                                .into_iter()
+                                .map(LevelPiece::Arc),
+                        );
                     }
-                    SiteKind::Line { n, k, inv_n2 } => {
-                        // The level line is n·p = k + c·|n|, with |n| = √(n·n).
-                        if *inv_n2 == zero() {
-                            continue; // a zero-length source edge: not in a triangulation
-                        }
-                        let norm =
-                            SqrtSum::sqrt(&inv_n2.recip()).unwrap_or_else(|_| SqrtSum::zero());
-                        let level = SqrtSum::from_rational(k.clone()) + c * &norm;
+                }
+                SiteKind::Line { n, .. } => {
+                    if let Some(level) = kind.line_level(c) {
                         out.extend(line_in_polygon(n, &level, &w));
                     }
                 }
@@ -277,74 +269,51 @@ impl DistanceField {
             ]
         };
         let mut out = Vec::new();
-        if c.sign() != Sign::Positive || self.in_source.get(t).copied().unwrap_or(true) {
-            return out;
-        }
-        let tv = self.triangles[t];
-        let tri: Vec<QPoint> = tv
-            .iter()
-            .map(|&v| self.points[v as usize].clone())
-            .collect();
-        for seg in &self.segments {
-            let Some(f) = &seg.entry[t] else { continue };
-            for (i, &s) in f.sites.iter().enumerate() {
-                let w = region(f, i, &tri);
-                if w.len() < 3 || area2(&w) == zero() {
-                    continue;
-                }
-                let mut poly: Vec<[f64; 2]> = Vec::new();
-                match &seg.arena[s as usize].kind {
-                    SiteKind::Point { c: centre, g, .. } => {
-                        let Some(circle) = Circle::new(centre.clone(), c - g) else {
-                            continue;
-                        };
-                        let (parts, arcs) = disc_walk(&circle, &w);
-                        if parts.is_empty() {
-                            if let Some(Some(a)) = arcs.first() {
-                                poly.extend(arc_polyline_f64(a, 48));
-                            }
-                        }
-                        for (k, (entry, exit)) in parts.iter().enumerate() {
-                            poly.push(f64p(entry));
-                            poly.push(f64p(exit));
-                            if let Some(Some(a)) = arcs.get(k) {
-                                poly.extend(arc_polyline_f64(a, 24));
-                            }
+        for (w, kind) in self.regions_for_level(t, c) {
+            let mut poly: Vec<[f64; 2]> = Vec::new();
+            match kind {
+                SiteKind::Point { c: centre, g, .. } => {
+                    let Some(circle) = Circle::new(centre.clone(), c - g) else {
+                        continue;
+                    };
+                    let (parts, arcs) = disc_walk(&circle, &w);
+                    if parts.is_empty() {
+                        if let Some(Some(a)) = arcs.first() {
+                            poly.extend(arc_polyline_f64(a, 48));
                         }
                     }
-                    SiteKind::Line { n, k, inv_n2 } => {
-                        if *inv_n2 == zero() {
-                            continue;
-                        }
-                        let norm =
-                            SqrtSum::sqrt(&inv_n2.recip()).unwrap_or_else(|_| SqrtSum::zero());
-                        let level = SqrtSum::from_rational(k.clone()) + c * &norm;
-                        let val = |p: &QPoint| {
-                            SqrtSum::from_rational(&n[0] * &p[0] + &n[1] * &p[1]) - &level
-                        };
-                        for m in 0..w.len() {
-                            let (a, b) = (&w[m], &w[(m + 1) % w.len()]);
-                            let (fa, fb) = (val(a), val(b));
-                            let (na, nb) =
-                                (fa.sign() == Sign::Negative, fb.sign() == Sign::Negative);
-                            if na {
-                                poly.push(q64(a));
-                            }
-                            if na != nb {
-                                let (x, y) = (fa.to_f64_approx(), fb.to_f64_approx());
-                                let t = if x == y { 0.0 } else { x / (x - y) };
-                                let (pa, pb) = (q64(a), q64(b));
-                                poly.push([
-                                    pa[0] + t * (pb[0] - pa[0]),
-                                    pa[1] + t * (pb[1] - pa[1]),
-                                ]);
-                            }
+                    for (k, (entry, exit)) in parts.iter().enumerate() {
+                        poly.push(f64p(entry));
+                        poly.push(f64p(exit));
+                        if let Some(Some(a)) = arcs.get(k) {
+                            poly.extend(arc_polyline_f64(a, 24));
                         }
                     }
                 }
-                if poly.len() >= 3 {
-                    out.push(poly);
+                SiteKind::Line { n, .. } => {
+                    let Some(level) = kind.line_level(c) else {
+                        continue;
+                    };
+                    let val =
+                        |p: &QPoint| SqrtSum::from_rational(&n[0] * &p[0] + &n[1] * &p[1]) - &level;
+                    for m in 0..w.len() {
+                        let (a, b) = (&w[m], &w[(m + 1) % w.len()]);
+                        let (fa, fb) = (val(a), val(b));
+                        let (na, nb) = (fa.sign() == Sign::Negative, fb.sign() == Sign::Negative);
+                        if na {
+                            poly.push(q64(a));
+                        }
+                        if na != nb {
+                            let (x, y) = (fa.to_f64_approx(), fb.to_f64_approx());
+                            let t = if x == y { 0.0 } else { x / (x - y) };
+                            let (pa, pb) = (q64(a), q64(b));
+                            poly.push([pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])]);
+                        }
+                    }
                 }
+            }
+            if poly.len() >= 3 {
+                out.push(poly);
             }
         }
         out

@@ -373,31 +373,13 @@ impl DistanceField {
     /// over a segment is at the foot of its centre (point site) or at an end (line site).
     fn min_on_segment(&self, t: usize, a: &QPoint, b: &QPoint) -> Distance2 {
         let d = sub(b, a);
-        let zero = Rational::from_integer(0.into());
-        let one = Rational::from_integer(1.into());
         let at = |l: &Rational| -> QPoint { [&a[0] + l * &d[0], &a[1] + l * &d[1]] };
         let mut best: Option<(SqrtSum, QPoint)> = None;
         for seg in &self.segments {
             let Some(f) = &seg.entry[t] else { continue };
-            let mut cuts = vec![zero.clone(), one.clone()];
-            for r in &f.rays {
-                // origin + s·dir = a + λ d: λ = cross(origin − a, dir) / cross(d, dir).
-                let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
-                if den == zero {
-                    continue;
-                }
-                let w = sub(&r.origin, a);
-                let l = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / &den;
-                if l > zero && l < one {
-                    cuts.push(l);
-                }
-            }
-            cuts.sort();
-            cuts.dedup();
-            for w in cuts.windows(2) {
-                let (p0, p1) = (at(&w[0]), at(&w[1]));
-                let mid = at(&((&w[0] + &w[1]) / Rational::from_integer(2.into())));
-                let site = &seg.arena[f.sites[f.locate(&mid)] as usize];
+            for (s0, s1, id) in f.pieces_along(a, b) {
+                let (p0, p1) = (at(&s0), at(&s1));
+                let site = &seg.arena[id as usize];
                 let q = match &site.kind {
                     SiteKind::Point { c, .. } => closest_on_segment(c, &p0, &p1),
                     SiteKind::Line { .. } => {

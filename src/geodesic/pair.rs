@@ -24,16 +24,6 @@ fn one() -> Rational {
     Rational::from_integer(1.into())
 }
 
-fn k1_point(x: SqrtSum, y: SqrtSum) -> RootPoint {
-    RootPoint {
-        ax: x,
-        ay: y,
-        bx: SqrtSum::zero(),
-        by: SqrtSum::zero(),
-        gamma: SqrtSum::zero(),
-    }
-}
-
 fn max(a: OneRoot, b: OneRoot) -> OneRoot {
     if a.cmp_exact(&b) == Ordering::Less {
         b
@@ -68,30 +58,14 @@ impl DistanceField {
             ));
         }
         let d = sub(b, a);
-        let at = |l: &Rational| -> QPoint { [&a[0] + l * &d[0], &a[1] + l * &d[1]] };
         let mut out: Option<(OneRoot, OneRoot)> = None;
         for seg in &self.segments {
             let Some(f) = seg.entry.get(t).and_then(|e| e.as_ref()) else {
                 continue;
             };
-            let mut cuts = vec![zero(), one()];
-            for r in &f.rays {
-                let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
-                if den == zero() {
-                    continue;
-                }
-                let w = sub(&r.origin, a);
-                let l = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / &den;
-                if l > zero() && l < one() {
-                    cuts.push(l);
-                }
-            }
-            cuts.sort();
-            cuts.dedup();
-            for win in cuts.windows(2) {
-                let (s0, s1) = (&win[0], &win[1]);
-                let mid = at(&((s0 + s1) / Rational::from_integer(2.into())));
-                let site = &seg.arena[f.sites[f.locate(&mid)] as usize];
+            for (s0, s1, id) in f.pieces_along(a, b) {
+                let (s0, s1) = (&s0, &s1);
+                let site = &seg.arena[id as usize];
                 let piece = match &site.kind {
                     SiteKind::Point { c: c0, g, .. } => {
                         // |a + s d − c0|² < ρ², ρ = c − g: A s² + B s + C < 0.
@@ -124,14 +98,12 @@ impl DistanceField {
                             min(hi, OneRoot::from_rational(s1.clone())),
                         )
                     }
-                    SiteKind::Line { n, k, inv_n2 } => {
-                        // (n·q(s) − k)/|n| < c  ⟺  s·m < K with m = n·d, K = c|n| + k − n·a.
-                        if *inv_n2 == zero() {
+                    SiteKind::Line { n, .. } => {
+                        // (n·q(s) − k)/|n| < c  ⟺  s·m < K with m = n·d, K = (k + c|n|) − n·a.
+                        let Some(level) = site.kind.line_level(c) else {
                             continue;
-                        }
-                        let norm =
-                            SqrtSum::sqrt(&inv_n2.recip()).unwrap_or_else(|_| SqrtSum::zero());
-                        let kk = c * &norm + SqrtSum::from_rational(k - dot(n, a));
+                        };
+                        let kk = level - SqrtSum::from_rational(dot(n, a));
                         let m = dot(n, &d);
                         let (lo, hi) = (
                             OneRoot::from_rational(s0.clone()),
@@ -177,7 +149,7 @@ impl DistanceField {
         let (d, from, to) = match self.distance_to_triangles(other) {
             SetDistance::Touching(p) => {
                 let s = SqrtSum::from_rational;
-                return Some(k1_point(s(p[0].clone()), s(p[1].clone())));
+                return Some(RootPoint::from_k1(s(p[0].clone()), s(p[1].clone())));
             }
             SetDistance::Apart { distance, from, to } => (distance, from, to),
             SetDistance::AtLeastBound | SetDistance::Unreachable => return None,
@@ -214,14 +186,14 @@ impl DistanceField {
                 let frac = (&(&lambda - &walked) * &len).div_rational(&l2).ok()?;
                 let x = SqrtSum::from_rational(leg[0][0].clone()) + frac.mul_rational(&v[0]);
                 let y = SqrtSum::from_rational(leg[0][1].clone()) + frac.mul_rational(&v[1]);
-                return Some(k1_point(x, y));
+                return Some(RootPoint::from_k1(x, y));
             }
             walked = next;
         }
         // A path of one point: D and the other set touch there (d = 0).
         let p = path.first()?;
         let s = SqrtSum::from_rational;
-        Some(k1_point(s(p[0].clone()), s(p[1].clone())))
+        Some(RootPoint::from_k1(s(p[0].clone()), s(p[1].clone())))
     }
 }
 

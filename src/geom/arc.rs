@@ -162,7 +162,7 @@ impl Arc {
     /// The full circle, marked at its rightmost point (cx + R, cy).
     pub fn full_circle(circle: Circle) -> Arc {
         let (_, right) = circle.x_extremes();
-        let p = k1_point(right, SqrtSum::from_rational(circle.center[1].clone()));
+        let p = RootPoint::from_k1(right, SqrtSum::from_rational(circle.center[1].clone()));
         Arc {
             circle,
             start: p.clone(),
@@ -272,17 +272,6 @@ fn flip(o: Orientation) -> Orientation {
     match o {
         Orientation::Ccw => Orientation::Cw,
         Orientation::Cw => Orientation::Ccw,
-    }
-}
-
-/// A point with coordinates in K1 (no radicand).
-fn k1_point(x: SqrtSum, y: SqrtSum) -> RootPoint {
-    RootPoint {
-        ax: x,
-        ay: y,
-        bx: SqrtSum::zero(),
-        by: SqrtSum::zero(),
-        gamma: SqrtSum::zero(),
     }
 }
 
@@ -426,12 +415,15 @@ pub fn x_extremes(arc: &Arc) -> (OneRoot, OneRoot) {
     let (sx, ex) = (arc.start.x(), arc.end.x());
     let (mut lo, mut hi) = if sx <= ex { (sx, ex) } else { (ex, sx) };
     if arc
-        .place_on_circle(&k1_point(left.clone(), cy.clone()))
+        .place_on_circle(&RootPoint::from_k1(left.clone(), cy.clone()))
         .is_some()
     {
         lo = OneRoot::from_sqrt_sum(left);
     }
-    if arc.place_on_circle(&k1_point(right.clone(), cy)).is_some() {
+    if arc
+        .place_on_circle(&RootPoint::from_k1(right.clone(), cy))
+        .is_some()
+    {
         hi = OneRoot::from_sqrt_sum(right);
     }
     (lo, hi)
@@ -446,7 +438,7 @@ pub fn vertical_crossings(arc: &Arc, c: &Rational) -> Vec<OneRoot> {
     let cy = SqrtSum::from_rational(circle.center[1].clone());
     let candidates = match h.sign() {
         Sign::Negative => Vec::new(),
-        Sign::Zero => vec![k1_point(x, cy)],
+        Sign::Zero => vec![RootPoint::from_k1(x, cy)],
         // Lower first: (c, cy − √h), then (c, cy + √h).
         Sign::Positive => [-1, 1]
             .into_iter()

@@ -48,6 +48,17 @@ impl RootPoint {
         }
     }
 
+    /// A point with coordinates in K1 (no radicand).
+    pub fn from_k1(x: SqrtSum, y: SqrtSum) -> RootPoint {
+        RootPoint {
+            ax: x,
+            ay: y,
+            bx: SqrtSum::zero(),
+            by: SqrtSum::zero(),
+            gamma: SqrtSum::zero(),
+        }
+    }
+
     fn coord(&self, a: &SqrtSum, b: &SqrtSum) -> OneRoot {
         // No root part (structurally, for free): no radicand to test.
         if b.is_zero() || self.gamma.is_zero() {
