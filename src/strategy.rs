@@ -135,12 +135,16 @@ fn b_t(
     if !below {
         return Ok(BT::Empty);
     }
-    // Dense in t: δ is a minimum over D's convex pieces, so convexity holds piece by piece
-    // only; one piece within d_M at all three vertices is within d_M on all of t.
-    let whole = law.pieces.iter().any(|piece| {
-        let Ok(f) = DistanceField::with_vertices(vertices, tri, piece, metric, None) else {
-            return false;
-        };
+    let whole = law
+        .piece_fields(vertices, tri, metric)
+        .is_some_and(|fs| dense_on(law, fs, tri, t));
+    Ok(if whole { BT::Whole } else { BT::Partial })
+}
+
+/// Is `{δ < d_M}` dense in triangle t? δ is a minimum over D's convex pieces and convex only
+/// piece by piece: one piece within d_M at all three vertices is within d_M on all of t.
+fn dense_on(law: &GuardLaw, fields: &[DistanceField], tri: &Triangulation, t: usize) -> bool {
+    fields.iter().any(|f| {
         tri.triangles()[t]
             .iter()
             .all(|&v| match f.distance(&f.vertex(v as usize)) {
@@ -148,8 +152,7 @@ fn b_t(
                 Some(Distance::Outside(d)) => d <= law.d_m,
                 _ => false,
             })
-    });
-    Ok(if whole { BT::Whole } else { BT::Partial })
+    })
 }
 
 /// B_t under two sublevel constraints: non-empty iff some pair of convex pieces passes the
@@ -167,27 +170,13 @@ fn b_t_pair(
     if metric != Metric::Geodesic {
         return BT::Unknown; // the pair test relies on geodesic convexity
     }
-    let fields = |law: &GuardLaw| -> Option<Vec<DistanceField>> {
-        law.pieces
-            .iter()
-            .map(|p| DistanceField::with_vertices(vertices, tri, p, metric, None).ok())
-            .collect()
-    };
-    let (Some(f1), Some(f2)) = (fields(l1), fields(l2)) else {
+    let (Some(f1), Some(f2)) = (
+        l1.piece_fields(vertices, tri, metric),
+        l2.piece_fields(vertices, tri, metric),
+    ) else {
         return BT::Unknown;
     };
-    let dense = |law: &GuardLaw, fs: &[DistanceField]| {
-        fs.iter().any(|f| {
-            tri.triangles()[t]
-                .iter()
-                .all(|&v| match f.distance(&f.vertex(v as usize)) {
-                    Some(Distance::Inside) => true,
-                    Some(Distance::Outside(d)) => d <= law.d_m,
-                    _ => false,
-                })
-        })
-    };
-    if dense(l1, &f1) && dense(l2, &f2) {
+    if dense_on(l1, f1, tri, t) && dense_on(l2, f2, tri, t) {
         return BT::Whole;
     }
     for (fa, pa) in f1.iter().zip(&l1.pieces) {
@@ -255,6 +244,7 @@ pub struct GuardLaw {
     /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex) and each
     /// triangle added for a set B_t.
     pub pieces: Vec<Vec<usize>>,
+    piece_fields: std::sync::OnceLock<Option<Vec<DistanceField>>>,
     /// For a two-sided guard: whether it also serves its rest demand D_i^ρ, i.e.
     /// `dist(D^ρ, D^α) >= d_M` (SPEC §6, `proofs/law.md` §3), with the closest pair.
     pub rest_check: Option<RestCheck>,
@@ -272,6 +262,23 @@ pub struct RestCheck {
 }
 
 impl GuardLaw {
+    /// Unbounded fields of D's convex pieces, built once, on first use by a type-2 demand.
+    fn piece_fields(
+        &self,
+        vertices: &std::sync::Arc<crate::geodesic::Vertices>,
+        tri: &Triangulation,
+        metric: Metric,
+    ) -> Option<&[DistanceField]> {
+        self.piece_fields
+            .get_or_init(|| {
+                self.pieces
+                    .iter()
+                    .map(|p| DistanceField::with_vertices(vertices, tri, p, metric, None).ok())
+                    .collect()
+            })
+            .as_deref()
+    }
+
     /// The distance field of D_i^α (None for a static guard).
     pub fn field(&self) -> Option<&DistanceField> {
         self.field.as_ref()
@@ -426,6 +433,7 @@ impl Strategy {
                 d_m,
                 demand,
                 pieces,
+                piece_fields: std::sync::OnceLock::new(),
                 rest_check,
                 field,
             });
