@@ -49,7 +49,7 @@ pub fn exact_syntax(data: &[u8]) {
 /// next bytes) through the law: errors are fine; a panic is a bug, and so is a placement that
 /// breaks the law's invariants (a in [0, 1], at the active endpoint exactly when δ = 0).
 pub fn law(data: &[u8]) {
-    use crate::exact::{Rational, SqrtSum};
+    use crate::exact::Rational;
     use crate::geodesic::Metric;
     use crate::strategy::{State, Strategy, Type2};
     if data.len() < 6 || data.len() > 4096 {
@@ -104,7 +104,7 @@ pub fn law(data: &[u8]) {
         .collect();
     for (g, pl) in s.guards.iter().zip(&placements) {
         assert!(
-            pl.a >= SqrtSum::zero() && pl.a <= SqrtSum::one(),
+            pl.a >= crate::exact::Value::zero() && pl.a <= crate::exact::Value::one(),
             "a = {}",
             pl.a
         );

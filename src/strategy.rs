@@ -14,7 +14,8 @@
 //! law.
 
 use crate::classify::Classification;
-use crate::exact::{Rational, Sign, SqrtSum};
+use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
+use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField};
 use crate::geodesic::{Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
@@ -77,8 +78,9 @@ enum BT {
     Empty,
     /// B_t = t.
     Whole,
-    /// A non-empty proper part of t (one co-coverer's level set cuts t).
-    Partial,
+    /// A non-empty proper part of t: the union of these atoms, each given by one convex piece
+    /// per sublevel constraint as (co-coverer law, piece index).
+    Partial(Vec<Vec<(usize, usize)>>),
     /// Three or more co-coverers' level sets meet t (or two, in the Euclidean metric): not
     /// decided by this version.
     Unknown,
@@ -87,10 +89,11 @@ enum BT {
 /// B_t from the co-coverers' laws (SPEC §5.4(b)). For a co-coverer l and vertex v = v_a(l):
 /// a static l is never away from its rest, so NotAt is empty at its rest and vacuous at the
 /// other end; at l's active endpoint NotAt = {δ_l > 0}, which holds on all of t's interior
-/// unless t ⊂ D_l (D_l is a union of triangles); at l's rest NotAt = {δ_l < d_M^l}. With one
-/// such sublevel set, `int t ∩ {δ < c}` is non-empty iff min over t of δ < c, and dense in t
-/// iff δ <= c at t's vertices (δ is convex along segments inside t, a distance to a
-/// geodesically convex set, so its maximum over t is at a vertex).
+/// unless t ⊂ D_l (D_l is a union of triangles); at l's rest NotAt = {δ_l < d_M^l}, a
+/// sublevel constraint. δ_l is the minimum over l's convex pieces, each convex on t (L4), so
+/// B_t is the union over one piece per constraint of the atoms `t ∩ ⋂ {φ_piece <= d_M}`
+/// whose open part `int t ∩ ⋂ {φ_piece < d_M}` is non-empty: with one constraint iff
+/// `min_t φ < d_M`; with two by the edge and split-point test (`geodesic::pair`).
 fn b_t(
     laws: &[Option<GuardLaw>],
     tri: &Triangulation,
@@ -99,7 +102,7 @@ fn b_t(
     metric: Metric,
 ) -> Result<BT, StrategyError> {
     let t = rd.triangle;
-    let mut sublevel: Vec<&GuardLaw> = Vec::new();
+    let mut sublevel: Vec<usize> = Vec::new();
     for &(l, a) in &rd.co_coverers {
         let Some(law) = laws.get(l).and_then(|x| x.as_ref()) else {
             return Ok(BT::Unknown); // a co-coverer resolved later: not a valid type-2 input
@@ -113,32 +116,44 @@ fn b_t(
                 return Ok(BT::Empty)
             }
             Some(alpha) if v == alpha => {}
-            Some(_) => sublevel.push(law),
+            Some(_) => sublevel.push(l),
         }
     }
-    let Some(law) = (match sublevel.len() {
-        0 => return Ok(BT::Whole),
-        1 => sublevel.first().copied(),
-        2 => return Ok(b_t_pair(tri, t, sublevel[0], sublevel[1], vertices, metric)),
-        _ => return Ok(BT::Unknown),
-    }) else {
-        return Ok(BT::Unknown);
-    };
-    let Some(field) = &law.field else {
-        return Ok(BT::Unknown);
-    };
-    let below = match field.distance_to_triangles(&[t]) {
-        SetDistance::Touching(_) => true,
-        SetDistance::Apart { distance, .. } => distance < law.d_m,
-        SetDistance::AtLeastBound | SetDistance::Unreachable => false,
-    };
-    if !below {
-        return Ok(BT::Empty);
+    let law = |l: usize| laws[l].as_ref();
+    match sublevel.as_slice() {
+        [] => Ok(BT::Whole),
+        [l] => {
+            let Some(law) = law(*l) else {
+                return Ok(BT::Unknown);
+            };
+            let Some(fields) = law.piece_fields(vertices, tri, metric) else {
+                return Ok(BT::Unknown);
+            };
+            if dense_on(law, fields, tri, t) {
+                return Ok(BT::Whole);
+            }
+            let atoms: Vec<Vec<(usize, usize)>> = fields
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| match f.distance_to_triangles(&[t]) {
+                    SetDistance::Touching(_) => true,
+                    SetDistance::Apart { distance, .. } => distance < law.d_m,
+                    SetDistance::AtLeastBound | SetDistance::Unreachable => false,
+                })
+                .map(|(j, _)| vec![(*l, j)])
+                .collect();
+            Ok(if atoms.is_empty() {
+                BT::Empty
+            } else {
+                BT::Partial(atoms)
+            })
+        }
+        [l1, l2] => match (law(*l1), law(*l2)) {
+            (Some(a), Some(b)) => Ok(b_t_pair(tri, t, (*l1, a), (*l2, b), vertices, metric)),
+            _ => Ok(BT::Unknown),
+        },
+        _ => Ok(BT::Unknown),
     }
-    let whole = law
-        .piece_fields(vertices, tri, metric)
-        .is_some_and(|fs| dense_on(law, fs, tri, t));
-    Ok(if whole { BT::Whole } else { BT::Partial })
 }
 
 /// Is `{δ < d_M}` dense in triangle t? δ is a minimum over D's convex pieces and convex only
@@ -155,14 +170,14 @@ fn dense_on(law: &GuardLaw, fields: &[DistanceField], tri: &Triangulation, t: us
     })
 }
 
-/// B_t under two sublevel constraints: non-empty iff some pair of convex pieces passes the
+/// B_t under two sublevel constraints: the atoms of the pairs of convex pieces that pass the
 /// edge or split-point test (`geodesic::pair`, geodesic metric only); the whole of t when
 /// each constraint has a piece within its d_M at all three vertices.
 fn b_t_pair(
     tri: &Triangulation,
     t: usize,
-    l1: &GuardLaw,
-    l2: &GuardLaw,
+    (i1, l1): (usize, &GuardLaw),
+    (i2, l2): (usize, &GuardLaw),
     vertices: &std::sync::Arc<crate::geodesic::Vertices>,
     metric: Metric,
 ) -> BT {
@@ -179,8 +194,9 @@ fn b_t_pair(
     if dense_on(l1, f1, tri, t) && dense_on(l2, f2, tri, t) {
         return BT::Whole;
     }
-    for (fa, pa) in f1.iter().zip(&l1.pieces) {
-        for (fb, pb) in f2.iter().zip(&l2.pieces) {
+    let mut atoms = Vec::new();
+    for (ja, (fa, pa)) in f1.iter().zip(&l1.pieces).enumerate() {
+        for (jb, (fb, pb)) in f2.iter().zip(&l2.pieces).enumerate() {
             let a = Constraint {
                 field: fa,
                 piece: pa,
@@ -194,11 +210,33 @@ fn b_t_pair(
                 w: &l2.length2,
             };
             if pair_nonempty(t, &a, &b) {
-                return BT::Partial;
+                atoms.push(vec![(i1, ja), (i2, jb)]);
             }
         }
     }
-    BT::Empty
+    if atoms.is_empty() {
+        BT::Empty
+    } else {
+        BT::Partial(atoms)
+    }
+}
+
+/// The atom of triangle t for one choice of convex pieces (co-coverer law, piece index).
+fn build_atom(
+    laws: &[Option<GuardLaw>],
+    vertices: &std::sync::Arc<crate::geodesic::Vertices>,
+    tri: &Triangulation,
+    t: usize,
+    choice: &[(usize, usize)],
+    metric: Metric,
+) -> Option<Atom> {
+    let mut cons = Vec::new();
+    for &(l, j) in choice {
+        let law = laws.get(l)?.as_ref()?;
+        let field = law.piece_fields(vertices, tri, metric)?.get(j)?;
+        cons.push(AtomConstraint { field, c: &law.d_m });
+    }
+    Some(Atom::new(vertices, tri, t, &cons))
 }
 
 /// The edge-connected components of a set of triangles.
@@ -249,6 +287,9 @@ pub struct GuardLaw {
     /// `dist(D^ρ, D^α) >= d_M` (SPEC §6, `proofs/law.md` §3), with the closest pair.
     pub rest_check: Option<RestCheck>,
     field: Option<DistanceField>,
+    /// The atoms of a type-2 guard's sets B_t that are proper parts of their triangles
+    /// (`--type2 exact`), each with its own field; δ_i^α is the minimum of `field` and these.
+    pub atoms: Vec<AtomField>,
 }
 
 /// The two-sided check of one guard.
@@ -279,9 +320,34 @@ impl GuardLaw {
             .as_deref()
     }
 
-    /// The distance field of D_i^α (None for a static guard).
+    /// The distance field of D_i^α's triangles (None for a static guard); with atoms, δ_i^α
+    /// is the minimum of it and theirs ([`GuardLaw::delta`]).
     pub fn field(&self) -> Option<&DistanceField> {
         self.field.as_ref()
+    }
+
+    /// δ_i^α(p) exactly, for a rational point p (`None` outside P or for a static guard).
+    pub fn delta(&self, p: &QPoint) -> Option<Delta> {
+        let field = self.field.as_ref()?;
+        let mut best: Option<Value> = match field.distance(p)? {
+            Distance::Inside => return Some(Delta::Inside),
+            Distance::Outside(d) => Some(d.into()),
+            Distance::Unreachable | Distance::AtLeastBound => None,
+        };
+        for atom in &self.atoms {
+            match atom.distance(p)? {
+                AtomDistance::Inside => return Some(Delta::Inside),
+                AtomDistance::Outside(d) => {
+                    let d = Value::from(d);
+                    best = Some(match best {
+                        Some(b) => b.min(d),
+                        None => d,
+                    });
+                }
+                AtomDistance::Unreachable | AtomDistance::AtLeastBound => {}
+            }
+        }
+        Some(best.map_or(Delta::Far, Delta::Outside))
     }
 
     /// s_ext: the level set δ_i^α = d_M, piece by piece, with the triangle each lies in.
@@ -300,11 +366,22 @@ impl GuardLaw {
 pub struct Placement {
     pub state: State,
     /// `a`, the fraction of the way from v_ρ to v_α (0 at rest, 1 at the active endpoint).
-    pub a: SqrtSum,
-    pub position: [SqrtSum; 2],
+    pub a: Value,
+    pub position: [Value; 2],
     /// `δ_i^α(p)`; `None` for a static guard, when D is unreachable, or where δ >= d_M was
-    /// certified without computing δ (the field stops at d_M).
-    pub delta: Option<SqrtSum>,
+    /// certified without computing δ (the field stops at d_M). K1 except where a type-2 atom
+    /// is nearest.
+    pub delta: Option<Value>,
+}
+
+/// δ_i^α at a point, over the field of D's triangles and the type-2 atoms.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Delta {
+    /// In D_i^α.
+    Inside,
+    Outside(Value),
+    /// At least d_M (or D out of reach): the guard rests.
+    Far,
 }
 
 /// Every guard's law for one ratio and metric.
@@ -352,8 +429,8 @@ impl Strategy {
             let length2 = &d[0] * &d[0] + &d[1] * &d[1];
             let d_m =
                 SqrtSum::scaled_sqrt(ratio.clone(), &length2).unwrap_or_else(|_| SqrtSum::zero());
-            let (demand, pieces, field, rest_check) = match g.active {
-                None => (Vec::new(), Vec::new(), None, None),
+            let (demand, pieces, field, rest_check, atoms) = match g.active {
+                None => (Vec::new(), Vec::new(), None, None, Vec::new()),
                 Some(alpha) => {
                     let j = usize::from(g.segment[1] == alpha);
                     let mut demand = g.p_r[j].clone();
@@ -361,34 +438,61 @@ impl Strategy {
                     // Only type-2 demands hold sets B_t (SPEC §5.4(b)); types 1 and 3 demand P_R.
                     let regular: &[crate::classify::RegularDemand] =
                         if g.gtype == 2 { &g.regular[j] } else { &[] };
+                    let mut atoms: Vec<AtomField> = Vec::new();
                     for rd in regular {
                         let bt = b_t(&laws, tri, rd, &vertices, metric)?;
+                        let refuse = |reason: &'static str| StrategyError::Type2Unsupported {
+                            guard: i,
+                            a,
+                            b,
+                            active: alpha,
+                            mode: type2,
+                            triangle: rd.triangle,
+                            reason,
+                        };
                         match bt {
                             BT::Empty => {}
                             BT::Whole => {
                                 demand.push(rd.triangle);
                                 pieces.push(vec![rd.triangle]);
                             }
-                            BT::Partial if type2 == Type2::Triangle => {
+                            BT::Partial(_) if type2 == Type2::Triangle => {
                                 demand.push(rd.triangle);
                                 pieces.push(vec![rd.triangle]);
                             }
-                            BT::Partial | BT::Unknown => {
-                                let reason = if type2 == Type2::Exact && !matches!(bt, BT::Unknown)
-                                {
-                                    "a proper part of the triangle (--type2 triangle takes whole triangles)"
-                                } else {
-                                    "cut by three or more co-coverers' level sets (or two, in the Euclidean metric)"
-                                };
-                                return Err(StrategyError::Type2Unsupported {
-                                    guard: i,
-                                    a,
-                                    b,
-                                    active: alpha,
-                                    mode: type2,
-                                    triangle: rd.triangle,
-                                    reason,
-                                });
+                            BT::Partial(_) if metric == Metric::Euclidean => {
+                                return Err(refuse(
+                                    "a proper part of the triangle, not convex under the Euclidean \
+                                     metric (--type2 triangle takes whole triangles)",
+                                ));
+                            }
+                            BT::Partial(list) => {
+                                for choice in list {
+                                    let atom = build_atom(
+                                        &laws,
+                                        &vertices,
+                                        tri,
+                                        rd.triangle,
+                                        &choice,
+                                        metric,
+                                    );
+                                    let Some(atom) = atom else {
+                                        return Err(refuse("a proper part of the triangle whose co-coverer fields are missing"));
+                                    };
+                                    atoms.push(AtomField::new(
+                                        &vertices,
+                                        tri,
+                                        atom,
+                                        metric,
+                                        Some(d_m.clone()),
+                                    ));
+                                }
+                            }
+                            BT::Unknown => {
+                                return Err(refuse(
+                                    "cut by three or more co-coverers' level sets (or two, in \
+                                     the Euclidean metric)",
+                                ));
                             }
                         }
                     }
@@ -403,11 +507,13 @@ impl Strategy {
                         Some(d_m.clone()),
                     )?;
                     // Two-sided: the rest endpoint has an unsafe zone too (its demand is P_R;
-                    // a type-2 rest demand with regular triangles also holds B_t sets, not
-                    // checked here).
+                    // a type-2 rest demand with regular triangles also holds B_t sets, and an
+                    // active demand with atoms needs the distance to them: neither is checked
+                    // here).
                     let k = 1 - j;
                     let rest_check = (!g.p_r[k].is_empty()
-                        && (g.gtype != 2 || g.regular[k].is_empty()))
+                        && (g.gtype != 2 || g.regular[k].is_empty())
+                        && atoms.is_empty())
                     .then(|| {
                         let distance = field.distance_to_triangles(&g.p_r[k]);
                         let serves = match &distance {
@@ -421,7 +527,7 @@ impl Strategy {
                             serves,
                         }
                     });
-                    (demand, pieces, Some(field), rest_check)
+                    (demand, pieces, Some(field), rest_check, atoms)
                 }
             };
             laws[i] = Some(GuardLaw {
@@ -436,6 +542,7 @@ impl Strategy {
                 piece_fields: std::sync::OnceLock::new(),
                 rest_check,
                 field,
+                atoms,
             });
         }
         let guards: Vec<GuardLaw> = laws.into_iter().flatten().collect();
@@ -452,11 +559,11 @@ impl Strategy {
     /// outside P.
     pub fn placement(&self, i: usize, p: &QPoint) -> Option<Placement> {
         let g = self.guards.get(i)?;
-        let at = |v: usize| -> [SqrtSum; 2] {
+        let at = |v: usize| -> [Value; 2] {
             let q = &self.points[v];
             [
-                SqrtSum::from_rational(q[0].clone()),
-                SqrtSum::from_rational(q[1].clone()),
+                SqrtSum::from_rational(q[0].clone()).into(),
+                SqrtSum::from_rational(q[1].clone()).into(),
             ]
         };
         let state_at = |v: usize| {
@@ -466,47 +573,63 @@ impl Strategy {
                 State::AtV2
             }
         };
-        let (Some(alpha), Some(field)) = (g.active, &g.field) else {
-            return Some(Placement {
-                state: state_at(g.rest),
-                a: SqrtSum::zero(),
-                position: at(g.rest),
-                delta: None,
-            });
-        };
-        let delta = field.distance(p)?;
-        let rest = Placement {
+        let rest = |delta: Option<Value>| Placement {
             state: state_at(g.rest),
-            a: SqrtSum::zero(),
+            a: Value::zero(),
             position: at(g.rest),
-            delta: delta.value(),
+            delta,
         };
-        let d = match delta {
-            Distance::Inside => {
+        let Some(alpha) = g.active else {
+            return Some(rest(None));
+        };
+        let d = match g.delta(p)? {
+            Delta::Inside => {
                 return Some(Placement {
                     state: state_at(alpha),
-                    a: SqrtSum::one(),
+                    a: Value::one(),
                     position: at(alpha),
-                    delta: Some(SqrtSum::zero()),
+                    delta: Some(Value::zero()),
                 })
             }
-            Distance::Unreachable | Distance::AtLeastBound => return Some(rest),
-            Distance::Outside(d) => d,
+            Delta::Far => return Some(rest(None)),
+            Delta::Outside(d) => d,
         };
-        if (&d - &g.d_m).sign() != Sign::Negative {
-            return Some(rest);
+        let d_m: Value = g.d_m.clone().into();
+        if d >= d_m {
+            return Some(rest(Some(d)));
         }
         // a = 1 − δ/(r|h|) = 1 − δ·|h|/(r|h|²): division by a rational only.
         let h = SqrtSum::sqrt(&g.length2).unwrap_or_else(|_| SqrtSum::zero());
-        let a = SqrtSum::one()
-            - (&d * &h)
-                .div_rational(&(&self.ratio * &g.length2))
-                .unwrap_or_else(|_| SqrtSum::zero());
+        let scale = &self.ratio * &g.length2;
         let (vr, va) = (&self.points[g.rest], &self.points[alpha]);
-        let position = [
-            SqrtSum::from_rational(vr[0].clone()) + a.mul_rational(&(&va[0] - &vr[0])),
-            SqrtSum::from_rational(vr[1].clone()) + a.mul_rational(&(&va[1] - &vr[1])),
-        ];
+        let (a, position) = match &d {
+            Value::K1(d) => {
+                let a = SqrtSum::one()
+                    - (d * &h)
+                        .div_rational(&scale)
+                        .unwrap_or_else(|_| SqrtSum::zero());
+                let position = [0, 1].map(|k| {
+                    Value::K1(
+                        SqrtSum::from_rational(vr[k].clone()) + a.mul_rational(&(&va[k] - &vr[k])),
+                    )
+                });
+                (Value::K1(a), position)
+            }
+            Value::Real(d) => {
+                let a = Real::one().sub(
+                    &d.mul(&Real::from_sqrt_sum(&h))
+                        .div(&Real::from_rational(scale))
+                        .unwrap_or_else(|_| Real::zero()),
+                );
+                let position = [0, 1].map(|k| {
+                    Value::Real(
+                        Real::from_rational(vr[k].clone())
+                            .add(&a.mul(&Real::from_rational(&va[k] - &vr[k]))),
+                    )
+                });
+                (Value::Real(a), position)
+            }
+        };
         Some(Placement {
             state: State::Moving,
             a,

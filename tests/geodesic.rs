@@ -2,9 +2,11 @@
 //! independent oracle (a visibility graph over the reflex vertices with Dijkstra, exact
 //! comparisons) at thousands of random rational points of generated and corpus polygons.
 
+mod common;
+
 use num_bigint::BigInt;
 use std::path::Path;
-use vigil::exact::predicates::{orient2d_rational, Containment};
+use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign, SqrtSum};
 use vigil::gen::{self, Rng};
 use vigil::geodesic::{closest_on_segment, Distance, DistanceField, Metric};
@@ -271,42 +273,7 @@ impl<'a> Oracle<'a> {
 
     /// Does the closed segment [a, b] lie in the closed polygon?
     fn visible(&self, a: &QPoint, b: &QPoint) -> bool {
-        if a == b {
-            return self.poly.locate(a) != Containment::Outside;
-        }
-        let n = self.pts.len();
-        let d = [&b[0] - &a[0], &b[1] - &a[1]];
-        let dd = &d[0] * &d[0] + &d[1] * &d[1];
-        let mut cuts = vec![q(0, 1), q(1, 1)];
-        for i in 0..n {
-            let (e0, e1) = (&self.pts[i], &self.pts[(i + 1) % n]);
-            let o1 = orient2d_rational(a, b, e0);
-            let o2 = orient2d_rational(a, b, e1);
-            let o3 = orient2d_rational(e0, e1, a);
-            let o4 = orient2d_rational(e0, e1, b);
-            let proper = o1 != Sign::Zero
-                && o2 != Sign::Zero
-                && o1 != o2
-                && o3 != Sign::Zero
-                && o4 != Sign::Zero
-                && o3 != o4;
-            if proper {
-                return false;
-            }
-            if o1 == Sign::Zero {
-                let t = ((&e0[0] - &a[0]) * &d[0] + (&e0[1] - &a[1]) * &d[1]) / &dd;
-                if t > q(0, 1) && t < q(1, 1) {
-                    cuts.push(t);
-                }
-            }
-        }
-        cuts.sort();
-        cuts.dedup();
-        cuts.windows(2).all(|w| {
-            let t = (&w[0] + &w[1]) / q(2, 1);
-            let m = [&a[0] + &t * &d[0], &a[1] + &t * &d[1]];
-            self.poly.locate(&m) != Containment::Outside
-        })
+        common::visible(self.poly, a, b)
     }
 }
 

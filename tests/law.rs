@@ -7,30 +7,22 @@ mod common;
 use common::vigil;
 use num_bigint::BigInt;
 use serde_json::Value;
-use std::path::Path;
 use vigil::classify::classify;
-use vigil::exact::{Rational, Sign, SqrtSum};
+use vigil::exact::{Rational, Real, Sign, SqrtSum, Value as Exact};
 use vigil::gen::Rng;
+use vigil::geodesic::atom::AtomDistance;
 use vigil::geodesic::{point_segment_dist2, Metric};
 use vigil::geom::curve::QPoint;
 use vigil::geom::triangulate::Triangulator;
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-use vigil::strategy::{State, Strategy, Type2};
+use vigil::strategy::{Delta, State, Strategy, Type2};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
 }
 
-fn load(rel: &str) -> Scene {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
-    let limits = Limits::default();
-    Scene::from_raw(
-        &vigil::io::read_file(&path, None, &limits).unwrap(),
-        &limits,
-    )
-    .unwrap()
-}
+use common::load;
 
 fn strategy(scene: &Scene, r: &Rational, metric: Metric) -> (Strategy, vigil::geom::Triangulation) {
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
@@ -83,7 +75,7 @@ fn figure_three_hexagon_by_hand() {
         let pl = s.placement(0, &p).unwrap();
         // δ itself is computed below d_M; beyond, the field may only certify δ >= d_M.
         match &pl.delta {
-            Some(d) => assert_eq!(d, &delta),
+            Some(d) => assert_eq!(d.as_k1(), Some(&delta)),
             None => assert!(delta >= g.d_m, "δ = {delta} < d_M not computed at {p:?}"),
         }
         // a = clamp(1 − δ/d_M, 0, 1), decided by squaring (δ, d_M >= 0).
@@ -99,11 +91,12 @@ fn figure_three_hexagon_by_hand() {
         let pos = |a: &SqrtSum, k: usize| {
             SqrtSum::from_rational(pts[2][k].clone()) + a.mul_rational(&(&pts[5][k] - &pts[2][k]))
         };
-        assert_eq!(pl.position, [pos(&pl.a, 0), pos(&pl.a, 1)]);
+        let a = pl.a.as_k1().expect("no atoms: K1");
+        assert_eq!(pl.position, [pos(a, 0).into(), pos(a, 1).into()]);
         match pl.state {
-            State::Moving => assert_eq!(&pl.a * &g.d_m, &g.d_m - &delta),
-            State::AtV1 => assert_eq!(pl.a, SqrtSum::zero()),
-            State::AtV2 => assert_eq!(pl.a, SqrtSum::one()),
+            State::Moving => assert_eq!(a * &g.d_m, &g.d_m - &delta),
+            State::AtV1 => assert_eq!(*a, SqrtSum::zero()),
+            State::AtV2 => assert_eq!(*a, SqrtSum::one()),
         }
         states[pl.state as usize] += 1;
     }
@@ -187,7 +180,7 @@ fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
                 for &t in g.demand.iter().take(5) {
                     let p = random_in(tri.triangles()[t], &mut rng);
                     let pl = s.placement(i, &p).unwrap();
-                    assert_eq!(pl.a, SqrtSum::one());
+                    assert_eq!(pl.a, Exact::one());
                     let want = if alpha == g.segment[0] {
                         State::AtV1
                     } else {
@@ -201,11 +194,16 @@ fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
                     let (a, b) = (s.placement(i, &p).unwrap(), s.placement(i, &r).unwrap());
                     let d2 = (&p[0] - &r[0]) * (&p[0] - &r[0]) + (&p[1] - &r[1]) * (&p[1] - &r[1]);
                     let pr = SqrtSum::sqrt(&d2).unwrap();
+                    let pr = Real::from_sqrt_sum(&pr);
                     if let (Some(x), Some(y)) = (&a.delta, &b.delta) {
-                        assert!((x - y).abs() <= pr, "δ jumps between {p:?} and {r:?}");
+                        assert!(
+                            x.to_real().sub(&y.to_real()).abs() <= pr,
+                            "δ jumps between {p:?} and {r:?}"
+                        );
                     }
                     // |a(p) − a(r)|·d_M <= |p − r|.
-                    assert!((&a.a - &b.a).abs() * &g.d_m <= pr);
+                    let da = a.a.to_real().sub(&b.a.to_real()).abs();
+                    assert!(da.mul(&Real::from_sqrt_sum(&g.d_m)) <= pr);
                 }
             }
         }
@@ -332,6 +330,8 @@ fn law_command_errors() {
                 "examples/fig4-type2.json",
                 "--ratio",
                 "1/2",
+                "--metric",
+                "euclidean",
                 "--at",
                 "0,0",
             ],
@@ -408,7 +408,8 @@ fn type_two_demands_follow_the_co_coverers_laws() {
         .map(|v| scene.polygon.point(v))
         .collect();
     let mut rng = Rng(99);
-    let mut seen = [0usize; 3]; // left out, taken, refused
+    let mut seen = [0usize; 4]; // left out, taken whole, atoms, refused
+    let mut split = [0usize; 2]; // samples of atom triangles in B_t, outside it
     for r in [
         q(1, 20),
         q(1, 10),
@@ -423,7 +424,7 @@ fn type_two_demands_follow_the_co_coverers_laws() {
                 Ok(s) => s,
                 Err(StrategyError::Type2Unsupported { .. }) => {
                     assert_eq!(mode, Type2::Exact, "triangle mode refused at r = {r}");
-                    seen[2] += 1;
+                    seen[3] += 1;
                     continue;
                 }
                 Err(e) => panic!("{e}"),
@@ -431,6 +432,15 @@ fn type_two_demands_follow_the_co_coverers_laws() {
             for rd in &g.regular[j] {
                 let tv = tri.triangles()[rd.triangle];
                 let taken = s.guards[i].demand.contains(&rd.triangle);
+                let atoms = s.guards[i]
+                    .atoms
+                    .iter()
+                    .filter(|a| a.atom.triangle == rd.triangle)
+                    .count();
+                assert!(!(taken && atoms > 0), "t both whole and in atoms");
+                if mode == Type2::Triangle {
+                    assert_eq!(atoms, 0, "triangle mode builds no atoms");
+                }
                 let samples: Vec<QPoint> = (0..24)
                     .map(|_| {
                         let w = [rng.range(1, 9), rng.range(1, 9), rng.range(1, 9)];
@@ -441,29 +451,60 @@ fn type_two_demands_follow_the_co_coverers_laws() {
                         [co(0), co(1)]
                     })
                     .collect();
+                let mut inside_atoms = 0;
                 for p in &samples {
                     let away = rd.co_coverers.iter().all(|&(l, a)| {
                         let pl = s.placement(l, p).unwrap();
                         let at = if a == 0 { State::AtV1 } else { State::AtV2 };
                         pl.state != at
                     });
-                    if !taken {
+                    // Within the closure: every rest-side co-coverer has δ <= d_M.
+                    let closed = rd.co_coverers.iter().all(|&(l, a)| {
+                        let gl = &s.guards[l];
+                        let v = gl.segment[a];
+                        if Some(v) == gl.active || gl.active.is_none() {
+                            return true;
+                        }
+                        match gl.delta(p).unwrap() {
+                            Delta::Inside => true,
+                            Delta::Outside(d) => d <= Exact::from(gl.d_m.clone()),
+                            Delta::Far => false,
+                        }
+                    });
+                    let in_atom = s.guards[i].atoms.iter().any(|a| {
+                        a.atom.triangle == rd.triangle
+                            && a.distance(p) == Some(AtomDistance::Inside)
+                    });
+                    inside_atoms += usize::from(in_atom);
+                    if !taken && atoms == 0 {
                         assert!(!away, "r = {r}: B_t empty but co-coverers away at {p:?}");
-                    } else if mode == Type2::Exact {
+                    } else if taken && mode == Type2::Exact {
                         assert!(
                             away,
                             "r = {r}: B_t = t but a co-coverer at its vertex at {p:?}"
                         );
+                    } else if atoms > 0 {
+                        // B_t = closure of the set where all co-coverers are away.
+                        assert!(!away || in_atom, "r = {r}: away but outside B_t at {p:?}");
+                        assert!(
+                            !in_atom || closed,
+                            "r = {r}: in B_t, not in the closure at {p:?}"
+                        );
                     }
                 }
-                seen[usize::from(taken)] += 1;
+                if atoms > 0 {
+                    split[0] += inside_atoms;
+                    split[1] += samples.len() - inside_atoms;
+                }
+                seen[if atoms > 0 { 2 } else { usize::from(taken) }] += 1;
             }
         }
     }
     assert!(
-        seen.iter().all(|&k| k > 0),
-        "left out / taken / refused all occur: {seen:?}"
+        seen[..3].iter().all(|&k| k > 0),
+        "left out / taken whole / atoms all occur: {seen:?}"
     );
+    assert!(split.iter().all(|&k| k > 0), "B_t a proper part: {split:?}");
 }
 
 #[test]
@@ -522,7 +563,14 @@ fn curves_command_end_to_end() {
         assert_eq!(v["metric"], metric);
         assert!(v["guards"].as_array().unwrap().len() >= 2);
     }
-    let (code, _, err) = vigil(&["curves", "examples/fig4-type2.json", "--ratio", "1/2"]);
+    let (code, _, err) = vigil(&[
+        "curves",
+        "examples/fig4-type2.json",
+        "--ratio",
+        "1/2",
+        "--metric",
+        "euclidean",
+    ]);
     assert_eq!(code, 3, "{err}");
     let (code, _, _) = vigil(&[
         "curves",
@@ -648,12 +696,15 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
         // δ to D^α = triangle (b, y, c): x = (-2, 9) and a = (0, 0) are nearest to c.
         let at = |p: QPoint| s.placement(0, &p).unwrap().delta;
         if r == q(3, 1) {
-            assert_eq!(at(q2(-2, 9)), Some(SqrtSum::sqrt(&q(74, 1)).unwrap()));
-            assert_eq!(at(q2(0, 0)), Some(SqrtSum::sqrt(&q(41, 1)).unwrap()));
+            assert_eq!(
+                at(q2(-2, 9)),
+                Some(SqrtSum::sqrt(&q(74, 1)).unwrap().into())
+            );
+            assert_eq!(at(q2(0, 0)), Some(SqrtSum::sqrt(&q(41, 1)).unwrap().into()));
             let mid = [q(-1, 1), q(9, 2)];
             assert_eq!(
                 at(mid),
-                Some(SqrtSum::scaled_sqrt(q(1, 2), &q(145, 1)).unwrap())
+                Some(SqrtSum::scaled_sqrt(q(1, 2), &q(145, 1)).unwrap().into())
             );
         }
     }
@@ -663,7 +714,7 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
     for (i, g) in s.guards.iter().enumerate() {
         assert_eq!(g.gtype, 0);
         let pl = s.placement(i, &scene.polygon.point(1)).unwrap();
-        assert_eq!((pl.a.clone(), pl.delta.clone()), (SqrtSum::zero(), None));
+        assert_eq!((pl.a.clone(), pl.delta.clone()), (Exact::zero(), None));
     }
 }
 
@@ -722,7 +773,7 @@ fn type_three_guard_distances_by_hand() {
         };
         let pl = s.placement(0, &p).unwrap();
         match &pl.delta {
-            Some(d) => assert_eq!(d, &want, "at {p:?}"),
+            Some(d) => assert_eq!(d.as_k1(), Some(&want), "at {p:?}"),
             None => assert!(want >= g.d_m, "δ = {want} < d_M not computed at {p:?}"),
         }
         inside += usize::from(want.is_zero());

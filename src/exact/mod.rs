@@ -16,11 +16,13 @@ pub mod real;
 pub mod sqrtsum;
 pub mod stats;
 pub mod syntax;
+pub mod value;
 
 pub use num_bigint::BigInt;
 pub use oneroot::OneRoot;
 pub use real::Real;
 pub use sqrtsum::SqrtSum;
+pub use value::Value;
 
 /// Exact rational numbers. Points of P, sample points and the speed ratio are rational.
 pub type Rational = num_rational::BigRational;

@@ -247,24 +247,12 @@ pub fn split(arena: &mut Vec<Site>, f: &Funnel, xi: usize, x: &QPoint) -> (Funne
         },
         parent: Some(parent),
     });
-    // On (u, x), X is last and its parent σ_i is on u's side (Positive); on (x, v), X is first
-    // and σ_i on v's side (Negative).
-    let mut ux_sites = f.sites[..=i].to_vec();
-    ux_sites.push(xs);
-    let mut ux_rays = f.rays[..i].to_vec();
-    ux_rays.push(Ray {
-        origin: x.clone(),
-        dir: dir.clone(),
-        behind: Sign::Positive,
-    });
-    let mut xv_sites = vec![xs];
-    xv_sites.extend_from_slice(&f.sites[i..]);
-    let mut xv_rays = vec![Ray {
-        origin: x.clone(),
-        dir,
-        behind: Sign::Negative,
-    }];
-    xv_rays.extend_from_slice(&f.rays[i..]);
+    let ((ux_sites, ux_rays), (xv_sites, xv_rays)) =
+        split_lists(&f.sites, &f.rays, i, xs, |behind| Ray {
+            origin: x.clone(),
+            dir: dir.clone(),
+            behind,
+        });
     (
         Funnel {
             sites: ux_sites,
@@ -275,6 +263,28 @@ pub fn split(arena: &mut Vec<Site>, f: &Funnel, xi: usize, x: &QPoint) -> (Funne
             rays: xv_rays,
         },
     )
+}
+
+/// The site and ray lists of the two child funnels when the site `x` (new, whose parent is
+/// `sites[i]`) splits a funnel: on (u, x), X is last and its parent is on u's side (the new
+/// ray's `behind` is Positive); on (x, v), X is first and its parent on v's side (Negative).
+#[allow(clippy::type_complexity)]
+pub(crate) fn split_lists<S: Clone, R: Clone>(
+    sites: &[S],
+    rays: &[R],
+    i: usize,
+    x: S,
+    ray: impl Fn(Sign) -> R,
+) -> ((Vec<S>, Vec<R>), (Vec<S>, Vec<R>)) {
+    let mut ux_sites = sites[..=i].to_vec();
+    ux_sites.push(x.clone());
+    let mut ux_rays = rays[..i].to_vec();
+    ux_rays.push(ray(Sign::Positive));
+    let mut xv_sites = vec![x];
+    xv_sites.extend_from_slice(&sites[i..]);
+    let mut xv_rays = vec![ray(Sign::Negative)];
+    xv_rays.extend_from_slice(&rays[i..]);
+    ((ux_sites, ux_rays), (xv_sites, xv_rays))
 }
 
 /// Is every point beyond the diagonal (a, b) of this funnel at distance >= `bound`? A sound

@@ -12,6 +12,7 @@
 //! Euclidean: the minimum over D's boundary segments of the point-segment distance (one square
 //! root of a rational).
 
+pub mod atom;
 pub mod funnel;
 pub mod level;
 pub mod pair;
@@ -52,6 +53,38 @@ impl Vertices {
         };
         let [a, b, c] = t.map(|v| v as usize);
         side(a, b) && side(b, c) && side(c, a)
+    }
+
+    /// Is the rational point p in the closed counter-clockwise triangle t?
+    pub(crate) fn contains(&self, t: [u32; 3], p: &QPoint) -> bool {
+        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        self.in_triangle(t, p, &pe)
+    }
+
+    /// The first closed triangle of the list holding p, or `None` outside P.
+    pub(crate) fn locate(&self, triangles: &[[u32; 3]], p: &QPoint) -> Option<usize> {
+        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        triangles.iter().position(|t| self.in_triangle(*t, p, &pe))
+    }
+}
+
+/// The triangles of the dual subtree hanging from `t` away from `parent`, not entering the
+/// triangles `blocked` says are excluded (a source).
+pub(crate) fn subtree(
+    tri: &Triangulation,
+    t: usize,
+    parent: usize,
+    blocked: impl Fn(usize) -> bool,
+    out: &mut Vec<usize>,
+) {
+    let mut stack = vec![(t, parent)];
+    while let Some((t, from)) = stack.pop() {
+        out.push(t);
+        for nb in tri.neighbors(t) {
+            if nb != NONE && nb as usize != from && !blocked(nb as usize) {
+                stack.push((nb as usize, t));
+            }
+        }
     }
 }
 
@@ -278,7 +311,8 @@ impl DistanceField {
                     funnel::beyond_bound(&arena, &cf, &self.points[a], &self.points[b], r)
                 });
                 if far {
-                    self.mark_subtree(tri, child as usize, t, &mut cut);
+                    let d = &self.in_source;
+                    subtree(tri, child as usize, t, |x| d[x], &mut cut);
                 } else {
                     stack.push((child as usize, a, b, cf));
                 }
@@ -294,25 +328,9 @@ impl DistanceField {
         )
     }
 
-    /// The triangles of the subtree hanging from `t` away from `parent` (not entering D).
-    fn mark_subtree(&self, tri: &Triangulation, t: usize, parent: usize, out: &mut Vec<usize>) {
-        let mut stack = vec![(t, parent)];
-        while let Some((t, from)) = stack.pop() {
-            out.push(t);
-            for nb in tri.neighbors(t) {
-                if nb != NONE && nb as usize != from && !self.in_source[nb as usize] {
-                    stack.push((nb as usize, t));
-                }
-            }
-        }
-    }
-
     /// A closed triangle holding p (the first in canonical order), or `None` outside P.
     pub fn locate(&self, p: &QPoint) -> Option<usize> {
-        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
-        self.triangles
-            .iter()
-            .position(|t| self.points.in_triangle(*t, p, &pe))
+        self.points.locate(&self.triangles, p)
     }
 
     /// Is p in D (closed)?

@@ -78,7 +78,7 @@ impl RootPoint {
     }
 
     /// `k0 + kx·x + ky·y` for rationals: a OneRoot with this point's radicand.
-    fn linear(&self, k0: &Rational, kx: &Rational, ky: &Rational) -> OneRoot {
+    pub fn linear(&self, k0: &Rational, kx: &Rational, ky: &Rational) -> OneRoot {
         let a = k1(k0) + self.ax.mul_rational(kx) + self.ay.mul_rational(ky);
         let b = self.bx.mul_rational(kx) + self.by.mul_rational(ky);
         self.coord(&a, &b)

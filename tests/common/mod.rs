@@ -145,3 +145,59 @@ pub fn assert_valid_triangulation(poly: &Polygon, tri: &Triangulation) {
         }
     }
 }
+
+/// Does the closed segment [a, b] lie in the closed polygon? No proper crossing with an edge,
+/// and the pieces between the polygon vertices lying on the segment have their midpoints in P.
+pub fn visible(poly: &Polygon, a: &[Rational; 2], b: &[Rational; 2]) -> bool {
+    use vigil::exact::predicates::Containment;
+    if a == b {
+        return poly.locate(a) != Containment::Outside;
+    }
+    let half = Rational::new(1.into(), 2.into());
+    let (zero, one) = (Rational::zero(), Rational::from_integer(1.into()));
+    let n = poly.n();
+    let pts: Vec<[Rational; 2]> = (0..n).map(|i| poly.point(i)).collect();
+    let d = [&b[0] - &a[0], &b[1] - &a[1]];
+    let dd = &d[0] * &d[0] + &d[1] * &d[1];
+    let mut cuts = vec![zero.clone(), one.clone()];
+    for i in 0..n {
+        let (e0, e1) = (&pts[i], &pts[(i + 1) % n]);
+        let o1 = orient2d_rational(a, b, e0);
+        let o2 = orient2d_rational(a, b, e1);
+        let o3 = orient2d_rational(e0, e1, a);
+        let o4 = orient2d_rational(e0, e1, b);
+        let proper = o1 != Sign::Zero
+            && o2 != Sign::Zero
+            && o1 != o2
+            && o3 != Sign::Zero
+            && o4 != Sign::Zero
+            && o3 != o4;
+        if proper {
+            return false;
+        }
+        if o1 == Sign::Zero {
+            let t = ((&e0[0] - &a[0]) * &d[0] + (&e0[1] - &a[1]) * &d[1]) / &dd;
+            if t > zero && t < one {
+                cuts.push(t);
+            }
+        }
+    }
+    cuts.sort();
+    cuts.dedup();
+    cuts.windows(2).all(|w| {
+        let t = (&w[0] + &w[1]) * &half;
+        let m = [&a[0] + &t * &d[0], &a[1] + &t * &d[1]];
+        poly.locate(&m) != Containment::Outside
+    })
+}
+
+/// A scene from a path relative to the crate root (examples, or `../shared/corpus`).
+pub fn load(rel: &str) -> vigil::scene::Scene {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
+    let limits = vigil::limits::Limits::default();
+    vigil::scene::Scene::from_raw(
+        &vigil::io::read_file(&path, None, &limits).unwrap(),
+        &limits,
+    )
+    .unwrap()
+}

@@ -1,0 +1,102 @@
+//! Build every guard's law on corpus polygons and report what `--type2 exact` did.
+//!   cargo run --release --example sweep_strategy -- DIR [MAX_N] [RATIO]
+//! Prints one line per file (n, guards, atoms, milliseconds or the refusal) and a summary.
+use std::path::Path;
+use vigil::classify::classify;
+use vigil::geodesic::Metric;
+use vigil::limits::Limits;
+use vigil::scene::Scene;
+use vigil::strategy::{Strategy, Type2};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let dir = Path::new(
+        args.get(1)
+            .map_or("../shared/corpus/agplib", |s| s.as_str()),
+    );
+    let max_n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
+    let ratio = vigil::exact::rational::parse_rational(args.get(3).map_or("1/2", |s| s.as_str()))
+        .expect("ratio");
+    let mut files: Vec<_> = walk(dir);
+    files.sort();
+    let limits = Limits::default();
+    let (mut ok, mut refused, mut with_atoms, mut atoms_total, mut two_total) = (0, 0, 0, 0, 0);
+    let mut slowest = (0u128, String::new());
+    for f in files {
+        let Ok(raw) = vigil::io::read_file(&f, None, &limits) else {
+            continue;
+        };
+        let Ok(scene) = Scene::from_raw(&raw, &limits) else {
+            continue;
+        };
+        if scene.polygon.n() > max_n {
+            continue;
+        }
+        let Ok(tri) = scene.triangulation(Default::default()) else {
+            continue;
+        };
+        let Ok(d) = vigil::cli::deployment(&scene, &tri, None) else {
+            continue;
+        };
+        let Ok(c) = classify(&scene.polygon, &tri, &d) else {
+            continue;
+        };
+        let t0 = std::time::Instant::now();
+        let s = Strategy::new(
+            &scene.polygon,
+            &tri,
+            &c,
+            &ratio,
+            Metric::Geodesic,
+            Type2::Exact,
+        );
+        let ms = t0.elapsed().as_millis();
+        let name = f.display().to_string();
+        match s {
+            Ok(s) => {
+                ok += 1;
+                let atoms: usize = s.guards.iter().map(|g| g.atoms.len()).sum();
+                let two: usize = s
+                    .guards
+                    .iter()
+                    .flat_map(|g| &g.atoms)
+                    .filter(|a| a.atom.constraint_count() >= 2)
+                    .count();
+                two_total += two;
+                atoms_total += atoms;
+                with_atoms += usize::from(atoms > 0);
+                println!(
+                    "{name}: n {} guards {} atoms {atoms} (two {two}) {ms} ms",
+                    scene.polygon.n(),
+                    s.guards.len()
+                );
+            }
+            Err(e) => {
+                refused += 1;
+                println!("{name}: refused ({e}) {ms} ms");
+            }
+        }
+        if ms > slowest.0 {
+            slowest = (ms, name);
+        }
+    }
+    println!(
+        "built {ok}, refused {refused}; {with_atoms} with atoms ({atoms_total} atoms, {two_total} cut by two co-coverers); slowest {} ms ({})",
+        slowest.0, slowest.1
+    );
+}
+
+fn walk(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    if let Ok(rd) = std::fs::read_dir(dir) {
+        for e in rd.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                out.extend(walk(&p));
+            } else if p.extension().is_some_and(|x| x == "pol") {
+                out.push(p);
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,795 @@
+//! Distance fields of type-2 atoms (`verdict-design.md` §1.4): a compact convex set
+//! `A = t ∩ ⋂_k {φ_k <= c_k}` inside one triangle t, where each φ_k is the geodesic field of
+//! one convex P_R piece of a co-coverer and c_k its d_M. A set B_t is a finite union of such
+//! atoms (distributing the co-coverers' minimum over their pieces, L4), and the closure of
+//! the open set `t ∩ ⋂ {φ_k < c_k}` is the atom whenever that open set is non-empty.
+//!
+//! **Inside t** δ_A is the Euclidean distance to A (t is convex). It is found without building
+//! A's boundary: the nearest point of A is p itself, the projection of p onto a supporting
+//! curve of some feature (a level circle or level line of a site of some φ_k, or an edge line
+//! of t), or a point where two such curves meet (or a curve meets one of its funnel's rays).
+//! Every candidate is a [`RootPoint`]; those in A are kept by exact tests (orientations and
+//! one circle or line side each, all `OneRoot` signs), and the nearest kept one is the
+//! projection: every kept candidate is a point of A, and the true projection is a candidate.
+//!
+//! **Outside t** the shortest path to A leaves t through one of its diagonals e. Beyond e the
+//! field is a funnel like a segment source's ([`super::funnel`]), with the line site replaced by
+//! the atom site (value δ_A Euclidean, seen straight through e) and rays from a vertex x away
+//! from its projection on A (directions with `RootPoint` coordinates). Point sites carry
+//! weights `g = dist(x, A)`, square roots of `OneRoot`s: values and comparisons are on the
+//! `Real` rung, where signs are exact.
+
+use super::funnel::{dist2, Ray, SiteKind};
+use super::{closest_on_segment, DistanceField, Vertices};
+use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
+use crate::geom::curve::{circle_circle, segment_segment, Circle, CircleCircle, QPoint, RootPoint};
+use crate::geom::triangulation::NONE;
+use crate::geom::Triangulation;
+use std::cmp::Ordering;
+use std::sync::Arc;
+
+fn k1(q: &Rational) -> SqrtSum {
+    SqrtSum::from_rational(q.clone())
+}
+
+fn zero() -> Rational {
+    Rational::from_integer(0.into())
+}
+
+/// The line `n·q = k` with a rational normal and a K1 constant.
+#[derive(Clone, Debug)]
+struct K1Line {
+    n: QPoint,
+    k: SqrtSum,
+}
+
+/// A supporting curve of a feature of A's boundary.
+#[derive(Clone, Debug)]
+enum Curve {
+    Line(K1Line),
+    Circle(Circle),
+}
+
+/// One sublevel constraint `φ_k <= c_k` restricted to t: the entry funnels of φ_k's segment
+/// sources on t, as (rays, site kinds in funnel order).
+#[derive(Clone, Debug)]
+struct Local {
+    c: SqrtSum,
+    /// t lies in φ_k's source (the constraint holds on all of t).
+    inside: bool,
+    funnels: Vec<(Vec<Ray>, Vec<SiteKind>)>,
+}
+
+/// One sublevel constraint of an atom: the field of one convex piece and its level.
+pub struct AtomConstraint<'a> {
+    pub field: &'a DistanceField,
+    pub c: &'a SqrtSum,
+}
+
+/// A compact convex atom inside triangle t, ready for exact distance queries.
+#[derive(Clone, Debug)]
+pub struct Atom {
+    pub triangle: usize,
+    t: [QPoint; 3],
+    constraints: Vec<Local>,
+    curves: Vec<Curve>,
+    /// Candidate points independent of the query: t's vertices and the pairwise meeting
+    /// points of the curves that lie in A.
+    corners: Vec<RootPoint>,
+}
+
+/// Does the ray (rational origin and direction) put q on its right (Negative), left or on it?
+/// The `behind` rule of [`Ray`] applies to points on the line behind the origin.
+fn ray_side(r: &Ray, q: &RootPoint) -> Sign {
+    let tip = [&r.origin[0] + &r.dir[0], &r.origin[1] + &r.dir[1]];
+    match q.orient(&r.origin, &tip) {
+        Sign::Zero => {
+            let k0 = -(&r.origin[0] * &r.dir[0] + &r.origin[1] * &r.dir[1]);
+            if q.linear(&k0, &r.dir[0], &r.dir[1]).sign() == Sign::Negative {
+                r.behind
+            } else {
+                Sign::Zero
+            }
+        }
+        s => s,
+    }
+}
+
+/// `|q − p|²` for a rational p: a `OneRoot` with q's radicand.
+fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
+    let ux = &q.ax - &k1(&p[0]);
+    let uy = &q.ay - &k1(&p[1]);
+    let a = &ux * &ux + &uy * &uy + &(&q.bx * &q.bx + &q.by * &q.by) * &q.gamma;
+    let b = (&ux * &q.bx + &uy * &q.by).mul_rational(&Rational::from_integer(2.into()));
+    if b.is_zero() || q.gamma.is_zero() {
+        return OneRoot::from_sqrt_sum(a);
+    }
+    OneRoot::new(a.clone(), b, q.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
+}
+
+/// `n·q − k` as a `OneRoot`.
+fn line_value(l: &K1Line, q: &RootPoint) -> OneRoot {
+    let a = q.ax.mul_rational(&l.n[0]) + q.ay.mul_rational(&l.n[1]) - &l.k;
+    let b = q.bx.mul_rational(&l.n[0]) + q.by.mul_rational(&l.n[1]);
+    if b.is_zero() || q.gamma.is_zero() {
+        return OneRoot::from_sqrt_sum(a);
+    }
+    OneRoot::new(a.clone(), b, q.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
+}
+
+fn line_through(a: &QPoint, dir: &QPoint) -> K1Line {
+    let n = [-dir[1].clone(), dir[0].clone()];
+    let k = k1(&(&n[0] * &a[0] + &n[1] * &a[1]));
+    K1Line { n, k }
+}
+
+fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
+    let det = &a.n[0] * &b.n[1] - &a.n[1] * &b.n[0];
+    if det == zero() {
+        return None;
+    }
+    let inv = det.recip();
+    let x = (a.k.mul_rational(&b.n[1]) - b.k.mul_rational(&a.n[1])).mul_rational(&inv);
+    let y = (b.k.mul_rational(&a.n[0]) - a.k.mul_rational(&b.n[0])).mul_rational(&inv);
+    Some(RootPoint::from_k1(x, y))
+}
+
+/// The K1 line against a circle: 0, 1 or 2 points.
+fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
+    let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+    if n2 == zero() {
+        return Vec::new();
+    }
+    // Foot f = c + λ n with λ = (k − n·c)/|n|²; points f ± s n⊥ with s² = (ρ² − λ²|n|²)/|n|².
+    let lambda =
+        (&l.k - &k1(&(&l.n[0] * &c.center[0] + &l.n[1] * &c.center[1]))).mul_rational(&n2.recip());
+    let fx = k1(&c.center[0]) + lambda.mul_rational(&l.n[0]);
+    let fy = k1(&c.center[1]) + lambda.mul_rational(&l.n[1]);
+    let s2 = (&c.radius * &c.radius).mul_rational(&n2.recip()) - &lambda * &lambda;
+    match s2.sign() {
+        Sign::Negative => Vec::new(),
+        Sign::Zero => vec![RootPoint::from_k1(fx, fy)],
+        Sign::Positive => [1, -1]
+            .into_iter()
+            .map(|s: i64| RootPoint {
+                ax: fx.clone(),
+                ay: fy.clone(),
+                bx: k1(&(-&l.n[1] * Rational::from_integer(s.into()))),
+                by: k1(&(&l.n[0] * Rational::from_integer(s.into()))),
+                gamma: s2.clone(),
+            })
+            .collect(),
+    }
+}
+
+fn meet(a: &Curve, b: &Curve) -> Vec<RootPoint> {
+    match (a, b) {
+        (Curve::Line(x), Curve::Line(y)) => line_line(x, y).into_iter().collect(),
+        (Curve::Line(l), Curve::Circle(c)) | (Curve::Circle(c), Curve::Line(l)) => {
+            line_circle(l, c)
+        }
+        (Curve::Circle(x), Curve::Circle(y)) => match circle_circle(x, y) {
+            CircleCircle::Tangent(p) => vec![p],
+            CircleCircle::TwoIntersects(p, q) => vec![p, q],
+            CircleCircle::NoIntersect | CircleCircle::Overlapping => Vec::new(),
+        },
+    }
+}
+
+/// The point of the curve nearest to the rational p (None when every point is: p the centre).
+fn project(curve: &Curve, p: &QPoint) -> Option<RootPoint> {
+    match curve {
+        Curve::Line(l) => {
+            let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+            if n2 == zero() {
+                return None;
+            }
+            let lambda =
+                (k1(&(&l.n[0] * &p[0] + &l.n[1] * &p[1])) - &l.k).mul_rational(&n2.recip());
+            Some(RootPoint::from_k1(
+                k1(&p[0]) - lambda.mul_rational(&l.n[0]),
+                k1(&p[1]) - lambda.mul_rational(&l.n[1]),
+            ))
+        }
+        Curve::Circle(c) => {
+            let d2 = dist2(p, &c.center);
+            if d2 == zero() {
+                return None;
+            }
+            // c + ρ (p − c)/|p − c|, and 1/|p − c| = √d2 / d2.
+            let s = (&c.radius * &SqrtSum::sqrt(&d2).ok()?).mul_rational(&d2.recip());
+            Some(RootPoint::from_k1(
+                k1(&c.center[0]) + s.mul_rational(&(&p[0] - &c.center[0])),
+                k1(&c.center[1]) + s.mul_rational(&(&p[1] - &c.center[1])),
+            ))
+        }
+    }
+}
+
+impl Local {
+    fn of(field: &DistanceField, t: usize, c: &SqrtSum) -> Local {
+        let inside = field.in_source.get(t).copied().unwrap_or(false);
+        let mut funnels = Vec::new();
+        if !inside {
+            for seg in &field.segments {
+                let Some(f) = seg.entry.get(t).and_then(|e| e.as_ref()) else {
+                    continue;
+                };
+                let kinds = f
+                    .sites
+                    .iter()
+                    .map(|&s| seg.arena[s as usize].kind.clone())
+                    .collect();
+                funnels.push((f.rays.clone(), kinds));
+            }
+        }
+        Local {
+            c: c.clone(),
+            inside,
+            funnels,
+        }
+    }
+
+    /// φ_k(q) <= c_k, for a point q of t.
+    fn contains(&self, q: &RootPoint) -> bool {
+        if self.inside {
+            return true;
+        }
+        self.funnels.iter().any(|(rays, kinds)| {
+            let i = rays.partition_point(|r| ray_side(r, q) == Sign::Negative);
+            match &kinds[i.min(kinds.len() - 1)] {
+                SiteKind::Point { c, g, .. } => {
+                    let rho = &self.c - g;
+                    rho.sign() != Sign::Negative
+                        && q.side_of_circle(&Circle {
+                            center: c.clone(),
+                            radius: rho,
+                        }) != Sign::Positive
+                }
+                kind @ SiteKind::Line { n, .. } => kind.line_level(&self.c).is_some_and(|k| {
+                    line_value(&K1Line { n: n.clone(), k }, q).sign() != Sign::Positive
+                }),
+            }
+        })
+    }
+
+    /// Per funnel: the supporting curves of the constraint's level set in t, and the rays'
+    /// lines.
+    fn curves(&self) -> Vec<(Vec<Curve>, Vec<Curve>)> {
+        let mut per_funnel = Vec::new();
+        for (rays, kinds) in &self.funnels {
+            let mut own = Vec::new();
+            for kind in kinds {
+                match kind {
+                    SiteKind::Point { c, g, .. } => {
+                        if let Some(circle) = Circle::new(c.clone(), &self.c - g) {
+                            own.push(Curve::Circle(circle));
+                        }
+                    }
+                    SiteKind::Line { n, .. } => {
+                        if let Some(k) = kind.line_level(&self.c) {
+                            own.push(Curve::Line(K1Line { n: n.clone(), k }));
+                        }
+                    }
+                }
+            }
+            let ray_lines = rays
+                .iter()
+                .map(|r| Curve::Line(line_through(&r.origin, &r.dir)))
+                .collect();
+            per_funnel.push((own, ray_lines));
+        }
+        per_funnel
+    }
+}
+
+impl Atom {
+    /// The atom `t ∩ ⋂ {φ_k <= c_k}` (the caller has established that `int t ∩ ⋂ {φ_k < c_k}`
+    /// is non-empty, so this is its closure).
+    pub fn new(
+        vertices: &Vertices,
+        tri: &Triangulation,
+        t: usize,
+        cons: &[AtomConstraint],
+    ) -> Atom {
+        let tv = tri.triangles()[t];
+        let pts = tv.map(|v| vertices[v as usize].clone());
+        let constraints: Vec<Local> = cons.iter().map(|k| Local::of(k.field, t, k.c)).collect();
+        let mut curves: Vec<Curve> = (0..3)
+            .map(|i| {
+                let (a, b) = (&pts[i], &pts[(i + 1) % 3]);
+                line_through(a, &[&b[0] - &a[0], &b[1] - &a[1]])
+            })
+            .map(Curve::Line)
+            .collect();
+        let mut candidates: Vec<RootPoint> = pts.iter().map(RootPoint::from_rational).collect();
+        for local in &constraints {
+            // Where a site's level curve passes into the next region (a tangent junction).
+            for (own, rays) in local.curves() {
+                curves.extend(own.iter().cloned());
+                for a in &own {
+                    for r in &rays {
+                        candidates.extend(meet(a, r));
+                    }
+                }
+            }
+        }
+        for i in 0..curves.len() {
+            for j in i + 1..curves.len() {
+                candidates.extend(meet(&curves[i], &curves[j]));
+            }
+        }
+        let mut atom = Atom {
+            triangle: t,
+            t: pts,
+            constraints,
+            curves,
+            corners: Vec::new(),
+        };
+        let corners = candidates
+            .into_iter()
+            .filter(|q| atom.contains(q))
+            .collect();
+        atom.corners = corners;
+        atom
+    }
+
+    /// q ∈ A (closed).
+    pub fn contains(&self, q: &RootPoint) -> bool {
+        (0..3).all(|i| q.orient(&self.t[i], &self.t[(i + 1) % 3]) != Sign::Negative)
+            && self.constraints.iter().all(|k| k.contains(q))
+    }
+
+    /// `dist(p, A)²` (Euclidean) and the nearest point of A; `None` only if A has no
+    /// candidate point, which a non-empty atom always has.
+    pub fn nearest(&self, p: &QPoint) -> Option<(OneRoot, RootPoint)> {
+        let here = RootPoint::from_rational(p);
+        if self.contains(&here) {
+            return Some((OneRoot::from_rational(zero()), here));
+        }
+        let projections = self
+            .curves
+            .iter()
+            .filter_map(|c| project(c, p))
+            .filter(|q| self.contains(q));
+        let mut best: Option<(OneRoot, RootPoint)> = None;
+        for q in projections.chain(self.corners.iter().cloned()) {
+            let d = dist2_root(&q, p);
+            if best
+                .as_ref()
+                .is_none_or(|(b, _)| d.cmp_exact(b) == Ordering::Less)
+            {
+                best = Some((d, q));
+            }
+        }
+        best
+    }
+
+    /// The atom's candidate corners that lie in it (t's vertices in A, curve crossings).
+    pub fn corners(&self) -> &[RootPoint] {
+        &self.corners
+    }
+
+    /// How many sublevel constraints cut it.
+    pub fn constraint_count(&self) -> usize {
+        self.constraints.len()
+    }
+}
+
+/// A site of an atom funnel.
+#[derive(Clone, Debug)]
+enum ASite {
+    /// `|p − c| + g`, a vertex of P with `g = δ_A(c)`.
+    Point { c: QPoint, g: Real },
+    /// δ_A Euclidean, A seen straight through the funnel's diagonals.
+    Atom,
+}
+
+#[derive(Clone, Debug)]
+struct ANode {
+    kind: ASite,
+    parent: Option<u32>,
+}
+
+/// A ray `origin + s·dir` with a rational origin (a vertex) and a direction with `RootPoint`
+/// coordinates.
+#[derive(Clone, Debug)]
+struct ARay {
+    origin: QPoint,
+    dir: RootPoint,
+    behind: Sign,
+}
+
+impl ARay {
+    fn side(&self, p: &QPoint) -> Sign {
+        // cross(dir, p − o) = dir_x (p_y − o_y) − dir_y (p_x − o_x).
+        let (wx, wy) = (&p[0] - &self.origin[0], &p[1] - &self.origin[1]);
+        match self.dir.linear(&zero(), &wy, &-&wx).sign() {
+            Sign::Zero if self.dir.linear(&zero(), &wx, &wy).sign() == Sign::Negative => {
+                self.behind
+            }
+            s => s,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+struct AFunnel {
+    sites: Vec<u32>,
+    rays: Vec<ARay>,
+}
+
+impl AFunnel {
+    fn locate(&self, p: &QPoint) -> usize {
+        self.rays.partition_point(|r| r.side(p) == Sign::Negative)
+    }
+}
+
+#[derive(Clone, Debug)]
+struct AtomSegment {
+    arena: Vec<ANode>,
+    entry: Vec<Option<AFunnel>>,
+}
+
+/// δ_A(p) at a rational point.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum AtomDistance {
+    Inside,
+    Outside(Real),
+    AtLeastBound,
+    Unreachable,
+}
+
+/// The field `δ_A = dist(·, A)` of one atom, geodesic or Euclidean.
+#[derive(Clone, Debug)]
+pub struct AtomField {
+    pub atom: Atom,
+    metric: super::Metric,
+    points: Arc<Vertices>,
+    triangles: Vec<[u32; 3]>,
+    segments: Vec<AtomSegment>,
+    bound: Option<SqrtSum>,
+    cut: Vec<bool>,
+}
+
+fn root_minus(q: &RootPoint, p: &QPoint) -> RootPoint {
+    RootPoint {
+        ax: &q.ax - &k1(&p[0]),
+        ay: &q.ay - &k1(&p[1]),
+        bx: q.bx.clone(),
+        by: q.by.clone(),
+        gamma: q.gamma.clone(),
+    }
+}
+
+fn negate(q: &RootPoint) -> RootPoint {
+    RootPoint {
+        ax: -&q.ax,
+        ay: -&q.ay,
+        bx: -&q.bx,
+        by: -&q.by,
+        gamma: q.gamma.clone(),
+    }
+}
+
+fn sqrt_real(x: &OneRoot) -> Real {
+    Real::from_one_root(x)
+        .sqrt()
+        .unwrap_or_else(|_| Real::zero())
+}
+
+/// The squared Euclidean distance between two closed segments (rational).
+fn seg_seg_dist2(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> Rational {
+    use crate::geom::curve::SegmentSegment;
+    match segment_segment(a, b, c, d) {
+        SegmentSegment::NoIntersect => [
+            dist2(a, &closest_on_segment(a, c, d)),
+            dist2(b, &closest_on_segment(b, c, d)),
+            dist2(c, &closest_on_segment(c, a, b)),
+            dist2(d, &closest_on_segment(d, a, b)),
+        ]
+        .into_iter()
+        .min()
+        .unwrap_or_else(zero),
+        _ => zero(),
+    }
+}
+
+impl AtomField {
+    /// The field of `atom`, computed only where it is below `bound` (when given).
+    pub fn new(
+        points: &Arc<Vertices>,
+        tri: &Triangulation,
+        atom: Atom,
+        metric: super::Metric,
+        bound: Option<SqrtSum>,
+    ) -> AtomField {
+        let nt = tri.triangles().len();
+        let mut field = AtomField {
+            atom,
+            metric,
+            points: Arc::clone(points),
+            triangles: tri.triangles().to_vec(),
+            segments: Vec::new(),
+            bound: if metric == super::Metric::Geodesic {
+                bound
+            } else {
+                None
+            },
+            cut: vec![false; nt],
+        };
+        if metric == super::Metric::Geodesic {
+            let t = field.atom.triangle;
+            let tv = field.triangles[t];
+            let nb = tri.neighbors(t);
+            for k in 0..3 {
+                if nb[k] == NONE {
+                    continue;
+                }
+                let (a, b) = (tv[k] as usize, tv[(k + 1) % 3] as usize);
+                // t is on the left of a → b; the triangle beyond is on the left of b → a.
+                let (seg, cut) = field.propagate(tri, b, a, nb[k] as usize, t);
+                for c in cut {
+                    field.cut[c] = true;
+                }
+                field.segments.push(seg);
+            }
+        }
+        field
+    }
+
+    fn value(&self, arena: &[ANode], site: u32, p: &QPoint) -> Real {
+        match &arena[site as usize].kind {
+            ASite::Point { c, g } => Real::from_sqrt_sum(
+                &SqrtSum::sqrt(&dist2(p, c)).unwrap_or_else(|_| SqrtSum::zero()),
+            )
+            .add(g),
+            ASite::Atom => self
+                .atom
+                .nearest(p)
+                .map_or_else(Real::zero, |(d2, _)| sqrt_real(&d2)),
+        }
+    }
+
+    /// The direction `x − proj_A(x)` (None when x ∈ A).
+    fn away(&self, x: &QPoint) -> Option<RootPoint> {
+        let (d2, q) = self.atom.nearest(x)?;
+        (!d2.is_zero()).then(|| negate(&root_minus(&q, x)))
+    }
+
+    fn propagate(
+        &self,
+        tri: &Triangulation,
+        u: usize,
+        v: usize,
+        first: usize,
+        source: usize,
+    ) -> (AtomSegment, Vec<usize>) {
+        let nt = self.triangles.len();
+        let (pu, pv) = (self.points[u].clone(), self.points[v].clone());
+        // Initial funnel [u, ATOM, v]; where an end lies in A its ray is e's normal, which is
+        // in A's normal cone there (A ⊂ t, and the normal is one of t's outward normals).
+        let d = [&pv[0] - &pu[0], &pv[1] - &pu[1]];
+        let normal = RootPoint::from_rational(&[-d[1].clone(), d[0].clone()]);
+        let weight = |p: &QPoint| {
+            self.atom
+                .nearest(p)
+                .map_or_else(Real::zero, |(d2, _)| sqrt_real(&d2))
+        };
+        let mut arena = vec![
+            ANode {
+                kind: ASite::Point {
+                    c: pu.clone(),
+                    g: weight(&pu),
+                },
+                parent: None,
+            },
+            ANode {
+                kind: ASite::Atom,
+                parent: None,
+            },
+            ANode {
+                kind: ASite::Point {
+                    c: pv.clone(),
+                    g: weight(&pv),
+                },
+                parent: None,
+            },
+        ];
+        arena[0].parent = Some(1);
+        arena[2].parent = Some(1);
+        let f0 = AFunnel {
+            sites: vec![0, 1, 2],
+            rays: vec![
+                ARay {
+                    origin: pu.clone(),
+                    dir: self.away(&pu).unwrap_or_else(|| normal.clone()),
+                    behind: Sign::Zero,
+                },
+                ARay {
+                    origin: pv.clone(),
+                    dir: self.away(&pv).unwrap_or(normal),
+                    behind: Sign::Zero,
+                },
+            ],
+        };
+        let mut entry: Vec<Option<AFunnel>> = vec![None; nt];
+        let mut cut = Vec::new();
+        let mut stack = vec![(first, u, v, f0)];
+        while let Some((t, u, v, f)) = stack.pop() {
+            let tv = self.triangles[t];
+            let Some(k) = (0..3).find(|&k| tv[k] as usize == u && tv[(k + 1) % 3] as usize == v)
+            else {
+                continue;
+            };
+            let x = tv[(k + 2) % 3] as usize;
+            let (f_ux, f_xv) = self.split(&mut arena, &f, x);
+            entry[t] = Some(f);
+            let nb = tri.neighbors(t);
+            for (child, a, b, cf) in [(nb[(k + 1) % 3], x, v, f_xv), (nb[(k + 2) % 3], u, x, f_ux)]
+            {
+                if child == NONE || child as usize == source {
+                    continue;
+                }
+                if self.beyond_bound(&arena, &cf, a, b) {
+                    let source = self.atom.triangle;
+                    super::subtree(tri, child as usize, t, |x| x == source, &mut cut);
+                } else {
+                    stack.push((child as usize, a, b, cf));
+                }
+            }
+        }
+        (AtomSegment { arena, entry }, cut)
+    }
+
+    fn split(&self, arena: &mut Vec<ANode>, f: &AFunnel, xi: usize) -> (AFunnel, AFunnel) {
+        let x = self.points[xi].clone();
+        let i = f.locate(&x);
+        let parent = f.sites[i];
+        let gx = self.value(arena, parent, &x);
+        let dir = match &arena[parent as usize].kind {
+            ASite::Point { c, .. } => RootPoint::from_rational(&[&x[0] - &c[0], &x[1] - &c[1]]),
+            // x is beyond the diagonal, so not in A ⊂ t: the direction is non-zero.
+            ASite::Atom => self
+                .away(&x)
+                .unwrap_or_else(|| RootPoint::from_rational(&[zero(), zero()])),
+        };
+        let xs = arena.len() as u32;
+        arena.push(ANode {
+            kind: ASite::Point {
+                c: x.clone(),
+                g: gx,
+            },
+            parent: Some(parent),
+        });
+        let ((ux_sites, ux_rays), (xv_sites, xv_rays)) =
+            super::funnel::split_lists(&f.sites, &f.rays, i, xs, |behind| ARay {
+                origin: x.clone(),
+                dir: dir.clone(),
+                behind,
+            });
+        (
+            AFunnel {
+                sites: ux_sites,
+                rays: ux_rays,
+            },
+            AFunnel {
+                sites: xv_sites,
+                rays: xv_rays,
+            },
+        )
+    }
+
+    /// Every point beyond (a, b) is at δ_A >= bound: each site's value there is at least
+    /// `g + dist(c, [a, b])` (a point site) or `dist([a, b], t)` (the atom site, A ⊂ t).
+    fn beyond_bound(&self, arena: &[ANode], f: &AFunnel, a: usize, b: usize) -> bool {
+        let Some(bound) = &self.bound else {
+            return false;
+        };
+        let bound = Real::from_sqrt_sum(bound);
+        let (pa, pb) = (&self.points[a], &self.points[b]);
+        f.sites.iter().all(|&s| {
+            let lower = match &arena[s as usize].kind {
+                ASite::Point { c, g } => {
+                    let d2 = dist2(c, &closest_on_segment(c, pa, pb));
+                    Real::from_sqrt_sum(&SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
+                        .add(g)
+                }
+                ASite::Atom => {
+                    let t = &self.atom.t;
+                    let d2 = (0..3)
+                        .map(|i| seg_seg_dist2(pa, pb, &t[i], &t[(i + 1) % 3]))
+                        .min()
+                        .unwrap_or_else(zero);
+                    Real::from_sqrt_sum(&SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
+                }
+            };
+            lower.sub(&bound).sign() != Sign::Negative
+        })
+    }
+
+    fn locate(&self, p: &QPoint) -> Option<usize> {
+        self.points.locate(&self.triangles, p)
+    }
+
+    fn in_t(&self, p: &QPoint) -> bool {
+        self.points.contains(self.triangles[self.atom.triangle], p)
+    }
+
+    /// The best (value, segment, site) at p in triangle τ over the funnels reaching τ.
+    fn best_site(&self, tau: usize, p: &QPoint) -> Option<(Real, usize, u32)> {
+        let mut best: Option<(Real, usize, u32)> = None;
+        for (s, seg) in self.segments.iter().enumerate() {
+            let Some(f) = &seg.entry[tau] else { continue };
+            let site = f.sites[f.locate(p)];
+            let v = self.value(&seg.arena, site, p);
+            if best.as_ref().is_none_or(|b| v < b.0) {
+                best = Some((v, s, site));
+            }
+        }
+        best
+    }
+
+    /// δ_A(p) exactly, for a rational point of P (`None` outside P).
+    pub fn distance(&self, p: &QPoint) -> Option<AtomDistance> {
+        let tau = self.locate(p)?;
+        if self.metric == super::Metric::Euclidean || self.in_t(p) {
+            let (d2, _) = self.atom.nearest(p)?;
+            return Some(if d2.is_zero() {
+                AtomDistance::Inside
+            } else {
+                AtomDistance::Outside(sqrt_real(&d2))
+            });
+        }
+        Some(match self.best_site(tau, p) {
+            Some((v, ..))
+                if !self.cut[tau]
+                    || self
+                        .bound
+                        .as_ref()
+                        .is_none_or(|r| v < Real::from_sqrt_sum(r)) =>
+            {
+                AtomDistance::Outside(v)
+            }
+            Some(_) => AtomDistance::AtLeastBound,
+            None if self.cut[tau] => AtomDistance::AtLeastBound,
+            None => AtomDistance::Unreachable,
+        })
+    }
+
+    /// A shortest path from p to A: p, its bends (vertices of P) and the point of A where it
+    /// ends. `None` outside P or when A is out of reach (or past the bound).
+    pub fn shortest_path(&self, p: &QPoint) -> Option<Vec<RootPoint>> {
+        let tau = self.locate(p)?;
+        let mut path = vec![RootPoint::from_rational(p)];
+        if self.metric == super::Metric::Euclidean || self.in_t(p) {
+            let (d2, q) = self.atom.nearest(p)?;
+            if !d2.is_zero() {
+                path.push(q);
+            }
+            return Some(path);
+        }
+        let (_, s, mut site) = self.best_site(tau, p)?;
+        let arena = &self.segments[s].arena;
+        let mut last = p.clone();
+        loop {
+            match &arena[site as usize].kind {
+                ASite::Point { c, .. } => {
+                    if *c != last {
+                        path.push(RootPoint::from_rational(c));
+                        last = c.clone();
+                    }
+                }
+                ASite::Atom => {
+                    let (d2, q) = self.atom.nearest(&last)?;
+                    if !d2.is_zero() {
+                        path.push(q);
+                    }
+                    break;
+                }
+            }
+            site = arena[site as usize].parent?;
+        }
+        Some(path)
+    }
+}

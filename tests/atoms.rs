@@ -1,0 +1,454 @@
+//! Type-2 atoms (`geodesic::atom`): the distance field of a convex set B_t ∩ (one piece per
+//! co-coverer) inside a triangle, checked against distances derived by hand on the paper's
+//! figure 4, against exact local optimality of the reported nearest point, against an
+//! independent visibility-graph Dijkstra, and for the 1-Lipschitz and convexity properties.
+
+mod common;
+
+use num_bigint::BigInt;
+use vigil::classify::classify;
+use vigil::exact::rational::enclose_f64;
+use vigil::exact::{OneRoot, Rational, Real, Sign, SqrtSum, Value};
+use vigil::gen::Rng;
+use vigil::geodesic::atom::{AtomDistance, AtomField};
+use vigil::geodesic::{Metric, Vertices};
+use vigil::geom::curve::{QPoint, RootPoint};
+use vigil::geom::triangulate::Triangulator;
+use vigil::geom::Triangulation;
+use vigil::scene::Scene;
+use vigil::strategy::{Delta, State, Strategy, Type2};
+
+fn q(n: i64, d: i64) -> Rational {
+    Rational::new(BigInt::from(n), BigInt::from(d))
+}
+
+use common::load;
+
+fn strategy(scene: &Scene, r: &Rational) -> (Strategy, Triangulation) {
+    let tri = scene.triangulation(Triangulator::Auto).unwrap();
+    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let c = classify(&scene.polygon, &tri, &d).unwrap();
+    let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
+    (s, tri)
+}
+
+fn f64_of(p: &RootPoint) -> [f64; 2] {
+    [p.x().to_f64_approx(), p.y().to_f64_approx()]
+}
+
+fn rat(x: f64) -> Rational {
+    Rational::from_float(x).unwrap()
+}
+
+/// A random rational point of the closed triangle (barycentric weights 0..=k).
+fn in_triangle(pts: &[QPoint], t: [u32; 3], rng: &mut Rng) -> QPoint {
+    let w = [rng.range(0, 12), rng.range(0, 12), rng.range(1, 12)];
+    let sum = w[0] + w[1] + w[2];
+    let co = |k: usize| (0..3).fold(q(0, 1), |a, m| a + &pts[t[m] as usize][k] * q(w[m], sum));
+    [co(0), co(1)]
+}
+
+/// Figure 4 (a convex 12-gon, so geodesic = Euclidean) at r = 1/2. Guard 1 (9-3, type 2,
+/// rest 9, active 3) demands B_t for t = (3,4,8), co-covered by guard 2 (4-7) at its rest 4:
+/// B_t = t ∩ {dist(·, tri(5,6,7)) <= d_M^2}, d_M^2 = √499978 (half of |v4 − v7|). Inside t the
+/// nearest feature of tri(5,6,7) is its edge x = −866 for |y| <= 500 and its corners v5, v7
+/// beyond, so with s = √499978 the atom is bounded by t's edge 8→3 (1866x − 500y = −500000),
+/// the line x = −866 + s up to y = 500 and above it the circle of centre v5 = (−866, 500) and
+/// radius s. Distances to it, by hand:
+/// - (0, 0): the foot (−233250000, 62500000)/932989 ≈ (−250, 67) of the line 8-3 lies in
+///   the atom: 500000/√3731956;
+/// - (0, 450): the foot (−866 + s, 450) on the vertical side: 866 − s;
+/// - (−100, 800): radially to the arc, |p − v5| − s = √676756 − s;
+/// - (300, 380): the corner c = (−866 + s, (1866(−866 + s) + 500000)/500) where the vertical
+///   side meets edge 8-3 (p − c lies between their normals): |p − c|, a root of a K1 number;
+/// - (−300, 0) is inside: the guard is at its active endpoint v3.
+#[test]
+fn figure_four_atom_distances_by_hand() {
+    let scene = load("examples/fig4-type2.json");
+    let (s, _) = strategy(&scene, &q(1, 2));
+    let g = &s.guards[1];
+    assert_eq!((g.gtype, g.rest, g.active), (2, 9, Some(3)));
+    assert_eq!(g.atoms.len(), 1);
+    assert!(g.demand.is_empty(), "B_t is a proper part of t");
+    assert_eq!(g.d_m, SqrtSum::from_integer(1000));
+    let sq = |n: i64| SqrtSum::sqrt(&q(n, 1)).unwrap();
+    let s5 = sq(499978);
+    let delta = |x: Rational, y: Rational| match g.delta(&[x, y]).unwrap() {
+        Delta::Outside(v) => v,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(
+        delta(q(0, 1), q(0, 1)),
+        Value::K1(SqrtSum::sqrt(&q(250_000_000_000, 3_731_956)).unwrap())
+    );
+    assert_eq!(
+        delta(q(0, 1), q(450, 1)),
+        Value::K1(SqrtSum::from_integer(866) - &s5)
+    );
+    assert_eq!(delta(q(-100, 1), q(800, 1)), Value::K1(sq(676756) - &s5));
+    // The corner: c = (−866 + s, (−1115956 + 1866 s)/500), |p − c|² = (1166 − s)² + (380 − c_y)².
+    let cx = Real::from_sqrt_sum(&(SqrtSum::from_integer(-866) + &s5));
+    let cy = Real::from_sqrt_sum(
+        &(SqrtSum::from_integer(-1_115_956) + s5.mul_rational(&q(1866, 1)))
+            .div_rational(&q(500, 1))
+            .unwrap(),
+    );
+    let dx = Real::from_integer(300).sub(&cx);
+    let dy = Real::from_integer(380).sub(&cy);
+    let by_hand = dx.mul(&dx).add(&dy.mul(&dy)).sqrt().unwrap();
+    assert_eq!(delta(q(300, 1), q(380, 1)), Value::Real(by_hand));
+    assert_eq!(g.delta(&[q(-300, 1), q(0, 1)]), Some(Delta::Inside));
+    // The law: at (0, 450), a = 1 − δ/1000 and the guard stands at (0, −1000 + 2000a).
+    let pl = s.placement(1, &[q(0, 1), q(450, 1)]).unwrap();
+    assert_eq!(pl.state, State::Moving);
+    let a = SqrtSum::one()
+        - (SqrtSum::from_integer(866) - &s5)
+            .div_rational(&q(1000, 1))
+            .unwrap();
+    assert_eq!(pl.a, Value::K1(a.clone()));
+    assert_eq!(
+        pl.position,
+        [
+            Value::K1(SqrtSum::zero()),
+            Value::K1(SqrtSum::from_integer(-1000) + a.mul_rational(&q(2000, 1)))
+        ]
+    );
+    // Inside: at v3 (the second endpoint listed).
+    assert_eq!(
+        s.placement(1, &[q(-300, 1), q(0, 1)]).unwrap().state,
+        State::AtV2
+    );
+    // Far: the nearest point of the atom from (900, −300) is on edge 8-3, at
+    // 2329400/√3731956 > 1000: at rest, v9 (listed first).
+    assert_eq!(
+        s.placement(1, &[q(900, 1), q(-300, 1)]).unwrap().state,
+        State::AtV1
+    );
+    // The shortest path to the atom from (0, 0) ends at the foot (−250, 67).
+    let f = &g.atoms[0];
+    let path = f.shortest_path(&[q(0, 1), q(0, 1)]).unwrap();
+    assert_eq!(path.len(), 2);
+    assert!(path[1].same_point(&RootPoint::from_rational(&[
+        q(-233_250_000, 932_989),
+        q(62_500_000, 932_989)
+    ])));
+}
+
+/// Corpus polygons whose type-2 guards get atoms (found by `examples/sweep_strategy.rs`):
+/// random orthogonal, random simple and von Koch families at r = 1/2, and one von Koch
+/// polygon at r = 1 with an atom cut by two co-coverers' level sets.
+const WITH_ATOMS: &[(&str, i64, i64)] = &[
+    ("agp2009a-orthorand/random-20-18.pol", 1, 2),
+    ("agp2009a-rvk/randvon-20-17.pol", 1, 2),
+    ("agp2009a-simplerand/randsimple-40-6.pol", 1, 2),
+    ("agp2009a-rvk/randvon-40-14.pol", 1, 2),
+    ("agp2009a-orthorand/random-60-13.pol", 1, 2),
+    ("agp2009a-simplerand/randsimple-60-14.pol", 1, 2),
+    ("agp2009a-rvk/randvon-200-5.pol", 1, 1),
+    ("agp2009a-rvk/randvon-80-18.pol", 1, 2),
+    ("agp2009a-orthorand/random-80-2.pol", 1, 2),
+    ("agp2009a-simplerand/randsimple-100-11.pol", 1, 2),
+    ("agp2009a-simplerand/randsimple-200-16.pol", 1, 2),
+];
+
+fn corpus_atoms() -> Vec<(Scene, Triangulation, Vec<AtomField>)> {
+    WITH_ATOMS
+        .iter()
+        .map(|&(f, n, d)| {
+            let scene = load(&format!("../shared/corpus/agplib/{f}"));
+            let (s, tri) = strategy(&scene, &q(n, d));
+            let atoms: Vec<AtomField> = s.guards.iter().flat_map(|g| g.atoms.clone()).collect();
+            assert!(!atoms.is_empty(), "{f}: no atoms");
+            (scene, tri, atoms)
+        })
+        .collect()
+}
+
+/// `|q − p|²` for rational points, as a `OneRoot`.
+fn d2(p: &QPoint, r: &QPoint) -> OneRoot {
+    let dx = &p[0] - &r[0];
+    let dy = &p[1] - &r[1];
+    OneRoot::from_rational(&dx * &dx + &dy * &dy)
+}
+
+/// The reported nearest point q of A from p lies in A, and no rational point of A close to
+/// q (perturbations at scales down to 2^-30 of the triangle) nor any random rational point
+/// of A is closer to p, exactly. A is convex, so a local minimum of |p − ·| over A is the
+/// global one: a missed candidate would show as a closer point next to the true projection.
+#[test]
+fn nearest_points_of_atoms_are_exactly_optimal() {
+    let mut rng = Rng(0xa70);
+    let mut checked = [0usize; 2]; // outside A, inside A
+    let mut constraints = [0usize; 3];
+    for (scene, tri, atoms) in corpus_atoms() {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        for f in &atoms {
+            let a = &f.atom;
+            constraints[a.constraint_count().min(2)] += 1;
+            let t = tri.triangles()[a.triangle];
+            let members: Vec<QPoint> = (0..120)
+                .map(|_| in_triangle(&pts, t, &mut rng))
+                .filter(|r| a.contains(&RootPoint::from_rational(r)))
+                .collect();
+            // Query points: in t and in the triangles around it.
+            let mut around = vec![a.triangle];
+            around.extend(
+                tri.neighbors(a.triangle)
+                    .into_iter()
+                    .filter(|&n| n != vigil::geom::triangulation::NONE)
+                    .map(|n| n as usize),
+            );
+            for _ in 0..12 {
+                let tt = around[rng.below(around.len())];
+                let p = in_triangle(&pts, tri.triangles()[tt], &mut rng);
+                let (dist2, near) = a.nearest(&p).unwrap();
+                assert!(a.contains(&near), "nearest point outside A");
+                if dist2.is_zero() {
+                    checked[1] += 1;
+                    continue;
+                }
+                checked[0] += 1;
+                for r in &members {
+                    assert_ne!(
+                        d2(&p, r).cmp_exact(&dist2),
+                        std::cmp::Ordering::Less,
+                        "a point of A closer than the nearest one"
+                    );
+                }
+                let [nx, ny] = f64_of(&near);
+                let size = {
+                    let e = enclose_f64(&(&pts[t[0] as usize][0] - &pts[t[1] as usize][0]));
+                    e.1.abs().max(1e-300)
+                };
+                for k in [4, 10, 16, 22, 30] {
+                    let h = size / f64::from(1u32 << k.min(30));
+                    for (ux, uy) in [
+                        (1.0, 0.0),
+                        (0.0, 1.0),
+                        (-1.0, 0.0),
+                        (0.0, -1.0),
+                        (0.7, 0.7),
+                        (-0.7, 0.7),
+                        (0.7, -0.7),
+                        (-0.7, -0.7),
+                    ] {
+                        let r = [rat(nx + ux * h), rat(ny + uy * h)];
+                        if a.contains(&RootPoint::from_rational(&r)) {
+                            assert_ne!(
+                                d2(&p, &r).cmp_exact(&dist2),
+                                std::cmp::Ordering::Less,
+                                "a point next to the nearest one is closer: p {p:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked[0] > 100 && checked[1] > 5, "{checked:?}");
+    eprintln!("atoms by constraint count: {constraints:?}; queries {checked:?}");
+    assert!(constraints[1] > 0 && constraints[2] > 0, "{constraints:?}");
+}
+
+/// The independent reference: δ_A(p) = min(direct(p), min over reflex w visible from p of
+/// |p − w| + G(w)), G by Dijkstra over the reflex vertices from G₀(w) = direct(w), where
+/// direct(x) = |x − proj_A(x)| when x sees its projection on A (a geodesic to a convex set ends
+/// with a straight leg to the projection of its last bend). Values in f64; visibility exact,
+/// towards a rational point just inside t next to the projection.
+struct Oracle<'a> {
+    poly: &'a vigil::geom::Polygon,
+    f: &'a AtomField,
+    reflex: Vec<usize>,
+    g: Vec<f64>,
+    centroid: [f64; 2],
+}
+
+impl<'a> Oracle<'a> {
+    fn new(poly: &'a vigil::geom::Polygon, tri: &Triangulation, f: &'a AtomField) -> Oracle<'a> {
+        let n = poly.n();
+        let reflex: Vec<usize> = (0..n)
+            .filter(|&v| poly.orient(poly.prev(v), v, poly.next(v)) == Sign::Negative)
+            .collect();
+        let t = tri.triangles()[f.atom.triangle];
+        let c = |k: usize| {
+            t.iter()
+                .map(|&v| enclose_f64(&poly.point(v as usize)[k]).0)
+                .sum::<f64>()
+                / 3.0
+        };
+        let mut o = Oracle {
+            poly,
+            f,
+            reflex,
+            g: Vec::new(),
+            centroid: [c(0), c(1)],
+        };
+        let pts: Vec<QPoint> = o.reflex.iter().map(|&w| poly.point(w)).collect();
+        let r = pts.len();
+        let mut g: Vec<f64> = pts.iter().map(|w| o.direct(w)).collect();
+        let mut done = vec![false; r];
+        for _ in 0..r {
+            let Some(b) = (0..r)
+                .filter(|&i| !done[i] && g[i].is_finite())
+                .min_by(|&x, &y| g[x].total_cmp(&g[y]))
+            else {
+                break;
+            };
+            done[b] = true;
+            for i in 0..r {
+                if !done[i] && common::visible(poly, &pts[b], &pts[i]) {
+                    g[i] = g[i].min(g[b] + dist(&pts[b], &pts[i]));
+                }
+            }
+        }
+        o.g = g;
+        o
+    }
+
+    fn direct(&self, x: &QPoint) -> f64 {
+        let (d2, near) = self.f.atom.nearest(x).unwrap();
+        if d2.is_zero() {
+            return 0.0;
+        }
+        let [nx, ny] = f64_of(&near);
+        let e = 1e-9;
+        let target = [
+            rat(nx + e * (self.centroid[0] - nx)),
+            rat(ny + e * (self.centroid[1] - ny)),
+        ];
+        if common::visible(self.poly, x, &target) {
+            d2.to_f64_approx().sqrt()
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    fn distance(&self, p: &QPoint) -> f64 {
+        let mut best = self.direct(p);
+        for (i, &w) in self.reflex.iter().enumerate() {
+            let wp = self.poly.point(w);
+            if self.g[i].is_finite() && common::visible(self.poly, p, &wp) {
+                best = best.min(dist(p, &wp) + self.g[i]);
+            }
+        }
+        best
+    }
+}
+
+fn dist(a: &QPoint, b: &QPoint) -> f64 {
+    let dx = enclose_f64(&(&a[0] - &b[0])).0;
+    let dy = enclose_f64(&(&a[1] - &b[1])).0;
+    (dx * dx + dy * dy).sqrt()
+}
+
+/// The funnel propagation against the Dijkstra reference at random points of P, and every
+/// shortest path: it starts at p, its legs lie in P, it ends in A, and its length is δ_A(p).
+#[test]
+fn atom_fields_agree_with_a_visibility_graph_oracle() {
+    let mut rng = Rng(0x0a7);
+    let mut compared = 0;
+    for (scene, tri, atoms) in corpus_atoms() {
+        let vertices = Vertices::of(&scene.polygon);
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        for f in &atoms {
+            let field = AtomField::new(&vertices, &tri, f.atom.clone(), Metric::Geodesic, None);
+            let oracle = Oracle::new(&scene.polygon, &tri, &field);
+            for _ in 0..40 {
+                let t = tri.triangles()[rng.below(tri.triangles().len())];
+                let p = in_triangle(&pts, t, &mut rng);
+                let got = match field.distance(&p).unwrap() {
+                    AtomDistance::Inside => 0.0,
+                    AtomDistance::Outside(v) => v.to_f64_approx(),
+                    other => panic!("unbounded field: {other:?}"),
+                };
+                let want = oracle.distance(&p);
+                assert!(
+                    (got - want).abs() <= 1e-7 * (1.0 + want),
+                    "at {p:?}: field {got}, oracle {want}"
+                );
+                // The path.
+                let path = field.shortest_path(&p).unwrap();
+                assert!(path[0].same_point(&RootPoint::from_rational(&p)));
+                let end = path.last().unwrap();
+                assert!(field.atom.contains(end), "the path ends outside A");
+                let mut len = 0.0;
+                for w in path.windows(2) {
+                    let (a, b) = (f64_of(&w[0]), f64_of(&w[1]));
+                    len += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+                }
+                // Every leg but the last joins rational points (p and bends at vertices)
+                // and lies in P; the last one ends on A, inside t.
+                let rational = |r: &RootPoint| -> Option<QPoint> {
+                    (r.bx.is_zero() && r.by.is_zero())
+                        .then(|| Some([r.ax.as_rational()?, r.ay.as_rational()?]))
+                        .flatten()
+                };
+                for w in path.windows(2).take(path.len().saturating_sub(2)) {
+                    let (a, b) = (rational(&w[0]).unwrap(), rational(&w[1]).unwrap());
+                    assert!(common::visible(&scene.polygon, &a, &b), "leg leaves P");
+                }
+                assert!(
+                    (len - got).abs() <= 1e-7 * (1.0 + got),
+                    "path length {len} != δ {got} at {p:?}"
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 400, "{compared}");
+}
+
+/// Inside one triangle δ_A is 1-Lipschitz, and inside t it is convex (a distance to a convex
+/// set): exact comparisons on the `Real` rung.
+#[test]
+fn atom_fields_are_lipschitz_and_convex() {
+    let mut rng = Rng(0x1c);
+    let mut n = 0;
+    for (scene, tri, atoms) in corpus_atoms().into_iter().take(6) {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        for f in &atoms {
+            let value = |p: &QPoint| match f.distance(p).unwrap() {
+                AtomDistance::Inside => Some(Real::zero()),
+                AtomDistance::Outside(v) => Some(v),
+                _ => None,
+            };
+            for k in 0..16 {
+                let tt = if k % 2 == 0 {
+                    f.atom.triangle
+                } else {
+                    rng.below(tri.triangles().len())
+                };
+                let t = tri.triangles()[tt];
+                let (p, r) = (
+                    in_triangle(&pts, t, &mut rng),
+                    in_triangle(&pts, t, &mut rng),
+                );
+                let (Some(vp), Some(vr)) = (value(&p), value(&r)) else {
+                    continue;
+                };
+                let d2 = (&p[0] - &r[0]) * (&p[0] - &r[0]) + (&p[1] - &r[1]) * (&p[1] - &r[1]);
+                let pr = Real::from_sqrt_sum(&SqrtSum::sqrt(&d2).unwrap());
+                assert!(
+                    vp.sub(&vr).abs() <= pr,
+                    "not 1-Lipschitz between {p:?} and {r:?}"
+                );
+                if tt == f.atom.triangle {
+                    let m = [(&p[0] + &r[0]) * q(1, 2), (&p[1] + &r[1]) * q(1, 2)];
+                    let vm = value(&m).unwrap();
+                    assert!(
+                        vm.mul(&Real::from_integer(2)) <= vp.add(&vr),
+                        "not convex on t between {p:?} and {r:?}"
+                    );
+                }
+                n += 1;
+            }
+        }
+    }
+    assert!(n > 50, "{n}");
+}
