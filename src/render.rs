@@ -151,6 +151,7 @@ fn render_inner(
     }
     let mut critical = Group::new().set("id", "critical_regions");
     let mut s_ext = Group::new().set("id", "s_ext");
+    let mut atoms = Group::new().set("id", "type2_atoms");
     if let Some(s) = law {
         use crate::geodesic::level::{arc_polyline_f64, LevelPiece};
         let path = |ps: &[[f64; 2]]| {
@@ -176,6 +177,21 @@ fn render_inner(
                     );
                 }
             }
+            // Type-2 atoms (B_t proper parts): outlined through their corners, chords for
+            // curved sides (drawing only).
+            for a in &g.atoms {
+                let corners: Vec<[f64; 2]> = a.atom.vertices().iter().map(rp).collect();
+                if corners.len() >= 3 {
+                    atoms = atoms.add(
+                        SvgPolygon::new()
+                            .set("points", path(&corners))
+                            .set("fill", "#2b7bd6")
+                            .set("fill-opacity", 0.35)
+                            .set("stroke", "#2b7bd6")
+                            .set("stroke-width", stroke),
+                    );
+                }
+            }
             for (_, piece) in g.s_ext(tri) {
                 let pts = match &piece {
                     LevelPiece::Segment(a, b) => vec![rp(a), rp(b)],
@@ -197,6 +213,7 @@ fn render_inner(
         .set("height", height.round())
         .add(triangles)
         .add(critical)
+        .add(atoms)
         .add(outline)
         .add(s_ext)
         .add(curves)

@@ -236,7 +236,9 @@ fn build_atom(
         let field = law.piece_fields(vertices, tri, metric)?.get(j)?;
         cons.push(AtomConstraint { field, c: &law.d_m });
     }
-    Some(Atom::new(vertices, tri, t, &cons))
+    let mut atom = Atom::new(vertices, tri, t, &cons);
+    atom.sources = choice.to_vec();
+    Some(atom)
 }
 
 /// The edge-connected components of a set of triangles.

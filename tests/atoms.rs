@@ -124,7 +124,25 @@ fn figure_four_atom_distances_by_hand() {
         s.placement(1, &[q(900, 1), q(-300, 1)]).unwrap().state,
         State::AtV1
     );
-    // The shortest path to the atom from (0, 0) ends at the foot (−250, 67).
+    // The atom's corners: v8 and v4 (t's vertices), c on edge 8-3, and where the arc around
+    // v5 meets edge 3-4.
+    let corners = g.atoms[0].atom.vertices();
+    assert_eq!(corners.len(), 4, "{corners:?}");
+    let v = |k: usize| scene.polygon.point(k);
+    let has = |p: &RootPoint| corners.iter().any(|c| c.same_point(p));
+    assert!(has(&RootPoint::from_rational(&v(8))) && has(&RootPoint::from_rational(&v(4))));
+    let c = RootPoint::from_k1(
+        SqrtSum::from_integer(-866) + &s5,
+        (SqrtSum::from_integer(-1_115_956) + s5.mul_rational(&q(1866, 1)))
+            .div_rational(&q(500, 1))
+            .unwrap(),
+    );
+    assert!(has(&c));
+    let circle = vigil::geom::curve::Circle::new(v(5), s5.clone()).unwrap();
+    assert!(corners
+        .iter()
+        .any(|p| p.orient(&v(3), &v(4)) == Sign::Zero && p.side_of_circle(&circle) == Sign::Zero));
+    // The shortest path to the atom from (0, 0) ends at the foot of the line 8-3.
     let f = &g.atoms[0];
     let path = f.shortest_path(&[q(0, 1), q(0, 1)]).unwrap();
     assert_eq!(path.len(), 2);

@@ -563,6 +563,28 @@ fn curves_command_end_to_end() {
         assert_eq!(v["metric"], metric);
         assert!(v["guards"].as_array().unwrap().len() >= 2);
     }
+    // Figure 4's type-2 guard demands a proper part of triangle (3,4,8): one atom with four
+    // corners, cut by guard 4-7's level set; s_ext is flagged as not covering it.
+    let v = law_json(&[
+        "curves",
+        "examples/fig4-type2.json",
+        "--ratio",
+        "1/2",
+        "--json",
+    ]);
+    let g2 = &v["guards"][1];
+    assert_eq!(g2["type"], 2);
+    assert_eq!(g2["s_ext_complete"], false);
+    assert_eq!(g2["atoms"].as_array().unwrap().len(), 1);
+    assert_eq!(g2["atoms"][0]["vertices"].as_array().unwrap().len(), 4);
+    assert_eq!(
+        g2["atoms"][0]["co_coverers"][0]["segment"],
+        serde_json::json!([4, 7])
+    );
+    assert_eq!(v["guards"][0]["s_ext_complete"], true);
+    let (code, svg, _) = vigil(&["render", "examples/fig4-type2.json", "--ratio", "1/2"]);
+    assert_eq!(code, 0);
+    assert!(svg.contains("id=\"type2_atoms\""), "atoms drawn");
     let (code, _, err) = vigil(&[
         "curves",
         "examples/fig4-type2.json",

@@ -544,6 +544,13 @@ fn curves_report(
             s_int,
             pieces.len()
         );
+        for a in &g.atoms {
+            text += &format!(
+                "  B_t atom in triangle {} ({} vertices); s_ext around it not built\n",
+                a.atom.triangle,
+                a.atom.vertices().len()
+            );
+        }
         if let Some(rc) = &g.rest_check {
             text += &format!(
                 "  two-sided: {} its rest demand\n",
@@ -563,6 +570,15 @@ fn curves_report(
             "demand": g.demand,
             "s_int": s_int,
             "s_ext": ext,
+            // s_ext above is the level set of D's triangles only when atoms are present.
+            "s_ext_complete": g.atoms.is_empty(),
+            "atoms": g.atoms.iter().map(|a| json!({
+                "triangle": a.atom.triangle,
+                "co_coverers": a.atom.sources.iter().map(|&(l, piece)| json!({
+                    "segment": s.guards.get(l).map(|x| x.segment), "piece": piece,
+                })).collect::<Vec<_>>(),
+                "vertices": a.atom.vertices().iter().map(|p| root_point_json(p, digits)).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
             "rest_demand": g.rest_check.as_ref().map(|rc| rest_check_json(rc, digits)),
         }));
     }

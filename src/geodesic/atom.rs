@@ -70,6 +70,9 @@ pub struct AtomConstraint<'a> {
 #[derive(Clone, Debug)]
 pub struct Atom {
     pub triangle: usize,
+    /// Where the constraints come from (set by the builder; for the law, (co-coverer guard,
+    /// convex piece of its demand) per constraint).
+    pub sources: Vec<(usize, usize)>,
     t: [QPoint; 3],
     constraints: Vec<Local>,
     curves: Vec<Curve>,
@@ -230,27 +233,40 @@ impl Local {
         }
     }
 
-    /// φ_k(q) <= c_k, for a point q of t.
-    fn contains(&self, q: &RootPoint) -> bool {
+    /// The sign of φ_k(q) − c_k, for a point q of t.
+    fn side(&self, q: &RootPoint) -> Sign {
         if self.inside {
-            return true;
+            return Sign::Negative;
         }
-        self.funnels.iter().any(|(rays, kinds)| {
+        let mut best = Sign::Positive; // unreached: φ_k = ∞
+        for (rays, kinds) in &self.funnels {
             let i = rays.partition_point(|r| ray_side(r, q) == Sign::Negative);
-            match &kinds[i.min(kinds.len() - 1)] {
+            let s = match &kinds[i.min(kinds.len() - 1)] {
                 SiteKind::Point { c, g, .. } => {
                     let rho = &self.c - g;
-                    rho.sign() != Sign::Negative
-                        && q.side_of_circle(&Circle {
+                    if rho.sign() == Sign::Negative {
+                        Sign::Positive
+                    } else {
+                        q.side_of_circle(&Circle {
                             center: c.clone(),
                             radius: rho,
-                        }) != Sign::Positive
+                        })
+                    }
                 }
-                kind @ SiteKind::Line { n, .. } => kind.line_level(&self.c).is_some_and(|k| {
-                    line_value(&K1Line { n: n.clone(), k }, q).sign() != Sign::Positive
-                }),
-            }
-        })
+                kind @ SiteKind::Line { n, .. } => {
+                    kind.line_level(&self.c).map_or(Sign::Positive, |k| {
+                        line_value(&K1Line { n: n.clone(), k }, q).sign()
+                    })
+                }
+            };
+            best = best.min(s);
+        }
+        best
+    }
+
+    /// φ_k(q) <= c_k, for a point q of t.
+    fn contains(&self, q: &RootPoint) -> bool {
+        self.side(q) != Sign::Positive
     }
 
     /// Per funnel: the supporting curves of the constraint's level set in t, and the rays'
@@ -321,6 +337,7 @@ impl Atom {
         }
         let mut atom = Atom {
             triangle: t,
+            sources: Vec::new(),
             t: pts,
             constraints,
             curves,
@@ -365,9 +382,49 @@ impl Atom {
         best
     }
 
-    /// The atom's candidate corners that lie in it (t's vertices in A, curve crossings).
-    pub fn corners(&self) -> &[RootPoint] {
-        &self.corners
+    /// Is q a corner of A: a point of A where two of its boundary curves meet (a vertex of t,
+    /// a point of an edge of t on a constraint's level set, or a point on the level sets of
+    /// two constraints)?
+    pub fn is_corner(&self, q: &RootPoint) -> bool {
+        if !self.contains(q) {
+            return false;
+        }
+        let edges = (0..3)
+            .filter(|&i| q.orient(&self.t[i], &self.t[(i + 1) % 3]) == Sign::Zero)
+            .count();
+        let tight = self
+            .constraints
+            .iter()
+            .filter(|k| k.side(q) == Sign::Zero)
+            .count();
+        edges + tight >= 2
+    }
+
+    /// The corners of A ([`Atom::is_corner`]) without repeats, in counter-clockwise order
+    /// (ordered by angle around their mean in doubles, a presentation order only). Between
+    /// consecutive corners A's boundary follows one edge of t or one constraint's level set.
+    pub fn vertices(&self) -> Vec<RootPoint> {
+        let mut out: Vec<RootPoint> = Vec::new();
+        for q in &self.corners {
+            if self.is_corner(q) && !out.iter().any(|o| o.same_point(q)) {
+                out.push(q.clone());
+            }
+        }
+        let f: Vec<(f64, f64)> = out
+            .iter()
+            .map(|p| (p.x().to_f64_approx(), p.y().to_f64_approx()))
+            .collect();
+        let n = f.len().max(1) as f64;
+        let (mx, my) = (
+            f.iter().map(|p| p.0).sum::<f64>() / n,
+            f.iter().map(|p| p.1).sum::<f64>() / n,
+        );
+        let mut idx: Vec<usize> = (0..out.len()).collect();
+        idx.sort_by(|&a, &b| {
+            let ang = |i: usize| (f[i].1 - my).atan2(f[i].0 - mx);
+            ang(a).total_cmp(&ang(b))
+        });
+        idx.into_iter().map(|i| out[i].clone()).collect()
     }
 
     /// How many sublevel constraints cut it.
