@@ -117,6 +117,14 @@ pub fn law(data: &[u8]) {
             assert_eq!(at_alpha, delta.is_zero(), "guard {:?}", g.segment);
         }
     }
+    // Type-2 atoms: the nearest point of each atom exists and lies in it; its corners too.
+    for g in &s.guards {
+        for a in &g.atoms {
+            let (_, q) = a.atom.nearest(&p).expect("a non-empty atom has a nearest point");
+            assert!(a.atom.contains(&q), "nearest point outside its atom");
+            assert!(a.atom.vertices().iter().all(|v| a.atom.contains(v)));
+        }
+    }
     let covered = s.covered(&tri, &placements);
     let _ = s.uncovered(&tri, &covered, &p);
     // The critical curves: every s_ext arc lies on its circle (checked by `Arc::new`) and in
