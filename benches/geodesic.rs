@@ -20,6 +20,7 @@ use vigil::geom::triangulate::Triangulator;
 use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
+use vigil::strategy::{SExtPiece, Strategy, Type2};
 
 const FILES: [(&str, &str); 2] = [
     ("orthorand-1000", "agp2009a-orthorand/random-1000-1.pol"),
@@ -136,20 +137,51 @@ fn one_shot() {
             eval.as_secs_f64() * 1e3,
             eval.as_secs_f64() * 1e6 / evals.max(1) as f64
         );
-        for (rung, m) in [
-            ("SqrtSum", s.sqrt_sum),
-            ("OneRoot", s.one_root),
-            ("Real", s.real),
-        ] {
-            println!(
-                "  {rung:8} {:>9} signs: filter {} refinement {} symbolic zero {} separation bound {}",
-                m.total(),
-                m.filter,
-                m.refinement,
-                m.symbolic_zero,
-                m.separation_bound
-            );
+        print_counters(&s);
+        // The whole law as `vigil curves` builds it: every demand set (type-2 atoms
+        // included), then every guard's s_ext (around the atoms too).
+        stats::reset();
+        let t3 = Instant::now();
+        let law = Strategy::new(&poly, &tri, &c, &r, Metric::Geodesic, Type2::Exact).expect("law");
+        let built = t3.elapsed();
+        let atoms: usize = law.guards.iter().map(|g| g.atoms.len()).sum();
+        let t4 = Instant::now();
+        let (mut exact, mut around_atoms, mut complete) = (0, 0, true);
+        for g in &law.guards {
+            let e = g.s_ext(&tri);
+            complete &= e.complete;
+            for (_, p) in &e.pieces {
+                match p {
+                    SExtPiece::Exact(_) => exact += 1,
+                    SExtPiece::Real(_) => around_atoms += 1,
+                }
+            }
         }
+        let curves = t4.elapsed();
+        println!(
+            "{name}: the law (Strategy::new, --type2 exact): {:.1} ms, {} guards, {atoms} atoms; every s_ext: {:.1} ms, {exact} pieces + {around_atoms} around atoms (complete: {complete})",
+            built.as_secs_f64() * 1e3,
+            law.guards.len(),
+            curves.as_secs_f64() * 1e3
+        );
+        print_counters(&stats::snapshot());
+    }
+}
+
+fn print_counters(s: &stats::SignCounters) {
+    for (rung, m) in [
+        ("SqrtSum", s.sqrt_sum),
+        ("OneRoot", s.one_root),
+        ("Real", s.real),
+    ] {
+        println!(
+            "  {rung:8} {:>9} signs: filter {} refinement {} symbolic zero {} separation bound {}",
+            m.total(),
+            m.filter,
+            m.refinement,
+            m.symbolic_zero,
+            m.separation_bound
+        );
     }
 }
 
@@ -160,6 +192,19 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     for (name, file) in FILES {
         let (poly, tri, cl) = load(file);
+        let r = Rational::new(1.into(), 2.into());
+        g.bench_function(format!("{name}/law-and-every-s_ext"), |b| {
+            b.iter(|| {
+                let law = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
+                    .expect("law");
+                black_box(
+                    law.guards
+                        .iter()
+                        .map(|g| g.s_ext(&tri).pieces.len())
+                        .sum::<usize>(),
+                )
+            })
+        });
         g.bench_function(format!("{name}/all-fields"), |b| {
             b.iter(|| black_box(fields(&poly, &tri, &cl, Metric::Geodesic).len()))
         });

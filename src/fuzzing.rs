@@ -120,7 +120,10 @@ pub fn law(data: &[u8]) {
     // Type-2 atoms: the nearest point of each atom exists and lies in it; its corners too.
     for g in &s.guards {
         for a in &g.atoms {
-            let (_, q) = a.atom.nearest(&p).expect("a non-empty atom has a nearest point");
+            let (_, q) = a
+                .atom
+                .nearest(&p)
+                .expect("a non-empty atom has a nearest point");
             assert!(a.atom.contains(&q), "nearest point outside its atom");
             assert!(a.atom.vertices().iter().all(|v| a.atom.contains(v)));
         }
@@ -130,10 +133,17 @@ pub fn law(data: &[u8]) {
     // The critical curves: every s_ext arc lies on its circle (checked by `Arc::new`) and in
     // its triangle.
     for g in &s.guards {
-        for (t, piece) in g.s_ext(&tri) {
+        for (t, piece) in g.s_ext(&tri).pieces {
             let (a, b) = match &piece {
-                crate::geodesic::level::LevelPiece::Arc(a) => (a.start().clone(), a.end().clone()),
-                crate::geodesic::level::LevelPiece::Segment(a, b) => (a.clone(), b.clone()),
+                crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Arc(a)) => {
+                    (a.start().clone(), a.end().clone())
+                }
+                crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Segment(
+                    a,
+                    b,
+                )) => (a.clone(), b.clone()),
+                // Atom pieces: checked by the tests against the field (Real data).
+                crate::strategy::SExtPiece::Real(_) => continue,
             };
             let tv = tri.triangles()[t];
             for x in [&a, &b] {

@@ -154,6 +154,7 @@ fn render_inner(
     let mut atoms = Group::new().set("id", "type2_atoms");
     if let Some(s) = law {
         use crate::geodesic::level::{arc_polyline_f64, LevelPiece};
+        use crate::strategy::SExtPiece;
         let path = |ps: &[[f64; 2]]| {
             ps.iter()
                 .map(|&p| {
@@ -192,10 +193,11 @@ fn render_inner(
                     );
                 }
             }
-            for (_, piece) in g.s_ext(tri) {
+            for (_, piece) in g.s_ext(tri).pieces {
                 let pts = match &piece {
-                    LevelPiece::Segment(a, b) => vec![rp(a), rp(b)],
-                    LevelPiece::Arc(a) => arc_polyline_f64(a, 32),
+                    SExtPiece::Exact(LevelPiece::Segment(a, b)) => vec![rp(a), rp(b)],
+                    SExtPiece::Exact(LevelPiece::Arc(a)) => arc_polyline_f64(a, 32),
+                    SExtPiece::Real(p) => crate::geodesic::atom_level::polyline_f64(p, 32),
                 };
                 s_ext = s_ext.add(
                     svg::node::element::Polyline::new()

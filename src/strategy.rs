@@ -352,15 +352,52 @@ impl GuardLaw {
         Some(best.map_or(Delta::Far, Delta::Outside))
     }
 
-    /// s_ext: the level set δ_i^α = d_M, piece by piece, with the triangle each lies in.
-    pub fn s_ext(&self, tri: &Triangulation) -> Vec<(usize, crate::geodesic::level::LevelPiece)> {
-        let Some(f) = &self.field else {
-            return Vec::new();
+    /// s_ext: the level set δ_i^α = d_M, piece by piece, with the triangle each lies in: the
+    /// level set of D's triangles (exact segments and arcs) and of each atom (on the `Real`
+    /// rung). The union contains the level set of the minimum.
+    pub fn s_ext(&self, tri: &Triangulation) -> SExt {
+        let mut out = SExt {
+            pieces: Vec::new(),
+            complete: true,
         };
-        (0..tri.triangles().len())
-            .flat_map(|t| f.level_set(t, &self.d_m).into_iter().map(move |p| (t, p)))
-            .collect()
+        let Some(f) = &self.field else {
+            return out;
+        };
+        for t in 0..tri.triangles().len() {
+            out.pieces.extend(
+                f.level_set(t, &self.d_m)
+                    .into_iter()
+                    .map(|p| (t, SExtPiece::Exact(p))),
+            );
+            for a in &self.atoms {
+                match a.level_set(t, &self.d_m) {
+                    Some(ps) => out
+                        .pieces
+                        .extend(ps.into_iter().map(|p| (t, SExtPiece::Real(p)))),
+                    None => out.complete = false,
+                }
+            }
+        }
+        out
     }
+}
+
+/// A piece of s_ext.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // built once per piece, matched at once
+pub enum SExtPiece {
+    /// Of the field of D's triangles: `SqrtSum` / `RootPoint` data.
+    Exact(crate::geodesic::level::LevelPiece),
+    /// Around a type-2 atom: `Real` data.
+    Real(crate::geodesic::atom_level::RealLevelPiece),
+}
+
+/// A guard's s_ext, and whether every part of it was built (an atom's boundary that doubles
+/// could not walk is reported, not guessed).
+#[derive(Clone, Debug)]
+pub struct SExt {
+    pub pieces: Vec<(usize, SExtPiece)>,
+    pub complete: bool,
 }
 
 /// A guard's position at an intruder position.

@@ -11,6 +11,7 @@ use vigil::exact::rational::enclose_f64;
 use vigil::exact::{OneRoot, Rational, Real, Sign, SqrtSum, Value};
 use vigil::gen::Rng;
 use vigil::geodesic::atom::{AtomDistance, AtomField};
+use vigil::geodesic::atom_level::RealLevelPiece;
 use vigil::geodesic::{Metric, Vertices};
 use vigil::geom::curve::{QPoint, RootPoint};
 use vigil::geom::triangulate::Triangulator;
@@ -469,4 +470,180 @@ fn atom_fields_are_lipschitz_and_convex() {
         }
     }
     assert!(n > 50, "{n}");
+}
+
+fn piece_points(p: &RealLevelPiece, k: usize) -> Vec<[f64; 2]> {
+    vigil::geodesic::atom_level::polyline_f64(p, k)
+}
+
+/// The level sets `{δ_A = c}` of atom fields: at points of every piece δ is c up to the
+/// doubles used to place the points; moved off the piece along its normal by a small step δ is
+/// exactly below c on one side and exactly above on the other (the sublevel side is the side
+/// of the atom); and every exact sign change of δ − c between neighbouring points of a grid over
+/// the triangle has a piece between them (no piece is missing).
+#[test]
+fn atom_level_sets_are_exact_and_complete() {
+    let mut cases: Vec<(Scene, Triangulation, AtomField, SqrtSum)> = Vec::new();
+    let scene = load("examples/fig4-type2.json");
+    let (s, tri) = strategy(&scene, &q(1, 2));
+    for c in [100, 300, 1000] {
+        cases.push((
+            load("examples/fig4-type2.json"),
+            tri.clone(),
+            s.guards[1].atoms[0].clone(),
+            SqrtSum::from_integer(c),
+        ));
+    }
+    for (scene, tri, atoms) in corpus_atoms().into_iter().take(4) {
+        for f in atoms {
+            // The law's own level: d_M of the guard whose demand holds the atom.
+            let (s, _) = strategy(&scene, &q(1, 2));
+            let g = s
+                .guards
+                .iter()
+                .find(|g| g.atoms.iter().any(|a| a.atom.triangle == f.atom.triangle))
+                .unwrap();
+            cases.push((scene.clone(), tri.clone(), f, g.d_m.clone()));
+        }
+    }
+    let (mut on, mut sides, mut grid_changes) = (0usize, 0usize, 0usize);
+    for (scene, tri, f, c) in &cases {
+        let cf = c.to_f64_approx();
+        let value = |p: &QPoint| -> Option<f64> {
+            match f.distance(p)? {
+                AtomDistance::Inside => Some(0.0),
+                AtomDistance::Outside(v) => Some(v.to_f64_approx()),
+                _ => None,
+            }
+        };
+        let sign = |p: &QPoint| -> Option<Sign> {
+            match f.distance(p)? {
+                AtomDistance::Inside => Some(Sign::Negative),
+                AtomDistance::Outside(v) => Some(v.sub(&Real::from_sqrt_sum(c)).sign()),
+                _ => None,
+            }
+        };
+        let mut near_triangles = vec![f.atom.triangle];
+        for n in tri.neighbors(f.atom.triangle) {
+            if n != vigil::geom::triangulation::NONE {
+                near_triangles.push(n as usize);
+                for m in tri.neighbors(n as usize) {
+                    if m != vigil::geom::triangulation::NONE {
+                        near_triangles.push(m as usize);
+                    }
+                }
+            }
+        }
+        near_triangles.sort_unstable();
+        near_triangles.dedup();
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        for &tau in &near_triangles {
+            let pieces = f.level_set(tau, c).expect("∂A walked");
+            let tv = tri.triangles()[tau];
+            let size = {
+                let xs: Vec<f64> = tv
+                    .iter()
+                    .map(|&v| enclose_f64(&pts[v as usize][0]).0)
+                    .collect();
+                xs.iter().cloned().fold(f64::MIN, f64::max)
+                    - xs.iter().cloned().fold(f64::MAX, f64::min)
+            }
+            .max(1e-9);
+            for p in &pieces {
+                for x in piece_points(p, 8) {
+                    let r = [rat(x[0]), rat(x[1])];
+                    if let Some(v) = value(&r) {
+                        assert!(
+                            (v - cf).abs() <= 1e-6 * (1.0 + cf),
+                            "δ = {v} on the level {cf} at {x:?}"
+                        );
+                        on += 1;
+                    }
+                }
+                // Sides: the piece's middle, nudged along the direction to the atom.
+                let mid = piece_points(p, 2)[1];
+                let (_, near) = f.atom.nearest(&[rat(mid[0]), rat(mid[1])]).unwrap();
+                let nf = f64_of(&near);
+                let dir = [nf[0] - mid[0], nf[1] - mid[1]];
+                let l = (dir[0] * dir[0] + dir[1] * dir[1]).sqrt();
+                if l == 0.0 {
+                    continue;
+                }
+                let h = 1e-4 * size;
+                for (k, want) in [(1.0, Sign::Negative), (-1.0, Sign::Positive)] {
+                    let r = [
+                        rat(mid[0] + k * h * dir[0] / l),
+                        rat(mid[1] + k * h * dir[1] / l),
+                    ];
+                    if scene.polygon.locate(&r) == vigil::exact::predicates::Containment::Outside {
+                        continue;
+                    }
+                    // Only where the straight line to the atom is the geodesic (inside t);
+                    // beyond, the nudge still crosses the level set, but we compare with the
+                    // field's own side.
+                    if tau == f.atom.triangle {
+                        assert_eq!(sign(&r), Some(want), "side of the level curve at {r:?}");
+                        sides += 1;
+                    }
+                }
+            }
+            // Completeness on a grid over τ.
+            let k = 10;
+            let grid: Vec<Vec<Option<(QPoint, Sign)>>> = (0..=k)
+                .map(|i| {
+                    (0..=k - i)
+                        .map(|j| {
+                            let (a, b, cc) = (
+                                &pts[tv[0] as usize],
+                                &pts[tv[1] as usize],
+                                &pts[tv[2] as usize],
+                            );
+                            let (wi, wj) = (q(i as i64, k as i64), q(j as i64, k as i64));
+                            let wk = q(1, 1) - &wi - &wj;
+                            let pnt = [
+                                &a[0] * &wi + &b[0] * &wj + &cc[0] * &wk,
+                                &a[1] * &wi + &b[1] * &wj + &cc[1] * &wk,
+                            ];
+                            sign(&pnt).map(|s| (pnt, s))
+                        })
+                        .collect()
+                })
+                .collect();
+            let pf: Vec<Vec<[f64; 2]>> = pieces.iter().map(|p| piece_points(p, 64)).collect();
+            let close = |a: &QPoint, b: &QPoint| -> bool {
+                let (a, b) = (
+                    [enclose_f64(&a[0]).0, enclose_f64(&a[1]).0],
+                    [enclose_f64(&b[0]).0, enclose_f64(&b[1]).0],
+                );
+                let seg = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+                pf.iter().flatten().any(|x| {
+                    ((x[0] - a[0]).powi(2) + (x[1] - a[1]).powi(2)).sqrt() <= 1.5 * seg
+                        && ((x[0] - b[0]).powi(2) + (x[1] - b[1]).powi(2)).sqrt() <= 1.5 * seg
+                })
+            };
+            for i in 0..=k {
+                for j in 0..=k - i {
+                    let Some((p, sp)) = &grid[i][j] else { continue };
+                    for (a, b) in [(i + 1, j), (i, j + 1)] {
+                        let Some(Some((r, sr))) = grid.get(a).and_then(|row| row.get(b)) else {
+                            continue;
+                        };
+                        if (*sp == Sign::Negative && *sr == Sign::Positive)
+                            || (*sp == Sign::Positive && *sr == Sign::Negative)
+                        {
+                            grid_changes += 1;
+                            assert!(close(p, r), "a sign change of δ − c between {p:?} and {r:?} in triangle {tau} has no level piece near");
+                        }
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("points on pieces {on}, side checks {sides}, grid sign changes {grid_changes}");
+    assert!(
+        on > 100 && sides > 10 && grid_changes > 20,
+        "{on} {sides} {grid_changes}"
+    );
 }

@@ -564,7 +564,7 @@ fn curves_command_end_to_end() {
         assert!(v["guards"].as_array().unwrap().len() >= 2);
     }
     // Figure 4's type-2 guard demands a proper part of triangle (3,4,8): one atom with four
-    // corners, cut by guard 4-7's level set; s_ext is flagged as not covering it.
+    // corners, cut by guard 4-7's level set; its s_ext is the level set around the atom.
     let v = law_json(&[
         "curves",
         "examples/fig4-type2.json",
@@ -574,7 +574,8 @@ fn curves_command_end_to_end() {
     ]);
     let g2 = &v["guards"][1];
     assert_eq!(g2["type"], 2);
-    assert_eq!(g2["s_ext_complete"], false);
+    assert_eq!(g2["s_ext_complete"], true);
+    assert!(!g2["s_ext"].as_array().unwrap().is_empty());
     assert_eq!(g2["atoms"].as_array().unwrap().len(), 1);
     assert_eq!(g2["atoms"][0]["vertices"].as_array().unwrap().len(), 4);
     assert_eq!(

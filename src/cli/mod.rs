@@ -494,6 +494,16 @@ fn root_point_json(p: &crate::geom::curve::RootPoint, digits: usize) -> serde_js
     ])
 }
 
+/// A `Real` number as `{"exact", "decimal"}`, in the `SqrtSum` form when it has one.
+fn real_json(x: &crate::exact::Real, digits: usize) -> serde_json::Value {
+    let v = crate::exact::Value::from(x.clone());
+    exact_json(&v, v.to_decimal(digits))
+}
+
+fn real_point_json(p: &crate::geom::real_curve::RealPoint, digits: usize) -> serde_json::Value {
+    json!([real_json(&p.x, digits), real_json(&p.y, digits)])
+}
+
 fn curves_report(
     s: &crate::strategy::Strategy,
     c: &crate::classify::Classification,
@@ -502,7 +512,9 @@ fn curves_report(
     json: bool,
 ) -> String {
     use crate::exact::rational::format_rational;
+    use crate::geodesic::atom_level::RealLevelPiece;
     use crate::geodesic::level::LevelPiece;
+    use crate::strategy::SExtPiece;
     let mut guards = Vec::new();
     let mut text = format!(
         "r = {}, {:?} metric, --type2 {}\n",
@@ -511,15 +523,16 @@ fn curves_report(
         s.type2.as_str()
     );
     for (g, gc) in s.guards.iter().zip(&c.guards) {
-        let pieces = g.s_ext(tri);
+        let sext = g.s_ext(tri);
+        let pieces = &sext.pieces;
         let ext: Vec<serde_json::Value> = pieces
             .iter()
             .map(|(t, p)| match p {
-                LevelPiece::Segment(a, b) => json!({
+                SExtPiece::Exact(LevelPiece::Segment(a, b)) => json!({
                     "kind": "segment", "triangle": t,
                     "from": root_point_json(a, digits), "to": root_point_json(b, digits),
                 }),
-                LevelPiece::Arc(a) => json!({
+                SExtPiece::Exact(LevelPiece::Arc(a)) => json!({
                     "kind": "arc", "triangle": t,
                     "center": [format_rational(&a.circle().center[0]), format_rational(&a.circle().center[1])],
                     "radius": exact_json(&a.circle().radius, a.circle().radius.to_decimal(digits)),
@@ -527,6 +540,19 @@ fn curves_report(
                     "end": root_point_json(a.end(), digits),
                     "orientation": a.orientation().as_str(),
                     "full_circle": a.is_full(),
+                }),
+                SExtPiece::Real(RealLevelPiece::Segment(a, b)) => json!({
+                    "kind": "segment", "triangle": t,
+                    "from": real_point_json(a, digits), "to": real_point_json(b, digits),
+                }),
+                SExtPiece::Real(RealLevelPiece::Arc { circle, start, end }) => json!({
+                    "kind": "arc", "triangle": t,
+                    "center": real_point_json(circle.center(), digits),
+                    "radius": real_json(circle.radius(), digits),
+                    "start": real_point_json(start, digits),
+                    "end": real_point_json(end, digits),
+                    "orientation": "ccw",
+                    "full_circle": start.same_point(end),
                 }),
             })
             .collect();
@@ -546,10 +572,13 @@ fn curves_report(
         );
         for a in &g.atoms {
             text += &format!(
-                "  B_t atom in triangle {} ({} vertices); s_ext around it not built\n",
+                "  B_t atom in triangle {} ({} corners)\n",
                 a.atom.triangle,
                 a.atom.vertices().len()
             );
+        }
+        if !sext.complete {
+            text += "  s_ext around an atom could not be built (reported, not guessed)\n";
         }
         if let Some(rc) = &g.rest_check {
             text += &format!(
@@ -570,8 +599,7 @@ fn curves_report(
             "demand": g.demand,
             "s_int": s_int,
             "s_ext": ext,
-            // s_ext above is the level set of D's triangles only when atoms are present.
-            "s_ext_complete": g.atoms.is_empty(),
+            "s_ext_complete": sext.complete,
             "atoms": g.atoms.iter().map(|a| json!({
                 "triangle": a.atom.triangle,
                 "co_coverers": a.atom.sources.iter().map(|&(l, piece)| json!({

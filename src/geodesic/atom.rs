@@ -38,14 +38,14 @@ fn zero() -> Rational {
 
 /// The line `n·q = k` with a rational normal and a K1 constant.
 #[derive(Clone, Debug)]
-struct K1Line {
-    n: QPoint,
-    k: SqrtSum,
+pub(super) struct K1Line {
+    pub(super) n: QPoint,
+    pub(super) k: SqrtSum,
 }
 
 /// A supporting curve of a feature of A's boundary.
 #[derive(Clone, Debug)]
-enum Curve {
+pub(super) enum Curve {
     Line(K1Line),
     Circle(Circle),
 }
@@ -53,7 +53,7 @@ enum Curve {
 /// One sublevel constraint `φ_k <= c_k` restricted to t: the entry funnels of φ_k's segment
 /// sources on t, as (rays, site kinds in funnel order).
 #[derive(Clone, Debug)]
-struct Local {
+pub(super) struct Local {
     c: SqrtSum,
     /// t lies in φ_k's source (the constraint holds on all of t).
     inside: bool,
@@ -73,12 +73,14 @@ pub struct Atom {
     /// Where the constraints come from (set by the builder; for the law, (co-coverer guard,
     /// convex piece of its demand) per constraint).
     pub sources: Vec<(usize, usize)>,
-    t: [QPoint; 3],
-    constraints: Vec<Local>,
-    curves: Vec<Curve>,
+    pub(super) t: [QPoint; 3],
+    pub(super) constraints: Vec<Local>,
+    pub(super) curves: Vec<Curve>,
+    /// Per curve: the constraint whose level set it supports, `None` for t's edges.
+    pub(super) owners: Vec<Option<usize>>,
     /// Candidate points independent of the query: t's vertices and the pairwise meeting
     /// points of the curves that lie in A.
-    corners: Vec<RootPoint>,
+    pub(super) corners: Vec<RootPoint>,
 }
 
 /// Does the ray (rational origin and direction) put q on its right (Negative), left or on it?
@@ -111,7 +113,7 @@ fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
 }
 
 /// `n·q − k` as a `OneRoot`.
-fn line_value(l: &K1Line, q: &RootPoint) -> OneRoot {
+pub(super) fn line_value(l: &K1Line, q: &RootPoint) -> OneRoot {
     let a = q.ax.mul_rational(&l.n[0]) + q.ay.mul_rational(&l.n[1]) - &l.k;
     let b = q.bx.mul_rational(&l.n[0]) + q.by.mul_rational(&l.n[1]);
     if b.is_zero() || q.gamma.is_zero() {
@@ -234,7 +236,7 @@ impl Local {
     }
 
     /// The sign of φ_k(q) − c_k, for a point q of t.
-    fn side(&self, q: &RootPoint) -> Sign {
+    pub(super) fn side(&self, q: &RootPoint) -> Sign {
         if self.inside {
             return Sign::Negative;
         }
@@ -318,11 +320,13 @@ impl Atom {
             })
             .map(Curve::Line)
             .collect();
+        let mut owners: Vec<Option<usize>> = vec![None; 3];
         let mut candidates: Vec<RootPoint> = pts.iter().map(RootPoint::from_rational).collect();
-        for local in &constraints {
+        for (k, local) in constraints.iter().enumerate() {
             // Where a site's level curve passes into the next region (a tangent junction).
             for (own, rays) in local.curves() {
                 curves.extend(own.iter().cloned());
+                owners.extend(own.iter().map(|_| Some(k)));
                 for a in &own {
                     for r in &rays {
                         candidates.extend(meet(a, r));
@@ -341,6 +345,7 @@ impl Atom {
             t: pts,
             constraints,
             curves,
+            owners,
             corners: Vec::new(),
         };
         let corners = candidates
@@ -435,7 +440,7 @@ impl Atom {
 
 /// A site of an atom funnel.
 #[derive(Clone, Debug)]
-enum ASite {
+pub(super) enum ASite {
     /// `|p − c| + g`, a vertex of P with `g = δ_A(c)`.
     Point { c: QPoint, g: Real },
     /// δ_A Euclidean, A seen straight through the funnel's diagonals.
@@ -443,17 +448,17 @@ enum ASite {
 }
 
 #[derive(Clone, Debug)]
-struct ANode {
-    kind: ASite,
+pub(super) struct ANode {
+    pub(super) kind: ASite,
     parent: Option<u32>,
 }
 
 /// A ray `origin + s·dir` with a rational origin (a vertex) and a direction with `RootPoint`
 /// coordinates.
 #[derive(Clone, Debug)]
-struct ARay {
-    origin: QPoint,
-    dir: RootPoint,
+pub(super) struct ARay {
+    pub(super) origin: QPoint,
+    pub(super) dir: RootPoint,
     behind: Sign,
 }
 
@@ -471,9 +476,9 @@ impl ARay {
 }
 
 #[derive(Clone, Debug)]
-struct AFunnel {
-    sites: Vec<u32>,
-    rays: Vec<ARay>,
+pub(super) struct AFunnel {
+    pub(super) sites: Vec<u32>,
+    pub(super) rays: Vec<ARay>,
 }
 
 impl AFunnel {
@@ -483,9 +488,9 @@ impl AFunnel {
 }
 
 #[derive(Clone, Debug)]
-struct AtomSegment {
-    arena: Vec<ANode>,
-    entry: Vec<Option<AFunnel>>,
+pub(super) struct AtomSegment {
+    pub(super) arena: Vec<ANode>,
+    pub(super) entry: Vec<Option<AFunnel>>,
 }
 
 /// δ_A(p) at a rational point.
@@ -501,10 +506,10 @@ pub enum AtomDistance {
 #[derive(Clone, Debug)]
 pub struct AtomField {
     pub atom: Atom,
-    metric: super::Metric,
-    points: Arc<Vertices>,
-    triangles: Vec<[u32; 3]>,
-    segments: Vec<AtomSegment>,
+    pub(super) metric: super::Metric,
+    pub(super) points: Arc<Vertices>,
+    pub(super) triangles: Vec<[u32; 3]>,
+    pub(super) segments: Vec<AtomSegment>,
     bound: Option<SqrtSum>,
     cut: Vec<bool>,
 }

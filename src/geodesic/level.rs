@@ -238,10 +238,30 @@ pub fn arc_polyline_f64(a: &Arc, steps: usize) -> Vec<[f64; 2]> {
         crate::exact::rational::to_f64_approx(&a.circle().center[0]),
         crate::exact::rational::to_f64_approx(&a.circle().center[1]),
     ];
-    let r = a.circle().radius.to_f64_approx();
-    let angle = |p: &RootPoint| (p.y().to_f64_approx() - c[1]).atan2(p.x().to_f64_approx() - c[0]);
-    let (s, mut e) = (angle(a.start()), angle(a.end()));
-    if a.is_full() {
+    let p = |q: &RootPoint| [q.x().to_f64_approx(), q.y().to_f64_approx()];
+    ccw_arc_points_f64(
+        c,
+        a.circle().radius.to_f64_approx(),
+        p(a.start()),
+        p(a.end()),
+        a.is_full(),
+        steps,
+    )
+}
+
+/// `steps + 1` points of the counter-clockwise arc of centre c and radius r from s to e (the
+/// full circle when `full`), in doubles.
+pub fn ccw_arc_points_f64(
+    c: [f64; 2],
+    r: f64,
+    s: [f64; 2],
+    e: [f64; 2],
+    full: bool,
+    steps: usize,
+) -> Vec<[f64; 2]> {
+    let angle = |p: [f64; 2]| (p[1] - c[1]).atan2(p[0] - c[0]);
+    let (s, mut e) = (angle(s), angle(e));
+    if full {
         e = s + std::f64::consts::TAU;
     } else {
         while e <= s {

@@ -1,0 +1,806 @@
+//! Level sets `{δ_A = c}` of type-2 atom fields (`proofs/atoms.md` §5), on the `Real` rung.
+//!
+//! Where δ_A is the Euclidean distance to A (inside A's triangle t, and in the atom site's
+//! region of a funnel beyond it), the level set is part of the boundary of `A ⊕ disc(c)`: walk
+//! ∂A counter-clockwise piece by piece (each on one edge line of t or one constraint's level
+//! curve); each piece offsets outward by c (a parallel segment, or a concentric arc of radius
+//! ρ + c), and at each corner an arc of radius c centred at the corner joins the offsets of
+//! its two pieces. Where a point site `(c₀, g)` holds, the level set is the circle of centre
+//! c₀ and radius c − g. Every piece is then clipped to its region (a convex polygon: the
+//! triangle and the funnel's rays), exactly.
+//!
+//! The pieces of ∂A are found without tracing: every boundary piece runs along one curve
+//! between two consecutive candidate points on it (corners and junctions are candidates), so
+//! each gap between consecutive candidates on a curve is tested once, at a point strictly
+//! inside it with K1 coordinates (a rational parameter on a line, a rational unit direction
+//! on a circle).
+
+use super::atom::{line_value, Atom, AtomField, Curve, K1Line};
+use crate::exact::{Rational, Real, Sign, SqrtSum};
+use crate::geom::arc::orient as orient_root;
+use crate::geom::curve::{QPoint, RootPoint};
+use crate::geom::real_curve::{
+    line_circle, orient, RealCircle, RealLine, RealLineCircle, RealPoint,
+};
+
+/// A piece of a level curve with `Real` data.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // built once per piece, matched at once
+pub enum RealLevelPiece {
+    Segment(RealPoint, RealPoint),
+    /// The counter-clockwise arc of the circle from `start` to `end`.
+    Arc {
+        circle: RealCircle,
+        start: RealPoint,
+        end: RealPoint,
+    },
+}
+
+/// One piece of ∂A: along curve `curve` from `from` to `to`, A on the left; `full` for a
+/// whole circle (then `from` = `to`).
+#[derive(Clone, Debug)]
+struct BPiece {
+    curve: usize,
+    from: RootPoint,
+    to: RootPoint,
+    full: bool,
+}
+
+fn zero() -> Rational {
+    Rational::from_integer(0.into())
+}
+
+fn real(q: &Rational) -> Real {
+    Real::from_rational(q.clone())
+}
+
+/// The sign of `n·x − k` inside A, for a line curve (t's edges: their left normal points into
+/// t; level lines: the sublevel side is `n·x <= k`).
+fn inside_sign(owner: Option<usize>) -> Sign {
+    if owner.is_none() {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    }
+}
+
+fn on_curve(curve: &Curve, q: &RootPoint) -> bool {
+    match curve {
+        Curve::Line(l) => line_value(l, q).sign() == Sign::Zero,
+        Curve::Circle(c) => q.side_of_circle(c) == Sign::Zero,
+    }
+}
+
+/// Counter-clockwise angular order around the rational centre c.
+fn angle_cmp(c: &QPoint, a: &RootPoint, b: &RootPoint) -> std::cmp::Ordering {
+    use std::cmp::Ordering;
+    let half = |q: &RootPoint| -> u8 {
+        match q.y().cmp_rational(&c[1]) {
+            Ordering::Greater => 0,
+            Ordering::Equal if q.x().cmp_rational(&c[0]) == Ordering::Greater => 0,
+            _ => 1,
+        }
+    };
+    let (ha, hb) = (half(a), half(b));
+    if ha != hb {
+        return ha.cmp(&hb);
+    }
+    match orient_root(&RootPoint::from_rational(c), a, b) {
+        Sign::Positive => Ordering::Less,
+        Sign::Negative => Ordering::Greater,
+        Sign::Zero => Ordering::Equal,
+    }
+}
+
+/// Is m strictly inside the counter-clockwise arc from a to b around c (a = b: the circle
+/// minus a)?
+fn ccw_between(c: &RootPoint, a: &RootPoint, m: &RootPoint, b: &RootPoint) -> bool {
+    let o = |x: &RootPoint, y: &RootPoint| orient_root(c, x, y);
+    if a.same_point(b) {
+        return !m.same_point(a);
+    }
+    match o(a, b) {
+        Sign::Positive => o(a, m) == Sign::Positive && o(m, b) == Sign::Positive,
+        Sign::Negative => o(b, m) == Sign::Negative || o(m, a) == Sign::Negative,
+        Sign::Zero => o(a, m) == Sign::Positive,
+    }
+}
+
+/// A point with K1 coordinates strictly inside the ccw arc from a to b of the circle.
+fn point_on_arc(
+    circle: &crate::geom::curve::Circle,
+    a: &RootPoint,
+    b: &RootPoint,
+    full: bool,
+) -> Option<RootPoint> {
+    let c = &circle.center;
+    let (cx, cy) = (
+        crate::exact::rational::to_f64_approx(&c[0]),
+        crate::exact::rational::to_f64_approx(&c[1]),
+    );
+    let ang = |p: &RootPoint| (p.y().to_f64_approx() - cy).atan2(p.x().to_f64_approx() - cx);
+    let (ta, tb) = (ang(a), ang(b));
+    let mut span = tb - ta;
+    while span <= 0.0 {
+        span += std::f64::consts::TAU;
+    }
+    if full || a.same_point(b) {
+        span = std::f64::consts::TAU;
+    }
+    let croot = RootPoint::from_rational(c);
+    for frac in [0.5, 0.25, 0.75, 0.1, 0.9] {
+        let mut th = ta + span * frac;
+        while th > std::f64::consts::PI {
+            th -= std::f64::consts::TAU;
+        }
+        // A rational unit vector near angle th: ((1 − s²), 2s)/(1 + s²) with s = tan(th/2).
+        let u: [Rational; 2] = if (th.abs() - std::f64::consts::PI).abs() < 1e-9 {
+            [Rational::from_integer((-1).into()), zero()]
+        } else {
+            let s = Rational::from_float((th / 2.0).tan())?;
+            let one = Rational::from_integer(1.into());
+            let den = &one + &s * &s;
+            [(&one - &s * &s) / &den, (&s + &s) / &den]
+        };
+        let m = RootPoint::from_k1(
+            SqrtSum::from_rational(c[0].clone()) + circle.radius.mul_rational(&u[0]),
+            SqrtSum::from_rational(c[1].clone()) + circle.radius.mul_rational(&u[1]),
+        );
+        if full || ccw_between(&croot, a, &m, b) {
+            return Some(m);
+        }
+    }
+    None
+}
+
+/// A point with K1 coordinates strictly between a and b on the line (parameters sa < sb of
+/// `d·x`, d the line's direction with |d| = |n|).
+fn point_on_line(l: &K1Line, d: &QPoint, a: &RootPoint, b: &RootPoint) -> Option<RootPoint> {
+    let (sa, sb) = (
+        a.linear(&zero(), &d[0], &d[1]),
+        b.linear(&zero(), &d[0], &d[1]),
+    );
+    let (fa, fb) = (sa.to_f64_approx(), sb.to_f64_approx());
+    let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+    for frac in [0.5, 0.25, 0.75, 0.1, 0.9] {
+        let s = Rational::from_float(fa + (fb - fa) * frac)?;
+        if sa.cmp_rational(&s) != std::cmp::Ordering::Less
+            || sb.cmp_rational(&s) != std::cmp::Ordering::Greater
+        {
+            continue;
+        }
+        // x(s) = (k n + s d)/|n|²: on the line, with d·x(s) = s.
+        let inv = n2.recip();
+        return Some(RootPoint::from_k1(
+            (l.k.mul_rational(&l.n[0]) + SqrtSum::from_rational(&s * &d[0])).mul_rational(&inv),
+            (l.k.mul_rational(&l.n[1]) + SqrtSum::from_rational(&s * &d[1])).mul_rational(&inv),
+        ));
+    }
+    None
+}
+
+impl Atom {
+    fn on_boundary_via(&self, ci: usize, q: &RootPoint) -> bool {
+        self.contains(q)
+            && match self.owners[ci] {
+                None => true,
+                Some(k) => self.constraints[k].side(q) == Sign::Zero,
+            }
+    }
+
+    /// ∂A as pieces in counter-clockwise order, each starting where the previous one ends;
+    /// `None` if a test point could not be placed (a gap too small for doubles to locate).
+    fn boundary(&self) -> Option<Vec<BPiece>> {
+        let mut breaks: Vec<RootPoint> = Vec::new();
+        for q in &self.corners {
+            let on = (0..self.curves.len())
+                .any(|ci| on_curve(&self.curves[ci], q) && self.on_boundary_via(ci, q));
+            if on && !breaks.iter().any(|b| b.same_point(q)) {
+                breaks.push(q.clone());
+            }
+        }
+        let mut pieces = Vec::new();
+        for (ci, curve) in self.curves.iter().enumerate() {
+            let mut on: Vec<RootPoint> = breaks
+                .iter()
+                .filter(|q| on_curve(curve, q))
+                .cloned()
+                .collect();
+            match curve {
+                Curve::Line(l) => {
+                    if on.len() < 2 {
+                        continue;
+                    }
+                    let sign = if inside_sign(self.owners[ci]) == Sign::Positive {
+                        1
+                    } else {
+                        -1
+                    };
+                    let d = [
+                        &l.n[1] * Rational::from_integer(sign.into()),
+                        -&l.n[0] * Rational::from_integer(sign.into()),
+                    ];
+                    on.sort_by(|a, b| {
+                        a.linear(&zero(), &d[0], &d[1])
+                            .cmp_exact(&b.linear(&zero(), &d[0], &d[1]))
+                    });
+                    for w in on.windows(2) {
+                        let m = point_on_line(l, &d, &w[0], &w[1])?;
+                        if self.on_boundary_via(ci, &m) {
+                            pieces.push(BPiece {
+                                curve: ci,
+                                from: w[0].clone(),
+                                to: w[1].clone(),
+                                full: false,
+                            });
+                        }
+                    }
+                }
+                Curve::Circle(c) => {
+                    if on.is_empty() {
+                        let m = point_on_arc(
+                            c,
+                            &RootPoint::from_rational(&c.center),
+                            &RootPoint::from_rational(&c.center),
+                            true,
+                        )?;
+                        if self.on_boundary_via(ci, &m) {
+                            pieces.push(BPiece {
+                                curve: ci,
+                                from: m.clone(),
+                                to: m,
+                                full: true,
+                            });
+                        }
+                        continue;
+                    }
+                    on.sort_by(|a, b| angle_cmp(&c.center, a, b));
+                    for k in 0..on.len() {
+                        let (a, b) = (&on[k], &on[(k + 1) % on.len()]);
+                        let m = point_on_arc(c, a, b, false)?;
+                        if self.on_boundary_via(ci, &m) {
+                            pieces.push(BPiece {
+                                curve: ci,
+                                from: a.clone(),
+                                to: b.clone(),
+                                full: false,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        // Chain them: each piece starts where the previous one ends.
+        if pieces.iter().any(|p| p.full) {
+            return Some(pieces.into_iter().filter(|p| p.full).take(1).collect());
+        }
+        let mut chain = Vec::new();
+        let mut left = pieces;
+        let Some(first) = left.pop() else {
+            return Some(chain);
+        };
+        chain.push(first);
+        while !left.is_empty() {
+            let end = chain.last()?.to.clone();
+            let i = left.iter().position(|p| p.from.same_point(&end))?;
+            chain.push(left.swap_remove(i));
+        }
+        chain
+            .first()?
+            .from
+            .same_point(&chain.last()?.to)
+            .then_some(chain)
+    }
+}
+
+/// The outward unit normal of the piece's curve at the point q of it.
+fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> [Real; 2] {
+    match &atom.curves[ci] {
+        Curve::Line(l) => {
+            let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+            let inv = Real::from_sqrt_sum(
+                &SqrtSum::sqrt(&n2.recip()).unwrap_or_else(|_| SqrtSum::zero()),
+            );
+            let s = if inside_sign(atom.owners[ci]) == Sign::Positive {
+                -1
+            } else {
+                1
+            };
+            let s = Real::from_integer(s);
+            [
+                real(&l.n[0]).mul(&inv).mul(&s),
+                real(&l.n[1]).mul(&inv).mul(&s),
+            ]
+        }
+        Curve::Circle(c) => {
+            let rho = Real::from_sqrt_sum(&c.radius);
+            let v = q.minus(&RealPoint::from_rationals(
+                c.center[0].clone(),
+                c.center[1].clone(),
+            ));
+            [
+                v[0].div(&rho).unwrap_or_else(|_| Real::zero()),
+                v[1].div(&rho).unwrap_or_else(|_| Real::zero()),
+            ]
+        }
+    }
+}
+
+/// Why a constructed point lies where it does: lets "is it exactly on this line?" be decided
+/// on a low rung when the answer is structurally yes (an offset of a corner of A on an edge
+/// of t along that edge, or a point made by cutting at that line), instead of by a `Real`
+/// zero test (a separation bound).
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // one per endpoint, short-lived
+enum Prov {
+    /// `base + c·ν` with ν parallel to `dir`.
+    Offset {
+        base: RootPoint,
+        dir: Dir,
+    },
+    /// Made by the cut at half-plane number k of the current clip.
+    Cut(usize),
+    None,
+}
+
+#[derive(Clone, Debug)]
+enum Dir {
+    /// A rational vector.
+    Vector(QPoint),
+    /// `base − centre`, a radial normal.
+    Radial(QPoint),
+}
+
+#[derive(Clone, Debug)]
+struct Pt {
+    p: RealPoint,
+    prov: Prov,
+}
+
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // short-lived, matched at once
+enum OPiece {
+    Segment(Pt, Pt),
+    Arc {
+        circle: RealCircle,
+        start: Pt,
+        end: Pt,
+        full: bool,
+    },
+}
+
+impl Atom {
+    fn dir_of(&self, ci: usize) -> Dir {
+        match &self.curves[ci] {
+            Curve::Line(l) => Dir::Vector(l.n.clone()),
+            Curve::Circle(c) => Dir::Radial(c.center.clone()),
+        }
+    }
+
+    /// The closed curve `∂(A ⊕ disc(c))` (c > 0), counter-clockwise, with the provenance of
+    /// every endpoint; `None` when ∂A could not be walked.
+    fn offset_with_provenance(&self, c: &SqrtSum) -> Option<Vec<OPiece>> {
+        let cr = Real::from_sqrt_sum(c);
+        let pieces = self.boundary()?;
+        let mut out = Vec::new();
+        let shifted = |ci: usize, q: &RootPoint| -> Pt {
+            let p = RealPoint::from(q);
+            let n = outward(self, ci, &p);
+            Pt {
+                p: p.offset(&cr, &n),
+                prov: Prov::Offset {
+                    base: q.clone(),
+                    dir: self.dir_of(ci),
+                },
+            }
+        };
+        for (k, p) in pieces.iter().enumerate() {
+            let (a, b) = (shifted(p.curve, &p.from), shifted(p.curve, &p.to));
+            match &self.curves[p.curve] {
+                Curve::Line(_) => out.push(OPiece::Segment(a, b)),
+                Curve::Circle(circle) => {
+                    let centre = RealPoint::from_rationals(
+                        circle.center[0].clone(),
+                        circle.center[1].clone(),
+                    );
+                    let r = Real::from_sqrt_sum(&(&circle.radius + c));
+                    out.push(OPiece::Arc {
+                        circle: RealCircle::new(centre, r).ok()?,
+                        start: a,
+                        end: b,
+                        full: p.full,
+                    });
+                }
+            }
+            if p.full {
+                break;
+            }
+            // The corner arc at p's end, towards the next piece; none at a junction of one
+            // constraint's level curve (tangent there).
+            let next = &pieces[(k + 1) % pieces.len()];
+            let same =
+                self.owners[p.curve].is_some() && self.owners[p.curve] == self.owners[next.curve];
+            if same {
+                continue;
+            }
+            let v = RealPoint::from(&p.to);
+            let (ni, no) = (outward(self, p.curve, &v), outward(self, next.curve, &v));
+            let turn = ni[0].mul(&no[1]).sub(&ni[1].mul(&no[0])).sign();
+            if turn == Sign::Positive {
+                out.push(OPiece::Arc {
+                    circle: RealCircle::new(v, cr.clone()).ok()?,
+                    start: shifted(p.curve, &p.to),
+                    end: shifted(next.curve, &p.to),
+                    full: false,
+                });
+            }
+        }
+        Some(out)
+    }
+
+    /// The closed curve `∂(A ⊕ disc(c))` (c > 0), counter-clockwise; `None` when ∂A could not
+    /// be walked.
+    pub fn offset(&self, c: &SqrtSum) -> Option<Vec<RealLevelPiece>> {
+        Some(
+            self.offset_with_provenance(c)?
+                .into_iter()
+                .map(|p| match p {
+                    OPiece::Segment(a, b) => RealLevelPiece::Segment(a.p, b.p),
+                    OPiece::Arc {
+                        circle, start, end, ..
+                    } => RealLevelPiece::Arc {
+                        circle,
+                        start: start.p,
+                        end: end.p,
+                    },
+                })
+                .collect(),
+        )
+    }
+}
+
+/// A half-plane: the points on side `keep` of the directed line (or on it); `rational` when
+/// the line is through two rational points.
+struct Half {
+    line: RealLine,
+    keep: Sign,
+    rational: Option<(QPoint, QPoint)>,
+    /// A funnel ray's line: rational origin, `RootPoint` direction.
+    ray: Option<(QPoint, RootPoint)>,
+}
+
+/// Are two half-planes' lines the same line, structurally (both rational, or a rational one
+/// and a ray: decided on the `OneRoot` rung)? `false` when not decided that way.
+fn same_line(x: &Half, y: &Half) -> bool {
+    let rational_ray = |(a, b): &(QPoint, QPoint), (o, r): &(QPoint, RootPoint)| {
+        let d = [&b[0] - &a[0], &b[1] - &a[1]];
+        crate::exact::predicates::orient2d_rational(a, b, o) == Sign::Zero
+            && r.linear(&zero(), &-d[1].clone(), &d[0]).sign() == Sign::Zero
+    };
+    match (&x.rational, &y.rational, &x.ray, &y.ray) {
+        (Some((a, b)), Some((c, d)), _, _) => {
+            use crate::exact::predicates::orient2d_rational as o;
+            o(a, b, c) == Sign::Zero && o(a, b, d) == Sign::Zero
+        }
+        (Some(l), None, _, Some(r)) | (None, Some(l), Some(r), _) => rational_ray(l, r),
+        _ => false,
+    }
+}
+
+impl Half {
+    fn value(&self, x: &RealPoint) -> Real {
+        let d = self.line.direction();
+        let w = x.minus(self.line.p());
+        let v = d[0].mul(&w[1]).sub(&d[1].mul(&w[0]));
+        if self.keep == Sign::Negative {
+            v.neg()
+        } else {
+            v
+        }
+    }
+
+    /// Is the point structurally on this (the k-th of `hs`) line?
+    fn known_on(&self, k: usize, pt: &Pt, hs: &[Half]) -> bool {
+        match &pt.prov {
+            Prov::Cut(j) => *j == k || hs.get(*j).is_some_and(|h| same_line(h, self)),
+            Prov::Offset { base, dir } => {
+                // This line as a rational line: itself, or a rational half-plane's line it
+                // coincides with (a ray along an edge).
+                let rational = self.rational.as_ref().or_else(|| {
+                    hs.iter()
+                        .find(|h| h.rational.is_some() && same_line(h, self))
+                        .and_then(|h| h.rational.as_ref())
+                });
+                let Some((a, b)) = rational else {
+                    return false;
+                };
+                let d = [&b[0] - &a[0], &b[1] - &a[1]];
+                base.orient(a, b) == Sign::Zero
+                    && match dir {
+                        Dir::Vector(v) => &d[0] * &v[1] - &d[1] * &v[0] == zero(),
+                        // cross(d, base − c) = d_x (y − c_y) − d_y (x − c_x).
+                        Dir::Radial(c) => {
+                            let k0 = &d[1] * &c[0] - &d[0] * &c[1];
+                            base.linear(&k0, &-d[1].clone(), &d[0]).sign() == Sign::Zero
+                        }
+                    }
+            }
+            Prov::None => false,
+        }
+    }
+
+    fn side(&self, k: usize, pt: &Pt, hs: &[Half]) -> Sign {
+        if self.known_on(k, pt, hs) {
+            Sign::Zero
+        } else {
+            self.value(&pt.p).sign()
+        }
+    }
+}
+
+fn clip_segment(a: Pt, b: Pt, hs: &[Half]) -> Option<RealLevelPiece> {
+    let (mut a, mut b) = (a, b);
+    for (k, h) in hs.iter().enumerate() {
+        let (sa, sb) = (h.side(k, &a, hs), h.side(k, &b, hs));
+        if sa != Sign::Negative && sb != Sign::Negative {
+            continue;
+        }
+        if sa != Sign::Positive && sb != Sign::Positive {
+            return None;
+        }
+        // One end strictly inside, the other strictly outside: cut at t = fa/(fa − fb).
+        let (fa, fb) = (h.value(&a.p), h.value(&b.p));
+        let t = fa.div(&fa.sub(&fb)).ok()?;
+        let x = Pt {
+            p: a.p.offset(&t, &b.p.minus(&a.p)),
+            prov: Prov::Cut(k),
+        };
+        if sa == Sign::Negative {
+            a = x;
+        } else {
+            b = x;
+        }
+    }
+    Some(RealLevelPiece::Segment(a.p, b.p))
+}
+
+/// Is m strictly inside the ccw arc from a to b (a ≠ b) around c (Real points)?
+fn real_ccw_between(c: &RealPoint, a: &RealPoint, m: &RealPoint, b: &RealPoint) -> bool {
+    let o = |x: &RealPoint, y: &RealPoint| orient(c, x, y);
+    match o(a, b) {
+        Sign::Positive => o(a, m) == Sign::Positive && o(m, b) == Sign::Positive,
+        Sign::Negative => o(b, m) == Sign::Negative || o(m, a) == Sign::Negative,
+        Sign::Zero => o(a, m) == Sign::Positive,
+    }
+}
+
+/// The point of the circle halfway along the ccw arc from a to b.
+fn real_mid_arc(circle: &RealCircle, a: &RealPoint, b: &RealPoint) -> Option<RealPoint> {
+    let c = circle.center();
+    let (u, v) = (a.minus(c), b.minus(c));
+    let cross = u[0].mul(&v[1]).sub(&u[1].mul(&v[0]));
+    let dir = match cross.sign() {
+        Sign::Positive => [u[0].add(&v[0]), u[1].add(&v[1])],
+        Sign::Negative => [u[0].add(&v[0]).neg(), u[1].add(&v[1]).neg()],
+        Sign::Zero => [u[1].neg(), u[0].clone()],
+    };
+    let len = dir[0].mul(&dir[0]).add(&dir[1].mul(&dir[1])).sqrt().ok()?;
+    let k = circle.radius().div(&len).ok()?;
+    Some(c.offset(&k, &dir))
+}
+
+/// The second point where the line through e (a point of the circle) meets the circle:
+/// `2·foot − e`, foot the projection of the centre on the line.
+fn other_crossing(line: &RealLine, circle: &RealCircle, e: &RealPoint) -> Option<RealPoint> {
+    let d = line.direction();
+    let w = circle.center().minus(line.p());
+    let len2 = d[0].mul(&d[0]).add(&d[1].mul(&d[1]));
+    let t = w[0].mul(&d[0]).add(&w[1].mul(&d[1])).div(&len2).ok()?;
+    let foot = line.p().offset(&t, d);
+    Some(RealPoint::new(
+        foot.x.add(&foot.x).sub(&e.x),
+        foot.y.add(&foot.y).sub(&e.y),
+    ))
+}
+
+fn clip_arc(
+    circle: RealCircle,
+    start: Pt,
+    end: Pt,
+    full: bool,
+    hs: &[Half],
+) -> Vec<RealLevelPiece> {
+    let mut arcs = vec![(start, end)];
+    if full {
+        // A full circle: two half circles.
+        let c = circle.center().clone();
+        let r = circle.radius().clone();
+        let e = Pt {
+            p: c.offset(&r, &[Real::one(), Real::zero()]),
+            prov: Prov::None,
+        };
+        let w = Pt {
+            p: c.offset(&r, &[Real::from_integer(-1), Real::zero()]),
+            prov: Prov::None,
+        };
+        arcs = vec![(e.clone(), w.clone()), (w, e)];
+    }
+    for (k, h) in hs.iter().enumerate() {
+        let mut next = Vec::new();
+        for (a, b) in arcs {
+            let (a_on, b_on) = (h.known_on(k, &a, hs), h.known_on(k, &b, hs));
+            let mut cuts: Vec<RealPoint> = match (a_on, b_on) {
+                (true, true) => Vec::new(),
+                (true, false) => other_crossing(&h.line, &circle, &a.p).into_iter().collect(),
+                (false, true) => other_crossing(&h.line, &circle, &b.p).into_iter().collect(),
+                (false, false) => match line_circle(&h.line, &circle) {
+                    RealLineCircle::TwoIntersects(x, y) => vec![x, y],
+                    RealLineCircle::Tangent(x) | RealLineCircle::OneIntersect(x) => vec![x],
+                    RealLineCircle::NoIntersect => vec![],
+                },
+            };
+            cuts.retain(|x| real_ccw_between(circle.center(), &a.p, x, &b.p));
+            if cuts.len() == 2 && !real_ccw_between(circle.center(), &a.p, &cuts[0], &cuts[1]) {
+                cuts.swap(0, 1);
+            }
+            let mut ends = vec![a];
+            ends.extend(cuts.into_iter().map(|p| Pt {
+                p,
+                prov: Prov::Cut(k),
+            }));
+            ends.push(b);
+            for w in ends.windows(2) {
+                let Some(m) = real_mid_arc(&circle, &w[0].p, &w[1].p) else {
+                    continue;
+                };
+                if h.value(&m).sign() == Sign::Positive {
+                    next.push((w[0].clone(), w[1].clone()));
+                }
+            }
+        }
+        arcs = next;
+    }
+    arcs.into_iter()
+        .map(|(start, end)| RealLevelPiece::Arc {
+            circle: circle.clone(),
+            start: start.p,
+            end: end.p,
+        })
+        .collect()
+}
+
+fn clip(piece: &OPiece, hs: &[Half]) -> Vec<RealLevelPiece> {
+    match piece {
+        OPiece::Segment(a, b) => clip_segment(a.clone(), b.clone(), hs).into_iter().collect(),
+        OPiece::Arc {
+            circle,
+            start,
+            end,
+            full,
+        } => clip_arc(circle.clone(), start.clone(), end.clone(), *full, hs),
+    }
+}
+
+fn rational_half(a: &QPoint, b: &QPoint) -> Option<Half> {
+    Some(Half {
+        line: RealLine::new(
+            RealPoint::from_rationals(a[0].clone(), a[1].clone()),
+            RealPoint::from_rationals(b[0].clone(), b[1].clone()),
+        )
+        .ok()?,
+        keep: Sign::Positive,
+        rational: Some((a.clone(), b.clone())),
+        ray: None,
+    })
+}
+
+impl AtomField {
+    /// The level set `{δ_A = c}` inside triangle τ (c > 0), exactly, as `Real` pieces; `None`
+    /// when ∂A could not be walked (reported, never guessed).
+    pub fn level_set(&self, tau: usize, c: &SqrtSum) -> Option<Vec<RealLevelPiece>> {
+        if c.sign() != Sign::Positive {
+            return Some(Vec::new());
+        }
+        let tv = self.triangles.get(tau)?;
+        let pts: Vec<QPoint> = tv
+            .iter()
+            .map(|&v| self.points[v as usize].clone())
+            .collect();
+        let mut tri_half = Vec::new();
+        for k in 0..3 {
+            tri_half.push(rational_half(&pts[k], &pts[(k + 1) % 3])?);
+        }
+        let offset = || self.atom.offset_with_provenance(c);
+        if tau == self.atom.triangle || self.metric == super::Metric::Euclidean {
+            let o = offset()?;
+            return Some(o.iter().flat_map(|p| clip(p, &tri_half)).collect());
+        }
+        let mut out = Vec::new();
+        for seg in &self.segments {
+            let Some(f) = seg.entry.get(tau).and_then(|e| e.as_ref()) else {
+                continue;
+            };
+            for (i, &site) in f.sites.iter().enumerate() {
+                // τ's edges first: offsets of corners on them are recognised structurally.
+                let mut hs: Vec<Half> = tri_half
+                    .iter()
+                    .map(|h| Half {
+                        line: h.line.clone(),
+                        keep: h.keep,
+                        rational: h.rational.clone(),
+                        ray: None,
+                    })
+                    .collect();
+                for (k, keep) in [
+                    (i.checked_sub(1), Sign::Negative),
+                    (Some(i), Sign::Positive),
+                ] {
+                    let Some(r) = k.and_then(|k| f.rays.get(k)) else {
+                        continue;
+                    };
+                    let o = RealPoint::from_rationals(r.origin[0].clone(), r.origin[1].clone());
+                    let d = RealPoint::from(&r.dir);
+                    let tip = RealPoint::new(o.x.add(&d.x), o.y.add(&d.y));
+                    hs.push(Half {
+                        line: RealLine::new(o, tip).ok()?,
+                        keep,
+                        rational: None,
+                        ray: Some((r.origin.clone(), r.dir.clone())),
+                    });
+                }
+                match &seg.arena[site as usize].kind {
+                    super::atom::ASite::Atom => {
+                        for p in offset()? {
+                            out.extend(clip(&p, &hs));
+                        }
+                    }
+                    super::atom::ASite::Point { c: c0, g } => {
+                        let r = Real::from_sqrt_sum(c).sub(g);
+                        if r.sign() != Sign::Positive {
+                            continue;
+                        }
+                        let centre = RealPoint::from_rationals(c0[0].clone(), c0[1].clone());
+                        let start = Pt {
+                            p: centre.offset(&r, &[Real::one(), Real::zero()]),
+                            prov: Prov::None,
+                        };
+                        if let Ok(circle) = RealCircle::new(centre, r) {
+                            out.extend(clip_arc(circle, start.clone(), start, true, &hs));
+                        }
+                    }
+                }
+            }
+        }
+        Some(out)
+    }
+}
+
+/// `steps + 1` points along a piece in doubles (drawing, and tests' sample positions).
+pub fn polyline_f64(p: &RealLevelPiece, steps: usize) -> Vec<[f64; 2]> {
+    match p {
+        RealLevelPiece::Segment(a, b) => {
+            let (a, b) = (a.to_f64_approx(), b.to_f64_approx());
+            let steps = steps.max(1);
+            (0..=steps)
+                .map(|i| {
+                    let t = i as f64 / steps as f64;
+                    [a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)]
+                })
+                .collect()
+        }
+        RealLevelPiece::Arc { circle, start, end } => {
+            let f = |p: &RealPoint| {
+                let (x, y) = p.to_f64_approx();
+                [x, y]
+            };
+            super::level::ccw_arc_points_f64(
+                f(circle.center()),
+                circle.radius().to_f64_approx(),
+                f(start),
+                f(end),
+                start.same_point(end),
+                steps,
+            )
+        }
+    }
+}
