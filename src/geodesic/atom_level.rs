@@ -363,6 +363,8 @@ enum OPiece {
     Segment(Pt, Pt),
     Arc {
         circle: RealCircle,
+        /// The centre as a `RootPoint` (a corner of A, or a rational centre).
+        centre: RootPoint,
         start: Pt,
         end: Pt,
         full: bool,
@@ -406,6 +408,7 @@ impl Atom {
                     let r = Real::from_sqrt_sum(&(&circle.radius + c));
                     out.push(OPiece::Arc {
                         circle: RealCircle::new(centre, r).ok()?,
+                        centre: RootPoint::from_rational(&circle.center),
                         start: a,
                         end: b,
                         full: p.full,
@@ -429,6 +432,7 @@ impl Atom {
             if turn == Sign::Positive {
                 out.push(OPiece::Arc {
                     circle: RealCircle::new(v, cr.clone()).ok()?,
+                    centre: p.to.clone(),
                     start: shifted(p.curve, &p.to),
                     end: shifted(next.curve, &p.to),
                     full: false,
@@ -564,22 +568,39 @@ fn clip_segment(a: Pt, b: Pt, hs: &[Half]) -> Option<RealLevelPiece> {
     Some(RealLevelPiece::Segment(a.p, b.p))
 }
 
-/// Is m strictly inside the ccw arc from a to b (a ≠ b) around c (Real points)?
-fn real_ccw_between(c: &RealPoint, a: &RealPoint, m: &RealPoint, b: &RealPoint) -> bool {
+/// Is m strictly inside the ccw arc from a to b (a ≠ b) around c (Real points)? `half`: b is
+/// known to be a's antipode (no zero test needed for that).
+fn real_ccw_between(
+    c: &RealPoint,
+    a: &RealPoint,
+    m: &RealPoint,
+    b: &RealPoint,
+    half: bool,
+) -> bool {
     let o = |x: &RealPoint, y: &RealPoint| orient(c, x, y);
-    match o(a, b) {
+    let ab = if half { Sign::Zero } else { o(a, b) };
+    match ab {
         Sign::Positive => o(a, m) == Sign::Positive && o(m, b) == Sign::Positive,
         Sign::Negative => o(b, m) == Sign::Negative || o(m, a) == Sign::Negative,
         Sign::Zero => o(a, m) == Sign::Positive,
     }
 }
 
-/// The point of the circle halfway along the ccw arc from a to b.
-fn real_mid_arc(circle: &RealCircle, a: &RealPoint, b: &RealPoint) -> Option<RealPoint> {
+/// The point of the circle halfway along the ccw arc from a to b (`half`: b is a's antipode).
+fn real_mid_arc(
+    circle: &RealCircle,
+    a: &RealPoint,
+    b: &RealPoint,
+    half: bool,
+) -> Option<RealPoint> {
     let c = circle.center();
     let (u, v) = (a.minus(c), b.minus(c));
-    let cross = u[0].mul(&v[1]).sub(&u[1].mul(&v[0]));
-    let dir = match cross.sign() {
+    let turn = if half {
+        Sign::Zero
+    } else {
+        u[0].mul(&v[1]).sub(&u[1].mul(&v[0])).sign()
+    };
+    let dir = match turn {
         Sign::Positive => [u[0].add(&v[0]), u[1].add(&v[1])],
         Sign::Negative => [u[0].add(&v[0]).neg(), u[1].add(&v[1]).neg()],
         Sign::Zero => [u[1].neg(), u[0].clone()],
@@ -605,12 +626,13 @@ fn other_crossing(line: &RealLine, circle: &RealCircle, e: &RealPoint) -> Option
 
 fn clip_arc(
     circle: RealCircle,
+    centre_root: &RootPoint,
     start: Pt,
     end: Pt,
     full: bool,
     hs: &[Half],
 ) -> Vec<RealLevelPiece> {
-    let mut arcs = vec![(start, end)];
+    let mut arcs = vec![(start, end, false)];
     if full {
         // A full circle: two half circles.
         let c = circle.center().clone();
@@ -623,11 +645,29 @@ fn clip_arc(
             p: c.offset(&r, &[Real::from_integer(-1), Real::zero()]),
             prov: Prov::None,
         };
-        arcs = vec![(e.clone(), w.clone()), (w, e)];
+        arcs = vec![(e.clone(), w.clone(), true), (w, e, true)];
     }
     for (k, h) in hs.iter().enumerate() {
         let mut next = Vec::new();
-        for (a, b) in arcs {
+        // A line through the centre cuts the circle at antipodal points: known, not tested.
+        // Structurally: a rational line through the centre, a ray from it, or a ray from x
+        // towards its projection on A when that projection is the centre (a corner of A).
+        let through_centre = h
+            .rational
+            .as_ref()
+            .is_some_and(|(p, q)| centre_root.orient(p, q) == Sign::Zero)
+            || h.ray.as_ref().is_some_and(|(o, r)| {
+                let behind = RootPoint {
+                    ax: SqrtSum::from_rational(o[0].clone()) - &r.ax,
+                    ay: SqrtSum::from_rational(o[1].clone()) - &r.ay,
+                    bx: -&r.bx,
+                    by: -&r.by,
+                    gamma: r.gamma.clone(),
+                };
+                centre_root.same_point(&RootPoint::from_rational(o))
+                    || centre_root.same_point(&behind)
+            });
+        for (a, b, half) in arcs {
             let (a_on, b_on) = (h.known_on(k, &a, hs), h.known_on(k, &b, hs));
             let mut cuts: Vec<RealPoint> = match (a_on, b_on) {
                 (true, true) => Vec::new(),
@@ -639,29 +679,52 @@ fn clip_arc(
                     RealLineCircle::NoIntersect => vec![],
                 },
             };
-            cuts.retain(|x| real_ccw_between(circle.center(), &a.p, x, &b.p));
-            if cuts.len() == 2 && !real_ccw_between(circle.center(), &a.p, &cuts[0], &cuts[1]) {
-                cuts.swap(0, 1);
+            if through_centre && (a_on != b_on) {
+                // The other crossing is the antipode of the end on the line: strictly inside
+                // the arc iff the arc spans more than π.
+                let more_than_half = !half && orient(circle.center(), &a.p, &b.p) == Sign::Negative;
+                if !more_than_half {
+                    cuts.clear();
+                }
+            } else {
+                cuts.retain(|x| real_ccw_between(circle.center(), &a.p, x, &b.p, half));
             }
+            if cuts.len() == 2 {
+                let first = if through_centre {
+                    // Antipodal: the first met from a is the one within π of a.
+                    orient(circle.center(), &a.p, &cuts[0]) == Sign::Positive
+                } else {
+                    real_ccw_between(circle.center(), &a.p, &cuts[0], &cuts[1], false)
+                };
+                if !first {
+                    cuts.swap(0, 1);
+                }
+            }
+            let n_cuts = cuts.len();
             let mut ends = vec![a];
             ends.extend(cuts.into_iter().map(|p| Pt {
                 p,
                 prov: Prov::Cut(k),
             }));
             ends.push(b);
-            for w in ends.windows(2) {
-                let Some(m) = real_mid_arc(&circle, &w[0].p, &w[1].p) else {
+            for (i, w) in ends.windows(2).enumerate() {
+                // Halves: an uncut half stays one; between two antipodal cuts; from an end on
+                // a line through the centre to the other crossing.
+                let half = (half && n_cuts == 0)
+                    || (through_centre && n_cuts == 2 && i == 1)
+                    || (through_centre && n_cuts == 1 && ((a_on && i == 0) || (b_on && i == 1)));
+                let Some(m) = real_mid_arc(&circle, &w[0].p, &w[1].p, half) else {
                     continue;
                 };
                 if h.value(&m).sign() == Sign::Positive {
-                    next.push((w[0].clone(), w[1].clone()));
+                    next.push((w[0].clone(), w[1].clone(), half));
                 }
             }
         }
         arcs = next;
     }
     arcs.into_iter()
-        .map(|(start, end)| RealLevelPiece::Arc {
+        .map(|(start, end, _)| RealLevelPiece::Arc {
             circle: circle.clone(),
             start: start.p,
             end: end.p,
@@ -674,10 +737,18 @@ fn clip(piece: &OPiece, hs: &[Half]) -> Vec<RealLevelPiece> {
         OPiece::Segment(a, b) => clip_segment(a.clone(), b.clone(), hs).into_iter().collect(),
         OPiece::Arc {
             circle,
+            centre,
             start,
             end,
             full,
-        } => clip_arc(circle.clone(), start.clone(), end.clone(), *full, hs),
+        } => clip_arc(
+            circle.clone(),
+            centre,
+            start.clone(),
+            end.clone(),
+            *full,
+            hs,
+        ),
     }
 }
 
@@ -741,10 +812,20 @@ impl AtomField {
                     let o = RealPoint::from_rationals(r.origin[0].clone(), r.origin[1].clone());
                     let d = RealPoint::from(&r.dir);
                     let tip = RealPoint::new(o.x.add(&d.x), o.y.add(&d.y));
+                    // A ray with a rational direction (e's normal at an end of e in A, or
+                    // from a point site) is a rational line: its structural coincidences
+                    // (offsets of A's pieces along e's normal) are then recognised.
+                    let rational_dir = (r.dir.bx.is_zero() && r.dir.by.is_zero())
+                        .then(|| Some([r.dir.ax.as_rational()?, r.dir.ay.as_rational()?]))
+                        .flatten()
+                        .map(|d| {
+                            let tip = [&r.origin[0] + &d[0], &r.origin[1] + &d[1]];
+                            (r.origin.clone(), tip)
+                        });
                     hs.push(Half {
                         line: RealLine::new(o, tip).ok()?,
                         keep,
-                        rational: None,
+                        rational: rational_dir,
                         ray: Some((r.origin.clone(), r.dir.clone())),
                     });
                 }
@@ -765,7 +846,8 @@ impl AtomField {
                             prov: Prov::None,
                         };
                         if let Ok(circle) = RealCircle::new(centre, r) {
-                            out.extend(clip_arc(circle, start.clone(), start, true, &hs));
+                            let c0 = RootPoint::from_rational(c0);
+                            out.extend(clip_arc(circle, &c0, start.clone(), start, true, &hs));
                         }
                     }
                 }
