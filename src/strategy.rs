@@ -546,9 +546,9 @@ impl Strategy {
                         Some(d_m.clone()),
                     )?;
                     // Two-sided: the rest endpoint has an unsafe zone too (its demand is P_R;
-                    // a type-2 rest demand with regular triangles also holds B_t sets, and an
-                    // active demand with atoms needs the distance to them: neither is checked
-                    // here).
+                    // a type-2 rest demand with regular triangles also holds B_t sets, not
+                    // checked here). Atoms at α imply regular triangles at ρ (ρ holds at
+                    // least as many), so a guard with atoms is never checked either.
                     let k = 1 - j;
                     let rest_check = (!g.p_r[k].is_empty()
                         && (g.gtype != 2 || g.regular[k].is_empty())

@@ -41,6 +41,27 @@ fn rat(x: f64) -> Rational {
     Rational::from_float(x).unwrap()
 }
 
+/// Rational points around p at distances size/2^k, in eight directions.
+fn nudges(p: [f64; 2], size: f64, scales: &[u32]) -> Vec<QPoint> {
+    let mut out = Vec::new();
+    for &k in scales {
+        let h = size / f64::from(1u32 << k.min(30));
+        for (ux, uy) in [
+            (1.0, 0.0),
+            (0.0, 1.0),
+            (-1.0, 0.0),
+            (0.0, -1.0),
+            (0.7, 0.7),
+            (-0.7, 0.7),
+            (0.7, -0.7),
+            (-0.7, -0.7),
+        ] {
+            out.push([rat(p[0] + ux * h), rat(p[1] + uy * h)]);
+        }
+    }
+    out
+}
+
 /// A random rational point of the closed triangle (barycentric weights 0..=k).
 fn in_triangle(pts: &[QPoint], t: [u32; 3], rng: &mut Rng) -> QPoint {
     let w = [rng.range(0, 12), rng.range(0, 12), rng.range(1, 12)];
@@ -241,26 +262,13 @@ fn nearest_points_of_atoms_are_exactly_optimal() {
                     let e = enclose_f64(&(&pts[t[0] as usize][0] - &pts[t[1] as usize][0]));
                     e.1.abs().max(1e-300)
                 };
-                for k in [4, 10, 16, 22, 30] {
-                    let h = size / f64::from(1u32 << k.min(30));
-                    for (ux, uy) in [
-                        (1.0, 0.0),
-                        (0.0, 1.0),
-                        (-1.0, 0.0),
-                        (0.0, -1.0),
-                        (0.7, 0.7),
-                        (-0.7, 0.7),
-                        (0.7, -0.7),
-                        (-0.7, -0.7),
-                    ] {
-                        let r = [rat(nx + ux * h), rat(ny + uy * h)];
-                        if a.contains(&RootPoint::from_rational(&r)) {
-                            assert_ne!(
-                                d2(&p, &r).cmp_exact(&dist2),
-                                std::cmp::Ordering::Less,
-                                "a point next to the nearest one is closer: p {p:?}"
-                            );
-                        }
+                for r in nudges([nx, ny], size, &[4, 10, 16, 22, 30]) {
+                    if a.contains(&RootPoint::from_rational(&r)) {
+                        assert_ne!(
+                            d2(&p, &r).cmp_exact(&dist2),
+                            std::cmp::Ordering::Less,
+                            "a point next to the nearest one is closer: p {p:?}"
+                        );
                     }
                 }
             }
@@ -646,4 +654,92 @@ fn atom_level_sets_are_exact_and_complete() {
         on > 100 && sides > 10 && grid_changes > 20,
         "{on} {sides} {grid_changes}"
     );
+}
+
+/// `dist(X, A)` from the field of a union of triangles X (`Atom::distance_from`): no rational
+/// point of A, random or next to the reported nearest one, is closer to X, exactly; the
+/// reported pair is a point of A and the end of its shortest path, at that distance.
+#[test]
+fn distance_from_a_set_of_triangles_to_an_atom() {
+    use vigil::geodesic::atom_dist::AtomSetDistance;
+    use vigil::geodesic::{Distance, DistanceField};
+    let mut rng = Rng(0xd15);
+    let (mut checked, mut touching) = (0, 0);
+    for (scene, tri, atoms) in corpus_atoms().into_iter().take(8) {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        let vertices = Vertices::of(&scene.polygon);
+        for f in &atoms {
+            let a = &f.atom;
+            // X: triangles 2 to 4 steps away from t in the dual tree sharing no vertex with it.
+            let tv = tri.triangles()[a.triangle];
+            let mut depth = vec![usize::MAX; tri.triangles().len()];
+            depth[a.triangle] = 0;
+            let mut queue = std::collections::VecDeque::from([a.triangle]);
+            while let Some(u) = queue.pop_front() {
+                for n in tri.neighbors(u) {
+                    if n != vigil::geom::triangulation::NONE && depth[n as usize] == usize::MAX {
+                        depth[n as usize] = depth[u] + 1;
+                        queue.push_back(n as usize);
+                    }
+                }
+            }
+            let x: Vec<usize> = (0..depth.len())
+                .filter(|&m| (2..=4).contains(&depth[m]))
+                .filter(|&m| tri.triangles()[m].iter().all(|v| !tv.contains(v)))
+                .collect();
+            if x.is_empty() {
+                continue;
+            }
+            let field =
+                DistanceField::with_vertices(&vertices, &tri, &x, Metric::Geodesic, None).unwrap();
+            let got = a.distance_from(&field).expect("∂A walked");
+            let (distance, from, to) = match got {
+                AtomSetDistance::Apart { distance, from, to } => (distance, from, to),
+                AtomSetDistance::Touching(q) => {
+                    // A corner of A shared with X (a vertex of the fan): in both.
+                    assert!(a.contains(&q));
+                    if let (Some(x), Some(y)) = (q.ax.as_rational(), q.ay.as_rational()) {
+                        if q.bx.is_zero() && q.by.is_zero() {
+                            assert_eq!(field.distance(&[x, y]), Some(Distance::Inside));
+                        }
+                    }
+                    touching += 1;
+                    continue;
+                }
+                other => panic!("{other:?}"),
+            };
+            assert!(a.contains(&from));
+            // |from − to| is the last leg or more: the distance is at least the straight one.
+            let (ff, tf) = (f64_of(&from), f64_of(&to));
+            let straight = ((ff[0] - tf[0]).powi(2) + (ff[1] - tf[1]).powi(2)).sqrt();
+            assert!(straight <= distance.to_f64_approx() * (1.0 + 1e-9) + 1e-9);
+            let t = tri.triangles()[a.triangle];
+            let mut samples: Vec<QPoint> =
+                (0..60).map(|_| in_triangle(&pts, t, &mut rng)).collect();
+            let size = enclose_f64(&(&pts[t[0] as usize][0] - &pts[t[1] as usize][0]))
+                .1
+                .abs()
+                .max(1e-300);
+            samples.extend(nudges(ff, size, &[6, 14, 24]));
+            for r in samples
+                .iter()
+                .filter(|r| a.contains(&RootPoint::from_rational(r)))
+            {
+                let v = match field.distance(r).unwrap() {
+                    Distance::Inside => Real::zero(),
+                    Distance::Outside(v) => Real::from_sqrt_sum(&v),
+                    other => panic!("{other:?}"),
+                };
+                assert!(
+                    v >= distance,
+                    "a point of A closer to X than the reported distance"
+                );
+                checked += 1;
+            }
+        }
+    }
+    eprintln!("checked {checked}, touching {touching}");
+    assert!(checked > 50, "{checked}");
 }

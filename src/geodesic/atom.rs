@@ -85,7 +85,7 @@ pub struct Atom {
 
 /// Does the ray (rational origin and direction) put q on its right (Negative), left or on it?
 /// The `behind` rule of [`Ray`] applies to points on the line behind the origin.
-fn ray_side(r: &Ray, q: &RootPoint) -> Sign {
+pub(super) fn ray_side(r: &Ray, q: &RootPoint) -> Sign {
     let tip = [&r.origin[0] + &r.dir[0], &r.origin[1] + &r.dir[1]];
     match q.orient(&r.origin, &tip) {
         Sign::Zero => {
@@ -101,7 +101,7 @@ fn ray_side(r: &Ray, q: &RootPoint) -> Sign {
 }
 
 /// `|q − p|²` for a rational p: a `OneRoot` with q's radicand.
-fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
+pub(super) fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
     let ux = &q.ax - &k1(&p[0]);
     let uy = &q.ay - &k1(&p[1]);
     let a = &ux * &ux + &uy * &uy + &(&q.bx * &q.bx + &q.by * &q.by) * &q.gamma;

@@ -39,11 +39,11 @@ pub enum RealLevelPiece {
 /// One piece of ∂A: along curve `curve` from `from` to `to`, A on the left; `full` for a
 /// whole circle (then `from` = `to`).
 #[derive(Clone, Debug)]
-struct BPiece {
-    curve: usize,
-    from: RootPoint,
-    to: RootPoint,
-    full: bool,
+pub(super) struct BPiece {
+    pub(super) curve: usize,
+    pub(super) from: RootPoint,
+    pub(super) to: RootPoint,
+    pub(super) full: bool,
 }
 
 fn zero() -> Rational {
@@ -190,7 +190,7 @@ impl Atom {
 
     /// ∂A as pieces in counter-clockwise order, each starting where the previous one ends;
     /// `None` if a test point could not be placed (a gap too small for doubles to locate).
-    fn boundary(&self) -> Option<Vec<BPiece>> {
+    pub(super) fn boundary(&self) -> Option<Vec<BPiece>> {
         let mut breaks: Vec<RootPoint> = Vec::new();
         for q in &self.corners {
             let on = (0..self.curves.len())

@@ -13,6 +13,7 @@
 //! root of a rational).
 
 pub mod atom;
+pub mod atom_dist;
 pub mod atom_level;
 pub mod funnel;
 pub mod level;
