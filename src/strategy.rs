@@ -16,6 +16,7 @@
 use crate::classify::Classification;
 use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
 use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField};
+use crate::geodesic::atom_dist::AtomSetDistance;
 use crate::geodesic::{Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
@@ -241,6 +242,129 @@ fn build_atom(
     Some(atom)
 }
 
+/// The two-sided check `dist(D^ρ, D^α) >= d_M` with D^ρ = `rest_tris` ∪ `rest_atoms` and D^α
+/// = the triangles of `field` ∪ `atoms`: triangles to triangles by the field; triangles to
+/// atoms and atoms to triangles by `Atom::distance_from`; atom to atom decided far when one
+/// atom is at least d_M from the other's whole triangle, close when a rational point of the
+/// rest atom is within d_M of the active one, else not decided (`None`).
+#[allow(clippy::too_many_arguments)]
+fn rest_check_of(
+    vertices: &std::sync::Arc<crate::geodesic::Vertices>,
+    tri: &Triangulation,
+    metric: Metric,
+    d_m: &SqrtSum,
+    field: &DistanceField,
+    atoms: &[AtomField],
+    rest_tris: Vec<usize>,
+    rest_atoms: &[Atom],
+) -> Result<Option<RestCheck>, StrategyError> {
+    let dm = Real::from_sqrt_sum(d_m);
+    let far = |x: &AtomSetDistance| match x {
+        AtomSetDistance::Touching(_) => false,
+        AtomSetDistance::Apart { distance, .. } => *distance >= dm,
+        AtomSetDistance::AtLeastBound | AtomSetDistance::Unreachable => true,
+    };
+    let distance = if rest_tris.is_empty() {
+        SetDistance::Unreachable
+    } else {
+        field.distance_to_triangles(&rest_tris)
+    };
+    let mut serves = match &distance {
+        SetDistance::Touching(_) => false,
+        SetDistance::Apart { distance, .. } => *distance >= *d_m,
+        SetDistance::AtLeastBound | SetDistance::Unreachable => true,
+    };
+    let mut atom_distances = Vec::new();
+    if !rest_tris.is_empty() && !atoms.is_empty() {
+        let rest_field =
+            DistanceField::with_vertices(vertices, tri, &rest_tris, metric, Some(d_m.clone()))?;
+        for a in atoms {
+            let Some(x) = a.atom.distance_from(&rest_field) else {
+                return Ok(None);
+            };
+            atom_distances.push(x);
+        }
+    }
+    for a in rest_atoms {
+        let Some(x) = a.distance_from(field) else {
+            return Ok(None);
+        };
+        atom_distances.push(x);
+    }
+    serves &= atom_distances.iter().all(far);
+    for ra in rest_atoms {
+        for aa in atoms {
+            let whole = |t: usize| {
+                DistanceField::with_vertices(vertices, tri, &[t], metric, Some(d_m.clone()))
+            };
+            let lower = [
+                aa.atom.distance_from(&whole(ra.triangle)?),
+                ra.distance_from(&whole(aa.atom.triangle)?),
+            ];
+            if lower.iter().flatten().any(far) {
+                atom_distances.push(AtomSetDistance::AtLeastBound);
+                continue;
+            }
+            // A witness: a rational point of the rest atom near one of its corners.
+            let corners = ra.vertices();
+            let mid = corners.iter().fold([0.0f64, 0.0], |m, c| {
+                [m[0] + c.x().to_f64_approx(), m[1] + c.y().to_f64_approx()]
+            });
+            let n = corners.len().max(1) as f64;
+            let mid = [mid[0] / n, mid[1] / n];
+            let mut found = None;
+            for c in &corners {
+                for w in [1e-6, 0.5] {
+                    let (x, y) = (c.x().to_f64_approx(), c.y().to_f64_approx());
+                    let r = [x + w * (mid[0] - x), y + w * (mid[1] - y)];
+                    let (Some(rx), Some(ry)) =
+                        (Rational::from_float(r[0]), Rational::from_float(r[1]))
+                    else {
+                        continue;
+                    };
+                    let r = [rx, ry];
+                    if !ra.contains(&crate::geom::curve::RootPoint::from_rational(&r)) {
+                        continue;
+                    }
+                    let close = match aa.distance(&r) {
+                        Some(AtomDistance::Inside) => Some(Real::zero()),
+                        Some(AtomDistance::Outside(v)) if v < dm => Some(v),
+                        _ => None,
+                    };
+                    if let Some(v) = close {
+                        let to = aa
+                            .shortest_path(&r)
+                            .and_then(|p| p.last().cloned())
+                            .unwrap_or_else(|| crate::geom::curve::RootPoint::from_rational(&r));
+                        found = Some(AtomSetDistance::Apart {
+                            distance: v,
+                            from: crate::geom::curve::RootPoint::from_rational(&r),
+                            to,
+                        });
+                        break;
+                    }
+                }
+                if found.is_some() {
+                    break;
+                }
+            }
+            match found {
+                Some(x) => {
+                    serves = false;
+                    atom_distances.push(x);
+                }
+                None => return Ok(None),
+            }
+        }
+    }
+    Ok(Some(RestCheck {
+        rest_demand: rest_tris,
+        distance,
+        atom_distances,
+        serves,
+    }))
+}
+
 /// The edge-connected components of a set of triangles.
 fn components(tri: &Triangulation, set: &[usize]) -> Vec<Vec<usize>> {
     let mut seen: std::collections::BTreeSet<usize> = std::collections::BTreeSet::new();
@@ -295,11 +419,16 @@ pub struct GuardLaw {
 }
 
 /// The two-sided check of one guard.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct RestCheck {
     /// The triangles of D_i^ρ.
     pub rest_demand: Vec<usize>,
+    /// The distance from D^ρ's triangles to D^α's triangles.
     pub distance: SetDistance,
+    /// Distances involving atoms: D^ρ's triangles to each atom of D^α, each atom of D^ρ to
+    /// D^α's triangles, then for each (rest atom, active atom) either `AtLeastBound` (at least
+    /// d_M) or a pair closer than d_M (a witness, not necessarily the closest pair).
+    pub atom_distances: Vec<AtomSetDistance>,
     /// `dist(D^ρ, D^α) >= d_M`.
     pub serves: bool,
 }
@@ -545,27 +674,59 @@ impl Strategy {
                         metric,
                         Some(d_m.clone()),
                     )?;
-                    // Two-sided: the rest endpoint has an unsafe zone too (its demand is P_R;
-                    // a type-2 rest demand with regular triangles also holds B_t sets, not
-                    // checked here). Atoms at α imply regular triangles at ρ (ρ holds at
-                    // least as many), so a guard with atoms is never checked either.
+                    // Two-sided: the rest endpoint has a demand too: P_R, and for type 2 the
+                    // sets B_t of its regular triangles (`proofs/atoms.md` §6).
                     let k = 1 - j;
-                    let rest_check = (!g.p_r[k].is_empty()
-                        && (g.gtype != 2 || g.regular[k].is_empty())
-                        && atoms.is_empty())
-                    .then(|| {
-                        let distance = field.distance_to_triangles(&g.p_r[k]);
-                        let serves = match &distance {
-                            SetDistance::Touching(_) => false,
-                            SetDistance::Apart { distance, .. } => *distance >= d_m,
-                            SetDistance::AtLeastBound | SetDistance::Unreachable => true,
-                        };
-                        RestCheck {
-                            rest_demand: g.p_r[k].clone(),
-                            distance,
-                            serves,
+                    let rest_regular: &[crate::classify::RegularDemand] =
+                        if g.gtype == 2 { &g.regular[k] } else { &[] };
+                    let rest_check = if g.p_r[k].is_empty() && rest_regular.is_empty() {
+                        None
+                    } else {
+                        let mut rest_tris = g.p_r[k].clone();
+                        let mut rest_atoms: Vec<Atom> = Vec::new();
+                        let mut buildable = true;
+                        for rd in rest_regular {
+                            match b_t(&laws, tri, rd, &vertices, metric)? {
+                                BT::Empty => {}
+                                BT::Whole => rest_tris.push(rd.triangle),
+                                BT::Partial(_) if type2 == Type2::Triangle => {
+                                    rest_tris.push(rd.triangle)
+                                }
+                                BT::Partial(list) if metric == Metric::Geodesic => {
+                                    for choice in list {
+                                        match build_atom(
+                                            &laws,
+                                            &vertices,
+                                            tri,
+                                            rd.triangle,
+                                            &choice,
+                                            metric,
+                                        ) {
+                                            Some(a) => rest_atoms.push(a),
+                                            None => buildable = false,
+                                        }
+                                    }
+                                }
+                                BT::Partial(_) | BT::Unknown => buildable = false,
+                            }
                         }
-                    });
+                        rest_tris.sort_unstable();
+                        rest_tris.dedup();
+                        if buildable {
+                            rest_check_of(
+                                &vertices,
+                                tri,
+                                metric,
+                                &d_m,
+                                &field,
+                                &atoms,
+                                rest_tris,
+                                &rest_atoms,
+                            )?
+                        } else {
+                            None
+                        }
+                    };
                     (demand, pieces, Some(field), rest_check, atoms)
                 }
             };

@@ -804,3 +804,53 @@ fn type_three_guard_distances_by_hand() {
     }
     assert!(inside > 0 && moving > 0, "inside {inside}, moving {moving}");
 }
+
+/// Figure 4's type-2 guard (9-3) is two-sided: D^ρ holds B_t of (2,9,10), D^α B_t of (3,4,8).
+/// Its check compares d_M with the distance between those sets, which is at least the distance
+/// between the two triangles: by hand, their facing edges 8-3 and 9-2 lie on the parallel lines
+/// 1866x − 500y = ∓500000, 1000000/√3731956 = 500000/√932989 ≈ 517.64 apart (the 12-gon is
+/// convex, so this is the geodesic distance). Every distance reported is at least that, a
+/// witness pair is closer than d_M exactly when the guard does not serve, and the check is
+/// left undecided only where both sides hold atoms.
+#[test]
+fn type_two_rest_check_with_atoms_on_both_sides() {
+    use vigil::geodesic::atom_dist::AtomSetDistance;
+    let scene = load("examples/fig4-type2.json");
+    let lower = Real::from_sqrt_sum(&SqrtSum::sqrt(&q(250_000_000_000, 932_989)).unwrap());
+    let mut decided = [0usize; 2];
+    for r in [q(3, 10), q(2, 5), q(1, 2), q(1, 1), q(2, 1)] {
+        let (s, _) = strategy(&scene, &r, Metric::Geodesic);
+        let g = &s.guards[1];
+        let d_m = Real::from_sqrt_sum(&g.d_m);
+        let Some(check) = &g.rest_check else {
+            assert!(!g.atoms.is_empty(), "undecided only with atoms (r = {r})");
+            continue;
+        };
+        let mut close = false;
+        for a in &check.atom_distances {
+            if let AtomSetDistance::Apart { distance, .. } = a {
+                assert!(
+                    *distance >= lower,
+                    "r = {r}: {distance} below the triangles' distance"
+                );
+                close |= *distance < d_m;
+            }
+        }
+        if let vigil::geodesic::SetDistance::Apart { distance, .. } = &check.distance {
+            assert!(Real::from_sqrt_sum(distance) >= lower);
+            close |= Real::from_sqrt_sum(distance) < d_m;
+        }
+        assert_eq!(check.serves, !close, "r = {r}");
+        decided[usize::from(check.serves)] += 1;
+    }
+    // At r = 1/2 (d_M = 1000 > 517.6) it cannot serve.
+    let (s, _) = strategy(&scene, &q(1, 2), Metric::Geodesic);
+    assert!(
+        !s.guards[1]
+            .rest_check
+            .as_ref()
+            .expect("decided at 1/2")
+            .serves
+    );
+    assert!(decided[0] >= 3, "{decided:?}");
+}

@@ -680,7 +680,24 @@ fn rest_check_json(c: &crate::strategy::RestCheck, digits: usize) -> serde_json:
         SetDistance::AtLeastBound => (json!("at least d_m"), serde_json::Value::Null),
         SetDistance::Unreachable => (json!("unreachable"), serde_json::Value::Null),
     };
-    json!({"triangles": c.rest_demand, "serves": c.serves, "distance": distance, "closest_pair": pair})
+    use crate::geodesic::atom_dist::AtomSetDistance;
+    let atoms: Vec<serde_json::Value> = c
+        .atom_distances
+        .iter()
+        .map(|a| match a {
+            AtomSetDistance::Touching(p) => json!({
+                "distance": {"exact": "0", "decimal": crate::exact::SqrtSum::zero().to_decimal(digits)},
+                "pair": [root_point_json(p, digits), root_point_json(p, digits)],
+            }),
+            AtomSetDistance::Apart { distance, from, to } => json!({
+                "distance": real_json(distance, digits),
+                "pair": [root_point_json(from, digits), root_point_json(to, digits)],
+            }),
+            AtomSetDistance::AtLeastBound => json!({"distance": "at least d_m", "pair": null}),
+            AtomSetDistance::Unreachable => json!({"distance": "unreachable", "pair": null}),
+        })
+        .collect();
+    json!({"triangles": c.rest_demand, "serves": c.serves, "distance": distance, "closest_pair": pair, "atoms": atoms})
 }
 
 fn law_report(
