@@ -3,15 +3,16 @@
 //! Guard i with active endpoint α and rest endpoint ρ stands at `v_ρ + a (v_α − v_ρ)` with
 //! `a = clamp(1 − δ_i^α(p)/d_M^i, 0, 1)`, `d_M^i = r·|h_i|` and `δ_i^α = dist(·, D_i^α)`. So it
 //! is at v_α exactly on D_i^α (δ = 0), at v_ρ exactly where δ ≥ d_M, and moving in between.
-//! δ and d_M are `SqrtSum`s, so the state is decided exactly and the position has `SqrtSum`
-//! coordinates.
+//! δ and d_M are `SqrtSum`s where D is made of triangles, and `Real`s where a type-2 atom is
+//! nearest (`exact::Value`), so the state is decided exactly and the position is exact.
 //!
 //! Demand sets: `D_i^j = P_R^j(i)` for guards of types 1 and 3 (a union of triangles); a
 //! type-2 guard adds, for each regular triangle t at its active endpoint, the set B_t (see
-//! `b_t`): built exactly when it is empty or all of t; a proper part of t is taken whole
-//! with `--type2 triangle` and refused ([`StrategyError::Type2Unsupported`]) with `--type2
-//! exact`, as is a B_t cut by three or more co-coverers' level sets, rather than giving a wrong
-//! law.
+//! `b_t`): empty, all of t, or a proper part of t, built as a union of convex atoms
+//! (`geodesic::atom`, `proofs/atoms.md`) with `--type2 exact` and taken whole with `--type2
+//! triangle`. A B_t cut by three or more co-coverers' level sets (or a proper part under the
+//! Euclidean metric with `--type2 exact`) is refused ([`StrategyError::Type2Unsupported`])
+//! rather than giving a wrong law.
 
 use crate::classify::Classification;
 use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
@@ -38,8 +39,7 @@ pub enum StrategyError {
     Ratio(String),
     #[error(
         "guard {guard} ({a}-{b}) is type 2 and its demand set B_t in triangle {triangle} (at \
-         endpoint {active}) is {reason}; this version builds B_t when it is empty or the whole \
-         triangle (--type2 {})",
+         endpoint {active}) is {reason} (--type2 {})",
         mode.as_str()
     )]
     Type2Unsupported {
@@ -659,7 +659,7 @@ impl Strategy {
                             BT::Unknown => {
                                 return Err(refuse(
                                     "cut by three or more co-coverers' level sets (or two, in \
-                                     the Euclidean metric)",
+                                     the Euclidean metric), which this version does not build",
                                 ));
                             }
                         }
