@@ -1,5 +1,5 @@
 //! Build every guard's law on corpus polygons and report what `--type2 exact` did.
-//!   cargo run --release --example sweep_strategy -- DIR [MAX_N] [RATIO]
+//!   cargo run --release --example sweep_strategy -- DIR [MAX_N] [RATIO] [geodesic|euclidean]
 //! Prints one line per file (n, guards, atoms, milliseconds or the refusal) and a summary.
 use std::path::Path;
 use vigil::classify::classify;
@@ -17,6 +17,11 @@ fn main() {
     let max_n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
     let ratio = vigil::exact::rational::parse_rational(args.get(3).map_or("1/2", |s| s.as_str()))
         .expect("ratio");
+    let metric = if args.get(4).is_some_and(|m| m == "euclidean") {
+        Metric::Euclidean
+    } else {
+        Metric::Geodesic
+    };
     let mut files: Vec<_> = walk(dir);
     files.sort();
     let limits = Limits::default();
@@ -42,14 +47,7 @@ fn main() {
             continue;
         };
         let t0 = std::time::Instant::now();
-        let s = Strategy::new(
-            &scene.polygon,
-            &tri,
-            &c,
-            &ratio,
-            Metric::Geodesic,
-            Type2::Exact,
-        );
+        let s = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, Type2::Exact);
         let ms = t0.elapsed().as_millis();
         let name = f.display().to_string();
         match s {

@@ -156,12 +156,33 @@ impl Atom {
                 }
             }
         }
-        let mut best: Option<(Real, usize, SiteId, RootPoint)> = None;
+        // Without repeats (exact, on `OneRoot`): equal values at one point would otherwise be
+        // compared on `Real`, where only the separation bound proves a tie.
+        let mut unique: Vec<RootPoint> = Vec::new();
         for q in cands.into_iter().filter(|q| self.contains(q)) {
+            if !unique.iter().any(|u| u.same_point(&q)) {
+                unique.push(q);
+            }
+        }
+        let mut best: Option<(Real, usize, SiteId, RootPoint)> = None;
+        for q in unique {
             let Some((v, s, site)) = field.value_at_root(t, &q) else {
                 continue;
             };
-            if best.as_ref().is_none_or(|b| v < b.0) {
+            let better = match &best {
+                None => true,
+                // One site: compare its monotone key on `OneRoot` (ties are common: a side of
+                // A parallel to the level lines), not the values on `Real`.
+                Some((_, bs, bsite, bq)) if *bs == s && *bsite == site => {
+                    let key = |x: &RootPoint| match &field.segments[s].arena[site as usize].kind {
+                        SiteKind::Point { c, .. } => dist2_root(x, c),
+                        SiteKind::Line { n, k, .. } => x.linear(&-k.clone(), &n[0], &n[1]),
+                    };
+                    key(&q).cmp_exact(&key(bq)) == std::cmp::Ordering::Less
+                }
+                Some(b) => v < b.0,
+            };
+            if better {
                 best = Some((v, s, site, q));
             }
         }
