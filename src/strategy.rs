@@ -222,6 +222,21 @@ fn b_t_pair(
     }
 }
 
+/// The atoms of triangle t, one per choice; `None` if a co-coverer's fields are missing.
+fn build_atoms(
+    laws: &[Option<GuardLaw>],
+    vertices: &std::sync::Arc<crate::geodesic::Vertices>,
+    tri: &Triangulation,
+    t: usize,
+    choices: &[Vec<(usize, usize)>],
+    metric: Metric,
+) -> Option<Vec<Atom>> {
+    choices
+        .iter()
+        .map(|c| build_atom(laws, vertices, tri, t, c, metric))
+        .collect()
+}
+
 /// The atom of triangle t for one choice of convex pieces (co-coverer law, piece index).
 fn build_atom(
     laws: &[Option<GuardLaw>],
@@ -635,26 +650,14 @@ impl Strategy {
                                 ));
                             }
                             BT::Partial(list) => {
-                                for choice in list {
-                                    let atom = build_atom(
-                                        &laws,
-                                        &vertices,
-                                        tri,
-                                        rd.triangle,
-                                        &choice,
-                                        metric,
-                                    );
-                                    let Some(atom) = atom else {
-                                        return Err(refuse("a proper part of the triangle whose co-coverer fields are missing"));
-                                    };
-                                    atoms.push(AtomField::new(
-                                        &vertices,
-                                        tri,
-                                        atom,
-                                        metric,
-                                        Some(d_m.clone()),
-                                    ));
-                                }
+                                let Some(built) =
+                                    build_atoms(&laws, &vertices, tri, rd.triangle, &list, metric)
+                                else {
+                                    return Err(refuse("a proper part of the triangle whose co-coverer fields are missing"));
+                                };
+                                atoms.extend(built.into_iter().map(|atom| {
+                                    AtomField::new(&vertices, tri, atom, metric, Some(d_m.clone()))
+                                }));
                             }
                             BT::Unknown => {
                                 return Err(refuse(
@@ -693,18 +696,16 @@ impl Strategy {
                                     rest_tris.push(rd.triangle)
                                 }
                                 BT::Partial(list) if metric == Metric::Geodesic => {
-                                    for choice in list {
-                                        match build_atom(
-                                            &laws,
-                                            &vertices,
-                                            tri,
-                                            rd.triangle,
-                                            &choice,
-                                            metric,
-                                        ) {
-                                            Some(a) => rest_atoms.push(a),
-                                            None => buildable = false,
-                                        }
+                                    match build_atoms(
+                                        &laws,
+                                        &vertices,
+                                        tri,
+                                        rd.triangle,
+                                        &list,
+                                        metric,
+                                    ) {
+                                        Some(built) => rest_atoms.extend(built),
+                                        None => buildable = false,
                                     }
                                 }
                                 BT::Partial(_) | BT::Unknown => buildable = false,
