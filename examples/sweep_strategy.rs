@@ -26,6 +26,7 @@ fn main() {
     files.sort();
     let limits = Limits::default();
     let (mut ok, mut refused, mut with_atoms, mut atoms_total, mut two_total) = (0, 0, 0, 0, 0);
+    let (mut checks, mut atom_checks) = (0usize, 0usize);
     let mut slowest = (0u128, String::new());
     for f in files {
         let Ok(raw) = vigil::io::read_file(&f, None, &limits) else {
@@ -61,6 +62,10 @@ fn main() {
                     .filter(|a| a.atom.constraint_count() >= 2)
                     .count();
                 two_total += two;
+                for c in s.guards.iter().filter_map(|g| g.rest_check.as_ref()) {
+                    checks += 1;
+                    atom_checks += c.atom_distances.len();
+                }
                 atoms_total += atoms;
                 with_atoms += usize::from(atoms > 0);
                 println!(
@@ -79,7 +84,7 @@ fn main() {
         }
     }
     println!(
-        "built {ok}, refused {refused}; {with_atoms} with atoms ({atoms_total} atoms, {two_total} cut by two co-coverers); slowest {} ms ({})",
+        "built {ok}, refused {refused}; {with_atoms} with atoms ({atoms_total} atoms, {two_total} cut by two co-coverers); {checks} two-sided checks, {atom_checks} atom distances in them; slowest {} ms ({})",
         slowest.0, slowest.1
     );
 }

@@ -18,6 +18,7 @@ use crate::classify::Classification;
 use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
 use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField};
 use crate::geodesic::atom_dist::AtomSetDistance;
+use crate::geodesic::atom_pair::atom_pair_distance;
 use crate::geodesic::{Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
@@ -259,9 +260,8 @@ fn build_atom(
 
 /// The two-sided check `dist(D^ρ, D^α) >= d_M` with D^ρ = `rest_tris` ∪ `rest_atoms` and D^α
 /// = the triangles of `field` ∪ `atoms`: triangles to triangles by the field; triangles to
-/// atoms and atoms to triangles by `Atom::distance_from`; atom to atom decided far when one
-/// atom is at least d_M from the other's whole triangle, close when a rational point of the
-/// rest atom is within d_M of the active one, else not decided (`None`).
+/// atoms and atoms to triangles by `Atom::distance_from`; atom to atom by
+/// `atom_pair_distance`. `None` only if an atom's boundary could not be walked.
 #[allow(clippy::too_many_arguments)]
 fn rest_check_of(
     vertices: &std::sync::Arc<crate::geodesic::Vertices>,
@@ -308,68 +308,16 @@ fn rest_check_of(
     }
     serves &= atom_distances.iter().all(far);
     for ra in rest_atoms {
+        if atoms.is_empty() {
+            break;
+        }
+        let rho = AtomField::new(vertices, tri, ra.clone(), metric, Some(d_m.clone()));
         for aa in atoms {
-            let whole = |t: usize| {
-                DistanceField::with_vertices(vertices, tri, &[t], metric, Some(d_m.clone()))
+            let Some(x) = atom_pair_distance(&rho, aa) else {
+                return Ok(None);
             };
-            let lower = [
-                aa.atom.distance_from(&whole(ra.triangle)?),
-                ra.distance_from(&whole(aa.atom.triangle)?),
-            ];
-            if lower.iter().flatten().any(far) {
-                atom_distances.push(AtomSetDistance::AtLeastBound);
-                continue;
-            }
-            // A witness: a rational point of the rest atom near one of its corners.
-            let corners = ra.vertices();
-            let mid = corners.iter().fold([0.0f64, 0.0], |m, c| {
-                [m[0] + c.x().to_f64_approx(), m[1] + c.y().to_f64_approx()]
-            });
-            let n = corners.len().max(1) as f64;
-            let mid = [mid[0] / n, mid[1] / n];
-            let mut found = None;
-            for c in &corners {
-                for w in [1e-6, 0.5] {
-                    let (x, y) = (c.x().to_f64_approx(), c.y().to_f64_approx());
-                    let r = [x + w * (mid[0] - x), y + w * (mid[1] - y)];
-                    let (Some(rx), Some(ry)) =
-                        (Rational::from_float(r[0]), Rational::from_float(r[1]))
-                    else {
-                        continue;
-                    };
-                    let r = [rx, ry];
-                    if !ra.contains(&crate::geom::curve::RootPoint::from_rational(&r)) {
-                        continue;
-                    }
-                    let close = match aa.distance(&r) {
-                        Some(AtomDistance::Inside) => Some(Real::zero()),
-                        Some(AtomDistance::Outside(v)) if v < dm => Some(v),
-                        _ => None,
-                    };
-                    if let Some(v) = close {
-                        let to = aa
-                            .shortest_path(&r)
-                            .and_then(|p| p.last().cloned())
-                            .unwrap_or_else(|| crate::geom::curve::RootPoint::from_rational(&r));
-                        found = Some(AtomSetDistance::Apart {
-                            distance: v,
-                            from: crate::geom::curve::RootPoint::from_rational(&r),
-                            to,
-                        });
-                        break;
-                    }
-                }
-                if found.is_some() {
-                    break;
-                }
-            }
-            match found {
-                Some(x) => {
-                    serves = false;
-                    atom_distances.push(x);
-                }
-                None => return Ok(None),
-            }
+            serves &= far(&x);
+            atom_distances.push(x);
         }
     }
     Ok(Some(RestCheck {

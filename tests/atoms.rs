@@ -712,7 +712,10 @@ fn distance_from_a_set_of_triangles_to_an_atom() {
             };
             assert!(a.contains(&from));
             // |from − to| is the last leg or more: the distance is at least the straight one.
-            let (ff, tf) = (f64_of(&from), f64_of(&to));
+            let (ff, tf) = (f64_of(&from), {
+                let (x, y) = to.to_f64_approx();
+                [x, y]
+            });
             let straight = ((ff[0] - tf[0]).powi(2) + (ff[1] - tf[1]).powi(2)).sqrt();
             assert!(straight <= distance.to_f64_approx() * (1.0 + 1e-9) + 1e-9);
             let t = tri.triangles()[a.triangle];
@@ -742,4 +745,229 @@ fn distance_from_a_set_of_triangles_to_an_atom() {
     }
     eprintln!("checked {checked}, touching {touching}");
     assert!(checked > 50, "{checked}");
+}
+
+/// `dist(A_i, A_j)` between two atoms of one scene (`atom_pair_distance`): the same both ways
+/// (to 1e-9), at most δ_j at every rational point of A_i sampled (exactly: no point of A_i is
+/// closer than the distance claimed), and attained: `from` lies in one atom, rational points of
+/// it next to `from` are within the sampling scale of the distance from the other, and
+/// `|from − to|` (a straight lower bound of the geodesic) does not exceed it. An atom is at
+/// distance zero from itself.
+#[test]
+fn distances_between_two_atoms() {
+    use vigil::geodesic::atom::AtomConstraint;
+    use vigil::geodesic::atom_dist::AtomSetDistance;
+    use vigil::geodesic::atom_pair::atom_pair_distance;
+    use vigil::geodesic::{Distance, DistanceField};
+    let mut rng = Rng(0xa7a7);
+    let mut seen = [0usize; 3]; // apart, touching, past the bound
+    for (scene, tri, atoms) in corpus_atoms() {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        let size_of = |t: usize| {
+            let t = tri.triangles()[t];
+            enclose_f64(&(&pts[t[0] as usize][0] - &pts[t[1] as usize][0]))
+                .1
+                .abs()
+                .max(
+                    enclose_f64(&(&pts[t[0] as usize][1] - &pts[t[1] as usize][1]))
+                        .1
+                        .abs(),
+                )
+                .max(1e-300)
+        };
+        // The guards' atoms and atoms made here around one triangle h: t (h or a neighbour)
+        // cut by one or two sublevel sets {δ_τ <= δ_τ(centroid) + ε} of triangles τ two to
+        // four steps away, so that pairs share a triangle (and overlap), share an edge, or
+        // lie apart.
+        let vertices = Vertices::of(&scene.polygon);
+        let mut made: Vec<vigil::geodesic::atom::Atom> =
+            atoms.iter().map(|f| f.atom.clone()).collect();
+        let nt = tri.triangles().len();
+        let h = rng.below(nt);
+        let mut around = vec![h];
+        around.extend(
+            tri.neighbors(h)
+                .into_iter()
+                .filter(|&n| n != vigil::geom::triangulation::NONE)
+                .map(|n| n as usize),
+        );
+        for _ in 0..6 {
+            let t = around[rng.below(around.len())];
+            let far = dual_ring(&tri, t, 2..=4);
+            if far.is_empty() {
+                continue;
+            }
+            let tv = tri.triangles()[t];
+            let m =
+                [0, 1].map(|k| (0..3).fold(q(0, 1), |a, i| a + &pts[tv[i] as usize][k] * q(1, 3)));
+            let eps = rat(size_of(t) / 8.0);
+            let mut fields = Vec::new();
+            for _ in 0..1 + rng.below(2) {
+                let tau = far[rng.below(far.len())];
+                let field =
+                    DistanceField::with_vertices(&vertices, &tri, &[tau], Metric::Geodesic, None)
+                        .unwrap();
+                if let Some(Distance::Outside(v)) = field.distance(&m) {
+                    fields.push((field, v + SqrtSum::from_rational(eps.clone())));
+                }
+            }
+            if fields.is_empty() {
+                continue;
+            }
+            let cons: Vec<AtomConstraint> = fields
+                .iter()
+                .map(|(field, c)| AtomConstraint { field, c })
+                .collect();
+            made.push(vigil::geodesic::atom::Atom::new(&vertices, &tri, t, &cons));
+        }
+        // Unbounded fields in both metrics (the guards' own fields stop at their d_M).
+        let atoms: Vec<AtomField> = [Metric::Geodesic, Metric::Euclidean]
+            .into_iter()
+            .flat_map(|m| made.iter().map(move |a| (m, a.clone())).collect::<Vec<_>>())
+            .map(|(m, a)| AtomField::new(&vertices, &tri, a, m, None))
+            .collect();
+        let half = atoms.len() / 2;
+        let mut pairs = 0;
+        'pairs: for i in 0..atoms.len() {
+            match atom_pair_distance(&atoms[i], &atoms[i]).expect("walked") {
+                AtomSetDistance::Touching(p) => assert!(atoms[i].atom.contains(&p)),
+                other => panic!("an atom apart from itself: {other:?}"),
+            }
+            for j in 0..atoms.len() {
+                if i == j || (i < half) != (j < half) {
+                    continue;
+                }
+                if pairs == 16 {
+                    break 'pairs;
+                }
+                pairs += 1;
+                let (fi, fj) = (&atoms[i], &atoms[j]);
+                let got = atom_pair_distance(fi, fj).expect("walked");
+                let back = atom_pair_distance(fj, fi).expect("walked");
+                let value = |x: &AtomSetDistance| match x {
+                    AtomSetDistance::Touching(_) => Some(0.0),
+                    AtomSetDistance::Apart { distance, .. } => Some(distance.to_f64_approx()),
+                    _ => None,
+                };
+                match (value(&got), value(&back)) {
+                    (Some(a), Some(b)) => assert!((a - b).abs() <= 1e-9 * a.max(1.0), "{a} vs {b}"),
+                    (None, None) => {}
+                    (a, b) => panic!("asymmetric: {a:?} vs {b:?}"),
+                }
+                // Samples of A_i: random, and next to its corners.
+                let t = tri.triangles()[fi.atom.triangle];
+                let mut samples: Vec<QPoint> =
+                    (0..50).map(|_| in_triangle(&pts, t, &mut rng)).collect();
+                for c in fi.atom.vertices() {
+                    samples.extend(nudges(f64_of(&c), size_of(fi.atom.triangle), &[8, 20]));
+                }
+                samples.retain(|r| fi.atom.contains(&RootPoint::from_rational(r)));
+                let (distance, from, to) = match &got {
+                    AtomSetDistance::Apart { distance, from, to } => (distance.clone(), from, to),
+                    AtomSetDistance::Touching(p) => {
+                        assert!(fi.atom.contains(p) && fj.atom.contains(p));
+                        seen[1] += 1;
+                        continue;
+                    }
+                    AtomSetDistance::AtLeastBound | AtomSetDistance::Unreachable => {
+                        // Then no sample is within the bound.
+                        for r in &samples {
+                            assert!(matches!(
+                                fj.distance(r).unwrap(),
+                                AtomDistance::AtLeastBound | AtomDistance::Unreachable
+                            ));
+                        }
+                        seen[2] += 1;
+                        continue;
+                    }
+                };
+                seen[0] += 1;
+                for r in &samples {
+                    match fj.distance(r).unwrap() {
+                        AtomDistance::Outside(v) => {
+                            assert!(
+                                v >= distance,
+                                "a point of A_i closer than claimed: {r:?} at {} < {} (atoms in {} and {}, pair {i} {j} of {}, from {:?} to {:?})",
+                                v.to_f64_approx(),
+                                distance.to_f64_approx(),
+                                fi.atom.triangle,
+                                fj.atom.triangle,
+                                atoms.len(),
+                                f64_of(from),
+                                to.to_f64_approx()
+                            )
+                        }
+                        AtomDistance::Inside => panic!("a shared point {r:?}, distance {distance}"),
+                        AtomDistance::AtLeastBound | AtomDistance::Unreachable => {}
+                    }
+                }
+                // Attained next to `from`, in whichever atom holds it.
+                let (mine, other) = if fi.atom.contains(from) {
+                    (fi, fj)
+                } else {
+                    assert!(fj.atom.contains(from), "from in neither atom");
+                    (fj, fi)
+                };
+                let ff = f64_of(from);
+                let (tx, ty) = to.to_f64_approx();
+                let straight = ((ff[0] - tx).powi(2) + (ff[1] - ty).powi(2)).sqrt();
+                let d = distance.to_f64_approx();
+                assert!(straight <= d * (1.0 + 1e-9) + 1e-9, "{straight} > {d}");
+                let h = size_of(mine.atom.triangle);
+                let corners = mine.atom.vertices();
+                let mid = corners.iter().map(f64_of).fold([0.0, 0.0], |m, c| {
+                    [
+                        m[0] + c[0] / corners.len() as f64,
+                        m[1] + c[1] / corners.len() as f64,
+                    ]
+                });
+                let inward = [1e-7, 1e-9].map(|w| {
+                    [
+                        rat(ff[0] + w * (mid[0] - ff[0])),
+                        rat(ff[1] + w * (mid[1] - ff[1])),
+                    ]
+                });
+                let near: Vec<QPoint> = nudges(ff, h, &[24])
+                    .into_iter()
+                    .chain(inward)
+                    .filter(|r| mine.atom.contains(&RootPoint::from_rational(r)))
+                    .collect();
+                assert!(
+                    !near.is_empty(),
+                    "no rational point of the atom next to {ff:?}"
+                );
+                for r in &near {
+                    if let AtomDistance::Outside(v) = other.distance(r).unwrap() {
+                        let v = v.to_f64_approx();
+                        assert!(v <= d + h * 1e-6, "{v} vs {d} next to from");
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "atom pairs: apart {}, touching {}, past the bound {}",
+        seen[0], seen[1], seen[2]
+    );
+    assert!(seen[0] >= 10, "{seen:?}");
+}
+
+/// The triangles whose dual-tree distance from t lies in `range`.
+fn dual_ring(tri: &Triangulation, t: usize, range: std::ops::RangeInclusive<usize>) -> Vec<usize> {
+    let mut depth = vec![usize::MAX; tri.triangles().len()];
+    depth[t] = 0;
+    let mut queue = std::collections::VecDeque::from([t]);
+    while let Some(u) = queue.pop_front() {
+        for n in tri.neighbors(u) {
+            if n != vigil::geom::triangulation::NONE && depth[n as usize] == usize::MAX {
+                depth[n as usize] = depth[u] + 1;
+                queue.push_back(n as usize);
+            }
+        }
+    }
+    (0..depth.len())
+        .filter(|&m| range.contains(&depth[m]))
+        .collect()
 }

@@ -805,35 +805,42 @@ fn type_three_guard_distances_by_hand() {
     assert!(inside > 0 && moving > 0, "inside {inside}, moving {moving}");
 }
 
-/// Figure 4's type-2 guard (9-3) is two-sided: D^ρ holds B_t of (2,9,10), D^α B_t of (3,4,8).
-/// Its check compares d_M with the distance between those sets, which is at least the distance
-/// between the two triangles: by hand, their facing edges 8-3 and 9-2 lie on the parallel lines
-/// 1866x − 500y = ∓500000, 1000000/√3731956 = 500000/√932989 ≈ 517.64 apart (the 12-gon is
-/// convex, so this is the geodesic distance). Every distance reported is at least that, a
-/// witness pair is closer than d_M exactly when the guard does not serve, and the check is
-/// left undecided only where both sides hold atoms.
+/// Figure 4's type-2 guard (9-3) is two-sided: D^ρ holds B_t of (2,9,10), D^α B_t of (3,4,8),
+/// and figure 4 is symmetric under p ↦ −p, which maps one onto the other. For a convex A and
+/// −A, dist(A, −A) = 2·dist(0, A) (|p + q| = 2|(p + q)/2| with (p + q)/2 ∈ A), the 12-gon is
+/// convex (geodesic = Euclidean), so the check's atom-to-atom distance must equal 2·δ_α(0)
+/// exactly. By hand: with s = √499978, B_t of (3,4,8) is bounded on the right by the line
+/// x = −866 + 2rs (guard 2's d_M = 2rs); while that line's foot of the origin, (−866 + 2rs, 0),
+/// lies in t (x <= −500000/1866 on y = 0, true for r <= 2/5), δ_α(0) = 866 − 2rs, so the
+/// distance is 1732 − 4rs. The guard's d_M is 2000r: it serves iff 1732 − 4rs >= 2000r, that
+/// is r <= 1732/(2000 + 4s) ≈ 0.3587: at 3/10 and 7/20, not at 2/5. Every distance is also at
+/// least the two triangles' distance, 1000000/√3731956 ≈ 517.64 (their facing edges 8-3 and
+/// 9-2 lie on the parallel lines 1866x − 500y = ∓500000).
 #[test]
 fn type_two_rest_check_with_atoms_on_both_sides() {
     use vigil::geodesic::atom_dist::AtomSetDistance;
     let scene = load("examples/fig4-type2.json");
     let lower = Real::from_sqrt_sum(&SqrtSum::sqrt(&q(250_000_000_000, 932_989)).unwrap());
-    let mut decided = [0usize; 2];
-    for r in [q(3, 10), q(2, 5), q(1, 2), q(1, 1), q(2, 1)] {
+    let s5 = SqrtSum::sqrt(&q(499_978, 1)).unwrap();
+    for r in [q(3, 10), q(7, 20), q(2, 5), q(1, 2), q(1, 1), q(2, 1)] {
         let (s, _) = strategy(&scene, &r, Metric::Geodesic);
         let g = &s.guards[1];
         let d_m = Real::from_sqrt_sum(&g.d_m);
-        let Some(check) = &g.rest_check else {
-            assert!(!g.atoms.is_empty(), "undecided only with atoms (r = {r})");
-            continue;
-        };
+        let check = g.rest_check.as_ref().expect("decided");
         let mut close = false;
+        let mut pair = None;
         for a in &check.atom_distances {
-            if let AtomSetDistance::Apart { distance, .. } = a {
-                assert!(
-                    *distance >= lower,
-                    "r = {r}: {distance} below the triangles' distance"
-                );
-                close |= *distance < d_m;
+            match a {
+                AtomSetDistance::Apart { distance, .. } => {
+                    assert!(
+                        *distance >= lower,
+                        "r = {r}: {distance} below the triangles' distance"
+                    );
+                    close |= *distance < d_m;
+                    pair = Some(distance.clone());
+                }
+                AtomSetDistance::Touching(_) => panic!("r = {r}: the atoms touch"),
+                _ => {}
             }
         }
         if let vigil::geodesic::SetDistance::Apart { distance, .. } = &check.distance {
@@ -841,16 +848,23 @@ fn type_two_rest_check_with_atoms_on_both_sides() {
             close |= Real::from_sqrt_sum(distance) < d_m;
         }
         assert_eq!(check.serves, !close, "r = {r}");
-        decided[usize::from(check.serves)] += 1;
+        if g.atoms.is_empty() {
+            continue;
+        }
+        // The last distance is atom to atom.
+        let pair = pair.expect("an atom-to-atom distance");
+        let origin = match g.atoms[0].distance(&[q(0, 1), q(0, 1)]).unwrap() {
+            AtomDistance::Outside(v) => v,
+            other => panic!("{other:?}"),
+        };
+        assert!(pair == origin.add(&origin), "r = {r}: {pair} vs 2·{origin}");
+        if r <= q(2, 5) {
+            let by_hand = SqrtSum::from_integer(1732) - s5.mul_rational(&(&r * q(4, 1)));
+            assert!(
+                pair == Real::from_sqrt_sum(&by_hand),
+                "r = {r}: {pair} vs {by_hand}"
+            );
+            assert_eq!(check.serves, r <= q(7, 20), "r = {r}");
+        }
     }
-    // At r = 1/2 (d_M = 1000 > 517.6) it cannot serve.
-    let (s, _) = strategy(&scene, &q(1, 2), Metric::Geodesic);
-    assert!(
-        !s.guards[1]
-            .rest_check
-            .as_ref()
-            .expect("decided at 1/2")
-            .serves
-    );
-    assert!(decided[0] >= 3, "{decided:?}");
 }

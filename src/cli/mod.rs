@@ -691,7 +691,7 @@ fn rest_check_json(c: &crate::strategy::RestCheck, digits: usize) -> serde_json:
             }),
             AtomSetDistance::Apart { distance, from, to } => json!({
                 "distance": real_json(distance, digits),
-                "pair": [root_point_json(from, digits), root_point_json(to, digits)],
+                "pair": [root_point_json(from, digits), real_point_json(to, digits)],
             }),
             AtomSetDistance::AtLeastBound => json!({"distance": "at least d_m", "pair": null}),
             AtomSetDistance::Unreachable => json!({"distance": "unreachable", "pair": null}),

@@ -167,7 +167,7 @@ fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
     }
 }
 
-fn meet(a: &Curve, b: &Curve) -> Vec<RootPoint> {
+pub(super) fn meet(a: &Curve, b: &Curve) -> Vec<RootPoint> {
     match (a, b) {
         (Curve::Line(x), Curve::Line(y)) => line_line(x, y).into_iter().collect(),
         (Curve::Line(l), Curve::Circle(c)) | (Curve::Circle(c), Curve::Line(l)) => {
@@ -450,7 +450,7 @@ pub(super) enum ASite {
 #[derive(Clone, Debug)]
 pub(super) struct ANode {
     pub(super) kind: ASite,
-    parent: Option<u32>,
+    pub(super) parent: Option<u32>,
 }
 
 /// A ray `origin + s·dir` with a rational origin (a vertex) and a direction with `RootPoint`
@@ -459,11 +459,11 @@ pub(super) struct ANode {
 pub(super) struct ARay {
     pub(super) origin: QPoint,
     pub(super) dir: RootPoint,
-    behind: Sign,
+    pub(super) behind: Sign,
 }
 
 impl ARay {
-    fn side(&self, p: &QPoint) -> Sign {
+    pub(super) fn side(&self, p: &QPoint) -> Sign {
         // cross(dir, p − o) = dir_x (p_y − o_y) − dir_y (p_x − o_x).
         let (wx, wy) = (&p[0] - &self.origin[0], &p[1] - &self.origin[1]);
         match self.dir.linear(&zero(), &wy, &-&wx).sign() {
@@ -510,8 +510,8 @@ pub struct AtomField {
     pub(super) points: Arc<Vertices>,
     pub(super) triangles: Vec<[u32; 3]>,
     pub(super) segments: Vec<AtomSegment>,
-    bound: Option<SqrtSum>,
-    cut: Vec<bool>,
+    pub(super) bound: Option<SqrtSum>,
+    pub(super) cut: Vec<bool>,
 }
 
 fn root_minus(q: &RootPoint, p: &QPoint) -> RootPoint {
@@ -534,7 +534,7 @@ fn negate(q: &RootPoint) -> RootPoint {
     }
 }
 
-fn sqrt_real(x: &OneRoot) -> Real {
+pub(super) fn sqrt_real(x: &OneRoot) -> Real {
     Real::from_one_root(x)
         .sqrt()
         .unwrap_or_else(|_| Real::zero())

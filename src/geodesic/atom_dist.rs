@@ -14,6 +14,7 @@ use super::funnel::{SiteId, SiteKind};
 use super::DistanceField;
 use crate::exact::{Rational, Real, Sign, SqrtSum};
 use crate::geom::curve::RootPoint;
+use crate::geom::real_curve::RealPoint;
 
 /// `dist(X, A)` and where.
 #[derive(Clone, Debug)]
@@ -21,11 +22,14 @@ use crate::geom::curve::RootPoint;
 pub enum AtomSetDistance {
     /// X and A share this point.
     Touching(RootPoint),
-    /// The distance, from a point of A to a point of X.
+    /// The distance, from a point of A to a point of X (for two atoms, [`atom_pair_distance`]:
+    /// from a point of either to the other's nearest point, which may need two radicands).
+    ///
+    /// [`atom_pair_distance`]: super::atom_pair::atom_pair_distance
     Apart {
         distance: Real,
         from: RootPoint,
-        to: RootPoint,
+        to: RealPoint,
     },
     /// At least the field's radius bound.
     AtLeastBound,
@@ -198,7 +202,10 @@ impl Atom {
             }
             Some((v, _, _, q)) if v.sign() == Sign::Zero => AtomSetDistance::Touching(q),
             Some((v, s, site, q)) => AtomSetDistance::Apart {
-                to: field.path_end(s, site, &q),
+                to: {
+                    let e = field.path_end(s, site, &q);
+                    RealPoint::new(Real::from_one_root(&e.x()), Real::from_one_root(&e.y()))
+                },
                 distance: v,
                 from: q,
             },

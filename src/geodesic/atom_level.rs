@@ -179,6 +179,20 @@ fn point_on_line(l: &K1Line, d: &QPoint, a: &RootPoint, b: &RootPoint) -> Option
     None
 }
 
+/// The same point set: equal circles, or lines with proportional (n, k).
+fn same_curve(a: &Curve, b: &Curve) -> bool {
+    match (a, b) {
+        (Curve::Circle(x), Curve::Circle(y)) => x.center == y.center && x.radius == y.radius,
+        (Curve::Line(x), Curve::Line(y)) => {
+            let cross = &x.n[0] * &y.n[1] - &x.n[1] * &y.n[0];
+            let dot = &x.n[0] * &y.n[0] + &x.n[1] * &y.n[1];
+            let n2 = &x.n[0] * &x.n[0] + &x.n[1] * &x.n[1];
+            cross == zero() && dot != zero() && y.k == x.k.mul_rational(&(dot / n2))
+        }
+        _ => false,
+    }
+}
+
 impl Atom {
     fn on_boundary_via(&self, ci: usize, q: &RootPoint) -> bool {
         self.contains(q)
@@ -201,6 +215,11 @@ impl Atom {
         }
         let mut pieces = Vec::new();
         for (ci, curve) in self.curves.iter().enumerate() {
+            // One curve can support several constraints' or funnels' level sets (a vertex
+            // site reached through two edges of τ): walk it once.
+            if self.curves[..ci].iter().any(|c| same_curve(c, curve)) {
+                continue;
+            }
             let mut on: Vec<RootPoint> = breaks
                 .iter()
                 .filter(|q| on_curve(curve, q))

@@ -15,6 +15,7 @@
 pub mod atom;
 pub mod atom_dist;
 pub mod atom_level;
+pub mod atom_pair;
 pub mod funnel;
 pub mod level;
 pub mod pair;
