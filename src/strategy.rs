@@ -10,9 +10,10 @@
 //! type-2 guard adds, for each regular triangle t at its active endpoint, the set B_t (see
 //! `b_t`): empty, all of t, or a proper part of t, built as a union of convex atoms
 //! (`geodesic::atom`, `proofs/atoms.md`) with `--type2 exact` and taken whole with `--type2
-//! triangle`. A B_t cut by three or more co-coverers' level sets (or a proper part under the
-//! Euclidean metric with `--type2 exact`) is refused ([`StrategyError::Type2Unsupported`])
-//! rather than giving a wrong law.
+//! triangle`. Under `--metric euclidean` the convex pieces are D's triangles (Euclidean
+//! distance to a triangle is convex; to a P_R piece it need not be). A B_t cut by three or
+//! more co-coverers' level sets is refused ([`StrategyError::Type2Unsupported`]) rather than
+//! giving a wrong law.
 
 use crate::classify::Classification;
 use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
@@ -83,8 +84,7 @@ enum BT {
     /// A non-empty proper part of t: the union of these atoms, each given by one convex piece
     /// per sublevel constraint as (co-coverer law, piece index).
     Partial(Vec<Vec<(usize, usize)>>),
-    /// Three or more co-coverers' level sets meet t (or two, in the Euclidean metric): not
-    /// decided by this version.
+    /// Three or more co-coverers' level sets meet t: not decided by this version.
     Unknown,
 }
 
@@ -173,7 +173,7 @@ fn dense_on(law: &GuardLaw, fields: &[DistanceField], tri: &Triangulation, t: us
 }
 
 /// B_t under two sublevel constraints: the atoms of the pairs of convex pieces that pass the
-/// edge or split-point test (`geodesic::pair`, geodesic metric only); the whole of t when
+/// edge or split-point test (`geodesic::pair`); the whole of t when
 /// each constraint has a piece within its d_M at all three vertices.
 fn b_t_pair(
     tri: &Triangulation,
@@ -184,9 +184,6 @@ fn b_t_pair(
     metric: Metric,
 ) -> BT {
     use crate::geodesic::pair::{pair_nonempty, Constraint};
-    if metric != Metric::Geodesic {
-        return BT::Unknown; // the pair test relies on geodesic convexity
-    }
     let (Some(f1), Some(f2)) = (
         l1.piece_fields(vertices, tri, metric),
         l2.piece_fields(vertices, tri, metric),
@@ -368,8 +365,8 @@ pub struct GuardLaw {
     pub d_m: SqrtSum,
     /// The triangles of D_i^α (sorted), empty for a static guard.
     pub demand: Vec<usize>,
-    /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex) and each
-    /// triangle added for a set B_t.
+    /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex; under
+    /// `--metric euclidean` each P_R triangle) and each triangle added for a set B_t.
     pub pieces: Vec<Vec<usize>>,
     piece_fields: std::sync::OnceLock<Option<Vec<DistanceField>>>,
     /// For a two-sided guard: whether it also serves its rest demand D_i^ρ, i.e.
@@ -565,7 +562,12 @@ impl Strategy {
                 Some(alpha) => {
                     let j = usize::from(g.segment[1] == alpha);
                     let mut demand = g.p_r[j].clone();
-                    let mut pieces = components(tri, &g.p_r[j]);
+                    // Convex pieces: geodesically, the edge-connected parts of P_R; in the
+                    // Euclidean metric, its triangles.
+                    let mut pieces = match metric {
+                        Metric::Geodesic => components(tri, &g.p_r[j]),
+                        Metric::Euclidean => g.p_r[j].iter().map(|&t| vec![t]).collect(),
+                    };
                     // Only type-2 demands hold sets B_t (SPEC §5.4(b)); types 1 and 3 demand P_R.
                     let regular: &[crate::classify::RegularDemand] =
                         if g.gtype == 2 { &g.regular[j] } else { &[] };
@@ -591,12 +593,6 @@ impl Strategy {
                                 demand.push(rd.triangle);
                                 pieces.push(vec![rd.triangle]);
                             }
-                            BT::Partial(_) if metric == Metric::Euclidean => {
-                                return Err(refuse(
-                                    "a proper part of the triangle, not convex under the Euclidean \
-                                     metric (--type2 triangle takes whole triangles)",
-                                ));
-                            }
                             BT::Partial(list) => {
                                 let Some(built) =
                                     build_atoms(&laws, &vertices, tri, rd.triangle, &list, metric)
@@ -609,8 +605,8 @@ impl Strategy {
                             }
                             BT::Unknown => {
                                 return Err(refuse(
-                                    "cut by three or more co-coverers' level sets (or two, in \
-                                     the Euclidean metric), which this version does not build",
+                                    "cut by three or more co-coverers' level sets, which this \
+                                     version does not build",
                                 ));
                             }
                         }
@@ -643,7 +639,7 @@ impl Strategy {
                                 BT::Partial(_) if type2 == Type2::Triangle => {
                                     rest_tris.push(rd.triangle)
                                 }
-                                BT::Partial(list) if metric == Metric::Geodesic => {
+                                BT::Partial(list) => {
                                     match build_atoms(
                                         &laws,
                                         &vertices,
@@ -656,7 +652,7 @@ impl Strategy {
                                         None => buildable = false,
                                     }
                                 }
-                                BT::Partial(_) | BT::Unknown => buildable = false,
+                                BT::Unknown => buildable = false,
                             }
                         }
                         rest_tris.sort_unstable();

@@ -971,3 +971,110 @@ fn dual_ring(tri: &Triangulation, t: usize, range: std::ops::RangeInclusive<usiz
         .filter(|&m| range.contains(&depth[m]))
         .collect()
 }
+
+/// The squared Euclidean distance from p to the closed segment [a, b], written out here.
+fn seg_dist2(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
+    let d = [&b[0] - &a[0], &b[1] - &a[1]];
+    let w = [&p[0] - &a[0], &p[1] - &a[1]];
+    let dd = &d[0] * &d[0] + &d[1] * &d[1];
+    let s = (&w[0] * &d[0] + &w[1] * &d[1]) / &dd;
+    let s = s.max(q(0, 1)).min(q(1, 1));
+    let e = [&w[0] - &s * &d[0], &w[1] - &s * &d[1]];
+    &e[0] * &e[0] + &e[1] * &e[1]
+}
+
+/// Atoms cut by Euclidean sublevel sets `{dist_E(·, τ) <= c}` of one or two triangles (the
+/// convex pieces of `--metric euclidean`): membership agrees exactly with the distance to τ
+/// computed here segment by segment, at random rational points of t and next to the atom's
+/// corners.
+#[test]
+fn euclidean_sublevel_atoms_are_exact() {
+    use vigil::geodesic::atom::{Atom, AtomConstraint};
+    use vigil::geodesic::{Distance, DistanceField};
+    let mut rng = Rng(0xe0c1);
+    let (mut inside, mut outside, mut atoms_made) = (0usize, 0usize, 0usize);
+    for (scene, tri, _) in corpus_atoms().into_iter().take(6) {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        let vertices = Vertices::of(&scene.polygon);
+        let nt = tri.triangles().len();
+        for _ in 0..5 {
+            let t = rng.below(nt);
+            let far = dual_ring(&tri, t, 1..=3);
+            if far.is_empty() {
+                continue;
+            }
+            let tv = tri.triangles()[t];
+            let m =
+                [0, 1].map(|k| (0..3).fold(q(0, 1), |a, i| a + &pts[tv[i] as usize][k] * q(1, 3)));
+            let size = enclose_f64(&(&pts[tv[0] as usize][0] - &pts[tv[1] as usize][0]))
+                .1
+                .abs()
+                .max(1e-9);
+            let mut taus = Vec::new();
+            for _ in 0..1 + rng.below(2) {
+                let tau = far[rng.below(far.len())];
+                let field =
+                    DistanceField::with_vertices(&vertices, &tri, &[tau], Metric::Euclidean, None)
+                        .unwrap();
+                if let Some(Distance::Outside(v)) = field.distance(&m) {
+                    let c = v + SqrtSum::from_rational(rat(size / 6.0));
+                    taus.push((tau, field, c));
+                }
+            }
+            if taus.is_empty() {
+                continue;
+            }
+            let cons: Vec<AtomConstraint> = taus
+                .iter()
+                .map(|(_, field, c)| AtomConstraint { field, c })
+                .collect();
+            let atom = Atom::new(&vertices, &tri, t, &cons);
+            atoms_made += 1;
+            let mut samples: Vec<QPoint> =
+                (0..60).map(|_| in_triangle(&pts, tv, &mut rng)).collect();
+            for c in atom.vertices() {
+                samples.extend(nudges(f64_of(&c), size, &[6, 16]));
+            }
+            let members: Vec<QPoint> = samples
+                .iter()
+                .filter(|r| {
+                    (0..3).all(|k| {
+                        vigil::exact::predicates::orient2d_rational(
+                            &pts[tv[k] as usize],
+                            &pts[tv[(k + 1) % 3] as usize],
+                            r,
+                        ) != Sign::Negative
+                    })
+                })
+                .cloned()
+                .collect();
+            for r in &members {
+                let want = taus.iter().all(|(tau, _, c)| {
+                    let tt = tri.triangles()[*tau];
+                    let d2 = (0..3)
+                        .map(|k| seg_dist2(r, &pts[tt[k] as usize], &pts[tt[(k + 1) % 3] as usize]))
+                        .min()
+                        .unwrap();
+                    SqrtSum::from_rational(d2) <= c * c
+                });
+                assert_eq!(
+                    atom.contains(&RootPoint::from_rational(r)),
+                    want,
+                    "at {r:?}"
+                );
+                if want {
+                    inside += 1;
+                } else {
+                    outside += 1;
+                }
+            }
+        }
+    }
+    eprintln!("euclidean atoms {atoms_made}: samples inside {inside}, outside {outside}");
+    assert!(
+        atoms_made >= 10 && inside >= 50 && outside >= 50,
+        "{atoms_made} {inside} {outside}"
+    );
+}

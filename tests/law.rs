@@ -324,20 +324,6 @@ fn law_command_errors() {
             2,
             "--ratio x",
         ),
-        (
-            vec![
-                "law",
-                "examples/fig4-type2.json",
-                "--ratio",
-                "1/2",
-                "--metric",
-                "euclidean",
-                "--at",
-                "0,0",
-            ],
-            3,
-            "type 2",
-        ),
     ] {
         let (c, _, err) = vigil(&args);
         assert_eq!(c, code, "{args:?}: {err}");
@@ -388,39 +374,31 @@ fn two_sided_guard_serves_its_rest_demand_iff_far_enough() {
     }
 }
 
-/// Figure 4's type-2 guard (9-3): for each regular triangle t at its active endpoint, t joins
-/// the demand exactly as B_t says, checked against the co-coverers' own placements at sample
+/// For each type-2 guard and each regular triangle t at its active endpoint, t joins the
+/// demand exactly as B_t says, checked against the co-coverers' own placements at sample
 /// points of t: if t is left out, every co-coverer stands at its vertex of t everywhere in t
 /// (B_t empty); with `--type2 exact`, t taken means B_t = t, so inside t the co-coverers are
-/// away from their vertices of t. `--type2 exact` may refuse only a proper part.
-#[test]
-fn type_two_demands_follow_the_co_coverers_laws() {
+/// away from their vertices of t; with atoms, a sample where all are away lies in an atom and
+/// a sample in an atom has every rest-side co-coverer within its d_M (the closure). Returns
+/// (left out, taken whole, atoms, refused) and the atom triangles' samples (in B_t, outside).
+fn type_two_demands_against_placements(
+    scene: &Scene,
+    metric: Metric,
+    ratios: &[Rational],
+) -> ([usize; 4], [usize; 2]) {
     use vigil::strategy::StrategyError;
-    let scene = load("examples/fig4-type2.json");
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
     let c = classify(&scene.polygon, &tri, &d).unwrap();
-    let i = c.guards.iter().position(|g| g.gtype == 2).unwrap();
-    let g = &c.guards[i];
-    let j = usize::from(g.segment[1] == g.active.unwrap());
-    assert!(!g.regular[j].is_empty());
     let pts: Vec<QPoint> = (0..scene.polygon.n())
         .map(|v| scene.polygon.point(v))
         .collect();
     let mut rng = Rng(99);
-    let mut seen = [0usize; 4]; // left out, taken whole, atoms, refused
-    let mut split = [0usize; 2]; // samples of atom triangles in B_t, outside it
-    for r in [
-        q(1, 20),
-        q(1, 10),
-        q(1, 4),
-        q(1, 2),
-        q(1, 1),
-        q(2, 1),
-        q(10, 1),
-    ] {
+    let mut seen = [0usize; 4];
+    let mut split = [0usize; 2];
+    for r in ratios {
         for mode in [Type2::Exact, Type2::Triangle] {
-            let s = match Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, mode) {
+            let s = match Strategy::new(&scene.polygon, &tri, &c, r, metric, mode) {
                 Ok(s) => s,
                 Err(StrategyError::Type2Unsupported { .. }) => {
                     assert_eq!(mode, Type2::Exact, "triangle mode refused at r = {r}");
@@ -429,82 +407,156 @@ fn type_two_demands_follow_the_co_coverers_laws() {
                 }
                 Err(e) => panic!("{e}"),
             };
-            for rd in &g.regular[j] {
-                let tv = tri.triangles()[rd.triangle];
-                let taken = s.guards[i].demand.contains(&rd.triangle);
-                let atoms = s.guards[i]
-                    .atoms
-                    .iter()
-                    .filter(|a| a.atom.triangle == rd.triangle)
-                    .count();
-                assert!(!(taken && atoms > 0), "t both whole and in atoms");
-                if mode == Type2::Triangle {
-                    assert_eq!(atoms, 0, "triangle mode builds no atoms");
-                }
-                let samples: Vec<QPoint> = (0..24)
-                    .map(|_| {
-                        let w = [rng.range(1, 9), rng.range(1, 9), rng.range(1, 9)];
-                        let sum = w[0] + w[1] + w[2];
-                        let co = |k: usize| {
-                            (0..3).fold(q(0, 1), |a, m| a + &pts[tv[m] as usize][k] * q(w[m], sum))
-                        };
-                        [co(0), co(1)]
-                    })
-                    .collect();
-                let mut inside_atoms = 0;
-                for p in &samples {
-                    let away = rd.co_coverers.iter().all(|&(l, a)| {
-                        let pl = s.placement(l, p).unwrap();
-                        let at = if a == 0 { State::AtV1 } else { State::AtV2 };
-                        pl.state != at
-                    });
-                    // Within the closure: every rest-side co-coverer has δ <= d_M.
-                    let closed = rd.co_coverers.iter().all(|&(l, a)| {
-                        let gl = &s.guards[l];
-                        let v = gl.segment[a];
-                        if Some(v) == gl.active || gl.active.is_none() {
-                            return true;
-                        }
-                        match gl.delta(p).unwrap() {
-                            Delta::Inside => true,
-                            Delta::Outside(d) => d <= Exact::from(gl.d_m.clone()),
-                            Delta::Far => false,
-                        }
-                    });
-                    let in_atom = s.guards[i].atoms.iter().any(|a| {
-                        a.atom.triangle == rd.triangle
-                            && a.distance(p) == Some(AtomDistance::Inside)
-                    });
-                    inside_atoms += usize::from(in_atom);
-                    if !taken && atoms == 0 {
-                        assert!(!away, "r = {r}: B_t empty but co-coverers away at {p:?}");
-                    } else if taken && mode == Type2::Exact {
-                        assert!(
-                            away,
-                            "r = {r}: B_t = t but a co-coverer at its vertex at {p:?}"
-                        );
-                    } else if atoms > 0 {
-                        // B_t = closure of the set where all co-coverers are away.
-                        assert!(!away || in_atom, "r = {r}: away but outside B_t at {p:?}");
-                        assert!(
-                            !in_atom || closed,
-                            "r = {r}: in B_t, not in the closure at {p:?}"
-                        );
+            for (i, g) in c.guards.iter().enumerate().filter(|(_, g)| g.gtype == 2) {
+                let Some(active) = g.active else { continue };
+                let j = usize::from(g.segment[1] == active);
+                for rd in &g.regular[j] {
+                    let tv = tri.triangles()[rd.triangle];
+                    let taken = s.guards[i].demand.contains(&rd.triangle);
+                    let atoms = s.guards[i]
+                        .atoms
+                        .iter()
+                        .filter(|a| a.atom.triangle == rd.triangle)
+                        .count();
+                    assert!(!(taken && atoms > 0), "t both whole and in atoms");
+                    if mode == Type2::Triangle {
+                        assert_eq!(atoms, 0, "triangle mode builds no atoms");
                     }
+                    let mut samples: Vec<QPoint> = (0..24)
+                        .map(|_| {
+                            let w = [rng.range(1, 9), rng.range(1, 9), rng.range(1, 9)];
+                            let sum = w[0] + w[1] + w[2];
+                            let co = |k: usize| {
+                                (0..3).fold(q(0, 1), |a, m| {
+                                    a + &pts[tv[m] as usize][k] * q(w[m], sum)
+                                })
+                            };
+                            [co(0), co(1)]
+                        })
+                        .collect();
+                    // And next to each atom's corners, toward its middle (a small atom is
+                    // otherwise easily missed).
+                    for a in s.guards[i]
+                        .atoms
+                        .iter()
+                        .filter(|a| a.atom.triangle == rd.triangle)
+                    {
+                        let cs: Vec<[f64; 2]> = a
+                            .atom
+                            .vertices()
+                            .iter()
+                            .map(|c| [c.x().to_f64_approx(), c.y().to_f64_approx()])
+                            .collect();
+                        let n = cs.len() as f64;
+                        let mid = cs
+                            .iter()
+                            .fold([0.0, 0.0], |m, c| [m[0] + c[0] / n, m[1] + c[1] / n]);
+                        for c in &cs {
+                            for w in [0.5, 0.05, 1e-4] {
+                                let x = Rational::from_float(c[0] + w * (mid[0] - c[0])).unwrap();
+                                let y = Rational::from_float(c[1] + w * (mid[1] - c[1])).unwrap();
+                                samples.push([x, y]);
+                            }
+                        }
+                    }
+                    let mut inside_atoms = 0;
+                    for p in &samples {
+                        let away = rd.co_coverers.iter().all(|&(l, a)| {
+                            let pl = s.placement(l, p).unwrap();
+                            let at = if a == 0 { State::AtV1 } else { State::AtV2 };
+                            pl.state != at
+                        });
+                        // Within the closure: every rest-side co-coverer has δ <= d_M.
+                        let closed = rd.co_coverers.iter().all(|&(l, a)| {
+                            let gl = &s.guards[l];
+                            let v = gl.segment[a];
+                            if Some(v) == gl.active || gl.active.is_none() {
+                                return true;
+                            }
+                            match gl.delta(p).unwrap() {
+                                Delta::Inside => true,
+                                Delta::Outside(d) => d <= Exact::from(gl.d_m.clone()),
+                                Delta::Far => false,
+                            }
+                        });
+                        let in_atom = s.guards[i].atoms.iter().any(|a| {
+                            a.atom.triangle == rd.triangle
+                                && a.distance(p) == Some(AtomDistance::Inside)
+                        });
+                        inside_atoms += usize::from(in_atom);
+                        if !taken && atoms == 0 {
+                            assert!(!away, "r = {r}: B_t empty but co-coverers away at {p:?}");
+                        } else if taken && mode == Type2::Exact {
+                            assert!(
+                                away,
+                                "r = {r}: B_t = t but a co-coverer at its vertex at {p:?}"
+                            );
+                        } else if atoms > 0 {
+                            // B_t = closure of the set where all co-coverers are away.
+                            assert!(!away || in_atom, "r = {r}: away but outside B_t at {p:?}");
+                            assert!(
+                                !in_atom || closed,
+                                "r = {r}: in B_t, not in the closure at {p:?}"
+                            );
+                        }
+                    }
+                    if atoms > 0 {
+                        split[0] += inside_atoms;
+                        split[1] += samples.len() - inside_atoms;
+                    }
+                    seen[if atoms > 0 { 2 } else { usize::from(taken) }] += 1;
                 }
-                if atoms > 0 {
-                    split[0] += inside_atoms;
-                    split[1] += samples.len() - inside_atoms;
-                }
-                seen[if atoms > 0 { 2 } else { usize::from(taken) }] += 1;
             }
         }
     }
-    assert!(
-        seen[..3].iter().all(|&k| k > 0),
-        "left out / taken whole / atoms all occur: {seen:?}"
-    );
-    assert!(split.iter().all(|&k| k > 0), "B_t a proper part: {split:?}");
+    (seen, split)
+}
+
+/// Figure 4's type-2 guard (9-3), in both metrics (the 12-gon is convex, so B_t is the same
+/// set; the Euclidean atoms come from single triangles instead of P_R pieces).
+#[test]
+fn type_two_demands_follow_the_co_coverers_laws() {
+    let scene = load("examples/fig4-type2.json");
+    let ratios = [
+        q(1, 20),
+        q(1, 10),
+        q(1, 4),
+        q(1, 2),
+        q(1, 1),
+        q(2, 1),
+        q(10, 1),
+    ];
+    for metric in [Metric::Geodesic, Metric::Euclidean] {
+        let (seen, split) = type_two_demands_against_placements(&scene, metric, &ratios);
+        assert!(
+            seen[..3].iter().all(|&k| k > 0),
+            "{metric:?}: left out / taken whole / atoms all occur: {seen:?}"
+        );
+        assert_eq!(seen[3], 0, "{metric:?}: refused");
+        assert!(split.iter().all(|&k| k > 0), "B_t a proper part: {split:?}");
+    }
+}
+
+/// `--metric euclidean --type2 exact` on corpus polygons whose B_t are proper parts (these were
+/// refused before Euclidean atoms): built, and every B_t agrees with the co-coverers' laws.
+#[test]
+fn euclidean_type_two_atoms_on_corpus_polygons() {
+    for (f, r) in [
+        ("agp2009a-orthorand/random-100-14.pol", q(1, 2)),
+        ("agp2009a-orthorand/random-20-18.pol", q(1, 2)),
+        ("agp2009a-simplerand/randsimple-40-6.pol", q(1, 2)),
+    ] {
+        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let (seen, split) = type_two_demands_against_placements(&scene, Metric::Euclidean, &[r]);
+        assert_eq!(seen[3], 0, "{f}: refused");
+        eprintln!("{f}: {seen:?} {split:?}");
+        if f.contains("random-100-14") {
+            assert!(
+                seen[2] > 0 && split.iter().all(|&k| k > 0),
+                "{f}: {seen:?} {split:?}"
+            );
+        }
+    }
 }
 
 #[test]
@@ -586,15 +638,26 @@ fn curves_command_end_to_end() {
     let (code, svg, _) = vigil(&["render", "examples/fig4-type2.json", "--ratio", "1/2"]);
     assert_eq!(code, 0);
     assert!(svg.contains("id=\"type2_atoms\""), "atoms drawn");
-    let (code, _, err) = vigil(&[
+    // Euclidean atoms (single P_R triangles as the convex pieces): built, not refused.
+    let (code, out, err) = vigil(&[
         "curves",
         "examples/fig4-type2.json",
         "--ratio",
         "1/2",
         "--metric",
         "euclidean",
+        "--json",
     ]);
-    assert_eq!(code, 3, "{err}");
+    assert_eq!(code, 0, "{err}");
+    let e: Value = serde_json::from_str(&out).unwrap();
+    let atoms = e["guards"][1]["atoms"].as_array().expect("atoms");
+    assert!(
+        !atoms.is_empty()
+            && atoms
+                .iter()
+                .all(|a| a["vertices"].as_array().unwrap().len() >= 3)
+    );
+    assert_eq!(e["guards"][1]["s_ext_complete"], true);
     let (code, _, _) = vigil(&[
         "curves",
         "examples/fig4-type2.json",

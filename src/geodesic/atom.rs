@@ -50,14 +50,46 @@ pub(super) enum Curve {
     Circle(Circle),
 }
 
+/// A site of a constraint's field inside t.
+#[derive(Clone, Debug)]
+pub(super) enum LSite {
+    /// A site of a geodesic funnel.
+    Site(SiteKind),
+    /// Euclidean: the distance `|n·q − k|/|n|` to the line of a boundary segment of the
+    /// source, on both sides (t may straddle that line; its slab is cut out by the rays).
+    Strip { n: QPoint, k: Rational },
+}
+
 /// One sublevel constraint `φ_k <= c_k` restricted to t: the entry funnels of φ_k's segment
-/// sources on t, as (rays, site kinds in funnel order).
+/// sources on t (geodesic), or per boundary segment of the source its Voronoi pieces
+/// [end, strip, end] cut by the perpendiculars at its ends (Euclidean: φ_k is then the
+/// minimum over them of the distance to the segment), as (rays, sites in funnel order).
 #[derive(Clone, Debug)]
 pub(super) struct Local {
     c: SqrtSum,
     /// t lies in φ_k's source (the constraint holds on all of t).
     inside: bool,
-    funnels: Vec<(Vec<Ray>, Vec<SiteKind>)>,
+    funnels: Vec<(Vec<Ray>, Vec<LSite>)>,
+}
+
+impl LSite {
+    /// The strip's two level lines at c, each with the constraint's inside on its negative
+    /// side: `n·q <= k + c|n|` and `−n·q <= −k + c|n|`.
+    fn strip_lines(n: &QPoint, k: &Rational, c: &SqrtSum) -> Option<[K1Line; 2]> {
+        let n2 = &n[0] * &n[0] + &n[1] * &n[1];
+        let norm = SqrtSum::sqrt(&n2).ok()?;
+        let off = c * &norm;
+        Some([
+            K1Line {
+                n: n.clone(),
+                k: k1(k) + &off,
+            },
+            K1Line {
+                n: [-&n[0], -&n[1]],
+                k: k1(&-k) + &off,
+            },
+        ])
+    }
 }
 
 /// One sublevel constraint of an atom: the field of one convex piece and its level.
@@ -215,7 +247,33 @@ impl Local {
     fn of(field: &DistanceField, t: usize, c: &SqrtSum) -> Local {
         let inside = field.in_source.get(t).copied().unwrap_or(false);
         let mut funnels = Vec::new();
-        if !inside {
+        if !inside && field.metric == super::Metric::Euclidean {
+            for &[u, v] in &field.boundary {
+                let (a, b) = (field.points[u].clone(), field.points[v].clone());
+                let d = [&b[0] - &a[0], &b[1] - &a[1]];
+                let n = [-d[1].clone(), d[0].clone()];
+                let k = &n[0] * &a[0] + &n[1] * &a[1];
+                // Perpendiculars at a and b, directed along n: b lies on the right of the
+                // first (cross(n, d) = −|d|² < 0), so the sites run [a, strip, b]. On the
+                // lines themselves either neighbour gives the same value.
+                let ray = |o: &QPoint| Ray {
+                    origin: o.clone(),
+                    dir: n.clone(),
+                    behind: Sign::Negative,
+                };
+                let point = |vertex: usize, c: QPoint| {
+                    LSite::Site(SiteKind::Point {
+                        vertex,
+                        c,
+                        g: SqrtSum::zero(),
+                    })
+                };
+                funnels.push((
+                    vec![ray(&a), ray(&b)],
+                    vec![point(u, a), LSite::Strip { n, k }, point(v, b)],
+                ));
+            }
+        } else if !inside {
             for seg in &field.segments {
                 let Some(f) = seg.entry.get(t).and_then(|e| e.as_ref()) else {
                     continue;
@@ -223,7 +281,7 @@ impl Local {
                 let kinds = f
                     .sites
                     .iter()
-                    .map(|&s| seg.arena[s as usize].kind.clone())
+                    .map(|&s| LSite::Site(seg.arena[s as usize].kind.clone()))
                     .collect();
                 funnels.push((f.rays.clone(), kinds));
             }
@@ -244,7 +302,11 @@ impl Local {
         for (rays, kinds) in &self.funnels {
             let i = rays.partition_point(|r| ray_side(r, q) == Sign::Negative);
             let s = match &kinds[i.min(kinds.len() - 1)] {
-                SiteKind::Point { c, g, .. } => {
+                LSite::Strip { n, k } => LSite::strip_lines(n, k, &self.c)
+                    .map_or(Sign::Positive, |[a, b]| {
+                        line_value(&a, q).sign().max(line_value(&b, q).sign())
+                    }),
+                LSite::Site(SiteKind::Point { c, g, .. }) => {
                     let rho = &self.c - g;
                     if rho.sign() == Sign::Negative {
                         Sign::Positive
@@ -255,7 +317,7 @@ impl Local {
                         })
                     }
                 }
-                kind @ SiteKind::Line { n, .. } => {
+                LSite::Site(kind @ SiteKind::Line { n, .. }) => {
                     kind.line_level(&self.c).map_or(Sign::Positive, |k| {
                         line_value(&K1Line { n: n.clone(), k }, q).sign()
                     })
@@ -279,12 +341,20 @@ impl Local {
             let mut own = Vec::new();
             for kind in kinds {
                 match kind {
-                    SiteKind::Point { c, g, .. } => {
+                    LSite::Strip { n, k } => {
+                        own.extend(
+                            LSite::strip_lines(n, k, &self.c)
+                                .into_iter()
+                                .flatten()
+                                .map(Curve::Line),
+                        );
+                    }
+                    LSite::Site(SiteKind::Point { c, g, .. }) => {
                         if let Some(circle) = Circle::new(c.clone(), &self.c - g) {
                             own.push(Curve::Circle(circle));
                         }
                     }
-                    SiteKind::Line { n, .. } => {
+                    LSite::Site(kind @ SiteKind::Line { n, .. }) => {
                         if let Some(k) = kind.line_level(&self.c) {
                             own.push(Curve::Line(K1Line { n: n.clone(), k }));
                         }

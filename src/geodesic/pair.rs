@@ -57,6 +57,9 @@ impl DistanceField {
                 OneRoot::from_rational(one()),
             ));
         }
+        if self.metric == super::Metric::Euclidean {
+            return self.euclid_sublevel_interval(a, b, c);
+        }
         let d = sub(b, a);
         let mut out: Option<(OneRoot, OneRoot)> = None;
         for seg in &self.segments {
@@ -123,6 +126,88 @@ impl DistanceField {
                         }
                     }
                 };
+                if piece.0.cmp_exact(&piece.1) != Ordering::Less {
+                    continue;
+                }
+                out = Some(match out {
+                    None => piece,
+                    Some((lo, hi)) => (min(lo, piece.0), max(hi, piece.1)),
+                });
+            }
+        }
+        out
+    }
+
+    /// [`DistanceField::sublevel_interval`] for a Euclidean field of a convex source: the
+    /// union over D's boundary segments [u, v] of the parts of [a, b] within c of u, of v, and
+    /// of the line uv inside the slab between the perpendiculars at u and v (together the
+    /// stadium of [u, v]), one interval because D's c-neighbourhood is convex.
+    fn euclid_sublevel_interval(
+        &self,
+        a: &QPoint,
+        b: &QPoint,
+        c: &SqrtSum,
+    ) -> Option<(OneRoot, OneRoot)> {
+        let d = sub(b, a);
+        let qa = dot(&d, &d);
+        if qa == zero() {
+            return None;
+        }
+        let two = Rational::from_integer(2.into());
+        let (s0, s1) = (
+            OneRoot::from_rational(zero()),
+            OneRoot::from_rational(one()),
+        );
+        // {s : |a + s d − p| < c} ∩ [0, 1].
+        let disc = |p: &QPoint| -> Option<(OneRoot, OneRoot)> {
+            let pa = sub(a, p);
+            let qb = dot(&pa, &d) * &two;
+            let qc = SqrtSum::from_rational(dot(&pa, &pa)) - c * c;
+            let disc = SqrtSum::from_rational(&qb * &qb)
+                - qc.mul_rational(&(&qa * Rational::from_integer(4.into())));
+            if disc.sign() != Sign::Positive {
+                return None;
+            }
+            let centre = SqrtSum::from_rational(-&qb / (&qa * &two));
+            let half = SqrtSum::from_rational(one() / (&qa * &two));
+            let lo = OneRoot::new(centre.clone(), -&half, disc.clone()).ok()?;
+            let hi = OneRoot::new(centre, half, disc).ok()?;
+            Some((max(lo, s0.clone()), min(hi, s1.clone())))
+        };
+        // {s : m s < K} as an interval of [0, 1] (m, K in K1 with m rational).
+        let half_line = |m: Rational, kk: SqrtSum| -> Option<(OneRoot, OneRoot)> {
+            match m.cmp(&zero()) {
+                Ordering::Equal => (kk.sign() == Sign::Positive).then(|| (s0.clone(), s1.clone())),
+                Ordering::Greater => {
+                    let root = OneRoot::from_sqrt_sum(kk.div_rational(&m).ok()?);
+                    Some((s0.clone(), min(s1.clone(), root)))
+                }
+                Ordering::Less => {
+                    let root = OneRoot::from_sqrt_sum(kk.div_rational(&m).ok()?);
+                    Some((max(s0.clone(), root), s1.clone()))
+                }
+            }
+        };
+        let meet = |x: (OneRoot, OneRoot), y: (OneRoot, OneRoot)| (max(x.0, y.0), min(x.1, y.1));
+        let mut out: Option<(OneRoot, OneRoot)> = None;
+        for &[u, v] in &self.boundary {
+            let (pu, pv) = (&self.points[u], &self.points[v]);
+            let e = sub(pv, pu);
+            let n = [-e[1].clone(), e[0].clone()];
+            let norm = SqrtSum::sqrt(&dot(&n, &n)).ok()?;
+            let w = c * &norm;
+            // |n·(a + s d) − n·u| < c|n| and 0 < (a + s d − u)·e < |e|².
+            let na = dot(&n, &sub(a, pu));
+            let ea = dot(&e, &sub(a, pu));
+            let strip = [
+                half_line(dot(&n, &d), &w - &SqrtSum::from_rational(na.clone())),
+                half_line(-dot(&n, &d), &w + &SqrtSum::from_rational(na)),
+                half_line(-dot(&e, &d), SqrtSum::from_rational(ea.clone())),
+                half_line(dot(&e, &d), SqrtSum::from_rational(dot(&e, &e) - ea)),
+            ]
+            .into_iter()
+            .try_fold((s0.clone(), s1.clone()), |acc, x| x.map(|x| meet(acc, x)));
+            for piece in [disc(pu), disc(pv), strip].into_iter().flatten() {
                 if piece.0.cmp_exact(&piece.1) != Ordering::Less {
                     continue;
                 }
