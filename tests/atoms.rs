@@ -800,8 +800,7 @@ fn distances_between_two_atoms() {
                 continue;
             }
             let tv = tri.triangles()[t];
-            let m =
-                [0, 1].map(|k| (0..3).fold(q(0, 1), |a, i| a + &pts[tv[i] as usize][k] * q(1, 3)));
+            let m = centroid(&pts, tv);
             let eps = rat(size_of(t) / 8.0);
             let mut fields = Vec::new();
             for _ in 0..1 + rng.below(2) {
@@ -1006,8 +1005,7 @@ fn euclidean_sublevel_atoms_are_exact() {
                 continue;
             }
             let tv = tri.triangles()[t];
-            let m =
-                [0, 1].map(|k| (0..3).fold(q(0, 1), |a, i| a + &pts[tv[i] as usize][k] * q(1, 3)));
+            let m = centroid(&pts, tv);
             let size = enclose_f64(&(&pts[tv[0] as usize][0] - &pts[tv[1] as usize][0]))
                 .1
                 .abs()
@@ -1077,4 +1075,8 @@ fn euclidean_sublevel_atoms_are_exact() {
         atoms_made >= 10 && inside >= 50 && outside >= 50,
         "{atoms_made} {inside} {outside}"
     );
+}
+
+fn centroid(pts: &[QPoint], tv: [u32; 3]) -> QPoint {
+    [0, 1].map(|k| (0..3).fold(q(0, 1), |a, i| a + &pts[tv[i] as usize][k] * q(1, 3)))
 }

@@ -40,6 +40,18 @@ fn min(a: OneRoot, b: OneRoot) -> OneRoot {
     }
 }
 
+/// The hull of `out` and a non-empty open interval `piece` (the pieces of a convex sublevel
+/// set along a segment, whose union is one interval).
+fn widen(out: &mut Option<(OneRoot, OneRoot)>, piece: (OneRoot, OneRoot)) {
+    if piece.0.cmp_exact(&piece.1) != Ordering::Less {
+        return;
+    }
+    *out = Some(match out.take() {
+        None => piece,
+        Some((lo, hi)) => (min(lo, piece.0), max(hi, piece.1)),
+    });
+}
+
 impl DistanceField {
     /// `inf` and `sup` of `{s ∈ [0, 1] : δ(a + s(b − a)) < c}` for the edge [a, b] of the
     /// triangle t (geodesic fields of a convex piece: the set is an interval). `None` when
@@ -126,13 +138,7 @@ impl DistanceField {
                         }
                     }
                 };
-                if piece.0.cmp_exact(&piece.1) != Ordering::Less {
-                    continue;
-                }
-                out = Some(match out {
-                    None => piece,
-                    Some((lo, hi)) => (min(lo, piece.0), max(hi, piece.1)),
-                });
+                widen(&mut out, piece);
             }
         }
         out
@@ -208,13 +214,7 @@ impl DistanceField {
             .into_iter()
             .try_fold((s0.clone(), s1.clone()), |acc, x| x.map(|x| meet(acc, x)));
             for piece in [disc(pu), disc(pv), strip].into_iter().flatten() {
-                if piece.0.cmp_exact(&piece.1) != Ordering::Less {
-                    continue;
-                }
-                out = Some(match out {
-                    None => piece,
-                    Some((lo, hi)) => (min(lo, piece.0), max(hi, piece.1)),
-                });
+                widen(&mut out, piece);
             }
         }
         out
