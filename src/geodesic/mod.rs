@@ -136,6 +136,8 @@ pub struct DistanceField {
     segments: Vec<SegmentField>,
     /// Euclidean: D's boundary segments (vertex pairs).
     boundary: Vec<[usize; 2]>,
+    /// Their bounding boxes as certified double enclosures, for a distance filter.
+    boundary_box: Vec<Box2>,
     /// Geodesic propagation stops where δ >= bound is certain.
     bound: Option<SqrtSum>,
     /// Triangles some propagation skipped because of the bound.
@@ -237,6 +239,7 @@ impl DistanceField {
             in_source,
             segments: Vec::new(),
             boundary: Vec::new(),
+            boundary_box: Vec::new(),
             bound: if metric == Metric::Geodesic {
                 bound
             } else {
@@ -258,6 +261,9 @@ impl DistanceField {
                     continue;
                 }
                 field.boundary.push([a, b]);
+                field
+                    .boundary_box
+                    .push(Box2::of(&[&field.points[a], &field.points[b]]));
                 if beyond != NONE && metric == Metric::Geodesic {
                     // t is on the left of a → b, so the triangle beyond is on the left of b → a.
                     let (seg, cut) = field.propagate(tri, b, a, beyond as usize);
@@ -363,11 +369,8 @@ impl DistanceField {
                 None => Distance::Unreachable,
             },
             Metric::Euclidean => self
-                .boundary
-                .iter()
-                .map(|&[a, b]| point_segment_dist2(p, &self.points[a], &self.points[b]))
-                .min()
-                .map_or(Distance::Unreachable, |d2| {
+                .euclidean_nearest(p)
+                .map_or(Distance::Unreachable, |(d2, _)| {
                     Distance::Outside(SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
                 }),
         })
@@ -431,25 +434,18 @@ impl DistanceField {
     /// over X is attained on the triangles' edges (a path from an interior point to D leaves
     /// X through its boundary), at a rational point.
     pub fn distance_to_triangles(&self, set: &[usize]) -> SetDistance {
+        if self.metric == Metric::Euclidean {
+            return self.euclidean_distance_to_triangles(set);
+        }
+        let edges = match self.edges_of(set) {
+            Ok(edges) => edges,
+            Err(p) => return SetDistance::Touching(p.clone()),
+        };
         let mut best: Option<(SqrtSum, QPoint)> = None;
         let mut beyond = false;
-        for &s in set {
-            let Some(tv) = self.triangles.get(s).copied() else {
-                continue;
-            };
-            if self.in_source[s] {
-                return SetDistance::Touching(self.points[tv[0] as usize].clone());
-            }
-            for k in 0..3 {
-                let (a, b) = (
-                    &self.points[tv[k] as usize],
-                    &self.points[tv[(k + 1) % 3] as usize],
-                );
-                let found = match self.metric {
-                    Metric::Geodesic => self.min_on_segment(s, a, b),
-                    Metric::Euclidean => self.euclidean_min_on_segment(a, b),
-                };
-                match found {
+        for (s, a, b) in edges {
+            {
+                match self.min_on_segment(s, a, b) {
                     Distance2::At(v, q) => {
                         if best.as_ref().is_none_or(|(bv, _)| v < *bv) {
                             best = Some((v, q));
@@ -460,6 +456,31 @@ impl DistanceField {
                 }
             }
         }
+        self.set_distance(best, beyond)
+    }
+
+    /// The edges (triangle, a, b) of the triangles of `set`, or a point of one lying in D.
+    fn edges_of(&self, set: &[usize]) -> Result<Vec<(usize, &QPoint, &QPoint)>, &QPoint> {
+        let mut out = Vec::new();
+        for &s in set {
+            let Some(tv) = self.triangles.get(s).copied() else {
+                continue;
+            };
+            if self.in_source[s] {
+                return Err(&self.points[tv[0] as usize]);
+            }
+            for k in 0..3 {
+                out.push((
+                    s,
+                    &self.points[tv[k] as usize],
+                    &self.points[tv[(k + 1) % 3] as usize],
+                ));
+            }
+        }
+        Ok(out)
+    }
+
+    fn set_distance(&self, best: Option<(SqrtSum, QPoint)>, beyond: bool) -> SetDistance {
         match best {
             Some((v, q)) if v.is_zero() => SetDistance::Touching(q),
             Some((v, q)) => {
@@ -478,46 +499,84 @@ impl DistanceField {
         }
     }
 
-    /// Euclidean: the minimum over D's boundary segments of the segment–segment distance.
-    fn euclidean_min_on_segment(&self, a: &QPoint, b: &QPoint) -> Distance2 {
-        use crate::geom::curve::{segment_segment, SegmentSegment};
+    /// [`DistanceField::distance_to_triangles`], Euclidean: the minimum over pairs (edge of X,
+    /// boundary segment of D) of the segment distance. Certified double bounds are taken for
+    /// every pair first; only pairs whose lower bound does not exceed the least upper bound are
+    /// computed exactly, likely nearest first (the closest pair reported is the first exact
+    /// minimum in that order: deterministic, one of the closest pairs).
+    fn euclidean_distance_to_triangles(&self, set: &[usize]) -> SetDistance {
+        let edges = match self.edges_of(set) {
+            Ok(edges) => edges,
+            Err(p) => return SetDistance::Touching(p.clone()),
+        };
+        let mut pairs: Vec<(&QPoint, &QPoint, usize, f64, f64)> = Vec::new();
+        let mut least_upper = f64::INFINITY;
+        for (_, a, b) in edges {
+            {
+                for (i, &[u, v]) in self.boundary.iter().enumerate() {
+                    let (lo, hi) = segment_distance_bounds(a, b, &self.points[u], &self.points[v]);
+                    least_upper = least_upper.min(hi);
+                    pairs.push((a, b, i, lo, hi));
+                }
+            }
+        }
+        // Likely nearest first (a stable sort keeps ties in the pairs' order).
+        pairs.retain(|p| p.3 <= least_upper);
+        pairs.sort_by(|x, y| x.4.total_cmp(&y.4));
         let mut best: Option<(Rational, QPoint)> = None;
-        for &[u, v] in &self.boundary {
-            let (c, d) = (&self.points[u], &self.points[v]);
-            let cand = match segment_segment(a, b, c, d) {
-                SegmentSegment::Touch(x) | SegmentSegment::OneIntersect(x) => {
-                    (Rational::from_integer(0.into()), x)
-                }
-                SegmentSegment::Overlapping(x, _) => (Rational::from_integer(0.into()), x),
-                SegmentSegment::NoIntersect => {
-                    // Disjoint segments: the closest pair has an endpoint of one of them.
-                    let opts = [
-                        (point_segment_dist2(a, c, d), a.clone()),
-                        (point_segment_dist2(b, c, d), b.clone()),
-                        {
-                            let x = closest_on_segment(c, a, b);
-                            (dist2(c, &x), x)
-                        },
-                        {
-                            let x = closest_on_segment(d, a, b);
-                            (dist2(d, &x), x)
-                        },
-                    ];
-                    opts.into_iter()
-                        .min_by(|x, y| x.0.cmp(&y.0))
-                        .unwrap_or((Rational::from_integer(0.into()), a.clone()))
-                }
-            };
+        for (a, b, i, lo, _) in pairs {
+            if best.as_ref().is_some_and(|(bv, _)| lo > enclose_f64(bv).1) {
+                continue; // certified farther than the best so far
+            }
+            let [u, v] = self.boundary[i];
+            let cand = segment_distance_exact(a, b, &self.points[u], &self.points[v]);
             if best.as_ref().is_none_or(|(bv, _)| cand.0 < *bv) {
+                let touching = cand.0 == Rational::from_integer(0.into());
                 best = Some(cand);
+                if touching {
+                    break; // nothing is nearer
+                }
             }
         }
-        match best {
-            Some((d2, q)) => {
-                Distance2::At(SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()), q)
+        let best = best.map(|(d2, q)| (SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()), q));
+        self.set_distance(best, false)
+    }
+
+    /// D's boundary segments, nearest first by their boxes' distance to `here` (doubles: an
+    /// order to try them in, not a decision).
+    fn boundary_order(&self, here: &Box2) -> Vec<usize> {
+        let mut order: Vec<(f64, usize)> = self
+            .boundary_box
+            .iter()
+            .enumerate()
+            .map(|(i, b)| (here.gap2_lower(b), i))
+            .collect();
+        order.sort_by(|x, y| x.0.total_cmp(&y.0));
+        order.into_iter().map(|(_, i)| i).collect()
+    }
+
+    /// Euclidean: the squared distance from p to D's boundary and the nearest segment (the
+    /// first of the nearest, in boundary order).
+    fn euclidean_nearest(&self, p: &QPoint) -> Option<(Rational, [usize; 2])> {
+        let here = Box2::of(&[p]);
+        let mut best: Option<(Rational, usize)> = None;
+        for i in self.boundary_order(&here) {
+            if best
+                .as_ref()
+                .is_some_and(|(bv, _)| here.gap2_lower(&self.boundary_box[i]) > enclose_f64(bv).1)
+            {
+                continue;
             }
-            None => Distance2::Unreachable,
+            let [a, b] = self.boundary[i];
+            let d2 = point_segment_dist2(p, &self.points[a], &self.points[b]);
+            if best
+                .as_ref()
+                .is_none_or(|(bv, bi)| d2 < *bv || (d2 == *bv && i < *bi))
+            {
+                best = Some((d2, i));
+            }
         }
+        best.map(|(d2, i)| (d2, self.boundary[i]))
     }
 
     /// A shortest path from p to D: p, the bends (vertices of P), and the point where it
@@ -529,11 +588,7 @@ impl DistanceField {
         }
         match self.metric {
             Metric::Euclidean => {
-                let [a, b] = *self.boundary.iter().min_by(|x, y| {
-                    let dx = point_segment_dist2(p, &self.points[x[0]], &self.points[x[1]]);
-                    let dy = point_segment_dist2(p, &self.points[y[0]], &self.points[y[1]]);
-                    dx.cmp(&dy)
-                })?;
+                let (_, [a, b]) = self.euclidean_nearest(p)?;
                 let foot = closest_on_segment(p, &self.points[a], &self.points[b]);
                 Some(vec![p.clone(), foot])
             }
@@ -628,5 +683,176 @@ pub fn closest_on_segment(p: &QPoint, a: &QPoint, b: &QPoint) -> QPoint {
         b.clone()
     } else {
         [&a[0] + &t * &d[0], &a[1] + &t * &d[1]]
+    }
+}
+
+/// An axis-aligned box enclosing some rational points, by certified double enclosures.
+#[derive(Clone, Copy, Debug)]
+struct Box2 {
+    lo: [f64; 2],
+    hi: [f64; 2],
+}
+
+impl Box2 {
+    fn of(points: &[&QPoint]) -> Box2 {
+        let mut b = Box2 {
+            lo: [f64::INFINITY; 2],
+            hi: [f64::NEG_INFINITY; 2],
+        };
+        for p in points {
+            for k in 0..2 {
+                let (l, h) = enclose_f64(&p[k]);
+                b.lo[k] = b.lo[k].min(l);
+                b.hi[k] = b.hi[k].max(h);
+            }
+        }
+        b
+    }
+
+    /// A lower bound of the squared distance between any point of `self` and any of `o`:
+    /// the gaps are exact differences of enclosures rounded down by a relative 1e-12, far
+    /// more than the few roundings made.
+    fn gap2_lower(&self, o: &Box2) -> f64 {
+        let mut g2 = 0.0;
+        for k in 0..2 {
+            let g = (o.lo[k] - self.hi[k]).max(self.lo[k] - o.hi[k]).max(0.0);
+            let g = g * (1.0 - 1e-12);
+            g2 += g * g;
+        }
+        let g2 = g2 * (1.0 - 1e-12);
+        if g2.is_finite() {
+            g2
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The squared distance between two closed rational segments and a point of [a, b] where it is
+/// attained (disjoint segments: the closest pair has an endpoint of one of them).
+fn segment_distance_exact(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (Rational, QPoint) {
+    use crate::geom::curve::{segment_segment, SegmentSegment};
+    match segment_segment(a, b, c, d) {
+        SegmentSegment::Touch(x) | SegmentSegment::OneIntersect(x) => {
+            (Rational::from_integer(0.into()), x)
+        }
+        SegmentSegment::Overlapping(x, _) => (Rational::from_integer(0.into()), x),
+        SegmentSegment::NoIntersect => {
+            let opts = [
+                (point_segment_dist2(a, c, d), a.clone()),
+                (point_segment_dist2(b, c, d), b.clone()),
+                {
+                    let x = closest_on_segment(c, a, b);
+                    (dist2(c, &x), x)
+                },
+                {
+                    let x = closest_on_segment(d, a, b);
+                    (dist2(d, &x), x)
+                },
+            ];
+            opts.into_iter()
+                .min_by(|x, y| x.0.cmp(&y.0))
+                .unwrap_or((Rational::from_integer(0.into()), a.clone()))
+        }
+    }
+}
+
+/// Certified double bounds (lo, hi) of the squared distance between two rational segments.
+/// Doubles carry every rounding within a relative 1e-15 of the coordinates' magnitude M; the
+/// margins below are a million times wider (1e-9·M on distances, 1e-9·M² on orientations),
+/// and any configuration near a touching or crossing gets lo = 0.
+fn segment_distance_bounds(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (f64, f64) {
+    use crate::exact::rational::to_f64_approx;
+    let f = |p: &QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+    let (a, b, c, d) = (f(a), f(b), f(c), f(d));
+    let m = [a, b, c, d]
+        .iter()
+        .flat_map(|p| [p[0].abs(), p[1].abs()])
+        .fold(0.0f64, f64::max);
+    let unknown = (0.0, f64::INFINITY);
+    if !m.is_finite() || m > 1e150 || (m < 1e-150 && m > 0.0) {
+        return unknown;
+    }
+    let tol_d = 1e-9 * m;
+    let tol_o = 1e-9 * m * m;
+    let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+    };
+    let point_seg = |p: [f64; 2], u: [f64; 2], v: [f64; 2]| {
+        let e = [v[0] - u[0], v[1] - u[1]];
+        let w = [p[0] - u[0], p[1] - u[1]];
+        let ee = e[0] * e[0] + e[1] * e[1];
+        let t = if ee > 0.0 {
+            ((w[0] * e[0] + w[1] * e[1]) / ee).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        ((w[0] - t * e[0]).powi(2) + (w[1] - t * e[1]).powi(2)).sqrt()
+    };
+    let near = [
+        point_seg(a, c, d),
+        point_seg(b, c, d),
+        point_seg(c, a, b),
+        point_seg(d, a, b),
+    ]
+    .into_iter()
+    .fold(f64::INFINITY, f64::min);
+    let o = [
+        orient(a, b, c),
+        orient(a, b, d),
+        orient(c, d, a),
+        orient(c, d, b),
+    ];
+    if !near.is_finite() || o.iter().any(|x| !x.is_finite()) {
+        return unknown;
+    }
+    let hi = (near + tol_d).powi(2);
+    if o.iter().any(|x| x.abs() <= tol_o) {
+        return (0.0, hi);
+    }
+    if (o[0] > 0.0) != (o[1] > 0.0) && (o[2] > 0.0) != (o[3] > 0.0) {
+        return (0.0, tol_d * tol_d); // they cross
+    }
+    let lo = (near - tol_d).max(0.0);
+    (lo * lo * (1.0 - 1e-12), hi * (1.0 + 1e-12))
+}
+
+#[cfg(test)]
+mod bounds_tests {
+    use super::*;
+    use crate::exact::rational::to_f64_approx;
+
+    /// The double bounds enclose the exact squared segment distance, on random segments at
+    /// several scales, including touching, crossing, collinear and shared-endpoint pairs.
+    #[test]
+    fn segment_distance_bounds_enclose_the_exact_value() {
+        let mut rng = crate::gen::Rng(0x5e9);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let mut seen = [0usize; 2];
+        for round in 0..4000 {
+            let scale = [1i64, 1000, 1_000_000_000][round % 3];
+            let mut p = || {
+                [
+                    q(rng.range(-20, 20) * scale, rng.range(1, 7)),
+                    q(rng.range(-20, 20) * scale, rng.range(1, 7)),
+                ]
+            };
+            let (a, b, mut c, d) = (p(), p(), p(), p());
+            if round % 5 == 0 {
+                c = b.clone(); // shared endpoint
+            }
+            if a == b || c == d {
+                continue;
+            }
+            let (exact, _) = segment_distance_exact(&a, &b, &c, &d);
+            let (lo, hi) = segment_distance_bounds(&a, &b, &c, &d);
+            let e = to_f64_approx(&exact);
+            assert!(
+                lo <= e * (1.0 + 1e-15) && e <= hi * (1.0 + 1e-15),
+                "{lo} {e} {hi}"
+            );
+            seen[usize::from(exact == Rational::from_integer(0.into()))] += 1;
+        }
+        assert!(seen[0] > 1000 && seen[1] > 500, "{seen:?}");
     }
 }
