@@ -134,17 +134,17 @@ pub fn law(data: &[u8]) {
     // its triangle.
     for g in &s.guards {
         for (t, piece) in g.s_ext(&tri).pieces {
-            let (a, b) = match &piece {
-                crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Arc(a)) => {
-                    (a.start().clone(), a.end().clone())
-                }
-                crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Segment(
-                    a,
-                    b,
-                )) => (a.clone(), b.clone()),
-                // Atom pieces: checked by the tests against the field (Real data).
-                crate::strategy::SExtPiece::Real(_) => continue,
-            };
+            let (a, b) =
+                match &piece {
+                    crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Arc(
+                        a,
+                    )) => (a.start().clone(), a.end().clone()),
+                    crate::strategy::SExtPiece::Exact(
+                        crate::geodesic::level::LevelPiece::Segment(a, b, _),
+                    ) => (a.clone(), b.clone()),
+                    // Atom pieces: checked by the tests against the field (Real data).
+                    crate::strategy::SExtPiece::Real(_) => continue,
+                };
             let tv = tri.triangles()[t];
             for x in [&a, &b] {
                 for k in 0..3 {

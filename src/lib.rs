@@ -12,6 +12,7 @@ pub mod geodesic;
 pub mod geom;
 pub mod io;
 pub mod limits;
+pub mod partition;
 pub mod reach;
 pub mod render;
 pub mod scene;

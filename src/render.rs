@@ -195,7 +195,7 @@ fn render_inner(
             }
             for (_, piece) in g.s_ext(tri).pieces {
                 let pts = match &piece {
-                    SExtPiece::Exact(LevelPiece::Segment(a, b)) => vec![rp(a), rp(b)],
+                    SExtPiece::Exact(LevelPiece::Segment(a, b, _)) => vec![rp(a), rp(b)],
                     SExtPiece::Exact(LevelPiece::Arc(a)) => arc_polyline_f64(a, 32),
                     SExtPiece::Real(p) => crate::geodesic::atom_level::polyline_f64(p, 32),
                 };

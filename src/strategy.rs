@@ -519,7 +519,7 @@ pub struct Strategy {
     pub metric: Metric,
     pub type2: Type2,
     pub guards: Vec<GuardLaw>,
-    points: Vec<QPoint>,
+    pub(crate) points: Vec<QPoint>,
 }
 
 impl Strategy {

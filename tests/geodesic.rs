@@ -645,7 +645,7 @@ fn level_set_of_the_l_room() {
         for piece in f.level_set(t, &five) {
             match piece {
                 LevelPiece::Arc(a) => arcs.push(a),
-                LevelPiece::Segment(p, r) => {
+                LevelPiece::Segment(p, r, _) => {
                     // On x = 5, rational here.
                     let (px, py) = (p.x().as_sqrt_sum().unwrap(), p.y().as_sqrt_sum().unwrap());
                     let (rx, ry) = (r.x().as_sqrt_sum().unwrap(), r.y().as_sqrt_sum().unwrap());
@@ -683,18 +683,25 @@ fn level_sets_bracket_every_sign_change() {
     let mut rng = Rng(0x1e7e1);
     let mut changes = 0;
     let mut pieces_seen = 0;
-    for round in 0..24 {
+    let mut euclidean_pieces = 0;
+    for round in 0..36 {
         let v = match round % 3 {
             0 => gen::star(12 + round, 40, &mut rng),
             1 => gen::skyline(5 + round / 2, 16, &mut rng),
             _ => gen::space_partition(14 + round, 30, &mut rng),
+        };
+        // One round in four Euclidean (the level set per boundary segment's Voronoi pieces).
+        let metric = if round % 4 == 3 {
+            Metric::Euclidean
+        } else {
+            Metric::Geodesic
         };
         let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
         let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
         let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
         let nt = tri.triangles().len();
         let src = vec![rng.below(nt)];
-        let f = DistanceField::new(&poly, &tri, &src, Metric::Geodesic).unwrap();
+        let f = DistanceField::new(&poly, &tri, &src, metric).unwrap();
         // A level through a random point, so that it meets P.
         let probe = random_point(&pts, tri.triangles()[rng.below(nt)], &mut rng);
         let Some(c) = f
@@ -708,6 +715,9 @@ fn level_sets_bracket_every_sign_change() {
             let tv = tri.triangles()[t];
             let pieces = f.level_set(t, &c);
             pieces_seen += pieces.len();
+            if metric == Metric::Euclidean {
+                euclidean_pieces += pieces.len();
+            }
             let corner: Vec<RootPoint> = tv
                 .iter()
                 .map(|&v| RootPoint::from_rational(&pts[v as usize]))
@@ -718,7 +728,21 @@ fn level_sets_bracket_every_sign_change() {
             for piece in &pieces {
                 let (a, b) = match piece {
                     LevelPiece::Arc(a) => (a.start().clone(), a.end().clone()),
-                    LevelPiece::Segment(a, b) => (a.clone(), b.clone()),
+                    LevelPiece::Segment(a, b, (n, k)) => {
+                        // Both ends on the segment's own line n·p = k, exactly.
+                        for e in [a, b] {
+                            let v = e.linear(
+                                &vigil::exact::Rational::from_integer(0.into()),
+                                &n[0],
+                                &n[1],
+                            );
+                            assert!(
+                                v == vigil::exact::OneRoot::from_sqrt_sum(k.clone()),
+                                "end off its line"
+                            );
+                        }
+                        (a.clone(), b.clone())
+                    }
                 };
                 assert!(in_t(&a) && in_t(&b), "piece outside its triangle {t}");
             }
@@ -751,7 +775,7 @@ fn level_sets_bracket_every_sign_change() {
                         LevelPiece::Arc(arc) => {
                             !matches!(segment_arc(&a, &b, arc), LineArc::NoIntersect)
                         }
-                        LevelPiece::Segment(p, r) => {
+                        LevelPiece::Segment(p, r, _) => {
                             let (o1, o2) = (orient(p, r, &ra), orient(p, r, &rb));
                             let (o3, o4) = (orient(&ra, &rb, p), orient(&ra, &rb, r));
                             o1 != o2 && o3 != o4 || [o1, o2, o3, o4].contains(&Sign::Zero)
@@ -766,8 +790,8 @@ fn level_sets_bracket_every_sign_change() {
         }
     }
     assert!(
-        changes >= 20 && pieces_seen >= 50,
-        "changes {changes}, pieces {pieces_seen}"
+        changes >= 20 && pieces_seen >= 50 && euclidean_pieces >= 10,
+        "changes {changes}, pieces {pieces_seen} (Euclidean {euclidean_pieces})"
     );
 }
 

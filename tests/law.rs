@@ -387,12 +387,7 @@ fn type_two_demands_against_placements(
     ratios: &[Rational],
 ) -> ([usize; 4], [usize; 2]) {
     use vigil::strategy::StrategyError;
-    let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
-    let c = classify(&scene.polygon, &tri, &d).unwrap();
-    let pts: Vec<QPoint> = (0..scene.polygon.n())
-        .map(|v| scene.polygon.point(v))
-        .collect();
+    let (tri, c, pts) = common::classified(scene);
     let mut rng = Rng(99);
     let mut seen = [0usize; 4];
     let mut split = [0usize; 2];

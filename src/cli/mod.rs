@@ -528,7 +528,7 @@ fn curves_report(
         let ext: Vec<serde_json::Value> = pieces
             .iter()
             .map(|(t, p)| match p {
-                SExtPiece::Exact(LevelPiece::Segment(a, b)) => json!({
+                SExtPiece::Exact(LevelPiece::Segment(a, b, _)) => json!({
                     "kind": "segment", "triangle": t,
                     "from": root_point_json(a, digits), "to": root_point_json(b, digits),
                 }),

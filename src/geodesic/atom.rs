@@ -38,9 +38,9 @@ fn zero() -> Rational {
 
 /// The line `n·q = k` with a rational normal and a K1 constant.
 #[derive(Clone, Debug)]
-pub(super) struct K1Line {
-    pub(super) n: QPoint,
-    pub(super) k: SqrtSum,
+pub(crate) struct K1Line {
+    pub(crate) n: QPoint,
+    pub(crate) k: SqrtSum,
 }
 
 /// A supporting curve of a feature of A's boundary.
@@ -160,7 +160,7 @@ fn line_through(a: &QPoint, dir: &QPoint) -> K1Line {
     K1Line { n, k }
 }
 
-fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
+pub(crate) fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
     let det = &a.n[0] * &b.n[1] - &a.n[1] * &b.n[0];
     if det == zero() {
         return None;
@@ -172,7 +172,7 @@ fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
 }
 
 /// The K1 line against a circle: 0, 1 or 2 points.
-fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
+pub(crate) fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
     let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
     if n2 == zero() {
         return Vec::new();

@@ -21,8 +21,9 @@ use crate::geom::Orientation;
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // built once per region, matched at once
 pub enum LevelPiece {
-    /// A segment of a line site's level line, endpoints in K1.
-    Segment(RootPoint, RootPoint),
+    /// A segment of a line site's level line `n·p = k` (n rational, k in K1): endpoints in
+    /// K1, then (n, k).
+    Segment(RootPoint, RootPoint, (QPoint, SqrtSum)),
     /// An arc of a point site's level circle, counter-clockwise.
     Arc(Arc),
 }
@@ -178,13 +179,18 @@ fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPie
     }
     let first = pts.first()?.clone();
     let last = pts.iter().rev().find(|p| !p.same_point(&first))?.clone();
-    Some(LevelPiece::Segment(first, last))
+    Some(LevelPiece::Segment(first, last, (n.clone(), level.clone())))
 }
 
 impl DistanceField {
     /// The funnel regions inside triangle t that have positive area, with their sites, over
     /// every segment source reaching t; empty when t is in D (or out of range) or c <= 0.
-    fn regions_for_level(&self, t: usize, c: &SqrtSum) -> Vec<(Vec<QPoint>, &SiteKind)> {
+    fn regions_for_level(
+        &self,
+        t: usize,
+        c: &SqrtSum,
+    ) -> Vec<(Vec<QPoint>, std::borrow::Cow<'_, SiteKind>)> {
+        use std::borrow::Cow;
         let mut out = Vec::new();
         if c.sign() != Sign::Positive || self.in_source.get(t).copied().unwrap_or(true) {
             return out;
@@ -193,25 +199,77 @@ impl DistanceField {
             .iter()
             .map(|&v| self.points[v as usize].clone())
             .collect();
+        if self.metric == super::Metric::Euclidean {
+            // Per boundary segment [u, v] of D, its Voronoi pieces in t: the slab between the
+            // perpendiculars at u and v (the line's distance, both sides: a superset where the
+            // inner side is inside D) and the parts beyond u and beyond v (their distance).
+            for &[u, v] in &self.boundary {
+                let (a, b) = (&self.points[u], &self.points[v]);
+                let d = [&b[0] - &a[0], &b[1] - &a[1]];
+                let n = [-d[1].clone(), d[0].clone()];
+                let n2 = &n[0] * &n[0] + &n[1] * &n[1];
+                if n2 == zero() {
+                    continue;
+                }
+                let k = &n[0] * &a[0] + &n[1] * &a[1];
+                let ray = |o: &QPoint| Ray {
+                    origin: o.clone(),
+                    dir: n.clone(),
+                    behind: Sign::Zero,
+                };
+                // v lies on the right of the perpendicular at u, u on the left of the one at v.
+                let slab = clip(
+                    &clip(&tri, &ray(a), Sign::Negative),
+                    &ray(b),
+                    Sign::Positive,
+                );
+                let line = |sign: i64| SiteKind::Line {
+                    n: [
+                        &n[0] * Rational::from_integer(sign.into()),
+                        &n[1] * Rational::from_integer(sign.into()),
+                    ],
+                    k: &k * Rational::from_integer(sign.into()),
+                    inv_n2: n2.recip(),
+                };
+                let point = |vertex: usize, p: &QPoint| SiteKind::Point {
+                    vertex,
+                    c: p.clone(),
+                    g: SqrtSum::zero(),
+                };
+                let parts = [
+                    (slab.clone(), line(1)),
+                    (slab, line(-1)),
+                    (clip(&tri, &ray(a), Sign::Positive), point(u, a)),
+                    (clip(&tri, &ray(b), Sign::Negative), point(v, b)),
+                ];
+                for (w, kind) in parts {
+                    if w.len() >= 3 && area2(&w) != zero() {
+                        out.push((w, Cow::Owned(kind)));
+                    }
+                }
+            }
+            return out;
+        }
         for seg in &self.segments {
             let Some(f) = &seg.entry[t] else { continue };
             for (i, &s) in f.sites.iter().enumerate() {
                 let w = region(f, i, &tri);
                 if w.len() >= 3 && area2(&w) != zero() {
-                    out.push((w, &seg.arena[s as usize].kind));
+                    out.push((w, Cow::Borrowed(&seg.arena[s as usize].kind)));
                 }
             }
         }
         out
     }
 
-    /// The level set `{δ = c}` inside triangle t (geodesic fields; positions in
-    /// `tri.triangles()`), per segment source and funnel region. Empty inside D (δ = 0 < c
+    /// The level set `{δ = c}` inside triangle t (positions in `tri.triangles()`), per segment
+    /// source and funnel region (Euclidean: per boundary segment and Voronoi piece; a superset,
+    /// like the union over sources). Empty inside D (δ = 0 < c
     /// there unless c = 0) and in triangles the propagation never reached.
     pub fn level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
         let mut out = Vec::new();
         for (w, kind) in self.regions_for_level(t, c) {
-            match kind {
+            match kind.as_ref() {
                 SiteKind::Point { c: centre, g, .. } => {
                     if let Some(circle) = Circle::new(centre.clone(), c - g) {
                         out.extend(
@@ -291,7 +349,7 @@ impl DistanceField {
         let mut out = Vec::new();
         for (w, kind) in self.regions_for_level(t, c) {
             let mut poly: Vec<[f64; 2]> = Vec::new();
-            match kind {
+            match kind.as_ref() {
                 SiteKind::Point { c: centre, g, .. } => {
                     let Some(circle) = Circle::new(centre.clone(), c - g) else {
                         continue;

@@ -201,3 +201,23 @@ pub fn load(rel: &str) -> vigil::scene::Scene {
     )
     .unwrap()
 }
+
+/// A scene's triangulation, deployment classified, and its vertices.
+#[allow(dead_code)] // not every test binary uses it
+pub fn classified(
+    scene: &vigil::scene::Scene,
+) -> (
+    Triangulation,
+    vigil::classify::Classification,
+    Vec<[Rational; 2]>,
+) {
+    let tri = scene
+        .triangulation(vigil::geom::triangulate::Triangulator::Auto)
+        .unwrap();
+    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+    let pts = (0..scene.polygon.n())
+        .map(|v| scene.polygon.point(v))
+        .collect();
+    (tri, c, pts)
+}
