@@ -32,7 +32,8 @@ pub struct Cell {
     pub sample: QPoint,
     /// Per guard, its state at the sample.
     pub mode: Vec<State>,
-    /// Some guard stands at a vertex of the triangle.
+    /// Some guard stands on the triangle's boundary: at a vertex, or anywhere on its segment
+    /// when the segment is an edge of the triangle (SPEC §5.5).
     pub covered: bool,
 }
 
@@ -297,14 +298,7 @@ pub fn cells(
             let mode: Vec<State> = (0..s.guards.len())
                 .map(|i| s.placement(i, &sample).map_or(State::Moving, |pl| pl.state))
                 .collect();
-            let covered = s.guards.iter().zip(&mode).any(|(g, st)| {
-                let at = match st {
-                    State::AtV1 => Some(g.segment[0]),
-                    State::AtV2 => Some(g.segment[1]),
-                    State::Moving => None,
-                };
-                at.is_some_and(|v| tv.contains(&(v as u32)))
-            });
+            let covered = s.triangle_covered(tv, &mode);
             out.push(Cell {
                 triangle: t,
                 sample,
@@ -314,4 +308,17 @@ pub fn cells(
         }
     }
     Ok(out)
+}
+
+/// The exact verdict from the cells (`proofs/open-set.md`): the first uncovered cell over all
+/// triangles (in triangle order, then slab order), `None` when every cell is covered, i.e. the
+/// guards track. An unsupported triangle is an error, not a guess.
+pub fn first_uncovered(s: &Strategy, tri: &Triangulation) -> Result<Option<Cell>, PartitionError> {
+    let curves = Curves::of(s, tri);
+    for t in 0..tri.triangles().len() {
+        if let Some(c) = cells(s, tri, &curves, t)?.into_iter().find(|c| !c.covered) {
+            return Ok(Some(c));
+        }
+    }
+    Ok(None)
 }

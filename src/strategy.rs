@@ -786,6 +786,22 @@ impl Strategy {
     /// Triangles covered when the guards stand as placed (SPEC §5.5): a guard at a vertex
     /// covers the triangles at that vertex; a guard anywhere on h_i covers the triangles having
     /// h_i as an edge.
+    /// Is the triangle with vertices `tv` covered when the guards are in `states`: some guard
+    /// on its boundary, anywhere on h_i when h_i is an edge of it, else at one of its vertices
+    /// (SPEC §5.5).
+    pub fn triangle_covered(&self, tv: [u32; 3], states: &[State]) -> bool {
+        self.guards.iter().zip(states).any(|(g, st)| {
+            let has = |v: usize| tv.contains(&(v as u32));
+            let [a, b] = g.segment;
+            (has(a) && has(b))
+                || match st {
+                    State::AtV1 => has(a),
+                    State::AtV2 => has(b),
+                    State::Moving => false,
+                }
+        })
+    }
+
     pub fn covered(&self, tri: &Triangulation, placements: &[Placement]) -> Vec<usize> {
         let mut covered = vec![false; tri.triangles().len()];
         for (g, pl) in self.guards.iter().zip(placements) {

@@ -21,7 +21,11 @@ fn covered_at(s: &Strategy, tv: [u32; 3], p: &QPoint) -> (Vec<State>, bool) {
     let mode: Vec<State> = (0..s.guards.len())
         .map(|i| s.placement(i, p).unwrap().state)
         .collect();
+    // SPEC §5.5: on h_i covers the triangles having h_i as an edge, whatever the state.
     let covered = s.guards.iter().zip(&mode).any(|(g, st)| {
+        if tv.contains(&(g.segment[0] as u32)) && tv.contains(&(g.segment[1] as u32)) {
+            return true;
+        }
         let v = match st {
             State::AtV1 => g.segment[0],
             State::AtV2 => g.segment[1],
@@ -122,4 +126,98 @@ fn cells_of_corpus_polygons() {
     }
     eprintln!("corpus: {total:?}");
     assert!(total[0] > 200 && total[2] > 0, "{total:?}");
+}
+
+/// The cell verdict is monotone in r (SPEC §8): escaping at r1 and tracking at some r2 > r1
+/// never happens, on corpus polygons over a ladder of ratios, in both metrics. A witness is
+/// re-checked by the law: no guard at a vertex of its triangle.
+#[test]
+fn the_cell_verdict_is_monotone_in_r() {
+    let ladder = [
+        q(1, 16),
+        q(1, 8),
+        q(1, 4),
+        q(1, 2),
+        q(1, 1),
+        q(2, 1),
+        q(4, 1),
+    ];
+    let mut outcomes = [0usize; 3]; // tracked, escapes, unsupported
+    for f in [
+        "agp2009a-orthorand/random-20-1.pol",
+        "agp2009a-orthorand/random-20-5.pol",
+        "agp2009a-simplerand/randsimple-20-3.pol",
+        "agp2009a-rvk/randvon-20-2.pol",
+        "agp2009a-simplerand/randsimple-40-6.pol",
+    ] {
+        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let (tri, c, _) = common::classified(&scene);
+        for metric in [Metric::Geodesic, Metric::Euclidean] {
+            let mut escaped_at: Option<Rational> = None;
+            for r in &ladder {
+                let s = Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap();
+                match vigil::partition::first_uncovered(&s, &tri) {
+                    Ok(None) => {
+                        assert!(
+                            escaped_at.is_none(),
+                            "{f} {metric:?}: escapes at {escaped_at:?}, tracks at {r}"
+                        );
+                        outcomes[0] += 1;
+                    }
+                    Ok(Some(cell)) => {
+                        let tv = tri.triangles()[cell.triangle];
+                        let (_, covered) = covered_at(&s, tv, &cell.sample);
+                        assert!(!covered, "{f}: the witness is covered");
+                        escaped_at.get_or_insert(r.clone());
+                        outcomes[1] += 1;
+                    }
+                    Err(PartitionError::Unsupported { .. }) => outcomes[2] += 1,
+                    Err(e) => panic!("{f}: {e}"),
+                }
+            }
+        }
+    }
+    eprintln!("tracked / escapes / unsupported: {outcomes:?}");
+    assert!(outcomes[1] > 0, "{outcomes:?}");
+}
+
+/// Figure 3 by hand: the hexagon (±1000, 0), (±500, ±866) with one two-sided guard on the
+/// diagonal 2–5. Triangles (0,2,5) and (2,3,5) have h as an edge (always covered), (3,4,5) is
+/// D^α (the guard stands at 5 there), and (0,1,2) is covered only from 2, i.e. where δ >= d_M.
+/// So the guards track iff dist((0,1,2), (3,4,5)) >= r|h|. The triangles' facing edges 0–2 and
+/// 3–5 are parallel, on 866x + 1500y = ±866000, so the distance is D = 1732000/√2999956, and
+/// |h|² = 1000² + 1732² = 3999824: tracked iff r² <= D²/|h|² = 1732000²/(2999956·3999824).
+/// Rationals just below and above that threshold (1e-6 apart, checked exactly here) must give
+/// TRACKED and ESCAPES, in both metrics (the hexagon is convex).
+#[test]
+fn figure_three_verdict_by_hand() {
+    let scene = load("examples/fig3-type1.json");
+    let (tri, c, _) = common::classified(&scene);
+    let crit2 = q(1_732_000, 1) * q(1_732_000, 1) / (q(2_999_956, 1) * q(3_999_824, 1));
+    let approx = (1_732_000f64 / 2_999_956f64.sqrt()) / 3_999_824f64.sqrt();
+    let lo = q((approx * 1e6).floor() as i64, 1_000_000);
+    let hi = &lo + q(1, 1_000_000);
+    assert!(
+        &lo * &lo < crit2 && crit2 < &hi * &hi,
+        "the bracket is right"
+    );
+    for metric in [Metric::Geodesic, Metric::Euclidean] {
+        for (r, tracked) in [
+            (lo.clone(), true),
+            (hi.clone(), false),
+            (q(1, 10), true),
+            (q(1, 1), false),
+        ] {
+            let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
+            let got = vigil::partition::first_uncovered(&s, &tri).unwrap();
+            assert_eq!(got.is_none(), tracked, "r = {r}, {metric:?}");
+            if let Some(cell) = got {
+                // The witness lies in (0,1,2), where the guard is not at 2.
+                let tv = tri.triangles()[cell.triangle];
+                let mut sorted = tv;
+                sorted.sort_unstable();
+                assert_eq!(sorted, [0, 1, 2], "r = {r}: witness in {tv:?}");
+            }
+        }
+    }
 }
