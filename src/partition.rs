@@ -179,6 +179,9 @@ fn between(lo: &OneRoot, hi: &OneRoot) -> Option<Rational> {
 /// Every guard's s_ext pieces, by triangle (built once for all triangles).
 pub struct Curves {
     by_triangle: Vec<Vec<SExtPiece>>,
+    /// Per triangle, the guards with a piece there (sorted): only their states can change
+    /// inside it.
+    varying: Vec<Vec<usize>>,
     atom_triangles: Vec<bool>,
 }
 
@@ -187,9 +190,10 @@ impl Curves {
         let nt = tri.triangles().len();
         let mut c = Curves {
             by_triangle: vec![Vec::new(); nt],
+            varying: vec![Vec::new(); nt],
             atom_triangles: vec![false; nt],
         };
-        for g in &s.guards {
+        for (i, g) in s.guards.iter().enumerate() {
             for a in &g.atoms {
                 if let Some(x) = c.atom_triangles.get_mut(a.atom.triangle) {
                     *x = true;
@@ -198,6 +202,9 @@ impl Curves {
             for (t, p) in g.s_ext(tri).pieces {
                 if let Some(list) = c.by_triangle.get_mut(t) {
                     list.push(p);
+                    if c.varying[t].last() != Some(&i) {
+                        c.varying[t].push(i);
+                    }
                 }
             }
         }
@@ -268,6 +275,7 @@ pub fn cells(
         })
         .collect();
     let mut out = Vec::new();
+    let mut fixed: Option<Vec<State>> = None;
     for w in xs.windows(2) {
         let x = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
         // τ's edges on x: the lower and upper bounds.
@@ -295,9 +303,25 @@ pub fn cells(
         for v in sorted(ys).windows(2) {
             let y = between(&v[0], &v[1]).ok_or(PartitionError::TooThin { triangle: t })?;
             let sample = [x.clone(), y];
-            let mode: Vec<State> = (0..s.guards.len())
-                .map(|i| s.placement(i, &sample).map_or(State::Moving, |pl| pl.state))
-                .collect();
+            // A guard without a curve in τ keeps one state on int τ (`proofs/open-set.md`):
+            // evaluated at the first sample only.
+            let varying = curves.varying.get(t).map_or(&[][..], |v| v.as_slice());
+            let state = |i: usize| s.placement(i, &sample).map_or(State::Moving, |pl| pl.state);
+            let mode: Vec<State> = match &fixed {
+                None => (0..s.guards.len()).map(state).collect(),
+                Some(first) => (0..s.guards.len())
+                    .map(|i| {
+                        if varying.binary_search(&i).is_ok() {
+                            state(i)
+                        } else {
+                            first[i]
+                        }
+                    })
+                    .collect(),
+            };
+            if fixed.is_none() {
+                fixed = Some(mode.clone());
+            }
             let covered = s.triangle_covered(tv, &mode);
             out.push(Cell {
                 triangle: t,
