@@ -16,10 +16,10 @@
 //! runs ([`PartitionError::Unsupported`]); regions, adjacency and the automaton.
 
 use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
-use crate::geodesic::atom::{line_circle, line_line, K1Line};
+use crate::geodesic::atom::{Curve, K1Line};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::arc::Arc;
-use crate::geom::curve::{circle_circle, CircleCircle, QPoint, RootPoint};
+use crate::geom::curve::{QPoint, RootPoint};
 use crate::geom::Triangulation;
 use crate::strategy::{SExtPiece, State, Strategy};
 use std::cmp::Ordering;
@@ -141,20 +141,12 @@ impl Piece {
 }
 
 fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
-    let pts = match (x, y) {
-        (Piece::Line { line: l1, .. }, Piece::Line { line: l2, .. }) => {
-            line_line(l1, l2).into_iter().collect()
-        }
-        (Piece::Line { line, .. }, Piece::Arc(a)) | (Piece::Arc(a), Piece::Line { line, .. }) => {
-            line_circle(line, a.circle())
-        }
-        (Piece::Arc(a), Piece::Arc(b)) => match circle_circle(a.circle(), b.circle()) {
-            CircleCircle::Tangent(p) => vec![p],
-            CircleCircle::TwoIntersects(p, q) => vec![p, q],
-            CircleCircle::NoIntersect | CircleCircle::Overlapping => Vec::new(),
-        },
+    let curve = |p: &Piece| match p {
+        Piece::Line { line, .. } => Curve::Line(line.clone()),
+        Piece::Arc(a) => Curve::Circle(a.circle().clone()),
     };
-    pts.into_iter()
+    crate::geodesic::atom::meet(&curve(x), &curve(y))
+        .into_iter()
         .filter(|p| x.holds(p) && y.holds(p))
         .collect()
 }

@@ -758,7 +758,7 @@ fn distances_between_two_atoms() {
     use vigil::geodesic::atom::AtomConstraint;
     use vigil::geodesic::atom_dist::AtomSetDistance;
     use vigil::geodesic::atom_pair::atom_pair_distance;
-    use vigil::geodesic::{Distance, DistanceField};
+
     let mut rng = Rng(0xa7a7);
     let mut seen = [0usize; 3]; // apart, touching, past the bound
     for (scene, tri, atoms) in corpus_atoms() {
@@ -802,22 +802,14 @@ fn distances_between_two_atoms() {
             let tv = tri.triangles()[t];
             let m = centroid(&pts, tv);
             let eps = rat(size_of(t) / 8.0);
-            let mut fields = Vec::new();
-            for _ in 0..1 + rng.below(2) {
-                let tau = far[rng.below(far.len())];
-                let field =
-                    DistanceField::with_vertices(&vertices, &tri, &[tau], Metric::Geodesic, None)
-                        .unwrap();
-                if let Some(Distance::Outside(v)) = field.distance(&m) {
-                    fields.push((field, v + SqrtSum::from_rational(eps.clone())));
-                }
-            }
+            let fields =
+                sublevel_constraints(&vertices, &tri, &far, &m, &eps, Metric::Geodesic, &mut rng);
             if fields.is_empty() {
                 continue;
             }
             let cons: Vec<AtomConstraint> = fields
                 .iter()
-                .map(|(field, c)| AtomConstraint { field, c })
+                .map(|(_, field, c)| AtomConstraint { field, c })
                 .collect();
             made.push(vigil::geodesic::atom::Atom::new(&vertices, &tri, t, &cons));
         }
@@ -989,7 +981,7 @@ fn seg_dist2(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
 #[test]
 fn euclidean_sublevel_atoms_are_exact() {
     use vigil::geodesic::atom::{Atom, AtomConstraint};
-    use vigil::geodesic::{Distance, DistanceField};
+
     let mut rng = Rng(0xe0c1);
     let (mut inside, mut outside, mut atoms_made) = (0usize, 0usize, 0usize);
     for (scene, tri, _) in corpus_atoms().into_iter().take(6) {
@@ -1010,17 +1002,9 @@ fn euclidean_sublevel_atoms_are_exact() {
                 .1
                 .abs()
                 .max(1e-9);
-            let mut taus = Vec::new();
-            for _ in 0..1 + rng.below(2) {
-                let tau = far[rng.below(far.len())];
-                let field =
-                    DistanceField::with_vertices(&vertices, &tri, &[tau], Metric::Euclidean, None)
-                        .unwrap();
-                if let Some(Distance::Outside(v)) = field.distance(&m) {
-                    let c = v + SqrtSum::from_rational(rat(size / 6.0));
-                    taus.push((tau, field, c));
-                }
-            }
+            let eps = rat(size / 6.0);
+            let taus =
+                sublevel_constraints(&vertices, &tri, &far, &m, &eps, Metric::Euclidean, &mut rng);
             if taus.is_empty() {
                 continue;
             }
@@ -1079,4 +1063,27 @@ fn euclidean_sublevel_atoms_are_exact() {
 
 fn centroid(pts: &[QPoint], tv: [u32; 3]) -> QPoint {
     [0, 1].map(|k| (0..3).fold(q(0, 1), |a, i| a + &pts[tv[i] as usize][k] * q(1, 3)))
+}
+
+/// One or two sublevel constraints `{δ_τ <= δ_τ(m) + eps}` of random triangles τ of `far` (so
+/// that m lies strictly inside each), as (τ, field, level).
+fn sublevel_constraints(
+    vertices: &std::sync::Arc<Vertices>,
+    tri: &Triangulation,
+    far: &[usize],
+    m: &QPoint,
+    eps: &Rational,
+    metric: Metric,
+    rng: &mut Rng,
+) -> Vec<(usize, vigil::geodesic::DistanceField, SqrtSum)> {
+    use vigil::geodesic::{Distance, DistanceField};
+    let mut out = Vec::new();
+    for _ in 0..1 + rng.below(2) {
+        let tau = far[rng.below(far.len())];
+        let field = DistanceField::with_vertices(vertices, tri, &[tau], metric, None).unwrap();
+        if let Some(Distance::Outside(v)) = field.distance(m) {
+            out.push((tau, field, v + SqrtSum::from_rational(eps.clone())));
+        }
+    }
+    out
 }

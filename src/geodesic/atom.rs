@@ -45,7 +45,7 @@ pub(crate) struct K1Line {
 
 /// A supporting curve of a feature of A's boundary.
 #[derive(Clone, Debug)]
-pub(super) enum Curve {
+pub(crate) enum Curve {
     Line(K1Line),
     Circle(Circle),
 }
@@ -160,7 +160,7 @@ fn line_through(a: &QPoint, dir: &QPoint) -> K1Line {
     K1Line { n, k }
 }
 
-pub(crate) fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
+fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
     let det = &a.n[0] * &b.n[1] - &a.n[1] * &b.n[0];
     if det == zero() {
         return None;
@@ -172,7 +172,7 @@ pub(crate) fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
 }
 
 /// The K1 line against a circle: 0, 1 or 2 points.
-pub(crate) fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
+fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
     let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
     if n2 == zero() {
         return Vec::new();
@@ -199,7 +199,7 @@ pub(crate) fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
     }
 }
 
-pub(super) fn meet(a: &Curve, b: &Curve) -> Vec<RootPoint> {
+pub(crate) fn meet(a: &Curve, b: &Curve) -> Vec<RootPoint> {
     match (a, b) {
         (Curve::Line(x), Curve::Line(y)) => line_line(x, y).into_iter().collect(),
         (Curve::Line(l), Curve::Circle(c)) | (Curve::Circle(c), Curve::Line(l)) => {

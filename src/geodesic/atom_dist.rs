@@ -202,10 +202,7 @@ impl Atom {
             }
             Some((v, _, _, q)) if v.sign() == Sign::Zero => AtomSetDistance::Touching(q),
             Some((v, s, site, q)) => AtomSetDistance::Apart {
-                to: {
-                    let e = field.path_end(s, site, &q);
-                    RealPoint::new(Real::from_one_root(&e.x()), Real::from_one_root(&e.y()))
-                },
+                to: RealPoint::from(&field.path_end(s, site, &q)),
                 distance: v,
                 from: q,
             },

@@ -30,10 +30,6 @@ fn k1(q: &Rational) -> SqrtSum {
     SqrtSum::from_rational(q.clone())
 }
 
-fn real_point(p: &RootPoint) -> RealPoint {
-    RealPoint::new(Real::from_one_root(&p.x()), Real::from_one_root(&p.y()))
-}
-
 /// ∂A walked once.
 struct Outline<'a> {
     atom: &'a Atom,
@@ -156,7 +152,7 @@ impl<'a> Outline<'a> {
             return Eval {
                 value: Real::zero(),
                 key: None,
-                end: End::At(real_point(q)),
+                end: End::At(RealPoint::from(q)),
             };
         }
         let mut best: Option<Eval> = None;
@@ -192,7 +188,7 @@ impl<'a> Outline<'a> {
                 Eval {
                     value,
                     key,
-                    end: End::At(real_point(e)),
+                    end: End::At(RealPoint::from(e)),
                 },
             );
             match &self.atom.curves[p.curve] {
@@ -215,7 +211,7 @@ impl<'a> Outline<'a> {
                         Eval {
                             value,
                             key: Some((field, Tag::Line(p.curve), v, rev)),
-                            end: End::At(real_point(&f)),
+                            end: End::At(RealPoint::from(&f)),
                         },
                     );
                 }
@@ -257,7 +253,7 @@ impl<'a> Outline<'a> {
         best.unwrap_or(Eval {
             value: Real::zero(),
             key: None,
-            end: End::At(real_point(q)),
+            end: End::At(RealPoint::from(q)),
         })
     }
 }
@@ -366,7 +362,7 @@ impl AtomField {
                     site = arena[site as usize].parent?;
                 }
                 let (_, q) = self.atom.nearest(&last?)?;
-                Some(real_point(&q))
+                Some(RealPoint::from(&q))
             }
         }
     }
