@@ -17,6 +17,7 @@ pub mod reach;
 pub mod render;
 pub mod scene;
 pub mod strategy;
+pub mod verdict;
 
 pub use error::{Error, Result};
 #[doc(hidden)]

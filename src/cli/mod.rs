@@ -13,6 +13,8 @@ use serde_json::json;
 use std::io::Write;
 use std::path::PathBuf;
 
+mod certify;
+
 /// The built-in example floor plan, used when no scene file is given.
 pub const EXAMPLE_SCENE: &str = include_str!("../../examples/floorplan.json");
 
@@ -204,6 +206,37 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The exact verdict at a speed ratio: do the guards keep the intruder triangle-covered
+    /// forever (exit 0, tracked), or here is a path to an uncovered point (exit 1, escapes)?
+    /// Cells, regions of one mode, Algorithm 1's fixpoint over region adjacency, and a
+    /// counterexample re-checked against the law.
+    Certify {
+        #[command(flatten)]
+        input: Input,
+        /// The speed ratio r = v_e/v_g, exact (e.g. 1/2); else the scene's, else 1/2.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        /// Write the hybrid automaton (modes, laws, regions, transitions) as JSON here.
+        #[arg(long)]
+        automaton: Option<PathBuf>,
+        /// Write the region graph as Graphviz DOT here.
+        #[arg(long)]
+        dot: Option<PathBuf>,
+        /// Digits after the decimal point of the decimal companions.
+        #[arg(long, default_value_t = 20)]
+        digits: usize,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
     /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
     /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
     /// rounded digits after the decimal point (ties to even).
@@ -267,6 +300,7 @@ pub fn run() -> i32 {
             | Command::Classify { json: true, .. }
             | Command::Exact { json: true, .. }
             | Command::Law { json: true, .. }
+            | Command::Certify { json: true, .. }
             | Command::Curves { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
@@ -437,6 +471,54 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
                     .map_err(strategy_error)?;
             w(out, law_report(&strategy, &tri, &p, *digits, *json)?)?;
+        }
+        Command::Certify {
+            input,
+            ratio,
+            metric,
+            type2,
+            guards,
+            automaton,
+            dot,
+            digits,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let r = match (ratio, &scene.ratio) {
+                (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
+                _ => scene_ratio(&scene, ratio.as_deref(), &limits)?,
+            };
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+            let strategy =
+                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
+                    .map_err(strategy_error)?;
+            let v = crate::verdict::certify(&strategy, &tri, scene.intruder.as_ref())
+                .map_err(verdict_error)?;
+            let write = |path: &PathBuf, text: String| {
+                std::fs::write(path, text)
+                    .map_err(|e| Error::Io(format!("{}: {e}", path.display())))
+            };
+            if let Some(path) = automaton {
+                let a = crate::partition::automaton::to_json(
+                    &strategy,
+                    &v.partition,
+                    &v.fixpoint,
+                    *digits,
+                );
+                write(path, format!("{a}\n"))?;
+            }
+            if let Some(path) = dot {
+                write(
+                    path,
+                    crate::partition::automaton::to_dot(&v.partition, &v.fixpoint),
+                )?;
+            }
+            w(out, certify::report(&strategy, &tri, &v, *digits, *json))?;
+            return Ok(if v.tracked() { 0 } else { 1 });
         }
         Command::Exact {
             expr,
@@ -651,6 +733,17 @@ fn parse_point_arg(
         parse_rational_arg(flag, x, limits)?,
         parse_rational_arg(flag, y, limits)?,
     ])
+}
+
+fn verdict_error(e: crate::verdict::VerdictError) -> Error {
+    use crate::partition::PartitionError as P;
+    use crate::verdict::VerdictError as V;
+    match e {
+        V::Partition(p @ P::Unsupported { .. }) | V::Partition(p @ P::TooThin { .. }) => {
+            Error::Unsupported(p.to_string())
+        }
+        V::Internal(m) => Error::Internal(m),
+    }
 }
 
 fn strategy_error(e: crate::strategy::StrategyError) -> Error {

@@ -19,6 +19,7 @@ pub mod atom_pair;
 pub mod funnel;
 pub mod level;
 pub mod pair;
+pub mod path;
 
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::rational::enclose_f64;

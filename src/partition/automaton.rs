@@ -1,0 +1,147 @@
+//! The hybrid automaton of SPEC §7 as data: modes (one state per guard), each guard's law in a
+//! mode, regions (the automaton's locations: connected sets of cells of one mode) and
+//! transitions (two regions share boundary, so the intruder can cross between them, either
+//! way). Exported as JSON (`vigil-automaton/1`) and Graphviz DOT.
+
+use super::Partition;
+use crate::exact::rational::format_rational;
+use crate::reach::Fixpoint;
+use crate::strategy::{State, Strategy};
+use serde_json::json;
+
+/// The distinct modes in order of first appearance, and per region its mode's index.
+fn modes(p: &Partition) -> (Vec<Vec<State>>, Vec<usize>) {
+    let mut list: Vec<Vec<State>> = Vec::new();
+    let of = p
+        .regions
+        .iter()
+        .map(|r| match list.iter().position(|m| *m == r.mode) {
+            Some(i) => i,
+            None => {
+                list.push(r.mode.clone());
+                list.len() - 1
+            }
+        })
+        .collect();
+    (list, of)
+}
+
+/// One guard's law in one state, in words and symbols.
+fn law(s: &Strategy, i: usize, st: State) -> String {
+    let g = &s.guards[i];
+    match st {
+        State::AtV1 => format!("stays at vertex {}", g.segment[0]),
+        State::AtV2 => format!("stays at vertex {}", g.segment[1]),
+        State::Moving => match g.active {
+            Some(a) => format!(
+                "v_rho + (1 - delta/d_M)(v_alpha - v_rho), rho = {}, alpha = {a}, d_M = {}",
+                g.rest, g.d_m
+            ),
+            None => format!("stays at vertex {}", g.rest),
+        },
+    }
+}
+
+fn short(st: State) -> &'static str {
+    match st {
+        State::AtV1 => "1",
+        State::Moving => "m",
+        State::AtV2 => "2",
+    }
+}
+
+/// The automaton as JSON.
+pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> serde_json::Value {
+    let (modes, mode_of) = modes(p);
+    let guards: Vec<_> = s
+        .guards
+        .iter()
+        .map(|g| {
+            json!({
+                "segment": g.segment,
+                "type": g.gtype,
+                "rest": g.rest,
+                "active": g.active,
+                "d_m": {"exact": g.d_m.to_string(), "decimal": g.d_m.to_decimal(digits)},
+            })
+        })
+        .collect();
+    let modes_json: Vec<_> = modes
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            json!({
+                "id": k,
+                "states": m,
+                "law": m.iter().enumerate().map(|(i, &st)| law(s, i, st)).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    let regions: Vec<_> = p
+        .regions
+        .iter()
+        .enumerate()
+        .map(|(r, reg)| {
+            let c = &p.cells[reg.cells[0]];
+            json!({
+                "id": r,
+                "mode": mode_of[r],
+                "triangles": reg.triangles,
+                "cells": reg.cells.len(),
+                "sample": [format_rational(&c.sample[0]), format_rational(&c.sample[1])],
+                "uncovered": reg.uncovered,
+                "removed_at": f.removed_at[r],
+            })
+        })
+        .collect();
+    let mut transitions = Vec::new();
+    for (a, adj) in p.graph.adjacency.iter().enumerate() {
+        for &b in adj {
+            if a < b {
+                transitions.push([a, b]);
+            }
+        }
+    }
+    json!({
+        "format": "vigil-automaton/1",
+        "ratio": format_rational(&s.ratio),
+        "metric": s.metric,
+        "type2": s.type2.as_str(),
+        "guards": guards,
+        "modes": modes_json,
+        "regions": regions,
+        "transitions": transitions,
+        "fixpoint": {"iterations": f.iterations},
+    })
+}
+
+/// The automaton as Graphviz DOT: one node per region labelled with its mode (per guard: 1 at
+/// v_1, m moving, 2 at v_2), uncovered regions red, edges for transitions.
+pub fn to_dot(p: &Partition, f: &Fixpoint) -> String {
+    let mut out = String::from("graph automaton {\n  node [shape=box, fontname=\"monospace\"];\n");
+    for (r, reg) in p.regions.iter().enumerate() {
+        let mode: String = reg.mode.iter().map(|&st| short(st)).collect();
+        let removed = match f.removed_at[r] {
+            Some(k) => format!("\\nremoved at {k}"),
+            None => String::new(),
+        };
+        let style = if reg.uncovered {
+            ", style=filled, fillcolor=\"#f4a3a3\""
+        } else {
+            ""
+        };
+        out += &format!(
+            "  r{r} [label=\"R{r} [{mode}]\\n{} cells{removed}\"{style}];\n",
+            reg.cells.len()
+        );
+    }
+    for (a, adj) in p.graph.adjacency.iter().enumerate() {
+        for &b in adj {
+            if a < b {
+                out += &format!("  r{a} -- r{b};\n");
+            }
+        }
+    }
+    out += "}\n";
+    out
+}

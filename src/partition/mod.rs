@@ -1,0 +1,625 @@
+//! Cells of a triangle: the vertical-slab (cylindrical) decomposition of a triangle τ by every
+//! curve that decides its coverage, with one rational sample strictly inside each 2-cell and,
+//! per cell, the mode (each guard at v_1 / moving / at v_2) and whether τ is covered there
+//! (`proofs/open-set.md`; `verdict-design.md` §2.6).
+//!
+//! Curves: τ's edges and, for every guard with a demand set, its s_ext pieces in τ (exact
+//! segments and arcs; a superset of {δ = d_M} ∩ τ). The frontier of a demand set made of whole
+//! triangles lies on triangle edges, so inside τ it adds nothing. Critical x-values: τ's
+//! vertices, the pieces' ends, arcs' leftmost and rightmost points, and pairwise crossings, all
+//! `OneRoot`s sorted exactly. Between consecutive ones a rational x; on that vertical line the
+//! pieces' crossings, sorted exactly, and a rational y between consecutive ones inside τ. In an
+//! open slab no piece starts, ends or crosses another, so every 2-cell of the arrangement meets
+//! some slab cell, which is one of ours.
+//!
+//! Not built here yet: triangles where a type-2 atom's boundary or its level set (`Real` data)
+//! runs ([`PartitionError::Unsupported`]); regions, adjacency and the automaton.
+
+use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
+
+pub mod automaton;
+mod regions;
+pub mod walk;
+use crate::geodesic::atom::{Curve, K1Line};
+use crate::geodesic::level::LevelPiece;
+use crate::geom::arc::Arc;
+use crate::geom::curve::{QPoint, RootPoint};
+use crate::geom::Triangulation;
+use crate::strategy::{SExtPiece, State, Strategy};
+pub use regions::{partition, Partition, Region};
+use std::cmp::Ordering;
+
+/// One slab cell of a triangle.
+#[derive(Clone, Debug)]
+pub struct Cell {
+    pub triangle: usize,
+    /// Strictly inside the cell (so strictly inside the triangle).
+    pub sample: QPoint,
+    /// Per guard, its state at the sample.
+    pub mode: Vec<State>,
+    /// Some guard stands on the triangle's boundary: at a vertex, or anywhere on its segment
+    /// when the segment is an edge of the triangle (SPEC §5.5).
+    pub covered: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PartitionError {
+    #[error("triangle {triangle}: a type-2 atom's curves run through it, which this version does not partition")]
+    Unsupported { triangle: usize },
+    #[error("triangle {triangle}: two critical values closer than doubles separate")]
+    TooThin { triangle: usize },
+}
+
+/// A piece of a deciding curve inside τ.
+#[derive(Clone, Debug)]
+enum Piece {
+    /// On the line n·p = k, from a to b.
+    Line {
+        line: K1Line,
+        a: RootPoint,
+        b: RootPoint,
+    },
+    Arc(Arc),
+}
+
+fn k1(q: &Rational) -> SqrtSum {
+    SqrtSum::from_rational(q.clone())
+}
+
+fn zero() -> Rational {
+    Rational::from_integer(0.into())
+}
+
+impl Piece {
+    /// Is q (on the piece's curve) on the piece?
+    fn holds(&self, q: &RootPoint) -> bool {
+        match self {
+            Piece::Line { line, a, b } => {
+                // Between a and b along the direction d = (n_y, −n_x).
+                let d = [line.n[1].clone(), -&line.n[0]];
+                let s = |p: &RootPoint| p.linear(&zero(), &d[0], &d[1]);
+                let (sa, sb, sq) = (s(a), s(b), s(q));
+                let (lo, hi) = if sa.cmp_exact(&sb) == Ordering::Greater {
+                    (sb, sa)
+                } else {
+                    (sa, sb)
+                };
+                lo.cmp_exact(&sq) != Ordering::Greater && sq.cmp_exact(&hi) != Ordering::Greater
+            }
+            Piece::Arc(arc) => arc.contains(q),
+        }
+    }
+
+    fn ends(&self) -> Vec<RootPoint> {
+        match self {
+            Piece::Line { a, b, .. } => vec![a.clone(), b.clone()],
+            Piece::Arc(arc) if arc.is_full() => Vec::new(),
+            Piece::Arc(arc) => vec![arc.start().clone(), arc.end().clone()],
+        }
+    }
+
+    /// Where the piece crosses the vertical line x = xs, for xs strictly between critical
+    /// values (so never at an end).
+    fn crossings(&self, xs: &Rational) -> Vec<(OneRoot, i8)> {
+        match self {
+            Piece::Line { line, a, b } => {
+                if line.n[1] == zero() {
+                    return Vec::new(); // vertical: on a critical line, never crossed
+                }
+                let (ax, bx) = (a.x(), b.x());
+                let inside = |lo: &OneRoot, hi: &OneRoot| {
+                    lo.cmp_rational(xs) == Ordering::Less
+                        && hi.cmp_rational(xs) == Ordering::Greater
+                };
+                if !(inside(&ax, &bx) || inside(&bx, &ax)) {
+                    return Vec::new();
+                }
+                let y = (&line.k - &k1(&(&line.n[0] * xs)))
+                    .div_rational(&line.n[1])
+                    .unwrap_or_else(|_| SqrtSum::zero());
+                vec![(OneRoot::from_sqrt_sum(y), 0)]
+            }
+            Piece::Arc(arc) => {
+                let c = arc.circle();
+                let dx = xs - &c.center[0];
+                let g = &c.radius * &c.radius - k1(&(&dx * &dx));
+                if g.sign() != Sign::Positive {
+                    return Vec::new();
+                }
+                [1i8, -1]
+                    .into_iter()
+                    .filter_map(|s| {
+                        let p = RootPoint {
+                            ax: k1(xs),
+                            ay: k1(&c.center[1]),
+                            bx: SqrtSum::zero(),
+                            by: SqrtSum::from_integer(s.into()),
+                            gamma: g.clone(),
+                        };
+                        // Never at an end: the ends' x are critical, xs lies between.
+                        arc.contains(&p).then(|| (p.y(), s))
+                    })
+                    .collect()
+            }
+        }
+    }
+}
+
+fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
+    let curve = |p: &Piece| match p {
+        Piece::Line { line, .. } => Curve::Line(line.clone()),
+        Piece::Arc(a) => Curve::Circle(a.circle().clone()),
+    };
+    crate::geodesic::atom::meet(&curve(x), &curve(y))
+        .into_iter()
+        .filter(|p| x.holds(p) && y.holds(p))
+        .collect()
+}
+
+/// A rational strictly between lo < hi, well inside: the simplest rational (smallest
+/// denominator) in the middle third of the gap between their certified enclosures, checked
+/// exactly. Simple samples keep every later computation on small numbers.
+fn between(lo: &OneRoot, hi: &OneRoot) -> Option<Rational> {
+    let (a, b) = (lo.enclose_f64().1, hi.enclose_f64().0);
+    if a.partial_cmp(&b) != Some(Ordering::Less) {
+        return None;
+    }
+    let (l, h) = (
+        Rational::from_float(a + (b - a) / 3.0)?,
+        Rational::from_float(b - (b - a) / 3.0)?,
+    );
+    let m = if l < h {
+        simplest_between(&l, &h)
+    } else {
+        Rational::from_float(a + (b - a) / 2.0)?
+    };
+    (lo.cmp_rational(&m) == Ordering::Less && hi.cmp_rational(&m) == Ordering::Greater).then_some(m)
+}
+
+/// The rational with the smallest denominator strictly inside (l, h), l < h (continued
+/// fractions: the Stern–Brocot descent).
+pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Rational {
+    use num_traits::{One, Zero};
+    let zero = Rational::zero();
+    if *l < zero && zero < *h {
+        return zero;
+    }
+    if *h <= zero {
+        return -simplest_between(&-h, &-l);
+    }
+    // 0 <= l < h. Collect the continued-fraction terms, then fold them back.
+    let (mut l, mut h) = (l.clone(), Some(h.clone()));
+    let mut terms: Vec<Rational> = Vec::new();
+    let last = loop {
+        let fl = l.floor();
+        let next = &fl + Rational::one();
+        match &h {
+            // (l, ∞): the integer after l.
+            None => break next,
+            Some(hh) if next < *hh => break next,
+            Some(hh) => {
+                // No integer strictly inside: (l, h) ⊂ [fl, fl + 1].
+                terms.push(fl.clone());
+                let nl = Rational::one() / (hh - &fl);
+                let nh = if l == fl {
+                    None
+                } else {
+                    Some(Rational::one() / (&l - &fl))
+                };
+                l = nl;
+                h = nh;
+            }
+        }
+        if terms.len() > 4096 {
+            break l.floor() + Rational::one(); // never: doubles have short expansions
+        }
+    };
+    terms
+        .into_iter()
+        .rev()
+        .fold(last, |acc, t| t + Rational::one() / acc)
+}
+
+/// Every guard's s_ext pieces, by triangle (built once for all triangles).
+pub struct Curves {
+    by_triangle: Vec<Vec<SExtPiece>>,
+    /// Per triangle, the guards with a piece there (sorted): only their states can change
+    /// inside it.
+    varying: Vec<Vec<usize>>,
+    atom_triangles: Vec<bool>,
+}
+
+impl Curves {
+    pub fn of(s: &Strategy, tri: &Triangulation) -> Curves {
+        let nt = tri.triangles().len();
+        let mut c = Curves {
+            by_triangle: vec![Vec::new(); nt],
+            varying: vec![Vec::new(); nt],
+            atom_triangles: vec![false; nt],
+        };
+        for (i, g) in s.guards.iter().enumerate() {
+            for a in &g.atoms {
+                if let Some(x) = c.atom_triangles.get_mut(a.atom.triangle) {
+                    *x = true;
+                }
+            }
+            for (t, p) in g.s_ext(tri).pieces {
+                if let Some(list) = c.by_triangle.get_mut(t) {
+                    list.push(p);
+                    if c.varying[t].last() != Some(&i) {
+                        c.varying[t].push(i);
+                    }
+                }
+            }
+        }
+        c
+    }
+}
+
+/// What bounds a slab cell from below or above: τ's edge k (from vertex k to k + 1), or a
+/// curve piece (for an arc, its upper (+1) or lower (−1) branch; 0 for a line). Inside an open
+/// slab a bound is the graph of one continuous function of x.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Bound {
+    Edge(usize),
+    Piece(usize, i8),
+}
+
+/// One open slab x_l < x < x_r of a triangle: its bounds from bottom to top and the cells
+/// between consecutive bounds (`first..first + bounds.len() - 1` in [`TriangleCells::cells`]).
+#[derive(Clone, Debug)]
+pub(crate) struct Slab {
+    pub(crate) xl: OneRoot,
+    pub(crate) xr: OneRoot,
+    pub(crate) bounds: Vec<Bound>,
+    pub(crate) first: usize,
+}
+
+/// A bound's height on a critical line: a critical point's y, or a `Real` known to differ
+/// from every other height on that line.
+#[derive(Clone, Debug)]
+pub(crate) enum Height {
+    Event(OneRoot),
+    Generic(Real),
+}
+
+impl Height {
+    pub(crate) fn cmp(&self, o: &Height) -> Ordering {
+        match (self, o) {
+            (Height::Event(a), Height::Event(b)) => a.cmp_exact(b),
+            (Height::Generic(a), Height::Generic(b)) => a.cmp(b),
+            (Height::Event(a), Height::Generic(b)) => Real::from_one_root(a).cmp(b),
+            (Height::Generic(a), Height::Event(b)) => a.cmp(&Real::from_one_root(b)),
+        }
+    }
+}
+
+/// A triangle's cells with the slab structure that says which touch which.
+pub(crate) struct TriangleCells {
+    pub(crate) verts: [QPoint; 3],
+    pieces: Vec<Piece>,
+    /// Per critical line (slab j lies between lines j and j + 1), the critical points on it.
+    events: Vec<Vec<RootPoint>>,
+    pub(crate) slabs: Vec<Slab>,
+    pub(crate) cells: Vec<Cell>,
+}
+
+impl TriangleCells {
+    /// Does bound b (as a curve; for an arc, its branch) pass through the point e?
+    fn passes(&self, b: Bound, e: &RootPoint) -> bool {
+        match b {
+            Bound::Edge(k) => {
+                let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
+                // (q − p) × (e − p) = 0, linear in e.
+                let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
+                e.linear(&(&dx * &p[1] - &dy * &p[0]), &dy, &(-dx.clone()))
+                    .is_zero()
+            }
+            Bound::Piece(i, branch) => match self.pieces.get(i) {
+                Some(Piece::Line { line, .. }) => e
+                    .linear(&zero(), &line.n[0], &line.n[1])
+                    .checked_sub(&OneRoot::from_sqrt_sum(line.k.clone()))
+                    .is_some_and(|d| d.is_zero()),
+                Some(Piece::Arc(arc)) => {
+                    let c = arc.circle();
+                    e.side_of_circle(c) == Sign::Zero
+                        && match e.y().cmp_rational(&c.center[1]) {
+                            Ordering::Greater => branch > 0,
+                            Ordering::Less => branch < 0,
+                            Ordering::Equal => true,
+                        }
+                }
+                None => false,
+            },
+        }
+    }
+
+    /// The bound's height on critical line `line` (an end of a slab where it is defined): the
+    /// limit of the function it is inside the slab. Exactly the y of a critical point when it
+    /// passes through one; otherwise it differs from every other bound's height there (two
+    /// bounds meeting on the line meet at a critical point), so comparisons of it settle
+    /// without a zero test.
+    pub(crate) fn height_at(&self, b: Bound, line: usize, x: &OneRoot) -> Height {
+        if let Some(e) = self
+            .events
+            .get(line)
+            .and_then(|ev| ev.iter().find(|e| self.passes(b, e)))
+        {
+            return Height::Event(e.y());
+        }
+        Height::Generic(self.height(b, x))
+    }
+
+    /// The bound's height at x = X as a `Real` (the limit of its function in the slab).
+    fn height(&self, b: Bound, x: &OneRoot) -> Real {
+        let xr = Real::from_one_root(x);
+        match b {
+            Bound::Edge(k) => {
+                let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
+                // Never vertical: a vertical edge bounds no slab from below or above.
+                let slope = (&q[1] - &p[1]) / (&q[0] - &p[0]);
+                Real::from_rational(p[1].clone()).add(
+                    &xr.sub(&Real::from_rational(p[0].clone()))
+                        .mul(&Real::from_rational(slope)),
+                )
+            }
+            Bound::Piece(i, branch) => match self.pieces.get(i) {
+                Some(Piece::Line { line, .. }) => {
+                    let k = Real::from_sqrt_sum(&line.k);
+                    k.sub(&xr.mul(&Real::from_rational(line.n[0].clone())))
+                        .div(&Real::from_rational(line.n[1].clone()))
+                        .unwrap_or_else(|_| Real::zero())
+                }
+                Some(Piece::Arc(arc)) => {
+                    let c = arc.circle();
+                    let dx = xr.sub(&Real::from_rational(c.center[0].clone()));
+                    let r = Real::from_sqrt_sum(&c.radius);
+                    // X lies in the branch's closed x-extent, so the radicand is ≥ 0.
+                    let root = r
+                        .mul(&r)
+                        .sub(&dx.mul(&dx))
+                        .sqrt()
+                        .unwrap_or_else(|_| Real::zero());
+                    let cy = Real::from_rational(c.center[1].clone());
+                    if branch > 0 {
+                        cy.add(&root)
+                    } else {
+                        cy.sub(&root)
+                    }
+                }
+                None => Real::zero(),
+            },
+        }
+    }
+
+    /// The open intervals in which slab `j`'s cells meet the vertical line at its left
+    /// (`right == false`) or right end: (low, high, cell) from bottom to top. A cell pinched
+    /// to a point there gets an empty interval (low = high).
+    pub(crate) fn contacts_at_end(&self, j: usize, right: bool) -> Vec<(Height, Height, usize)> {
+        let slab = &self.slabs[j];
+        let (x, line) = if right {
+            (&slab.xr, j + 1)
+        } else {
+            (&slab.xl, j)
+        };
+        let h: Vec<Height> = slab
+            .bounds
+            .iter()
+            .map(|&b| self.height_at(b, line, x))
+            .collect();
+        (0..h.len().saturating_sub(1))
+            .map(|i| (h[i].clone(), h[i + 1].clone(), slab.first + i))
+            .collect()
+    }
+}
+
+/// The slab cells of triangle `t` under the law `s` (curves from [`Curves::of`]).
+pub fn cells(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    t: usize,
+) -> Result<Vec<Cell>, PartitionError> {
+    triangle_cells(s, tri, curves, t).map(|tc| tc.cells)
+}
+
+pub(crate) fn triangle_cells(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    t: usize,
+) -> Result<TriangleCells, PartitionError> {
+    let tv = tri.triangles()[t];
+    let verts: [QPoint; 3] = tv.map(|v| s.points[v as usize].clone());
+    let mut pieces: Vec<Piece> = Vec::new();
+    if curves.atom_triangles.get(t).copied().unwrap_or(false) {
+        return Err(PartitionError::Unsupported { triangle: t });
+    }
+    {
+        for p in curves.by_triangle.get(t).into_iter().flatten().cloned() {
+            match p {
+                SExtPiece::Exact(LevelPiece::Segment(a, b, (n, k))) => pieces.push(Piece::Line {
+                    line: K1Line { n, k },
+                    a,
+                    b,
+                }),
+                SExtPiece::Exact(LevelPiece::Arc(arc)) => pieces.push(Piece::Arc(arc)),
+                SExtPiece::Real(_) => return Err(PartitionError::Unsupported { triangle: t }),
+            }
+        }
+    }
+    // Critical points (their x-values are the critical values): τ's vertices, the pieces'
+    // ends, arcs' extreme points, pairwise meets.
+    let mut crit: Vec<RootPoint> = verts.iter().map(RootPoint::from_rational).collect();
+    for (i, p) in pieces.iter().enumerate() {
+        crit.extend(p.ends());
+        if let Piece::Arc(arc) = p {
+            let c = arc.circle();
+            for s in [1i64, -1] {
+                let e = RootPoint::from_k1(
+                    k1(&c.center[0]) + c.radius.mul_rational(&Rational::from_integer(s.into())),
+                    k1(&c.center[1]),
+                );
+                if arc.contains(&e) {
+                    crit.push(e);
+                }
+            }
+        }
+        for q in &pieces[i + 1..] {
+            crit.extend(meet(p, q));
+        }
+    }
+    let (lo, hi) = verts
+        .iter()
+        .map(|v| &v[0])
+        .fold((&verts[0][0], &verts[0][0]), |(l, h), x| {
+            (l.min(x), h.max(x))
+        });
+    let (lo, hi) = (lo.clone(), hi.clone());
+    let mut crit: Vec<(OneRoot, RootPoint)> = crit
+        .into_iter()
+        .map(|p| (p.x(), p))
+        .filter(|(x, _)| {
+            x.cmp_rational(&lo) != Ordering::Less && x.cmp_rational(&hi) != Ordering::Greater
+        })
+        .collect();
+    crit.sort_by(|a, b| a.0.cmp_exact(&b.0));
+    // Group by x: the critical lines, each with the critical points on it.
+    let mut lines: Vec<(OneRoot, Vec<RootPoint>)> = Vec::new();
+    for (x, p) in crit {
+        match lines.last_mut() {
+            Some((lx, ps)) if lx.cmp_exact(&x) == Ordering::Equal => ps.push(p),
+            _ => lines.push((x, vec![p])),
+        }
+    }
+    let xs: Vec<OneRoot> = lines.iter().map(|(x, _)| x.clone()).collect();
+    let mut out = Vec::new();
+    let mut slabs = Vec::new();
+    let mut fixed: Option<Vec<State>> = None;
+    for w in xs.windows(2) {
+        let x = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
+        // τ's edges on x: the lower and upper bounds.
+        let mut edge_y: Vec<(Rational, usize)> = Vec::new();
+        for k in 0..3 {
+            let (a, b) = (&verts[k], &verts[(k + 1) % 3]);
+            let (l, h) = if a[0] <= b[0] { (a, b) } else { (b, a) };
+            if l[0] < x && x < h[0] {
+                edge_y.push((&l[1] + (&x - &l[0]) * (&h[1] - &l[1]) / (&h[0] - &l[0]), k));
+            }
+        }
+        let (Some((ylo, klo)), Some((yhi, khi))) =
+            (edge_y.iter().min().cloned(), edge_y.iter().max().cloned())
+        else {
+            continue;
+        };
+        let mut ys: Vec<(OneRoot, Bound)> = vec![
+            (OneRoot::from_rational(ylo.clone()), Bound::Edge(klo)),
+            (OneRoot::from_rational(yhi.clone()), Bound::Edge(khi)),
+        ];
+        for (i, p) in pieces.iter().enumerate() {
+            ys.extend(
+                p.crossings(&x)
+                    .into_iter()
+                    .filter(|(y, _)| {
+                        y.cmp_rational(&ylo) == Ordering::Greater
+                            && y.cmp_rational(&yhi) == Ordering::Less
+                    })
+                    .map(|(y, branch)| (y, Bound::Piece(i, branch))),
+            );
+        }
+        ys.sort_by(|a, b| a.0.cmp_exact(&b.0));
+        ys.dedup_by(|a, b| a.0.cmp_exact(&b.0) == Ordering::Equal);
+        slabs.push(Slab {
+            xl: w[0].clone(),
+            xr: w[1].clone(),
+            bounds: ys.iter().map(|(_, b)| *b).collect(),
+            first: out.len(),
+        });
+        for v in ys.windows(2) {
+            let y = between(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
+            let sample = [x.clone(), y];
+            // A guard without a curve in τ keeps one state on int τ (`proofs/open-set.md`):
+            // evaluated at the first sample only.
+            let varying = curves.varying.get(t).map_or(&[][..], |v| v.as_slice());
+            let state = |i: usize| s.placement(i, &sample).map_or(State::Moving, |pl| pl.state);
+            let mode: Vec<State> = match &fixed {
+                None => (0..s.guards.len()).map(state).collect(),
+                Some(first) => (0..s.guards.len())
+                    .map(|i| {
+                        if varying.binary_search(&i).is_ok() {
+                            state(i)
+                        } else {
+                            first[i]
+                        }
+                    })
+                    .collect(),
+            };
+            if fixed.is_none() {
+                fixed = Some(mode.clone());
+            }
+            let covered = s.triangle_covered(tv, &mode);
+            out.push(Cell {
+                triangle: t,
+                sample,
+                mode,
+                covered,
+            });
+        }
+    }
+    Ok(TriangleCells {
+        verts,
+        pieces,
+        events: lines.into_iter().map(|(_, ps)| ps).collect(),
+        slabs,
+        cells: out,
+    })
+}
+
+/// The exact verdict from the cells (`proofs/open-set.md`): the first uncovered cell over all
+/// triangles (in triangle order, then slab order), `None` when every cell is covered, i.e. the
+/// guards track. An unsupported triangle is an error, not a guess.
+pub fn first_uncovered(s: &Strategy, tri: &Triangulation) -> Result<Option<Cell>, PartitionError> {
+    let curves = Curves::of(s, tri);
+    for t in 0..tri.triangles().len() {
+        if let Some(c) = cells(s, tri, &curves, t)?.into_iter().find(|c| !c.covered) {
+            return Ok(Some(c));
+        }
+    }
+    Ok(None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> Rational {
+        Rational::new(n.into(), d.into())
+    }
+
+    /// Against brute force: the smallest denominator with a numerator strictly inside.
+    #[test]
+    fn simplest_between_has_the_smallest_denominator() {
+        let cases = [
+            (q(1, 3), q(1, 2)),
+            (q(-7, 5), q(-4, 3)),
+            (q(0, 1), q(1, 1000)),
+            (q(2, 1), q(3, 1)),
+            (q(-1, 2), q(1, 3)),
+            (q(355, 113), q(22, 7)),
+            (q(3, 1), q(10, 3)),
+            (q(-5, 1), q(-4, 1)),
+        ];
+        for (l, h) in cases {
+            let m = simplest_between(&l, &h);
+            assert!(l < m && m < h, "{l} {h} -> {m}");
+            let best = (1i64..2000)
+                .find(|&d| {
+                    let dd = Rational::from_integer(d.into());
+                    let n = (&l * &dd).floor() + Rational::from_integer(1.into());
+                    n < &h * &dd
+                })
+                .unwrap();
+            assert_eq!(*m.denom(), best.into(), "({l}, {h}) -> {m}");
+        }
+    }
+}

@@ -1,0 +1,206 @@
+//! The law along a segment of P: the segment cut where it crosses a triangle edge or a deciding
+//! curve, with the mode and coverage on each open piece (evaluated at a rational point inside
+//! it). Between consecutive cuts no curve is crossed, so the mode is constant on each piece
+//! (`proofs/open-set.md`); this is how a counterexample's path gets its modes and its p*.
+
+use super::{between, Curves, PartitionError, Piece};
+use crate::exact::predicates::orient2d_rational;
+use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
+use crate::geodesic::atom::{Curve, K1Line};
+use crate::geodesic::level::LevelPiece;
+use crate::geom::curve::QPoint;
+use crate::geom::Triangulation;
+use crate::strategy::{SExtPiece, State, Strategy};
+use std::cmp::Ordering;
+
+/// An open piece of a segment a → b, between parameters `lo < hi` (of a + u(b − a)).
+#[derive(Clone, Debug)]
+pub struct Stretch {
+    pub lo: OneRoot,
+    pub hi: OneRoot,
+    /// The triangle whose interior holds the piece; `None` when it runs along an edge.
+    pub triangle: Option<usize>,
+    /// A rational parameter strictly inside, and its point.
+    pub u: Rational,
+    pub point: QPoint,
+    pub mode: Vec<State>,
+    /// Inside a triangle: is that triangle covered (the point's only one)? Along an edge:
+    /// whether any triangle at the point is covered.
+    pub covered: bool,
+}
+
+fn cross(o: &QPoint, p: &QPoint, q: &QPoint) -> Rational {
+    (&p[0] - &o[0]) * (&q[1] - &o[1]) - (&p[1] - &o[1]) * (&q[0] - &o[0])
+}
+
+/// The parameter interval [lo, hi] of a + u·d (u in [0, 1]) inside the closed CCW triangle
+/// `v`, if it has positive length: half-plane by half-plane (Cyrus–Beck), exactly.
+fn clip(v: &[QPoint; 3], a: &QPoint, d: &QPoint) -> Option<(Rational, Rational)> {
+    let (mut lo, mut hi) = (
+        Rational::from_integer(0.into()),
+        Rational::from_integer(1.into()),
+    );
+    let zero = Rational::from_integer(0.into());
+    for k in 0..3 {
+        let (p, q) = (&v[k], &v[(k + 1) % 3]);
+        // f(u) = cross(p, q, a + u d) = f0 + u g ≥ 0.
+        let f0 = cross(p, q, a);
+        let g = (&q[0] - &p[0]) * &d[1] - (&q[1] - &p[1]) * &d[0];
+        match g.cmp(&zero) {
+            Ordering::Equal => {
+                if f0 < zero {
+                    return None;
+                }
+            }
+            Ordering::Greater => lo = lo.max(-&f0 / &g),
+            Ordering::Less => hi = hi.min(-&f0 / &g),
+        }
+    }
+    (lo < hi).then_some((lo, hi))
+}
+
+fn mode_at(s: &Strategy, p: &QPoint) -> Vec<State> {
+    (0..s.guards.len())
+        .map(|i| s.placement(i, p).map_or(State::Moving, |pl| pl.state))
+        .collect()
+}
+
+/// The segment a → b (inside P) cut into stretches, in order along it.
+pub fn along(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    a: &QPoint,
+    b: &QPoint,
+) -> Result<Vec<Stretch>, PartitionError> {
+    let d: QPoint = [&b[0] - &a[0], &b[1] - &a[1]];
+    let zero = Rational::from_integer(0.into());
+    if d[0] == zero && d[1] == zero {
+        return Ok(Vec::new());
+    }
+    let at = |u: &Rational| -> QPoint { [&a[0] + &d[0] * u, &a[1] + &d[1] * u] };
+    let d2 = &d[0] * &d[0] + &d[1] * &d[1];
+    let seg = Curve::Line(K1Line {
+        n: [-d[1].clone(), d[0].clone()],
+        k: SqrtSum::from_rational(&d[0] * &a[1] - &d[1] * &a[0]),
+    });
+    // One interval per triangle the segment runs through (or along an edge of).
+    let mut spans: Vec<(Rational, Rational, usize)> = Vec::new();
+    for (t, tv) in tri.triangles().iter().enumerate() {
+        let v = tv.map(|i| s.points[i as usize].clone());
+        if let Some((lo, hi)) = clip(&v, a, &d) {
+            spans.push((lo, hi, t));
+        }
+    }
+    spans.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.cmp(&y.1)));
+    let mut out = Vec::new();
+    let mut last_edge: Option<(Rational, Rational)> = None;
+    for (lo, hi, t) in spans {
+        let tv = tri.triangles()[t];
+        let v = tv.map(|i| s.points[i as usize].clone());
+        let mid = (&lo + &hi) / Rational::from_integer(2.into());
+        let m = at(&mid);
+        let inside =
+            (0..3).all(|k| orient2d_rational(&v[k], &v[(k + 1) % 3], &m) == Sign::Positive);
+        if !inside {
+            // Along an edge: both triangles at it report it; keep it once.
+            if last_edge.as_ref() == Some(&(lo.clone(), hi.clone())) {
+                continue;
+            }
+            last_edge = Some((lo.clone(), hi.clone()));
+            let mode = mode_at(s, &m);
+            let covered = tri.triangles().iter().any(|w| {
+                let wv = w.map(|i| s.points[i as usize].clone());
+                (0..3).all(|k| orient2d_rational(&wv[k], &wv[(k + 1) % 3], &m) != Sign::Negative)
+                    && s.triangle_covered(*w, &mode)
+            });
+            out.push(Stretch {
+                lo: OneRoot::from_rational(lo),
+                hi: OneRoot::from_rational(hi),
+                triangle: None,
+                u: mid,
+                point: m,
+                mode,
+                covered,
+            });
+            continue;
+        }
+        // Cuts by the triangle's curves, strictly inside (lo, hi).
+        let mut cuts: Vec<OneRoot> = vec![
+            OneRoot::from_rational(lo.clone()),
+            OneRoot::from_rational(hi.clone()),
+        ];
+        for p in curves.by_triangle.get(t).into_iter().flatten() {
+            let piece = match p {
+                SExtPiece::Exact(LevelPiece::Segment(pa, pb, (n, k))) => Piece::Line {
+                    line: K1Line {
+                        n: n.clone(),
+                        k: k.clone(),
+                    },
+                    a: pa.clone(),
+                    b: pb.clone(),
+                },
+                SExtPiece::Exact(LevelPiece::Arc(arc)) => Piece::Arc(arc.clone()),
+                SExtPiece::Real(_) => return Err(PartitionError::Unsupported { triangle: t }),
+            };
+            let curve = match &piece {
+                Piece::Line { line, .. } => Curve::Line(line.clone()),
+                Piece::Arc(arc) => Curve::Circle(arc.circle().clone()),
+            };
+            for x in crate::geodesic::atom::meet(&seg, &curve) {
+                if !piece.holds(&x) {
+                    continue;
+                }
+                // u = (x − a)·d / |d|².
+                let Ok(u) = x
+                    .linear(&-(&a[0] * &d[0] + &a[1] * &d[1]), &d[0], &d[1])
+                    .div_rational(&d2)
+                else {
+                    continue;
+                };
+                if u.cmp_rational(&lo) == Ordering::Greater && u.cmp_rational(&hi) == Ordering::Less
+                {
+                    cuts.push(u);
+                }
+            }
+        }
+        cuts.sort_by(|x, y| x.cmp_exact(y));
+        cuts.dedup_by(|x, y| x.cmp_exact(y) == Ordering::Equal);
+        for w in cuts.windows(2) {
+            let u = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
+            let point = at(&u);
+            let mode = mode_at(s, &point);
+            let covered = s.triangle_covered(tv, &mode);
+            out.push(Stretch {
+                lo: w[0].clone(),
+                hi: w[1].clone(),
+                triangle: Some(t),
+                u,
+                point,
+                mode,
+                covered,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Is q on one of triangle t's deciding curves (exactly)?
+pub fn on_a_curve(curves: &Curves, t: usize, q: &QPoint) -> bool {
+    curves
+        .by_triangle
+        .get(t)
+        .into_iter()
+        .flatten()
+        .any(|p| match p {
+            SExtPiece::Exact(LevelPiece::Segment(_, _, (n, k))) => {
+                (SqrtSum::from_rational(&n[0] * &q[0] + &n[1] * &q[1]) - k.clone()).sign()
+                    == Sign::Zero
+            }
+            SExtPiece::Exact(LevelPiece::Arc(arc)) => {
+                crate::geom::curve::RootPoint::from_rational(q).side_of_circle(arc.circle())
+                    == Sign::Zero
+            }
+            SExtPiece::Real(_) => true,
+        })
+}
