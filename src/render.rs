@@ -29,7 +29,7 @@ pub fn render(
     c: &Classification,
     opts: &RenderOptions,
 ) -> String {
-    render_inner(poly, tri, c, opts, None)
+    render_inner(poly, tri, c, opts, None, None)
 }
 
 /// [`render`] plus the law at a ratio: each guard's critical region `{0 < δ < d_M}` shaded
@@ -41,7 +41,26 @@ pub fn render_law(
     opts: &RenderOptions,
     law: &crate::strategy::Strategy,
 ) -> String {
-    render_inner(poly, tri, c, opts, Some(law))
+    render_inner(poly, tri, c, opts, Some(law), None)
+}
+
+/// [`render_law`] plus the verdict: every region's cells filled in one colour per region
+/// (uncovered cells red), and for ESCAPES the counterexample path (magenta) and p*.
+pub fn render_verdict(
+    poly: &Polygon,
+    tri: &Triangulation,
+    c: &Classification,
+    opts: &RenderOptions,
+    law: &crate::strategy::Strategy,
+    verdict: &crate::verdict::Verdict,
+) -> String {
+    render_inner(poly, tri, c, opts, Some(law), Some(verdict))
+}
+
+/// A colour per region: hues spread by the golden angle.
+fn region_colour(r: usize) -> String {
+    let h = (r as f64 * 137.508) % 360.0;
+    format!("hsl({h:.0}, 55%, 62%)")
 }
 
 fn render_inner(
@@ -50,6 +69,7 @@ fn render_inner(
     c: &Classification,
     opts: &RenderOptions,
     law: Option<&crate::strategy::Strategy>,
+    verdict: Option<&crate::verdict::Verdict>,
 ) -> String {
     let n = poly.n();
     let pts: Vec<[f64; 2]> = (0..n)
@@ -209,17 +229,72 @@ fn render_inner(
             }
         }
     }
+    let mut regions = Group::new().set("id", "regions");
+    let mut counterexample = Group::new().set("id", "counterexample");
+    if let Some(v) = verdict {
+        let fmt = |ps: &[[f64; 2]]| {
+            ps.iter()
+                .map(|&p| {
+                    let q = map(p);
+                    format!("{:.3},{:.3}", q[0], q[1])
+                })
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        for (i, cell) in v.partition.cells.iter().enumerate() {
+            let r = v.partition.region_of[i];
+            let (fill, opacity) = if cell.covered {
+                (region_colour(r), 0.45)
+            } else {
+                ("#e00000".to_string(), 0.7)
+            };
+            regions = regions.add(
+                SvgPolygon::new()
+                    .set("points", fmt(&cell.outline))
+                    .set("fill", fill)
+                    .set("fill-opacity", opacity)
+                    .set("stroke", "none")
+                    .add(Title::new(format!(
+                        "region {r}{}",
+                        if cell.covered { "" } else { ", uncovered" }
+                    ))),
+            );
+        }
+        if let Some(ce) = &v.counterexample {
+            let f = |p: &crate::geom::curve::QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+            let path: Vec<[f64; 2]> = ce.path.iter().map(f).collect();
+            counterexample = counterexample.add(
+                svg::node::element::Polyline::new()
+                    .set("points", fmt(&path))
+                    .set("fill", "none")
+                    .set("stroke", "#c000c0")
+                    .set("stroke-width", stroke * 2.5)
+                    .set("stroke-dasharray", "8 4"),
+            );
+            let q = map(f(&ce.point));
+            counterexample = counterexample.add(
+                svg::node::element::Circle::new()
+                    .set("cx", q[0])
+                    .set("cy", q[1])
+                    .set("r", stroke * 4.0)
+                    .set("fill", "#c000c0")
+                    .add(Title::new("p*: uncovered")),
+            );
+        }
+    }
     let mut doc = Document::new()
         .set("viewBox", (0.0, 0.0, width, height))
         .set("width", width.round())
         .set("height", height.round())
         .add(triangles)
+        .add(regions)
         .add(critical)
         .add(atoms)
         .add(outline)
         .add(s_ext)
         .add(curves)
-        .add(guards);
+        .add(guards)
+        .add(counterexample);
     if opts.vertex_labels {
         let mut labels = Group::new().set("id", "vertices");
         for (v, p) in pts.iter().enumerate() {

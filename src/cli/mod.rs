@@ -146,7 +146,9 @@ pub enum Command {
         /// Label the vertices with their input indices.
         #[arg(long)]
         vertex_labels: bool,
-        /// Also draw the law at this speed ratio: s_ext (black) and shaded critical regions.
+        /// Also draw the law and the verdict at this speed ratio: s_ext (black), shaded
+        /// critical regions, the regions of the automaton (one colour each, uncovered cells
+        /// red), and for ESCAPES the counterexample path and p*.
         #[arg(long, allow_hyphen_values = true)]
         ratio: Option<String>,
         #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
@@ -411,7 +413,18 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         *type2,
                     )
                     .map_err(strategy_error)?;
-                    crate::render::render_law(&scene.polygon, &tri, &c, &opts, &s)
+                    // With the verdict: regions and, for ESCAPES, the path and p*. Where the
+                    // cells cannot be built yet (type-2 atoms), the law alone is drawn.
+                    match crate::verdict::certify(&s, &tri, scene.intruder.as_ref()) {
+                        Ok(v) => {
+                            crate::render::render_verdict(&scene.polygon, &tri, &c, &opts, &s, &v)
+                        }
+                        Err(crate::verdict::VerdictError::Partition(e)) => {
+                            eprintln!("note: regions not drawn: {e}");
+                            crate::render::render_law(&scene.polygon, &tri, &c, &opts, &s)
+                        }
+                        Err(e) => return Err(verdict_error(e)),
+                    }
                 }
             };
             match output {

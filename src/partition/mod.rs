@@ -40,6 +40,8 @@ pub struct Cell {
     /// Some guard stands on the triangle's boundary: at a vertex, or anywhere on its segment
     /// when the segment is an edge of the triangle (SPEC §5.5).
     pub covered: bool,
+    /// The cell's outline in doubles, for drawing only (bottom left to right, top back).
+    pub outline: Vec<[f64; 2]>,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -350,6 +352,29 @@ impl TriangleCells {
         Height::Generic(self.height(b, x))
     }
 
+    /// The bound's height at x in doubles (drawing only).
+    fn height_f64(&self, b: Bound, x: f64) -> f64 {
+        let f = crate::exact::rational::to_f64_approx;
+        match b {
+            Bound::Edge(k) => {
+                let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
+                let (px, py, qx, qy) = (f(&p[0]), f(&p[1]), f(&q[0]), f(&q[1]));
+                py + (x - px) * (qy - py) / (qx - px)
+            }
+            Bound::Piece(i, branch) => match self.pieces.get(i) {
+                Some(Piece::Line { line, .. }) => {
+                    (line.k.to_f64_approx() - f(&line.n[0]) * x) / f(&line.n[1])
+                }
+                Some(Piece::Arc(arc)) => {
+                    let c = arc.circle();
+                    let (cx, cy, r) = (f(&c.center[0]), f(&c.center[1]), c.radius.to_f64_approx());
+                    cy + f64::from(branch) * (r * r - (x - cx) * (x - cx)).max(0.0).sqrt()
+                }
+                None => 0.0,
+            },
+        }
+    }
+
     /// The bound's height at x = X as a `Real` (the limit of its function in the slab).
     fn height(&self, b: Bound, x: &OneRoot) -> Real {
         let xr = Real::from_one_root(x);
@@ -563,16 +588,33 @@ pub(crate) fn triangle_cells(
                 sample,
                 mode,
                 covered,
+                outline: Vec::new(),
             });
         }
     }
-    Ok(TriangleCells {
+    let mut tc = TriangleCells {
         verts,
         pieces,
         events: lines.into_iter().map(|(_, ps)| ps).collect(),
         slabs,
         cells: out,
-    })
+    };
+    for j in 0..tc.slabs.len() {
+        let slab = &tc.slabs[j];
+        let (xl, xr) = (slab.xl.to_f64_approx(), slab.xr.to_f64_approx());
+        let xs: Vec<f64> = (0..=8)
+            .map(|k| xl + (xr - xl) * f64::from(k) / 8.0)
+            .collect();
+        for i in 0..slab.bounds.len().saturating_sub(1) {
+            let (lo, hi) = (slab.bounds[i], slab.bounds[i + 1]);
+            let mut outline: Vec<[f64; 2]> =
+                xs.iter().map(|&x| [x, tc.height_f64(lo, x)]).collect();
+            outline.extend(xs.iter().rev().map(|&x| [x, tc.height_f64(hi, x)]));
+            let c = slab.first + i;
+            tc.cells[c].outline = outline;
+        }
+    }
+    Ok(tc)
 }
 
 /// The exact verdict from the cells (`proofs/open-set.md`): the first uncovered cell over all
