@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 secs=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves arcs exact_syntax law)
+[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves arcs exact_syntax law certify)
 corpus=../../shared/corpus
 seed() { # target, files...
     local t=$1; shift
@@ -25,6 +25,8 @@ printf '\005sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)' > corpus/exact_syntax/nested
 printf '\0201/3 - (2.5*sqrt(7) - -sqrt(sqrt(2)))/(1 + sqrt(5))' > corpus/exact_syntax/mixed
 mkdir -p corpus/law
 for f in ../examples/*.json; do { printf '\000\001\002\000\003\004'; cat "$f"; } > "corpus/law/$(basename "$f")"; done
+mkdir -p corpus/certify
+for f in ../examples/*.json; do { printf '\000\001\002\000\000'; cat "$f"; } > "corpus/certify/$(basename "$f")"; done
 mkdir -p corpus/validate_triangulate
 for f in corpus/read_wkt/* ; do { printf '\002'; cat "$f"; } > "corpus/validate_triangulate/w-$(basename "$f")"; done
 for f in corpus/read_pol/* ; do { printf '\003'; cat "$f"; } > "corpus/validate_triangulate/p-$(basename "$f")"; done

@@ -161,6 +161,67 @@ pub fn law(data: &[u8]) {
     }
 }
 
+/// A scene (any format, by the first byte), a ratio and a metric through the whole verdict:
+/// errors are fine, but a failed self-check (`VerdictError::Internal`) or a panic is a bug;
+/// TRACKED must leave the fixpoint non-empty, and a counterexample must end at p*.
+pub fn certify(data: &[u8]) {
+    use crate::exact::Rational;
+    use crate::geodesic::Metric;
+    use crate::strategy::{Strategy, Type2};
+    use crate::verdict::VerdictError;
+    if data.len() < 5 || data.len() > 4096 {
+        return;
+    }
+    let format =
+        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let ratio = Rational::new(
+        (1 + i64::from(data[1] % 16)).into(),
+        (1 + i64::from(data[2] % 8)).into(),
+    );
+    let metric = if data[3].is_multiple_of(2) {
+        Metric::Geodesic
+    } else {
+        Metric::Euclidean
+    };
+    let type2 = if data[4] % 4 == 3 {
+        Type2::Triangle
+    } else {
+        Type2::Exact
+    };
+    let limits = Limits {
+        max_vertices: 40,
+        ..fuzz_limits()
+    };
+    let Ok(raw) = io::parse(&data[5..], format, &limits) else {
+        return;
+    };
+    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
+        return;
+    };
+    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
+        return;
+    };
+    let Ok(d) = crate::deploy::minimum(&scene.polygon, &tri) else {
+        return;
+    };
+    let Ok(c) = crate::classify::classify(&scene.polygon, &tri, &d) else {
+        return;
+    };
+    let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, type2) else {
+        return;
+    };
+    match crate::verdict::certify(&s, &tri, scene.intruder.as_ref()) {
+        Ok(v) => {
+            assert_eq!(v.tracked(), v.fixpoint.invariant().next().is_some());
+            if let Some(ce) = &v.counterexample {
+                assert_eq!(ce.path.last(), Some(&ce.point));
+            }
+        }
+        Err(VerdictError::Internal(m)) => panic!("internal: {m}"),
+        Err(VerdictError::Partition(_)) => {}
+    }
+}
+
 /// Small limits keep each fuzz input fast.
 pub fn fuzz_limits() -> Limits {
     Limits {

@@ -41,6 +41,7 @@ fn frozen_fuzz_inputs_do_not_panic() {
     total += run("exact_syntax", vigil::fuzzing::exact_syntax);
     total += run("arcs", vigil::fuzzing::arcs);
     total += run("law", vigil::fuzzing::law);
+    total += run("certify", vigil::fuzzing::certify);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }
 
@@ -95,6 +96,27 @@ fn law_entry_point_on_the_examples() {
                 let mut data = head.to_vec();
                 data.extend_from_slice(&text);
                 vigil::fuzzing::law(&data);
+                ran += 1;
+            }
+        }
+    }
+    assert!(ran >= 15);
+}
+
+/// The certify target on the example scenes (both metrics, both type-2 options, ratios on both
+/// sides of the examples' thresholds).
+#[test]
+fn certify_entry_point_on_the_examples() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut ran = 0;
+    for e in std::fs::read_dir(dir).expect("examples") {
+        let p = e.expect("entry").path();
+        if p.extension().is_some_and(|x| x == "json") {
+            let text = std::fs::read(&p).expect("read");
+            for head in [[0u8, 0, 3, 0, 0], [0, 0, 1, 1, 3], [0, 1, 0, 0, 3]] {
+                let mut data = head.to_vec();
+                data.extend_from_slice(&text);
+                vigil::fuzzing::certify(&data);
                 ran += 1;
             }
         }

@@ -1,0 +1,130 @@
+//! `certify` (law + cells + regions + fixpoint + counterexample) on AGPLIB polygons of
+//! n = 100, 1000, 2500 at r = 1/2 and r = 2, geodesic metric.
+//!
+//!   cargo bench --bench certify              # one-shot medians + criterion on n = 100
+//!   VIGIL_BENCH_QUICK=1 cargo bench --bench certify   # one run each, no criterion
+//!
+//! The one-shot table prints, per polygon and ratio: the median of 3 runs of the law
+//! (`Strategy::new`) and of `verdict::certify`, the verdict, cells and regions, and the sign
+//! counters (per rung: double filter, refinement, symbolic zero, separation bound).
+
+use criterion::{criterion_group, Criterion};
+use std::hint::black_box;
+use std::path::Path;
+use std::time::{Duration, Instant};
+use vigil::classify::Classification;
+use vigil::exact::{stats, Rational};
+use vigil::geodesic::Metric;
+use vigil::geom::triangulate::Triangulator;
+use vigil::geom::{Polygon, Triangulation};
+use vigil::limits::Limits;
+use vigil::scene::Scene;
+use vigil::strategy::{Strategy, Type2};
+
+const FILES: [(&str, &str); 6] = [
+    ("orthorand-100", "agp2009a-orthorand/random-100-1.pol"),
+    ("orthorand-1000", "agp2009a-orthorand/random-1000-1.pol"),
+    ("orthorand-2500", "agp2009a-orthorand/random-2500-1.pol"),
+    ("randsimple-100", "agp2009a-simplerand/randsimple-100-1.pol"),
+    ("randsimple-1000", "agp2009a-simplerand/randsimple-1000-1.pol"),
+    ("randsimple-2500", "agp2009a-simplerand/randsimple-2500-1.pol"),
+];
+
+fn load(file: &str) -> (Polygon, Triangulation, Classification) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let limits = Limits::default();
+    let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
+    let scene = Scene::from_raw(&raw, &limits).expect("valid");
+    let tri = scene
+        .triangulation(Triangulator::Auto)
+        .expect("triangulation");
+    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    (scene.polygon, tri, c)
+}
+
+fn median(mut v: Vec<Duration>) -> Duration {
+    v.sort();
+    v[v.len() / 2]
+}
+
+fn one_shot(runs: usize) {
+    for (name, file) in FILES {
+        let (poly, tri, cl) = load(file);
+        for r in [Rational::new(1.into(), 2.into()), Rational::from_integer(2.into())] {
+            let (mut law_t, mut cert_t) = (Vec::new(), Vec::new());
+            let mut summary = String::new();
+            for _ in 0..runs {
+                stats::reset();
+                let t0 = Instant::now();
+                let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
+                    .expect("law");
+                let t1 = Instant::now();
+                let v = vigil::verdict::certify(&s, &tri, None);
+                cert_t.push(t1.elapsed());
+                law_t.push(t1 - t0);
+                summary = match v {
+                    Ok(v) => format!(
+                        "{}, {} cells, {} regions, {} iterations",
+                        if v.tracked() { "tracked" } else { "escapes" },
+                        v.partition.cells.len(),
+                        v.partition.regions.len(),
+                        v.fixpoint.iterations
+                    ),
+                    Err(e) => format!("refused: {e}"),
+                };
+            }
+            let (l, c) = (median(law_t), median(cert_t));
+            println!(
+                "{name} r = {r}: law {:.1} ms, certify {:.1} ms, total {:.1} ms: {summary}",
+                l.as_secs_f64() * 1e3,
+                c.as_secs_f64() * 1e3,
+                (l + c).as_secs_f64() * 1e3
+            );
+            let s = stats::snapshot();
+            for (rung, m) in [("SqrtSum", s.sqrt_sum), ("OneRoot", s.one_root), ("Real", s.real)] {
+                println!(
+                    "  {rung:8} {:>9} signs: filter {} refinement {} symbolic zero {} separation bound {}",
+                    m.total(),
+                    m.filter,
+                    m.refinement,
+                    m.symbolic_zero,
+                    m.separation_bound
+                );
+            }
+        }
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let quick = std::env::var_os("VIGIL_BENCH_QUICK").is_some();
+    one_shot(if quick { 1 } else { 3 });
+    if quick {
+        return;
+    }
+    let mut g = c.benchmark_group("certify");
+    g.sample_size(10);
+    g.measurement_time(Duration::from_secs(5));
+    for (name, file) in FILES.iter().filter(|(n, _)| n.ends_with("-100")) {
+        let (poly, tri, cl) = load(file);
+        for r in [Rational::new(1.into(), 2.into()), Rational::from_integer(2.into())] {
+            g.bench_function(format!("{name}/r={r}"), |b| {
+                b.iter(|| {
+                    let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
+                        .expect("law");
+                    black_box(vigil::verdict::certify(&s, &tri, None).is_ok())
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    benches();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
+}
