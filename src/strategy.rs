@@ -20,7 +20,7 @@ use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
 use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField};
 use crate::geodesic::atom_dist::AtomSetDistance;
 use crate::geodesic::atom_pair::atom_pair_distance;
-use crate::geodesic::{Distance, DistanceField, FieldError, Metric, SetDistance};
+use crate::geodesic::{Bound2, Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
 
@@ -363,6 +363,8 @@ pub struct GuardLaw {
     pub length2: Rational,
     /// `d_M = r·|h_i|`.
     pub d_m: SqrtSum,
+    /// `d_M² = r²·|h_i|²`, for [`Strategy::fixed_state`].
+    d_m2: Bound2,
     /// The triangles of D_i^α (sorted), empty for a static guard.
     pub demand: Vec<usize>,
     /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex; under
@@ -419,14 +421,30 @@ impl GuardLaw {
 
     /// δ_i^α(p) exactly, for a rational point p (`None` outside P or for a static guard).
     pub fn delta(&self, p: &QPoint) -> Option<Delta> {
+        self.delta_by(|f| f.distance(p), |a| a.distance(p))
+    }
+
+    /// [`GuardLaw::delta`] for p strictly inside triangle t (precondition): the same answer,
+    /// with t handed to the field and the atoms instead of located by scanning
+    /// (`DistanceField::distance_in`, `AtomField::distance_in`).
+    pub fn delta_in(&self, p: &QPoint, t: usize) -> Option<Delta> {
+        self.delta_by(|f| f.distance_in(p, t), |a| a.distance_in(p, t))
+    }
+
+    /// The minimum of the field's answer and the atoms' answers.
+    fn delta_by(
+        &self,
+        field_at: impl FnOnce(&DistanceField) -> Option<Distance>,
+        atom_at: impl Fn(&AtomField) -> Option<AtomDistance>,
+    ) -> Option<Delta> {
         let field = self.field.as_ref()?;
-        let mut best: Option<Value> = match field.distance(p)? {
+        let mut best: Option<Value> = match field_at(field)? {
             Distance::Inside => return Some(Delta::Inside),
             Distance::Outside(d) => Some(d.into()),
             Distance::Unreachable | Distance::AtLeastBound => None,
         };
         for atom in &self.atoms {
-            match atom.distance(p)? {
+            match atom_at(atom)? {
                 AtomDistance::Inside => return Some(Delta::Inside),
                 AtomDistance::Outside(d) => {
                     let d = Value::from(d);
@@ -453,12 +471,19 @@ impl GuardLaw {
             return out;
         };
         for t in 0..tri.triangles().len() {
-            out.pieces.extend(
-                f.level_set(t, &self.d_m)
-                    .into_iter()
-                    .map(|p| (t, SExtPiece::Exact(p))),
-            );
+            // Skipping a triangle where the field's level set is certainly empty changes
+            // nothing but the time (Euclidean fields test every boundary segment otherwise).
+            if !f.level_set_is_empty(t, &self.d_m2) {
+                out.pieces.extend(
+                    f.level_set(t, &self.d_m)
+                        .into_iter()
+                        .map(|p| (t, SExtPiece::Exact(p))),
+                );
+            }
             for a in &self.atoms {
+                if a.level_set_is_empty(t, &self.d_m2) {
+                    continue;
+                }
                 match a.level_set(t, &self.d_m) {
                     Some(ps) => out
                         .pieces
@@ -680,6 +705,7 @@ impl Strategy {
                 gtype: g.gtype,
                 rest: g.rest,
                 active: g.active,
+                d_m2: Bound2::new(ratio * ratio * &length2),
                 length2,
                 d_m,
                 demand,
@@ -704,6 +730,99 @@ impl Strategy {
     /// outside P.
     pub fn placement(&self, i: usize, p: &QPoint) -> Option<Placement> {
         let g = self.guards.get(i)?;
+        self.place(g, || g.delta(p))
+    }
+
+    /// [`Strategy::placement`] for p strictly inside triangle t (precondition: the caller
+    /// knows it, e.g. a cell sample; checked in debug builds only, never in release): the
+    /// same `Placement`, without locating p by scanning every triangle. Strictly inside t, p
+    /// lies in no other closed triangle, so the triangle `placement` would locate is t and p
+    /// is in D iff t is (`GuardLaw::delta_in`). On t's boundary use `placement`.
+    pub fn placement_in(&self, i: usize, p: &QPoint, t: usize) -> Option<Placement> {
+        let g = self.guards.get(i)?;
+        self.place(g, || g.delta_in(p, t))
+    }
+
+    /// The state of [`Strategy::placement_in`]`(i, p, t)` (same precondition: p strictly
+    /// inside t), without computing the position when only the state is needed. Euclidean
+    /// guards without atoms compare δ² with d_M² = r²|h|² (`DistanceField::euclidean_below`,
+    /// mostly by certified doubles), which is the comparison `d >= d_M` of the law, δ being
+    /// `√dist(p, ∂D)²` outside D; everything else goes through `placement_in`.
+    pub fn state_in(&self, i: usize, p: &QPoint, t: usize) -> Option<State> {
+        let g = self.guards.get(i)?;
+        let state_at = |v: usize| {
+            if v == g.segment[0] {
+                State::AtV1
+            } else {
+                State::AtV2
+            }
+        };
+        let Some(alpha) = g.active else {
+            return Some(state_at(g.rest));
+        };
+        let field = g.field.as_ref()?;
+        if self.metric != Metric::Euclidean || !g.atoms.is_empty() || g.d_m.is_zero() {
+            return self.placement_in(i, p, t).map(|pl| pl.state);
+        }
+        if t >= field.triangle_count() {
+            return None;
+        }
+        debug_assert!(
+            field.strictly_inside(t, p),
+            "state_in: {p:?} not strictly inside {t}"
+        );
+        if field.in_source(t) {
+            return Some(state_at(alpha));
+        }
+        Some(match field.euclidean_below(p, &g.d_m2) {
+            Some(true) => State::Moving,
+            // δ >= d_M, or D without boundary (δ unreachable): at rest.
+            Some(false) | None => state_at(g.rest),
+        })
+    }
+
+    /// Guard i's state on the whole interior of triangle t, when it is constant there and
+    /// known without evaluating δ at a point; `None` when unsure (then evaluate
+    /// [`Strategy::placement_in`] at a point of t). Exact: `Some(st)` implies
+    /// `placement_in(i, p, t)` (so `placement(i, p)`) has state st at every rational p
+    /// strictly inside t. The cases, mirroring `place` branch by branch:
+    /// - a static guard: always at rest;
+    /// - t ⊂ D_i^α: δ = 0 on t (`Inside`): at the active endpoint;
+    /// - the field of D's triangles and every atom's field `rests_on` t for `d_M²`: each
+    ///   answers `Unreachable`, `AtLeastBound` or a value `>= d_M` at every point of int t, so
+    ///   δ_i^α is `Far` or `>= d_M`: at rest.
+    ///
+    /// Guards whose field reaches t (moving somewhere in t, or at rest by values that only a
+    /// point evaluation gives) get `None`.
+    pub fn fixed_state(&self, i: usize, t: usize) -> Option<State> {
+        let g = self.guards.get(i)?;
+        let state_at = |v: usize| {
+            if v == g.segment[0] {
+                State::AtV1
+            } else {
+                State::AtV2
+            }
+        };
+        let Some(alpha) = g.active else {
+            return Some(state_at(g.rest));
+        };
+        let field = g.field.as_ref()?;
+        if t >= field.triangle_count() {
+            return None;
+        }
+        if field.in_source(t) {
+            return Some(state_at(alpha));
+        }
+        if g.d_m.is_zero() {
+            return None; // never for a valid law (r > 0, |h| > 0): not worth a case
+        }
+        // d_M = r·|h|, so d_M² = r²·|h|² (`d_m2`), rational.
+        (field.rests_on(t, &g.d_m2) && g.atoms.iter().all(|a| a.rests_on(t, &g.d_m2)))
+            .then(|| state_at(g.rest))
+    }
+
+    /// The law at p for guard g, given δ_g^α(p) on demand (not asked for a static guard).
+    fn place(&self, g: &GuardLaw, delta: impl FnOnce() -> Option<Delta>) -> Option<Placement> {
         let at = |v: usize| -> [Value; 2] {
             let q = &self.points[v];
             [
@@ -727,7 +846,7 @@ impl Strategy {
         let Some(alpha) = g.active else {
             return Some(rest(None));
         };
-        let d = match g.delta(p)? {
+        let d = match delta()? {
             Delta::Inside => {
                 return Some(Placement {
                     state: state_at(alpha),

@@ -147,7 +147,7 @@ fn counterexample(
     }
     let mut len = SqrtSum::zero();
     for w in path.windows(2) {
-        len = len + length(&[&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]]);
+        len += length(&[&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]]);
     }
     let time_lost = len
         .div_rational(&s.ratio)

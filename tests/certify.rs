@@ -102,7 +102,7 @@ fn check_counterexample(
     let mut len = SqrtSum::zero();
     for w in ce.path.windows(2) {
         let d = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
-        len = len + SqrtSum::sqrt(&(&d[0] * &d[0] + &d[1] * &d[1])).unwrap();
+        len += SqrtSum::sqrt(&(&d[0] * &d[0] + &d[1] * &d[1])).unwrap();
     }
     let t = len.div_rational(&s.ratio).unwrap();
     assert_eq!(
@@ -219,16 +219,22 @@ fn verdicts_on_corpus_polygons() {
                             no_uncovered_sample(&s, &pts, tri.triangles(), samples, &mut rng);
                         }
                     },
-                    Err(VerdictError::Partition(PartitionError::Unsupported { .. })) => {
-                        seen[2] += 1
-                    }
+                    Err(VerdictError::Partition(
+                        PartitionError::Unsupported { .. }
+                        | PartitionError::NearlyCoincident { .. }
+                        | PartitionError::TooThin { .. },
+                    )) => seen[2] += 1,
                     Err(e) => panic!("{f} {metric:?} r = {r}: {e}"),
                 }
             }
         }
     }
-    eprintln!("tracked / escapes / unsupported: {seen:?}");
+    eprintln!("tracked / escapes / refused (a limit): {seen:?}");
     assert!(seen[1] > 5, "{seen:?}");
+    assert!(
+        seen[2] * 10 <= seen[0] + seen[1] + seen[2],
+        "too many refusals: {seen:?}"
+    );
 }
 
 proptest! {
@@ -315,4 +321,45 @@ fn certify_command_line() {
     assert_eq!(code, 2, "{err}");
     let (code, out, _) = vigil(&["certify", "--json"]);
     assert!(code == 0 || code == 1, "{out}");
+}
+
+/// Figure 4 by hand (tests/law.rs, `proofs/atoms.md` §6.2): the type-2 guard 9-3 serves its
+/// rest demand iff dist(A_ρ, A_α) = 1732 − 4r√499978 >= d_M = 2000r, i.e. iff
+/// r <= 1732/(2000 + 4√499978) ≈ 0.358714; the other guards track at every ratio here, so
+/// that is the verdict's threshold. Rationals 5e-5 either side (checked exactly), through
+/// the atoms' cells on the `Real` rung, in both metrics.
+#[test]
+fn figure_four_type_two_threshold_by_hand() {
+    let scene = load("examples/fig4-type2.json");
+    let (tri, c, pts) = common::classified(&scene);
+    let below = |r: &Rational| {
+        // r (2000 + 4√499978) < 1732, exactly.
+        let lhs = SqrtSum::from_rational(r * q(2000, 1))
+            + SqrtSum::sqrt(&q(499_978, 1))
+                .unwrap()
+                .mul_rational(&(r * q(4, 1)));
+        (lhs - SqrtSum::from_rational(q(1732, 1))).sign() == Sign::Negative
+    };
+    let (lo, hi) = (q(35_866, 100_000), q(35_876, 100_000));
+    assert!(below(&lo) && !below(&hi), "the bracket is right");
+    for metric in [Metric::Geodesic, Metric::Euclidean] {
+        for (r, tracked) in [
+            (lo.clone(), true),
+            (hi.clone(), false),
+            (q(3, 10), true),
+            (q(1, 2), false),
+        ] {
+            let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
+            assert!(
+                s.guards.iter().any(|g| !g.atoms.is_empty()) || r > q(1, 3),
+                "atoms at r = {r}"
+            );
+            let v = certify(&s, &tri, None).unwrap();
+            assert_eq!(v.tracked(), tracked, "r = {r} {metric:?}");
+            match &v.counterexample {
+                Some(ce) => check_counterexample(&scene, &s, &pts, tri.triangles(), ce),
+                None => no_uncovered_sample(&s, &pts, tri.triangles(), 3000, &mut Rng(11)),
+            }
+        }
+    }
 }

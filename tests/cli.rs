@@ -30,18 +30,35 @@ fn corpus(p: &str) -> String {
 
 #[test]
 fn builtin_example_runs() {
+    // The built-in example is examples/builtin.json: 20 vertices, its own 4 guards.
     let (code, out, err) = vigil(&["triangulate"]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("28 vertices"), "{out}");
+    assert!(out.contains("20 vertices"), "{out}");
     let v = ok_json(&["triangulate", "--json"]);
-    assert_eq!(v["n"], 28);
+    assert_eq!(v["n"], 20);
     assert_eq!(v["orientation"], "ccw");
-    assert_eq!(v["triangles"].as_array().unwrap().len(), 26);
-    assert_eq!(v["diagonals"].as_array().unwrap().len(), 25);
+    assert_eq!(v["triangles"].as_array().unwrap().len(), 18);
+    assert_eq!(v["diagonals"].as_array().unwrap().len(), 17);
     let v = ok_json(&["validate", "--json"]);
     assert_eq!(v["valid"], true);
-    assert_eq!(v["ratio"], "1/2");
-    assert_eq!(v["intruder"], serde_json::json!(["7", "1"]));
+    assert_eq!(v["ratio"], "1/4");
+    assert_eq!(v["intruder"], serde_json::json!(["12", "2"]));
+    // The README's main job: tracked at the scene's 1/4, escapes at 1.
+    let (code, out, err) = vigil(&["certify"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.starts_with("tracked"), "{out}");
+    let (code, out, _) = vigil(&["certify", "--ratio", "1"]);
+    assert_eq!(code, 1, "{out}");
+    let v = ok_json(&["classify", "--json"]);
+    let mut types: Vec<u64> = v["guards"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| g["type"].as_u64().unwrap())
+        .collect();
+    types.sort_unstable();
+    types.dedup();
+    assert_eq!(types, vec![0, 1, 2], "guards of types 0, 1 and 2");
 }
 
 #[test]
@@ -111,7 +128,8 @@ fn convert_round_trips_exactly() {
 
 #[test]
 fn deploy_json_shape() {
-    let v = ok_json(&["deploy", "--json"]);
+    let fp = "examples/floorplan.json";
+    let v = ok_json(&["deploy", fp, "--json"]);
     assert_eq!(v["n"], 28);
     assert_eq!(v["bound"], 7);
     assert_eq!(v["source"], "minimum");
@@ -119,7 +137,7 @@ fn deploy_json_shape() {
         .as_str()
         .unwrap()
         .starts_with("fewest guards"));
-    let tris = ok_json(&["triangulate", "--json"]);
+    let tris = ok_json(&["triangulate", fp, "--json"]);
     assert_eq!(
         v["triangles"], tris["triangles"],
         "every command lists the same triangles"
@@ -130,14 +148,14 @@ fn deploy_json_shape() {
         assert!(g[0].as_u64() < g[1].as_u64(), "smaller index first");
     }
     // Given guards are kept as given, in order and orientation.
-    let g = ok_json(&["deploy", "--json", "--guards", "1-0,4-9,17-12,25-20"]);
+    let g = ok_json(&["deploy", fp, "--json", "--guards", "1-0,4-9,17-12,25-20"]);
     assert_eq!(g["source"], "given");
     assert_eq!(
         g["guards"],
         serde_json::json!([[1, 0], [4, 9], [17, 12], [25, 20]])
     );
     // Deterministic across runs.
-    assert_eq!(ok_json(&["deploy", "--json"]), v);
+    assert_eq!(ok_json(&["deploy", fp, "--json"]), v);
 }
 
 #[test]

@@ -46,7 +46,11 @@ fn check_scene(scene: &Scene, ratios: &[Rational], metric: Metric, rng: &mut Rng
         for (t, &tv) in tri.triangles().iter().enumerate() {
             let list = match cells(&s, &tri, &curves, t) {
                 Ok(l) => l,
-                Err(PartitionError::Unsupported { .. }) => {
+                Err(
+                    PartitionError::Unsupported { .. }
+                    | PartitionError::NearlyCoincident { .. }
+                    | PartitionError::TooThin { .. },
+                ) => {
                     seen[3] += 1;
                     continue;
                 }
@@ -171,7 +175,11 @@ fn the_cell_verdict_is_monotone_in_r() {
                         escaped_at.get_or_insert(r.clone());
                         outcomes[1] += 1;
                     }
-                    Err(PartitionError::Unsupported { .. }) => outcomes[2] += 1,
+                    Err(
+                        PartitionError::Unsupported { .. }
+                        | PartitionError::NearlyCoincident { .. }
+                        | PartitionError::TooThin { .. },
+                    ) => outcomes[2] += 1,
                     Err(e) => panic!("{f}: {e}"),
                 }
             }

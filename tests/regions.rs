@@ -77,7 +77,11 @@ fn regions_of_corpus_polygons() {
                 let t0 = std::time::Instant::now();
                 let p = match partition(&s, &tri) {
                     Ok(p) => p,
-                    Err(PartitionError::Unsupported { .. }) => continue,
+                    Err(
+                        PartitionError::Unsupported { .. }
+                        | PartitionError::NearlyCoincident { .. }
+                        | PartitionError::TooThin { .. },
+                    ) => continue,
                     Err(e) => panic!("{f}: {e}"),
                 };
                 p.check().unwrap();

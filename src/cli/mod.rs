@@ -16,7 +16,7 @@ use std::path::PathBuf;
 mod certify;
 
 /// The built-in example floor plan, used when no scene file is given.
-pub const EXAMPLE_SCENE: &str = include_str!("../../examples/floorplan.json");
+pub const EXAMPLE_SCENE: &str = include_str!("../../examples/builtin.json");
 
 #[derive(Parser, Debug)]
 #[command(
@@ -752,9 +752,12 @@ fn verdict_error(e: crate::verdict::VerdictError) -> Error {
     use crate::partition::PartitionError as P;
     use crate::verdict::VerdictError as V;
     match e {
-        V::Partition(p @ P::Unsupported { .. }) | V::Partition(p @ P::TooThin { .. }) => {
-            Error::Unsupported(p.to_string())
-        }
+        V::Partition(
+            p @ (P::Unsupported { .. }
+            | P::TooThin { .. }
+            | P::Incomplete
+            | P::NearlyCoincident { .. }),
+        ) => Error::Unsupported(p.to_string()),
         V::Internal(m) => Error::Internal(m),
     }
 }

@@ -475,6 +475,12 @@ impl Atom {
         edges + tight >= 2
     }
 
+    /// The curves that support A's boundary (t's edges' lines and the constraints' level
+    /// curves): ∂A lies on their union.
+    pub(crate) fn supporting_curves(&self) -> &[Curve] {
+        &self.curves
+    }
+
     /// The corners of A ([`Atom::is_corner`]) without repeats, in counter-clockwise order
     /// (ordered by angle around their mean in doubles, a presentation order only). Between
     /// consecutive corners A's boundary follows one edge of t or one constraint's level set.
@@ -865,7 +871,88 @@ impl AtomField {
     /// δ_A(p) exactly, for a rational point of P (`None` outside P).
     pub fn distance(&self, p: &QPoint) -> Option<AtomDistance> {
         let tau = self.locate(p)?;
-        if self.metric == super::Metric::Euclidean || self.in_t(p) {
+        self.distance_located(p, tau, self.in_t(p))
+    }
+
+    /// δ_A(p) for a rational point p strictly inside triangle τ (precondition, checked in
+    /// debug builds only): the same answer as [`AtomField::distance`] without locating p.
+    /// Strictly inside τ, `locate` would return τ, and p lies in A's closed triangle iff τ is
+    /// it. `None` when τ is not a triangle (or, as `distance`, A has no candidate point).
+    pub fn distance_in(&self, p: &QPoint, tau: usize) -> Option<AtomDistance> {
+        let tv = *self.triangles.get(tau)?;
+        debug_assert!(
+            self.points.strictly_inside(tv, p),
+            "distance_in: {p:?} not strictly inside triangle {tau}"
+        );
+        self.distance_located(p, tau, tau == self.atom.triangle)
+    }
+
+    /// Does [`AtomField::distance_in`] answer, at every point strictly inside τ,
+    /// `Unreachable`, `AtLeastBound` or `Outside(d)` with `d² >= c2.value`? Exact and
+    /// conservative (`false` when unsure):
+    /// - τ is A's triangle: `false`;
+    /// - geodesic: no funnel of A entered τ (cut at the bound or never reached), so
+    ///   `best_site` finds nothing anywhere in τ;
+    /// - Euclidean: `distance_in` answers `Outside(√dist(p, A)²)`, and dist(p, A) >=
+    ///   dist(τ, A's triangle), the least of the nine rational distances between their edges
+    ///   (two triangles of a triangulation: disjoint interiors). Certified double boxes first.
+    ///   A without a candidate point (where `nearest` fails) is left undecided.
+    pub fn rests_on(&self, tau: usize, c2: &super::Bound2) -> bool {
+        if self.metric == super::Metric::Euclidean && self.atom.corners.is_empty() {
+            return false;
+        }
+        self.beyond_on(tau, c2, false)
+    }
+
+    /// Is [`AtomField::level_set`]`(τ, c)` certainly `Some` and empty, for `c² = c2.value`?
+    /// Never for A's own triangle. Geodesic: no funnel of A entered τ (the pieces come from
+    /// τ's entry funnels). Euclidean: dist(τ, A's triangle) > c strictly; every point of the
+    /// offset of ∂A by c is within c of A (A is convex, each offset point lies at distance c
+    /// along an outward normal of ∂A), so none lies in the closed τ; and the offset, the only
+    /// step that may fail, does not depend on τ (it is also built for A's own triangle).
+    pub fn level_set_is_empty(&self, tau: usize, c2: &super::Bound2) -> bool {
+        self.beyond_on(tau, c2, true)
+    }
+
+    /// τ is not A's triangle and, geodesically, no funnel entered τ; in the Euclidean metric
+    /// dist(τ, A's triangle)² >= c² (> c² when `strict`).
+    fn beyond_on(&self, tau: usize, c2: &super::Bound2, strict: bool) -> bool {
+        let Some(tv) = self.triangles.get(tau) else {
+            return false;
+        };
+        if tau == self.atom.triangle {
+            return false;
+        }
+        match self.metric {
+            super::Metric::Geodesic => self.segments.iter().all(|s| s.entry[tau].is_none()),
+            super::Metric::Euclidean => {
+                let here = tv.map(|v| &self.points[v as usize]);
+                let a = &self.atom.t;
+                let (tb, ab) = (
+                    self.points.triangle_box(*tv),
+                    self.points.triangle_box(self.triangles[self.atom.triangle]),
+                );
+                let gap = tb.gap2_lower(&ab);
+                if gap > c2.hi || (!strict && gap >= c2.hi) {
+                    return true;
+                }
+                (0..3).all(|i| {
+                    (0..3).all(|j| {
+                        let d2 = seg_seg_dist2(here[i], here[(i + 1) % 3], &a[j], &a[(j + 1) % 3]);
+                        if strict {
+                            d2 > c2.value
+                        } else {
+                            d2 >= c2.value
+                        }
+                    })
+                })
+            }
+        }
+    }
+
+    /// δ_A at p in triangle τ, given whether p lies in A's closed triangle.
+    fn distance_located(&self, p: &QPoint, tau: usize, in_t: bool) -> Option<AtomDistance> {
+        if self.metric == super::Metric::Euclidean || in_t {
             let (d2, _) = self.atom.nearest(p)?;
             return Some(if d2.is_zero() {
                 AtomDistance::Inside

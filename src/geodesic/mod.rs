@@ -22,7 +22,7 @@ pub mod pair;
 pub mod path;
 
 use crate::exact::predicates::orient2d_rational;
-use crate::exact::rational::enclose_f64;
+use crate::exact::rational::{enclose_f64, to_f64_approx};
 use crate::exact::{Rational, Sign, SqrtSum};
 use crate::geom::curve::QPoint;
 use crate::geom::triangulation::NONE;
@@ -35,6 +35,8 @@ use std::sync::Arc;
 pub struct Vertices {
     pts: Vec<QPoint>,
     enc: Vec<[(f64, f64); 2]>,
+    /// The nearest doubles, for filters with their own margins (`segment_distance_bounds`).
+    approx: Vec<[f64; 2]>,
 }
 
 impl Vertices {
@@ -44,7 +46,11 @@ impl Vertices {
             .iter()
             .map(|p| [enclose_f64(&p[0]), enclose_f64(&p[1])])
             .collect();
-        Arc::new(Vertices { pts, enc })
+        let approx = pts
+            .iter()
+            .map(|p| [to_f64_approx(&p[0]), to_f64_approx(&p[1])])
+            .collect();
+        Arc::new(Vertices { pts, enc, approx })
     }
 
     /// Is p in the closed counter-clockwise triangle t? Certified double intervals first.
@@ -63,6 +69,25 @@ impl Vertices {
     pub(crate) fn contains(&self, t: [u32; 3], p: &QPoint) -> bool {
         let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
         self.in_triangle(t, p, &pe)
+    }
+
+    /// The box of triangle t's vertices, from their certified enclosures.
+    fn triangle_box(&self, t: [u32; 3]) -> Box2 {
+        let e = t.map(|v| &self.enc[v as usize]);
+        let lo = |k: usize| e[0][k].0.min(e[1][k].0).min(e[2][k].0);
+        let hi = |k: usize| e[0][k].1.max(e[1][k].1).max(e[2][k].1);
+        Box2 {
+            lo: [lo(0), lo(1)],
+            hi: [hi(0), hi(1)],
+        }
+    }
+
+    /// Is the rational point p strictly inside the counter-clockwise triangle t (exact)?
+    pub(crate) fn strictly_inside(&self, t: [u32; 3], p: &QPoint) -> bool {
+        let [a, b, c] = t.map(|v| &self.pts[v as usize]);
+        orient2d_rational(a, b, p) == Sign::Positive
+            && orient2d_rational(b, c, p) == Sign::Positive
+            && orient2d_rational(c, a, p) == Sign::Positive
     }
 
     /// The first closed triangle of the list holding p, or `None` outside P.
@@ -117,6 +142,23 @@ pub enum FieldError {
     NoSuchTriangle(usize, usize),
 }
 
+/// A squared distance c² (rational) with a certified double upper bound, for
+/// [`DistanceField::rests_on`] and [`atom::AtomField::rests_on`] (built once per guard).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bound2 {
+    pub value: Rational,
+    /// `lo <= value <= hi`.
+    lo: f64,
+    hi: f64,
+}
+
+impl Bound2 {
+    pub fn new(value: Rational) -> Bound2 {
+        let (lo, hi) = enclose_f64(&value);
+        Bound2 { value, lo, hi }
+    }
+}
+
 /// The field of one segment source: e = (u, v) with the component beyond it on the left of
 /// u → v, and every reached triangle's entry funnel.
 #[derive(Clone, Debug)]
@@ -139,10 +181,14 @@ pub struct DistanceField {
     boundary: Vec<[usize; 2]>,
     /// Their bounding boxes as certified double enclosures, for a distance filter.
     boundary_box: Vec<Box2>,
+    /// The box of all of them (`None` when D has no boundary segment).
+    boundary_hull: Option<Box2>,
     /// Geodesic propagation stops where δ >= bound is certain.
     bound: Option<SqrtSum>,
     /// Triangles some propagation skipped because of the bound.
     cut: Vec<bool>,
+    /// Triangles some segment source's propagation entered (has an entry funnel in).
+    reached: Vec<bool>,
 }
 
 /// Where δ was found: inside D, through a site of a segment source, or unreachable.
@@ -241,12 +287,14 @@ impl DistanceField {
             segments: Vec::new(),
             boundary: Vec::new(),
             boundary_box: Vec::new(),
+            boundary_hull: None,
             bound: if metric == Metric::Geodesic {
                 bound
             } else {
                 None
             },
             cut: vec![false; nt],
+            reached: vec![false; nt],
         };
         for t in 0..nt {
             if !field.in_source[t] {
@@ -273,6 +321,16 @@ impl DistanceField {
                     }
                     field.segments.push(seg);
                 }
+            }
+        }
+        field.boundary_hull = field
+            .boundary_box
+            .iter()
+            .copied()
+            .reduce(|a, b| a.union(&b));
+        for seg in &field.segments {
+            for (r, e) in field.reached.iter_mut().zip(&seg.entry) {
+                *r |= e.is_some();
             }
         }
         Ok(field)
@@ -355,10 +413,143 @@ impl DistanceField {
     /// δ(p) exactly, for a rational point p of P (`None` when p is outside P).
     pub fn distance(&self, p: &QPoint) -> Option<Distance> {
         let t = self.locate(p)?;
-        if self.in_d(p) {
-            return Some(Distance::Inside);
+        Some(self.distance_located(p, t, self.in_d(p)))
+    }
+
+    /// δ(p) for a rational point p lying strictly inside triangle t (precondition, checked
+    /// in debug builds only): the same answer as [`DistanceField::distance`] without locating
+    /// p. Strictly inside t, p lies in no other closed triangle, so `locate` would return t
+    /// and p ∈ D iff t ⊂ D. `None` only when t is not a triangle.
+    pub fn distance_in(&self, p: &QPoint, t: usize) -> Option<Distance> {
+        let inside = *self.in_source.get(t)?;
+        debug_assert!(
+            self.strictly_inside(t, p),
+            "distance_in: {p:?} not strictly inside triangle {t}"
+        );
+        Some(self.distance_located(p, t, inside))
+    }
+
+    /// Is p strictly inside triangle t (exact)?
+    pub(crate) fn strictly_inside(&self, t: usize, p: &QPoint) -> bool {
+        self.points.strictly_inside(self.triangles[t], p)
+    }
+
+    /// How many triangles the triangulation has.
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Is triangle t part of D?
+    pub fn in_source(&self, t: usize) -> bool {
+        self.in_source.get(t).copied().unwrap_or(false)
+    }
+
+    /// Does [`DistanceField::distance_in`] answer, at every point strictly inside triangle t,
+    /// `Unreachable`, `AtLeastBound` or `Outside(d)` with `d² >= c2.value`? Decided for the
+    /// whole triangle without a point, exactly and conservatively (`false` when unsure):
+    /// - t ⊂ D: `false` (δ = 0 there);
+    /// - geodesic: no segment source's propagation entered t (it was cut at the bound or never
+    ///   reached), so `best_site` finds nothing at any point of t;
+    /// - Euclidean: dist(t, D)² >= c2. Outside D, δ(p) = dist(p, ∂D) >= dist(t, s) for every
+    ///   boundary segment s, and dist(t, s) is the least distance between s and t's edges (s
+    ///   is a triangulation edge, so it does not enter t's interior). Certified double boxes
+    ///   first (the hull of ∂D, then each segment's box), then per pair (edge of t, segment)
+    ///   the certified bounds of `segment_distance_bounds` (an upper bound below c² settles
+    ///   `false`), the exact rational segment distance only for pairs they leave undecided.
+    pub fn rests_on(&self, t: usize, c2: &Bound2) -> bool {
+        self.beyond_on(t, c2, false)
+    }
+
+    /// Is [`DistanceField::level_set`]`(t, c)` certainly empty, for `c² = c2.value`? When t
+    /// ⊂ D (no regions); geodesically when no propagation entered t (its regions come from
+    /// entry funnels); in the Euclidean metric when every boundary segment s of D is farther
+    /// than c from t, strictly: each of s's sites (its line inside the slab of s, where the
+    /// line's distance is the distance to s, and its two ends beyond) then exceeds c on all of
+    /// the closed t, so none of their level curves meets t.
+    pub fn level_set_is_empty(&self, t: usize, c2: &Bound2) -> bool {
+        if self.in_source.get(t).is_none_or(|&x| x) {
+            return true;
         }
-        Some(match self.metric {
+        self.beyond_on(t, c2, true)
+    }
+
+    /// [`DistanceField::rests_on`] for t not in D, with `d² > c²` when `strict` (Euclidean).
+    fn beyond_on(&self, t: usize, c2: &Bound2, strict: bool) -> bool {
+        if self.in_source.get(t).is_none_or(|&x| x) {
+            return false;
+        }
+        let far = |lo: f64| lo > c2.hi || (!strict && lo >= c2.hi);
+        match self.metric {
+            Metric::Geodesic => !self.reached[t],
+            Metric::Euclidean => {
+                let Some(hull) = &self.boundary_hull else {
+                    return true; // no boundary: δ is Unreachable everywhere
+                };
+                let here = self.points.triangle_box(self.triangles[t]);
+                if far(here.gap2_lower(hull)) {
+                    return true;
+                }
+                let tv = self.triangles[t].map(|v| v as usize);
+                let f = &self.points.approx;
+                self.boundary
+                    .iter()
+                    .zip(&self.boundary_box)
+                    .all(|(&[u, v], b)| {
+                        far(here.gap2_lower(b))
+                            || (0..3).all(|k| {
+                                let (a, b) = (tv[k], tv[(k + 1) % 3]);
+                                let (lo, hi) = segment_distance_bounds_f64(f[a], f[b], f[u], f[v]);
+                                far(lo)
+                                    || (hi >= c2.lo && {
+                                        let (d2, _) = segment_distance_exact(
+                                            &self.points[a],
+                                            &self.points[b],
+                                            &self.points[u],
+                                            &self.points[v],
+                                        );
+                                        if strict {
+                                            d2 > c2.value
+                                        } else {
+                                            d2 >= c2.value
+                                        }
+                                    })
+                            })
+                    })
+            }
+        }
+    }
+
+    /// Euclidean fields: for p outside D, is δ(p)² = dist(p, ∂D)² below `c2.value`? `None`
+    /// when D has no boundary (δ unreachable) or the field is geodesic. Certified double
+    /// bounds per boundary segment decide most segments; the rest exactly.
+    pub fn euclidean_below(&self, p: &QPoint, c2: &Bound2) -> Option<bool> {
+        if self.metric != Metric::Euclidean || self.boundary.is_empty() {
+            return None;
+        }
+        let pf = [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+        let f = &self.points.approx;
+        let mut undecided = Vec::new();
+        for (i, &[a, b]) in self.boundary.iter().enumerate() {
+            let (lo, hi) = point_segment_bounds_f64(pf, f[a], f[b]);
+            if hi < c2.lo {
+                return Some(true);
+            }
+            if lo < c2.hi {
+                undecided.push(i);
+            }
+        }
+        Some(undecided.into_iter().any(|i| {
+            let [a, b] = self.boundary[i];
+            point_segment_dist2_direct(p, &self.points[a], &self.points[b]) < c2.value
+        }))
+    }
+
+    /// δ at p in triangle t, given whether p lies in D (the tail of `distance`).
+    fn distance_located(&self, p: &QPoint, t: usize, inside: bool) -> Distance {
+        if inside {
+            return Distance::Inside;
+        }
+        match self.metric {
             Metric::Geodesic => match self.best_site(t, p) {
                 // A field reaching t may still be beaten by one cut off before t, whose value
                 // is >= the bound: keep the found value only when it is below the bound.
@@ -374,7 +565,7 @@ impl DistanceField {
                 .map_or(Distance::Unreachable, |(d2, _)| {
                     Distance::Outside(SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
                 }),
-        })
+        }
     }
 
     /// The smallest site value at p over the segment sources reaching triangle t:
@@ -446,7 +637,7 @@ impl DistanceField {
         let mut beyond = false;
         for (s, a, b) in edges {
             {
-                match self.min_on_segment(s, a, b) {
+                match self.min_on_segment(s, &self.points[a], &self.points[b]) {
                     Distance2::At(v, q) => {
                         if best.as_ref().is_none_or(|(bv, _)| v < *bv) {
                             best = Some((v, q));
@@ -460,8 +651,9 @@ impl DistanceField {
         self.set_distance(best, beyond)
     }
 
-    /// The edges (triangle, a, b) of the triangles of `set`, or a point of one lying in D.
-    fn edges_of(&self, set: &[usize]) -> Result<Vec<(usize, &QPoint, &QPoint)>, &QPoint> {
+    /// The edges (triangle, a, b) of the triangles of `set` (vertex indices), or a point of
+    /// one lying in D.
+    fn edges_of(&self, set: &[usize]) -> Result<Vec<(usize, usize, usize)>, &QPoint> {
         let mut out = Vec::new();
         for &s in set {
             let Some(tv) = self.triangles.get(s).copied() else {
@@ -471,11 +663,7 @@ impl DistanceField {
                 return Err(&self.points[tv[0] as usize]);
             }
             for k in 0..3 {
-                out.push((
-                    s,
-                    &self.points[tv[k] as usize],
-                    &self.points[tv[(k + 1) % 3] as usize],
-                ));
+                out.push((s, tv[k] as usize, tv[(k + 1) % 3] as usize));
             }
         }
         Ok(out)
@@ -512,12 +700,13 @@ impl DistanceField {
         };
         let mut pairs: Vec<(&QPoint, &QPoint, usize, f64, f64)> = Vec::new();
         let mut least_upper = f64::INFINITY;
+        let f = &self.points.approx;
         for (_, a, b) in edges {
             {
                 for (i, &[u, v]) in self.boundary.iter().enumerate() {
-                    let (lo, hi) = segment_distance_bounds(a, b, &self.points[u], &self.points[v]);
+                    let (lo, hi) = segment_distance_bounds_f64(f[a], f[b], f[u], f[v]);
                     least_upper = least_upper.min(hi);
-                    pairs.push((a, b, i, lo, hi));
+                    pairs.push((&self.points[a], &self.points[b], i, lo, hi));
                 }
             }
         }
@@ -543,33 +732,36 @@ impl DistanceField {
         self.set_distance(best, false)
     }
 
-    /// D's boundary segments, nearest first by their boxes' distance to `here` (doubles: an
-    /// order to try them in, not a decision).
-    fn boundary_order(&self, here: &Box2) -> Vec<usize> {
-        let mut order: Vec<(f64, usize)> = self
-            .boundary_box
-            .iter()
-            .enumerate()
-            .map(|(i, b)| (here.gap2_lower(b), i))
-            .collect();
-        order.sort_by(|x, y| x.0.total_cmp(&y.0));
-        order.into_iter().map(|(_, i)| i).collect()
-    }
-
     /// Euclidean: the squared distance from p to D's boundary and the nearest segment (the
     /// first of the nearest, in boundary order).
+    ///
+    /// Certified double bounds of every point-segment distance first: a segment whose lower
+    /// bound exceeds the least upper bound is strictly farther than the nearest, so never the
+    /// nearest nor tied with it; the others are computed exactly, likely nearest first,
+    /// skipping those certified farther than the best so far.
     fn euclidean_nearest(&self, p: &QPoint) -> Option<(Rational, [usize; 2])> {
-        let here = Box2::of(&[p]);
+        let pf = [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+        let f = &self.points.approx;
+        let bounds: Vec<(f64, f64)> = self
+            .boundary
+            .iter()
+            .map(|&[a, b]| point_segment_bounds_f64(pf, f[a], f[b]))
+            .collect();
+        let least_upper = bounds.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
+        let mut order: Vec<usize> = (0..bounds.len())
+            .filter(|&i| bounds[i].0 <= least_upper)
+            .collect();
+        order.sort_by(|&x, &y| bounds[x].1.total_cmp(&bounds[y].1));
         let mut best: Option<(Rational, usize)> = None;
-        for i in self.boundary_order(&here) {
+        for i in order {
             if best
                 .as_ref()
-                .is_some_and(|(bv, _)| here.gap2_lower(&self.boundary_box[i]) > enclose_f64(bv).1)
+                .is_some_and(|(bv, _)| bounds[i].0 > enclose_f64(bv).1)
             {
                 continue;
             }
             let [a, b] = self.boundary[i];
-            let d2 = point_segment_dist2(p, &self.points[a], &self.points[b]);
+            let d2 = point_segment_dist2_direct(p, &self.points[a], &self.points[b]);
             if best
                 .as_ref()
                 .is_none_or(|(bv, bi)| d2 < *bv || (d2 == *bv && i < *bi))
@@ -669,6 +861,24 @@ pub fn point_segment_dist2(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
     dist2(p, &closest_on_segment(p, a, b))
 }
 
+/// [`point_segment_dist2`] without building the foot point: `|p − a|²` or `|p − b|²` beyond
+/// the ends, else `cross(b − a, p − a)² / |b − a|²` (Lagrange's identity: the same rational).
+fn point_segment_dist2_direct(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
+    let d = sub(b, a);
+    let w = sub(p, a);
+    let l2 = dot(&d, &d);
+    let s = dot(&w, &d);
+    let zero = Rational::from_integer(0.into());
+    if l2 == zero || s <= zero {
+        return dot(&w, &w);
+    }
+    if s >= l2 {
+        return dist2(p, b);
+    }
+    let cross = &d[0] * &w[1] - &d[1] * &w[0];
+    &cross * &cross / &l2
+}
+
 /// The point of [a, b] nearest to p (rational).
 pub fn closest_on_segment(p: &QPoint, a: &QPoint, b: &QPoint) -> QPoint {
     let d = sub(b, a);
@@ -708,6 +918,14 @@ impl Box2 {
             }
         }
         b
+    }
+
+    /// The smallest box holding both.
+    fn union(&self, o: &Box2) -> Box2 {
+        Box2 {
+            lo: [self.lo[0].min(o.lo[0]), self.lo[1].min(o.lo[1])],
+            hi: [self.hi[0].max(o.hi[0]), self.hi[1].max(o.hi[1])],
+        }
     }
 
     /// A lower bound of the squared distance between any point of `self` and any of `o`:
@@ -762,10 +980,46 @@ fn segment_distance_exact(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (Ra
 /// Doubles carry every rounding within a relative 1e-15 of the coordinates' magnitude M; the
 /// margins below are a million times wider (1e-9·M on distances, 1e-9·M² on orientations),
 /// and any configuration near a touching or crossing gets lo = 0.
+#[cfg(test)]
 fn segment_distance_bounds(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (f64, f64) {
-    use crate::exact::rational::to_f64_approx;
     let f = |p: &QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
-    let (a, b, c, d) = (f(a), f(b), f(c), f(d));
+    segment_distance_bounds_f64(f(a), f(b), f(c), f(d))
+}
+
+/// Certified double bounds (lo, hi) of the squared distance from the point p to the segment
+/// [u, v], from the points' nearest doubles, with the margins of [`segment_distance_bounds`]
+/// (1e-9·M on the distance, M the largest coordinate magnitude).
+fn point_segment_bounds_f64(p: [f64; 2], u: [f64; 2], v: [f64; 2]) -> (f64, f64) {
+    let m = [p, u, v]
+        .iter()
+        .flat_map(|q| [q[0].abs(), q[1].abs()])
+        .fold(0.0f64, f64::max);
+    let unknown = (0.0, f64::INFINITY);
+    if !m.is_finite() || m > 1e150 || (m < 1e-150 && m > 0.0) {
+        return unknown;
+    }
+    let tol_d = 1e-9 * m;
+    let e = [v[0] - u[0], v[1] - u[1]];
+    let w = [p[0] - u[0], p[1] - u[1]];
+    let ee = e[0] * e[0] + e[1] * e[1];
+    let t = if ee > 0.0 {
+        ((w[0] * e[0] + w[1] * e[1]) / ee).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let near = ((w[0] - t * e[0]).powi(2) + (w[1] - t * e[1]).powi(2)).sqrt();
+    if !near.is_finite() {
+        return unknown;
+    }
+    let lo = (near - tol_d).max(0.0);
+    (
+        lo * lo * (1.0 - 1e-12),
+        (near + tol_d).powi(2) * (1.0 + 1e-12),
+    )
+}
+
+/// [`segment_distance_bounds`] from the nearest doubles of the four points.
+fn segment_distance_bounds_f64(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> (f64, f64) {
     let m = [a, b, c, d]
         .iter()
         .flat_map(|p| [p[0].abs(), p[1].abs()])
@@ -855,5 +1109,60 @@ mod bounds_tests {
             seen[usize::from(exact == Rational::from_integer(0.into()))] += 1;
         }
         assert!(seen[0] > 1000 && seen[1] > 500, "{seen:?}");
+    }
+
+    /// The point-segment double bounds enclose the exact squared distance (the filter of
+    /// `euclidean_nearest`), including points on the segment and degenerate segments.
+    #[test]
+    fn point_segment_bounds_enclose_the_exact_value() {
+        let mut rng = crate::gen::Rng(0x5ea);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let f = |p: &QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+        let mut zero = 0;
+        for round in 0..4000 {
+            let scale = [1i64, 1000, 1_000_000_000][round % 3];
+            let mut p = || {
+                [
+                    q(rng.range(-20, 20) * scale, rng.range(1, 7)),
+                    q(rng.range(-20, 20) * scale, rng.range(1, 7)),
+                ]
+            };
+            let (mut a, b, c) = (p(), p(), p());
+            if round % 7 == 0 {
+                a = closest_on_segment(&a, &b, &c); // on the segment
+            }
+            let exact = point_segment_dist2(&a, &b, &c);
+            let (lo, hi) = point_segment_bounds_f64(f(&a), f(&b), f(&c));
+            let e = to_f64_approx(&exact);
+            assert!(
+                lo <= e * (1.0 + 1e-15) && e <= hi * (1.0 + 1e-15),
+                "{lo} {e} {hi}"
+            );
+            zero += usize::from(exact == Rational::from_integer(0.into()));
+        }
+        assert!(zero > 300, "{zero}");
+    }
+
+    /// The direct point-segment distance equals the reference through the foot point.
+    #[test]
+    fn direct_point_segment_distance_is_the_reference() {
+        let mut rng = crate::gen::Rng(0x5eb);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        for round in 0..3000 {
+            let mut p = || {
+                [
+                    q(rng.range(-30, 30), rng.range(1, 9)),
+                    q(rng.range(-30, 30), rng.range(1, 9)),
+                ]
+            };
+            let (a, mut b, c) = (p(), p(), p());
+            if round % 11 == 0 {
+                b = c.clone(); // degenerate segment
+            }
+            assert_eq!(
+                point_segment_dist2_direct(&a, &b, &c),
+                point_segment_dist2(&a, &b, &c)
+            );
+        }
     }
 }

@@ -12,12 +12,16 @@
 //! open slab no piece starts, ends or crosses another, so every 2-cell of the arrangement meets
 //! some slab cell, which is one of ours.
 //!
-//! Not built here yet: triangles where a type-2 atom's boundary or its level set (`Real` data)
-//! runs ([`PartitionError::Unsupported`]); regions, adjacency and the automaton.
+//! A type-2 atom A in τ adds its supporting curves (lines clipped to τ, whole circles): its
+//! frontier, where the guard stops being at v_α. Where an atom's level set runs (pieces with
+//! `Real` data), the triangle is decomposed the same way on the `Real` rung (`real_cells`).
+//! Regions, adjacency and the automaton: `regions`, `automaton`; the law along a segment:
+//! `walk`.
 
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 
 pub mod automaton;
+mod real_cells;
 mod regions;
 pub mod walk;
 use crate::geodesic::atom::{Curve, K1Line};
@@ -46,10 +50,15 @@ pub struct Cell {
 
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PartitionError {
+    /// Kept for callers; no triangle is refused any more.
     #[error("triangle {triangle}: a type-2 atom's curves run through it, which this version does not partition")]
     Unsupported { triangle: usize },
     #[error("triangle {triangle}: two critical values closer than doubles separate")]
     TooThin { triangle: usize },
+    #[error("a type-2 atom's level set could not be walked (a gap between break points too small for doubles), so some curves are missing")]
+    Incomplete,
+    #[error("triangle {triangle}: two curve pieces with deep `Real` data nearly coincide (in doubles); deciding them exactly is beyond this version's budget")]
+    NearlyCoincident { triangle: usize },
 }
 
 /// A piece of a deciding curve inside τ.
@@ -162,6 +171,11 @@ fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
 /// denominator) in the middle third of the gap between their certified enclosures, checked
 /// exactly. Simple samples keep every later computation on small numbers.
 fn between(lo: &OneRoot, hi: &OneRoot) -> Option<Rational> {
+    between_nums(&Num::One(lo.clone()), &Num::One(hi.clone()))
+}
+
+/// [`between`] for `Num`s.
+fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
     let (a, b) = (lo.enclose_f64().1, hi.enclose_f64().0);
     if a.partial_cmp(&b) != Some(Ordering::Less) {
         return None;
@@ -222,13 +236,24 @@ pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Rational {
         .fold(last, |acc, t| t + Rational::one() / acc)
 }
 
+/// The tag of pieces that belong to no single atom's level set.
+pub(crate) const FIELD: usize = usize::MAX;
+
 /// Every guard's s_ext pieces, by triangle (built once for all triangles).
 pub struct Curves {
     by_triangle: Vec<Vec<SExtPiece>>,
+    /// Per triangle, parallel to `by_triangle`: which level set a piece belongs to, one id per
+    /// (guard, atom) (`proofs/regions.md` §2: pieces of one atom's level set meet only at
+    /// shared ends); [`FIELD`] for the pieces of a field of whole triangles (supersets, which
+    /// may cross each other).
+    tags: Vec<Vec<usize>>,
+    /// Every atom's level set could be walked (else some curves are missing).
+    pub(crate) complete: bool,
     /// Per triangle, the guards with a piece there (sorted): only their states can change
     /// inside it.
     varying: Vec<Vec<usize>>,
-    atom_triangles: Vec<bool>,
+    /// Per triangle, the supporting curves of the type-2 atoms in it.
+    atom_curves: Vec<Vec<Curve>>,
 }
 
 impl Curves {
@@ -236,20 +261,46 @@ impl Curves {
         let nt = tri.triangles().len();
         let mut c = Curves {
             by_triangle: vec![Vec::new(); nt],
+            tags: vec![Vec::new(); nt],
+            complete: true,
             varying: vec![Vec::new(); nt],
-            atom_triangles: vec![false; nt],
+            atom_curves: vec![Vec::new(); nt],
         };
+        let mut next_tag = 0;
         for (i, g) in s.guards.iter().enumerate() {
             for a in &g.atoms {
-                if let Some(x) = c.atom_triangles.get_mut(a.atom.triangle) {
-                    *x = true;
-                }
-            }
-            for (t, p) in g.s_ext(tri).pieces {
-                if let Some(list) = c.by_triangle.get_mut(t) {
-                    list.push(p);
+                let t = a.atom.triangle;
+                if let Some(list) = c.atom_curves.get_mut(t) {
+                    list.extend(a.atom.supporting_curves().iter().cloned());
+                    // The guard is at v_α on A and not off it: its state varies in t.
                     if c.varying[t].last() != Some(&i) {
                         c.varying[t].push(i);
+                    }
+                }
+            }
+            // s_ext (`GuardLaw::s_ext`), with each piece's level set.
+            let Some(f) = g.field() else { continue };
+            let first_tag = next_tag;
+            next_tag += g.atoms.len();
+            for t in 0..nt {
+                let push = |c: &mut Curves, p: SExtPiece, tag: usize| {
+                    c.by_triangle[t].push(p);
+                    c.tags[t].push(tag);
+                    if c.varying[t].last() != Some(&i) {
+                        c.varying[t].push(i);
+                    }
+                };
+                for p in f.level_set(t, &g.d_m) {
+                    push(&mut c, SExtPiece::Exact(p), FIELD);
+                }
+                for (k, a) in g.atoms.iter().enumerate() {
+                    match a.level_set(t, &g.d_m) {
+                        Some(ps) => {
+                            for p in ps {
+                                push(&mut c, SExtPiece::Real(p), first_tag + k);
+                            }
+                        }
+                        None => c.complete = false,
                     }
                 }
             }
@@ -271,27 +322,70 @@ pub(crate) enum Bound {
 /// between consecutive bounds (`first..first + bounds.len() - 1` in [`TriangleCells::cells`]).
 #[derive(Clone, Debug)]
 pub(crate) struct Slab {
-    pub(crate) xl: OneRoot,
-    pub(crate) xr: OneRoot,
+    pub(crate) xl: Num,
+    pub(crate) xr: Num,
     pub(crate) bounds: Vec<Bound>,
     pub(crate) first: usize,
+}
+
+/// An exact coordinate of the decomposition: `OneRoot` where every curve is exact, `Real`
+/// in triangles where a type-2 atom's level set runs.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // short-lived, one per critical line or crossing
+pub(crate) enum Num {
+    One(OneRoot),
+    Re(Real),
+}
+
+impl Num {
+    pub(crate) fn cmp(&self, o: &Num) -> Ordering {
+        match (self, o) {
+            (Num::One(a), Num::One(b)) => a.cmp_exact(b),
+            _ => self.real().cmp(&o.real()),
+        }
+    }
+    pub(crate) fn real(&self) -> Real {
+        match self {
+            Num::One(a) => Real::from_one_root(a),
+            Num::Re(r) => r.clone(),
+        }
+    }
+    pub(crate) fn to_f64_approx(&self) -> f64 {
+        match self {
+            Num::One(a) => a.to_f64_approx(),
+            Num::Re(r) => r.to_f64_approx(),
+        }
+    }
+    pub(crate) fn enclose_f64(&self) -> (f64, f64) {
+        match self {
+            Num::One(a) => a.enclose_f64(),
+            Num::Re(r) => r.enclose_f64(),
+        }
+    }
+    pub(crate) fn cmp_rational(&self, q: &Rational) -> Ordering {
+        match self {
+            Num::One(a) => a.cmp_rational(q),
+            Num::Re(r) => r.cmp(&Real::from_rational(q.clone())),
+        }
+    }
 }
 
 /// A bound's height on a critical line: a critical point's y, or a `Real` known to differ
 /// from every other height on that line.
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // short-lived, one per bound and critical line
 pub(crate) enum Height {
-    Event(OneRoot),
+    Event(Num),
     Generic(Real),
 }
 
 impl Height {
     pub(crate) fn cmp(&self, o: &Height) -> Ordering {
         match (self, o) {
-            (Height::Event(a), Height::Event(b)) => a.cmp_exact(b),
+            (Height::Event(a), Height::Event(b)) => a.cmp(b),
             (Height::Generic(a), Height::Generic(b)) => a.cmp(b),
-            (Height::Event(a), Height::Generic(b)) => Real::from_one_root(a).cmp(b),
-            (Height::Generic(a), Height::Event(b)) => a.cmp(&Real::from_one_root(b)),
+            (Height::Event(a), Height::Generic(b)) => a.real().cmp(b),
+            (Height::Generic(a), Height::Event(b)) => a.cmp(&b.real()),
         }
     }
 }
@@ -302,6 +396,10 @@ pub(crate) struct TriangleCells {
     pieces: Vec<Piece>,
     /// Per critical line (slab j lies between lines j and j + 1), the critical points on it.
     events: Vec<Vec<RootPoint>>,
+    /// The same on the `Real` rung, for a triangle where an atom's level set runs: then
+    /// `pieces` and `events` are empty, the curves are here, and each critical point carries
+    /// the pieces it is known to lie on (with the arc branch when known).
+    real: Option<real_cells::RealGeometry>,
     pub(crate) slabs: Vec<Slab>,
     pub(crate) cells: Vec<Cell>,
 }
@@ -341,13 +439,16 @@ impl TriangleCells {
     /// passes through one; otherwise it differs from every other bound's height there (two
     /// bounds meeting on the line meet at a critical point), so comparisons of it settle
     /// without a zero test.
-    pub(crate) fn height_at(&self, b: Bound, line: usize, x: &OneRoot) -> Height {
+    pub(crate) fn height_at(&self, b: Bound, line: usize, x: &Num) -> Height {
+        if let Some(g) = &self.real {
+            return g.height_at(&self.verts, b, line, x);
+        }
         if let Some(e) = self
             .events
             .get(line)
             .and_then(|ev| ev.iter().find(|e| self.passes(b, e)))
         {
-            return Height::Event(e.y());
+            return Height::Event(Num::One(e.y()));
         }
         Height::Generic(self.height(b, x))
     }
@@ -355,6 +456,9 @@ impl TriangleCells {
     /// The bound's height at x in doubles (drawing only).
     fn height_f64(&self, b: Bound, x: f64) -> f64 {
         let f = crate::exact::rational::to_f64_approx;
+        if let (Some(g), Bound::Piece(i, branch)) = (&self.real, b) {
+            return g.height_f64(i, branch, x);
+        }
         match b {
             Bound::Edge(k) => {
                 let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
@@ -376,8 +480,11 @@ impl TriangleCells {
     }
 
     /// The bound's height at x = X as a `Real` (the limit of its function in the slab).
-    fn height(&self, b: Bound, x: &OneRoot) -> Real {
-        let xr = Real::from_one_root(x);
+    fn height(&self, b: Bound, x: &Num) -> Real {
+        let xr = x.real();
+        if let (Some(g), Bound::Piece(i, branch)) = (&self.real, b) {
+            return g.height(i, branch, &xr);
+        }
         match b {
             Bound::Edge(k) => {
                 let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
@@ -438,6 +545,100 @@ impl TriangleCells {
     }
 }
 
+/// The mode and coverage at a sample strictly inside triangle t. A guard without a curve in τ
+/// keeps one state on int τ (`proofs/open-set.md`): evaluated at the first sample only.
+fn evaluate(
+    s: &Strategy,
+    curves: &Curves,
+    t: usize,
+    tv: [u32; 3],
+    sample: &QPoint,
+    fixed: &mut Option<Vec<State>>,
+) -> (Vec<State>, bool) {
+    let varying = curves.varying.get(t).map_or(&[][..], |v| v.as_slice());
+    // The sample is strictly inside t: no locating scan.
+    let state = |i: usize| s.state_in(i, sample, t).unwrap_or(State::Moving);
+    let mode: Vec<State> = match &fixed {
+        // A guard whose state on t is known without a point (static, t in D, the field far
+        // from t) is not evaluated at all.
+        None => (0..s.guards.len())
+            .map(|i| s.fixed_state(i, t).unwrap_or_else(|| state(i)))
+            .collect(),
+        Some(first) => (0..s.guards.len())
+            .map(|i| {
+                if varying.binary_search(&i).is_ok() {
+                    state(i)
+                } else {
+                    first[i]
+                }
+            })
+            .collect(),
+    };
+    if fixed.is_none() {
+        *fixed = Some(mode.clone());
+    }
+    let covered = s.triangle_covered(tv, &mode);
+    (mode, covered)
+}
+
+/// A supporting curve of an atom's boundary as pieces inside the closed triangle: a line
+/// clipped to it (between its extreme meets with the edges), a circle whole (its parts
+/// outside τ add critical values only, never cells).
+fn clip_to_triangle(c: &Curve, v: &[QPoint; 3]) -> Vec<Piece> {
+    match c {
+        Curve::Circle(circle) => {
+            let p = RootPoint::from_k1(
+                k1(&circle.center[0]) + circle.radius.clone(),
+                k1(&circle.center[1]),
+            );
+            Arc::new(
+                circle.clone(),
+                p.clone(),
+                p,
+                crate::geom::polygon::Orientation::Ccw,
+            )
+            .ok()
+            .map(Piece::Arc)
+            .into_iter()
+            .collect()
+        }
+        Curve::Line(line) => {
+            let mut hits: Vec<RootPoint> = Vec::new();
+            for k in 0..3 {
+                let (a, b) = (&v[k], &v[(k + 1) % 3]);
+                let edge = K1Line {
+                    n: [&b[1] - &a[1], &a[0] - &b[0]],
+                    k: k1(&((&b[1] - &a[1]) * &a[0] + (&a[0] - &b[0]) * &a[1])),
+                };
+                for x in crate::geodesic::atom::meet(&Curve::Line(line.clone()), &Curve::Line(edge))
+                {
+                    // On the closed edge: between a and b along it.
+                    let d = [&b[0] - &a[0], &b[1] - &a[1]];
+                    let u = x.linear(&-(&a[0] * &d[0] + &a[1] * &d[1]), &d[0], &d[1]);
+                    let len2 = &d[0] * &d[0] + &d[1] * &d[1];
+                    if u.sign() != Sign::Negative && u.cmp_rational(&len2) != Ordering::Greater {
+                        hits.push(x);
+                    }
+                }
+            }
+            // The two extreme hits along the line's direction.
+            let dir = [line.n[1].clone(), -&line.n[0]];
+            let key = |p: &RootPoint| p.linear(&zero(), &dir[0], &dir[1]);
+            hits.sort_by(|a, b| key(a).cmp_exact(&key(b)));
+            match (hits.first(), hits.last()) {
+                (Some(a), Some(b)) if key(a).cmp_exact(&key(b)) == Ordering::Less => {
+                    vec![Piece::Line {
+                        line: line.clone(),
+                        a: a.clone(),
+                        b: b.clone(),
+                    }]
+                }
+                _ => Vec::new(),
+            }
+        }
+    }
+}
+
 /// The slab cells of triangle `t` under the law `s` (curves from [`Curves::of`]).
 pub fn cells(
     s: &Strategy,
@@ -457,21 +658,33 @@ pub(crate) fn triangle_cells(
     let tv = tri.triangles()[t];
     let verts: [QPoint; 3] = tv.map(|v| s.points[v as usize].clone());
     let mut pieces: Vec<Piece> = Vec::new();
-    if curves.atom_triangles.get(t).copied().unwrap_or(false) {
-        return Err(PartitionError::Unsupported { triangle: t });
-    }
+    let mut real_pieces = Vec::new();
+    let tags = curves.tags.get(t).map_or(&[][..], |v| v.as_slice());
+    for (p, &tag) in curves
+        .by_triangle
+        .get(t)
+        .into_iter()
+        .flatten()
+        .cloned()
+        .zip(tags)
     {
-        for p in curves.by_triangle.get(t).into_iter().flatten().cloned() {
-            match p {
-                SExtPiece::Exact(LevelPiece::Segment(a, b, (n, k))) => pieces.push(Piece::Line {
-                    line: K1Line { n, k },
-                    a,
-                    b,
-                }),
-                SExtPiece::Exact(LevelPiece::Arc(arc)) => pieces.push(Piece::Arc(arc)),
-                SExtPiece::Real(_) => return Err(PartitionError::Unsupported { triangle: t }),
-            }
+        match p {
+            SExtPiece::Exact(LevelPiece::Segment(a, b, (n, k))) => pieces.push(Piece::Line {
+                line: K1Line { n, k },
+                a,
+                b,
+            }),
+            SExtPiece::Exact(LevelPiece::Arc(arc)) => pieces.push(Piece::Arc(arc)),
+            SExtPiece::Real(r) => real_pieces.push((r, tag)),
         }
+    }
+    // The frontier of a type-2 guard's atoms in τ (where it is at v_α): on the atoms'
+    // supporting curves, clipped to τ.
+    for c in curves.atom_curves.get(t).into_iter().flatten() {
+        pieces.extend(clip_to_triangle(c, &verts));
+    }
+    if !real_pieces.is_empty() {
+        return real_cells::triangle_cells(s, curves, t, tv, verts, pieces, real_pieces);
     }
     // Critical points (their x-values are the critical values): τ's vertices, the pieces'
     // ends, arcs' extreme points, pairwise meets.
@@ -555,34 +768,15 @@ pub(crate) fn triangle_cells(
         ys.sort_by(|a, b| a.0.cmp_exact(&b.0));
         ys.dedup_by(|a, b| a.0.cmp_exact(&b.0) == Ordering::Equal);
         slabs.push(Slab {
-            xl: w[0].clone(),
-            xr: w[1].clone(),
+            xl: Num::One(w[0].clone()),
+            xr: Num::One(w[1].clone()),
             bounds: ys.iter().map(|(_, b)| *b).collect(),
             first: out.len(),
         });
         for v in ys.windows(2) {
             let y = between(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
             let sample = [x.clone(), y];
-            // A guard without a curve in τ keeps one state on int τ (`proofs/open-set.md`):
-            // evaluated at the first sample only.
-            let varying = curves.varying.get(t).map_or(&[][..], |v| v.as_slice());
-            let state = |i: usize| s.placement(i, &sample).map_or(State::Moving, |pl| pl.state);
-            let mode: Vec<State> = match &fixed {
-                None => (0..s.guards.len()).map(state).collect(),
-                Some(first) => (0..s.guards.len())
-                    .map(|i| {
-                        if varying.binary_search(&i).is_ok() {
-                            state(i)
-                        } else {
-                            first[i]
-                        }
-                    })
-                    .collect(),
-            };
-            if fixed.is_none() {
-                fixed = Some(mode.clone());
-            }
-            let covered = s.triangle_covered(tv, &mode);
+            let (mode, covered) = evaluate(s, curves, t, tv, &sample, &mut fixed);
             out.push(Cell {
                 triangle: t,
                 sample,
@@ -596,25 +790,34 @@ pub(crate) fn triangle_cells(
         verts,
         pieces,
         events: lines.into_iter().map(|(_, ps)| ps).collect(),
+        real: None,
         slabs,
         cells: out,
     };
-    for j in 0..tc.slabs.len() {
-        let slab = &tc.slabs[j];
-        let (xl, xr) = (slab.xl.to_f64_approx(), slab.xr.to_f64_approx());
-        let xs: Vec<f64> = (0..=8)
-            .map(|k| xl + (xr - xl) * f64::from(k) / 8.0)
-            .collect();
-        for i in 0..slab.bounds.len().saturating_sub(1) {
-            let (lo, hi) = (slab.bounds[i], slab.bounds[i + 1]);
-            let mut outline: Vec<[f64; 2]> =
-                xs.iter().map(|&x| [x, tc.height_f64(lo, x)]).collect();
-            outline.extend(xs.iter().rev().map(|&x| [x, tc.height_f64(hi, x)]));
-            let c = slab.first + i;
-            tc.cells[c].outline = outline;
+    tc.fill_outlines();
+    Ok(tc)
+}
+
+impl TriangleCells {
+    /// Every cell's outline in doubles (drawing only).
+    fn fill_outlines(&mut self) {
+        let tc = self;
+        for j in 0..tc.slabs.len() {
+            let slab = &tc.slabs[j];
+            let (xl, xr) = (slab.xl.to_f64_approx(), slab.xr.to_f64_approx());
+            let xs: Vec<f64> = (0..=8)
+                .map(|k| xl + (xr - xl) * f64::from(k) / 8.0)
+                .collect();
+            for i in 0..slab.bounds.len().saturating_sub(1) {
+                let (lo, hi) = (slab.bounds[i], slab.bounds[i + 1]);
+                let mut outline: Vec<[f64; 2]> =
+                    xs.iter().map(|&x| [x, tc.height_f64(lo, x)]).collect();
+                outline.extend(xs.iter().rev().map(|&x| [x, tc.height_f64(hi, x)]));
+                let c = slab.first + i;
+                tc.cells[c].outline = outline;
+            }
         }
     }
-    Ok(tc)
 }
 
 /// The exact verdict from the cells (`proofs/open-set.md`): the first uncovered cell over all
@@ -622,6 +825,9 @@ pub(crate) fn triangle_cells(
 /// guards track. An unsupported triangle is an error, not a guess.
 pub fn first_uncovered(s: &Strategy, tri: &Triangulation) -> Result<Option<Cell>, PartitionError> {
     let curves = Curves::of(s, tri);
+    if !curves.complete {
+        return Err(PartitionError::Incomplete);
+    }
     for t in 0..tri.triangles().len() {
         if let Some(c) = cells(s, tri, &curves, t)?.into_iter().find(|c| !c.covered) {
             return Ok(Some(c));

@@ -14,8 +14,7 @@
 //! connected set of cells with the same mode". Touching cells of different classes make their
 //! regions adjacent.
 
-use super::{triangle_cells, Bound, Cell, Curves, Height, PartitionError, TriangleCells};
-use crate::exact::OneRoot;
+use super::{triangle_cells, Bound, Cell, Curves, Height, Num, PartitionError, TriangleCells};
 use crate::geom::triangulation::NONE;
 use crate::geom::Triangulation;
 use crate::reach::RegionGraph;
@@ -156,7 +155,7 @@ fn across_line(tc: &TriangleCells, j: usize) -> [Vec<(Height, Height, usize)>; 2
 
 enum EdgeContacts {
     /// Along a non-vertical edge, by x.
-    X(Vec<(OneRoot, OneRoot, usize)>),
+    X(Vec<(Num, Num, usize)>),
     /// Along a vertical edge, by y.
     Y(Vec<(Height, Height, usize)>),
 }
@@ -190,6 +189,9 @@ fn edge_contacts(tc: &TriangleCells, k: usize) -> EdgeContacts {
 /// Every triangle's cells, united into regions with their adjacency.
 pub fn partition(s: &Strategy, tri: &Triangulation) -> Result<Partition, PartitionError> {
     let curves = Curves::of(s, tri);
+    if !curves.complete {
+        return Err(PartitionError::Incomplete);
+    }
     let nt = tri.triangles().len();
     let per: Vec<TriangleCells> = (0..nt)
         .map(|t| triangle_cells(s, tri, &curves, t))
@@ -226,9 +228,7 @@ pub fn partition(s: &Strategy, tri: &Triangulation) -> Result<Partition, Partiti
             let (ot, ou) = (offset[t], offset[u]);
             let mut hit = |x: usize, y: usize| touching.push((ot + x, ou + y));
             match (edge_contacts(&per[t], k), edge_contacts(&per[u], ku)) {
-                (EdgeContacts::X(p), EdgeContacts::X(q)) => {
-                    overlapping(&p, &q, |a, b| a.cmp_exact(b), &mut hit)
-                }
+                (EdgeContacts::X(p), EdgeContacts::X(q)) => overlapping(&p, &q, Num::cmp, &mut hit),
                 (EdgeContacts::Y(p), EdgeContacts::Y(q)) => {
                     overlapping(&p, &q, Height::cmp, &mut hit)
                 }

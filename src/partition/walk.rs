@@ -3,9 +3,9 @@
 //! it). Between consecutive cuts no curve is crossed, so the mode is constant on each piece
 //! (`proofs/open-set.md`); this is how a counterexample's path gets its modes and its p*.
 
-use super::{between, Curves, PartitionError, Piece};
+use super::{between_nums, Curves, Num, PartitionError, Piece};
 use crate::exact::predicates::orient2d_rational;
-use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
+use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 use crate::geodesic::atom::{Curve, K1Line};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::curve::QPoint;
@@ -16,8 +16,8 @@ use std::cmp::Ordering;
 /// An open piece of a segment a → b, between parameters `lo < hi` (of a + u(b − a)).
 #[derive(Clone, Debug)]
 pub struct Stretch {
-    pub lo: OneRoot,
-    pub hi: OneRoot,
+    pub lo: Real,
+    pub hi: Real,
     /// The triangle whose interior holds the piece; `None` when it runs along an edge.
     pub triangle: Option<usize>,
     /// A rational parameter strictly inside, and its point.
@@ -115,8 +115,8 @@ pub fn along(
                     && s.triangle_covered(*w, &mode)
             });
             out.push(Stretch {
-                lo: OneRoot::from_rational(lo),
-                hi: OneRoot::from_rational(hi),
+                lo: Real::from_rational(lo),
+                hi: Real::from_rational(hi),
                 triangle: None,
                 u: mid,
                 point: m,
@@ -125,11 +125,16 @@ pub fn along(
             });
             continue;
         }
-        // Cuts by the triangle's curves, strictly inside (lo, hi).
-        let mut cuts: Vec<OneRoot> = vec![
-            OneRoot::from_rational(lo.clone()),
-            OneRoot::from_rational(hi.clone()),
+        // Cuts by the triangle's curves (and its atoms' frontiers), strictly inside (lo, hi).
+        let mut cuts: Vec<Num> = vec![
+            Num::One(OneRoot::from_rational(lo.clone())),
+            Num::One(OneRoot::from_rational(hi.clone())),
         ];
+        let mut exact: Vec<Piece> = Vec::new();
+        let mut real = Vec::new();
+        for c in curves.atom_curves.get(t).into_iter().flatten() {
+            exact.extend(super::clip_to_triangle(c, &v));
+        }
         for p in curves.by_triangle.get(t).into_iter().flatten() {
             let piece = match p {
                 SExtPiece::Exact(LevelPiece::Segment(pa, pb, (n, k))) => Piece::Line {
@@ -141,8 +146,21 @@ pub fn along(
                     b: pb.clone(),
                 },
                 SExtPiece::Exact(LevelPiece::Arc(arc)) => Piece::Arc(arc.clone()),
-                SExtPiece::Real(_) => return Err(PartitionError::Unsupported { triangle: t }),
+                SExtPiece::Real(r) => {
+                    real.push(r.clone());
+                    continue;
+                }
             };
+            exact.push(piece);
+        }
+        if !real.is_empty() {
+            cuts.extend(
+                super::real_cells::segment_cuts(&exact, &real, a, b, &lo, &hi)
+                    .into_iter()
+                    .map(Num::Re),
+            );
+        }
+        for piece in exact.iter().filter(|_| real.is_empty()) {
             let curve = match &piece {
                 Piece::Line { line, .. } => Curve::Line(line.clone()),
                 Piece::Arc(arc) => Curve::Circle(arc.circle().clone()),
@@ -160,20 +178,20 @@ pub fn along(
                 };
                 if u.cmp_rational(&lo) == Ordering::Greater && u.cmp_rational(&hi) == Ordering::Less
                 {
-                    cuts.push(u);
+                    cuts.push(Num::One(u));
                 }
             }
         }
-        cuts.sort_by(|x, y| x.cmp_exact(y));
-        cuts.dedup_by(|x, y| x.cmp_exact(y) == Ordering::Equal);
+        cuts.sort_by(|x, y| x.cmp(y));
+        cuts.dedup_by(|x, y| x.cmp(y) == Ordering::Equal);
         for w in cuts.windows(2) {
-            let u = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
+            let u = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
             let point = at(&u);
             let mode = mode_at(s, &point);
             let covered = s.triangle_covered(tv, &mode);
             out.push(Stretch {
-                lo: w[0].clone(),
-                hi: w[1].clone(),
+                lo: w[0].real(),
+                hi: w[1].real(),
                 triangle: Some(t),
                 u,
                 point,
@@ -201,6 +219,20 @@ pub fn on_a_curve(curves: &Curves, t: usize, q: &QPoint) -> bool {
                 crate::geom::curve::RootPoint::from_rational(q).side_of_circle(arc.circle())
                     == Sign::Zero
             }
-            SExtPiece::Real(_) => true,
+            SExtPiece::Real(r) => super::real_cells::on_level_piece(r, q),
         })
+        || curves
+            .atom_curves
+            .get(t)
+            .into_iter()
+            .flatten()
+            .any(|c| match c {
+                Curve::Line(l) => {
+                    (SqrtSum::from_rational(&l.n[0] * &q[0] + &l.n[1] * &q[1]) - l.k.clone()).sign()
+                        == Sign::Zero
+                }
+                Curve::Circle(c) => {
+                    crate::geom::curve::RootPoint::from_rational(q).side_of_circle(c) == Sign::Zero
+                }
+            })
 }

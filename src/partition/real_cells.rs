@@ -1,0 +1,660 @@
+//! Slab cells of a triangle where a type-2 atom's level set runs: the same decomposition as
+//! [`super::triangle_cells`], on the `Real` rung. The atom's s_ext pieces have `Real` data
+//! (offsets of ∂A's corners are circles about constructed points), so critical values,
+//! crossings and heights are `Real`s, compared exactly (`exact::real`: filter, refinement,
+//! separation bound). The exact pieces of the triangle are lifted to the same rung.
+//!
+//! Zero tests at the separation bound are the slow case. They are kept to coincidences the
+//! construction cannot name: each critical point records the pieces it was built from, so a
+//! bound's height on a critical line through its own point is read off that point
+//! (`proofs/regions.md` §2); other coincidences are tested only when doubles put the point
+//! within 1e-9 of the curve, and exactly then.
+
+use super::{
+    between_nums, evaluate, Bound, Cell, Curves, Height, Num, PartitionError, Piece, Slab,
+    TriangleCells,
+};
+use crate::exact::{Rational, Real, Sign};
+use crate::geodesic::atom_level::RealLevelPiece;
+use crate::geom::curve::QPoint;
+use crate::geom::real_curve::{
+    circle_circle, orient, segment_circle, segment_segment, vertical_crossings, RealCircle,
+    RealCircleCircle, RealLineCircle, RealPoint, RealSegment, SegmentSegment,
+};
+use crate::strategy::Strategy;
+use std::cmp::Ordering;
+
+/// A deciding curve's piece on the `Real` rung.
+#[derive(Clone, Debug)]
+pub(crate) enum RPiece {
+    Seg(RealSegment),
+    /// The counter-clockwise arc from start to end (the whole circle when `full`).
+    Arc {
+        circle: RealCircle,
+        start: RealPoint,
+        end: RealPoint,
+        full: bool,
+    },
+}
+
+fn cross(a: &[Real; 2], b: &[Real; 2]) -> Sign {
+    a[0].mul(&b[1]).sub(&a[1].mul(&b[0])).sign()
+}
+
+impl RPiece {
+    fn from_exact(p: &Piece) -> Option<RPiece> {
+        match p {
+            Piece::Line { a, b, .. } => RealSegment::new(a.into(), b.into()).ok().map(RPiece::Seg),
+            Piece::Arc(arc) => {
+                let c = arc.circle();
+                let circle = RealCircle::new(
+                    RealPoint::from_rationals(c.center[0].clone(), c.center[1].clone()),
+                    Real::from_sqrt_sum(&c.radius),
+                )
+                .ok()?;
+                Some(RPiece::Arc {
+                    circle,
+                    start: arc.start().into(),
+                    end: arc.end().into(),
+                    full: arc.is_full(),
+                })
+            }
+        }
+    }
+
+    fn from_level(p: RealLevelPiece) -> Option<RPiece> {
+        match p {
+            RealLevelPiece::Segment(a, b) => RealSegment::new(a, b).ok().map(RPiece::Seg),
+            RealLevelPiece::Arc { circle, start, end } => {
+                let full = start.same_point(&end);
+                Some(RPiece::Arc {
+                    circle,
+                    start,
+                    end,
+                    full,
+                })
+            }
+        }
+    }
+
+    /// Is q (known to lie on the piece's curve) on the piece? Never a test of q against the
+    /// curve itself, which would be an exact zero at the separation bound.
+    fn holds(&self, q: &RealPoint) -> bool {
+        match self {
+            RPiece::Seg(s) => {
+                // 0 <= (q − p)·(r − p) <= |r − p|².
+                let d = s.q().minus(s.p());
+                let v = q.minus(s.p());
+                let t = v[0].mul(&d[0]).add(&v[1].mul(&d[1]));
+                let len2 = d[0].mul(&d[0]).add(&d[1].mul(&d[1]));
+                t.sign() != Sign::Negative && t <= len2
+            }
+            RPiece::Arc {
+                circle,
+                start,
+                end,
+                full,
+            } => {
+                if *full {
+                    return true;
+                }
+                let c = circle.center();
+                let (a, b, v) = (start.minus(c), end.minus(c), q.minus(c));
+                if cross(&a, &b) != Sign::Negative {
+                    cross(&a, &v) != Sign::Negative && cross(&v, &b) != Sign::Negative
+                } else {
+                    cross(&a, &v) != Sign::Negative || cross(&v, &b) != Sign::Negative
+                }
+            }
+        }
+    }
+
+    /// Do the two pieces lie on nearly the same curve with nearly the same ends, in doubles
+    /// (a screen for coincident pieces, never a decision about the geometry)?
+    fn nearly_same(&self, o: &RPiece) -> bool {
+        let close = |a: (f64, f64), b: (f64, f64)| {
+            let scale = 1.0 + a.0.abs() + a.1.abs();
+            (a.0 - b.0).abs() <= 1e-9 * scale && (a.1 - b.1).abs() <= 1e-9 * scale
+        };
+        let ends_close = |a: &[RealPoint], b: &[RealPoint]| {
+            let (a, b): (Vec<_>, Vec<_>) = (
+                a.iter().map(RealPoint::to_f64_approx).collect(),
+                b.iter().map(RealPoint::to_f64_approx).collect(),
+            );
+            a.len() == b.len()
+                && (a.iter().zip(&b).all(|(x, y)| close(*x, *y))
+                    || a.iter().zip(b.iter().rev()).all(|(x, y)| close(*x, *y)))
+        };
+        match (self, o) {
+            (RPiece::Seg(_), RPiece::Seg(_)) => ends_close(&self.ends(), &o.ends()),
+            (RPiece::Arc { circle: c1, .. }, RPiece::Arc { circle: c2, .. }) => {
+                let (r1, r2) = (c1.radius().to_f64_approx(), c2.radius().to_f64_approx());
+                close(c1.center().to_f64_approx(), c2.center().to_f64_approx())
+                    && (r1 - r2).abs() <= 1e-9 * (1.0 + r1.abs())
+                    && ends_close(&self.ends(), &o.ends())
+            }
+            _ => false,
+        }
+    }
+
+    /// Exactly the same piece (same curve, same ends; a segment either way), proved within
+    /// a precision budget; `false` when unproved.
+    fn same_as(&self, o: &RPiece) -> bool {
+        const BITS: u64 = 4096;
+        let zero = |x: &Real, y: &Real| x.sub(y).try_sign_within(BITS) == Ok(Sign::Zero);
+        let pt = |a: &RealPoint, b: &RealPoint| zero(&a.x, &b.x) && zero(&a.y, &b.y);
+        match (self, o) {
+            (RPiece::Seg(a), RPiece::Seg(b)) => {
+                (pt(a.p(), b.p()) && pt(a.q(), b.q())) || (pt(a.p(), b.q()) && pt(a.q(), b.p()))
+            }
+            (
+                RPiece::Arc {
+                    circle: c1,
+                    start: s1,
+                    end: e1,
+                    full: f1,
+                },
+                RPiece::Arc {
+                    circle: c2,
+                    start: s2,
+                    end: e2,
+                    full: f2,
+                },
+            ) => {
+                f1 == f2
+                    && pt(c1.center(), c2.center())
+                    && zero(c1.radius_squared(), c2.radius_squared())
+                    && (*f1 || (pt(s1, s2) && pt(e1, e2)))
+            }
+            _ => false,
+        }
+    }
+
+    fn ends(&self) -> Vec<RealPoint> {
+        match self {
+            RPiece::Seg(s) => vec![s.p().clone(), s.q().clone()],
+            RPiece::Arc { full: true, .. } => Vec::new(),
+            RPiece::Arc { start, end, .. } => vec![start.clone(), end.clone()],
+        }
+    }
+
+    /// Crossings with the vertical line x = xs (strictly between critical values), with the
+    /// branch: 0 for a segment, −1 / +1 for an arc's lower / upper half.
+    fn crossings(&self, xs: &Rational) -> Vec<(Real, i8)> {
+        let x = Real::from_rational(xs.clone());
+        match self {
+            RPiece::Seg(s) => {
+                let (p, q) = (s.p(), s.q());
+                let inside = |lo: &Real, hi: &Real| *lo < x && x < *hi;
+                if !(inside(&p.x, &q.x) || inside(&q.x, &p.x)) {
+                    return Vec::new();
+                }
+                let Ok(slope) = q.y.sub(&p.y).div(&q.x.sub(&p.x)) else {
+                    return Vec::new();
+                };
+                vec![(p.y.add(&x.sub(&p.x).mul(&slope)), 0)]
+            }
+            RPiece::Arc { circle, .. } => {
+                let ys = vertical_crossings(circle, xs);
+                let n = ys.len();
+                ys.into_iter()
+                    .enumerate()
+                    .filter(|(_, y)| self.holds(&RealPoint::new(x.clone(), y.clone())))
+                    // Ascending: with two crossings the first is on the lower half. One
+                    // crossing would be a tangency, at a critical x: never here.
+                    .map(|(k, y)| (y, if n == 2 && k == 0 { -1 } else { 1 }))
+                    .collect()
+            }
+        }
+    }
+
+    fn meet(&self, o: &RPiece) -> Vec<RealPoint> {
+        let pts: Vec<RealPoint> = match (self, o) {
+            (RPiece::Seg(a), RPiece::Seg(b)) => match segment_segment(a, b) {
+                SegmentSegment::NoIntersect => Vec::new(),
+                SegmentSegment::OneIntersect(p) => vec![p],
+                SegmentSegment::Overlapping(p, q) => vec![p, q],
+            },
+            (RPiece::Seg(s), RPiece::Arc { circle, .. })
+            | (RPiece::Arc { circle, .. }, RPiece::Seg(s)) => match segment_circle(s, circle) {
+                RealLineCircle::NoIntersect => Vec::new(),
+                RealLineCircle::Tangent(p) | RealLineCircle::OneIntersect(p) => vec![p],
+                RealLineCircle::TwoIntersects(p, q) => vec![p, q],
+            },
+            (RPiece::Arc { circle: c1, .. }, RPiece::Arc { circle: c2, .. }) => {
+                match circle_circle(c1, c2) {
+                    RealCircleCircle::NoIntersect => Vec::new(),
+                    RealCircleCircle::Tangent(p) => vec![p],
+                    RealCircleCircle::TwoIntersects(p, q) => vec![p, q],
+                    // One circle: the arcs' ends that lie on the other arc.
+                    RealCircleCircle::Overlapping => {
+                        let mut v: Vec<RealPoint> =
+                            self.ends().into_iter().filter(|p| o.holds(p)).collect();
+                        v.extend(o.ends().into_iter().filter(|p| self.holds(p)));
+                        return v;
+                    }
+                }
+            }
+        };
+        // Segment extents are already enforced by the segment primitives; arcs' are not.
+        let arc = |x: &RPiece| matches!(x, RPiece::Arc { .. });
+        pts.into_iter()
+            .filter(|p| (!arc(self) || self.holds(p)) && (!arc(o) || o.holds(p)))
+            .collect()
+    }
+}
+
+/// A critical point and the bounds it is known to lie on: a piece (with its branch when
+/// known) or an edge.
+type Event = (RealPoint, Vec<(Bound, bool)>);
+
+/// The `Real` curves of a triangle and its critical points by critical line.
+pub(crate) struct RealGeometry {
+    pieces: Vec<RPiece>,
+    events: Vec<Vec<Event>>,
+}
+
+fn near(res: f64, scale: f64) -> bool {
+    // NaN counts as near: then the exact test decides.
+    res.abs().partial_cmp(&(1e-9 * (1.0 + scale))) != Some(Ordering::Greater)
+}
+
+impl RealGeometry {
+    /// Does bound b pass through e (exactly)? Known provenance first; otherwise an exact
+    /// test, run only when doubles put e close to b.
+    fn passes(&self, verts: &[QPoint; 3], b: Bound, e: &Event) -> bool {
+        let (p, known) = e;
+        let branch_ok = |circle: &RealCircle, branch: i8| match p.y.cmp(&circle.center().y) {
+            Ordering::Greater => branch > 0,
+            Ordering::Less => branch < 0,
+            Ordering::Equal => true,
+        };
+        for (kb, branch_checked) in known {
+            match (kb, b) {
+                (Bound::Edge(a), Bound::Edge(c)) if *a == c => return true,
+                (Bound::Piece(a, _), Bound::Piece(c, branch)) if *a == c => {
+                    if *branch_checked {
+                        if *kb == b {
+                            return true;
+                        }
+                        continue;
+                    }
+                    return match self.pieces.get(c) {
+                        Some(RPiece::Arc { circle, .. }) => branch_ok(circle, branch),
+                        _ => true,
+                    };
+                }
+                _ => {}
+            }
+        }
+        let (px, py) = p.to_f64_approx();
+        match b {
+            Bound::Edge(k) => {
+                let (a, c) = (&verts[k], &verts[(k + 1) % 3]);
+                let f = crate::exact::rational::to_f64_approx;
+                let (ax, ay, cx, cy) = (f(&a[0]), f(&a[1]), f(&c[0]), f(&c[1]));
+                let res = (cx - ax) * (py - ay) - (cy - ay) * (px - ax);
+                let scale = (cx - ax).abs().max((cy - ay).abs())
+                    * (px.abs() + py.abs() + ax.abs() + ay.abs());
+                near(res, scale)
+                    && orient(
+                        &RealPoint::from_rationals(a[0].clone(), a[1].clone()),
+                        &RealPoint::from_rationals(c[0].clone(), c[1].clone()),
+                        p,
+                    ) == Sign::Zero
+            }
+            Bound::Piece(i, branch) => match self.pieces.get(i) {
+                Some(RPiece::Seg(s)) => {
+                    let ((ax, ay), (cx, cy)) = (s.p().to_f64_approx(), s.q().to_f64_approx());
+                    let res = (cx - ax) * (py - ay) - (cy - ay) * (px - ax);
+                    let scale = (cx - ax).abs().max((cy - ay).abs())
+                        * (px.abs() + py.abs() + ax.abs() + ay.abs());
+                    near(res, scale) && s.line().side(p) == Sign::Zero
+                }
+                Some(RPiece::Arc { circle, .. }) => {
+                    let (cx, cy) = circle.center().to_f64_approx();
+                    let r = circle.radius().to_f64_approx();
+                    let res = ((px - cx).hypot(py - cy)) - r;
+                    near(res, r + cx.abs() + cy.abs())
+                        && circle.side(p) == Sign::Zero
+                        && branch_ok(circle, branch)
+                }
+                None => false,
+            },
+        }
+    }
+
+    pub(super) fn height_at(&self, verts: &[QPoint; 3], b: Bound, line: usize, x: &Num) -> Height {
+        if let Some(e) = self
+            .events
+            .get(line)
+            .and_then(|ev| ev.iter().find(|e| self.passes(verts, b, e)))
+        {
+            return Height::Event(Num::Re(e.0.y.clone()));
+        }
+        match b {
+            Bound::Piece(i, branch) => Height::Generic(self.height(i, branch, &x.real())),
+            Bound::Edge(k) => {
+                let (p, q) = (&verts[k], &verts[(k + 1) % 3]);
+                let slope = (&q[1] - &p[1]) / (&q[0] - &p[0]);
+                Height::Generic(
+                    Real::from_rational(p[1].clone()).add(
+                        &x.real()
+                            .sub(&Real::from_rational(p[0].clone()))
+                            .mul(&Real::from_rational(slope)),
+                    ),
+                )
+            }
+        }
+    }
+
+    /// Piece i's height at x (its branch's), as a `Real`.
+    pub(super) fn height(&self, i: usize, branch: i8, x: &Real) -> Real {
+        match self.pieces.get(i) {
+            Some(RPiece::Seg(s)) => {
+                let (p, q) = (s.p(), s.q());
+                match q.y.sub(&p.y).div(&q.x.sub(&p.x)) {
+                    Ok(slope) => p.y.add(&x.sub(&p.x).mul(&slope)),
+                    Err(_) => p.y.clone(),
+                }
+            }
+            Some(RPiece::Arc { circle, .. }) => {
+                let c = circle.center();
+                let dx = x.sub(&c.x);
+                let root = circle
+                    .radius_squared()
+                    .sub(&dx.mul(&dx))
+                    .sqrt()
+                    .unwrap_or_else(|_| Real::zero());
+                if branch > 0 {
+                    c.y.add(&root)
+                } else {
+                    c.y.sub(&root)
+                }
+            }
+            None => Real::zero(),
+        }
+    }
+
+    pub(super) fn height_f64(&self, i: usize, branch: i8, x: f64) -> f64 {
+        match self.pieces.get(i) {
+            Some(RPiece::Seg(s)) => {
+                let ((px, py), (qx, qy)) = (s.p().to_f64_approx(), s.q().to_f64_approx());
+                py + (x - px) * (qy - py) / (qx - px)
+            }
+            Some(RPiece::Arc { circle, .. }) => {
+                let (cx, cy) = circle.center().to_f64_approx();
+                let r = circle.radius().to_f64_approx();
+                cy + f64::from(branch) * (r * r - (x - cx) * (x - cx)).max(0.0).sqrt()
+            }
+            None => 0.0,
+        }
+    }
+}
+
+/// The slab cells of triangle t on the `Real` rung.
+pub(super) fn triangle_cells(
+    s: &Strategy,
+    curves: &Curves,
+    t: usize,
+    tv: [u32; 3],
+    verts: [QPoint; 3],
+    exact: Vec<Piece>,
+    real: Vec<(RealLevelPiece, usize)>,
+) -> Result<TriangleCells, PartitionError> {
+    let mut pieces: Vec<RPiece> = Vec::new();
+    let mut tags: Vec<usize> = Vec::new();
+    // Per piece, the exact piece it lifts: two of those meet where their exact forms do,
+    // found on the `OneRoot` rung (cheap, and never a zero test on `Real`).
+    let mut lifted: Vec<Option<usize>> = Vec::new();
+    for (k, e) in exact.iter().enumerate() {
+        if let Some(p) = RPiece::from_exact(e) {
+            pieces.push(p);
+            tags.push(super::FIELD);
+            lifted.push(Some(k));
+        }
+    }
+    for (p, tag) in real {
+        if let Some(p) = RPiece::from_level(p) {
+            pieces.push(p);
+            tags.push(tag);
+            lifted.push(None);
+        }
+    }
+    // The same piece reached twice (two atoms' level sets, or an atom's and a field's,
+    // running together): keep one. Equality is proved within a precision budget.
+    let mut keep = vec![true; pieces.len()];
+    for i in 0..pieces.len() {
+        for j in i + 1..pieces.len() {
+            if keep[i]
+                && keep[j]
+                && (lifted[i].is_none() || lifted[j].is_none())
+                && pieces[i].nearly_same(&pieces[j])
+                && pieces[i].same_as(&pieces[j])
+            {
+                keep[j] = false;
+            }
+        }
+    }
+    let mut k = 0;
+    pieces.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
+    let mut k = 0;
+    tags.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
+    let mut k = 0;
+    lifted.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
+    let vp: Vec<RealPoint> = verts
+        .iter()
+        .map(|v| RealPoint::from_rationals(v[0].clone(), v[1].clone()))
+        .collect();
+    let mut crit: Vec<Event> = (0..3)
+        .map(|k| {
+            (
+                vp[k].clone(),
+                vec![(Bound::Edge(k), true), (Bound::Edge((k + 2) % 3), true)],
+            )
+        })
+        .collect();
+    for (i, p) in pieces.iter().enumerate() {
+        for e in p.ends() {
+            crit.push((e, vec![(Bound::Piece(i, 0), false)]));
+        }
+        if let RPiece::Arc { circle, .. } = p {
+            let c = circle.center();
+            for sgn in [1i64, -1] {
+                let e = RealPoint::new(
+                    c.x.add(&circle.radius().mul(&Real::from_integer(sgn))),
+                    c.y.clone(),
+                );
+                if p.holds(&e) {
+                    crit.push((
+                        e,
+                        vec![(Bound::Piece(i, 1), true), (Bound::Piece(i, -1), true)],
+                    ));
+                }
+            }
+        }
+        for (j, q) in pieces.iter().enumerate().skip(i + 1) {
+            // Two pieces of one atom's level set meet only at shared ends, already critical.
+            if tags[i] == tags[j] && tags[i] != super::FIELD {
+                continue;
+            }
+            // Duplicates were dropped above; a near one left would make every test between
+            // the two a zero at the separation bound on deep expressions: refused.
+            if (lifted[i].is_none() || lifted[j].is_none()) && p.nearly_same(q) {
+                return Err(PartitionError::NearlyCoincident { triangle: t });
+            }
+            let meets = match (lifted[i], lifted[j]) {
+                (Some(a), Some(b)) => super::meet(&exact[a], &exact[b])
+                    .iter()
+                    .map(RealPoint::from)
+                    .collect(),
+                _ => p.meet(q),
+            };
+            for m in meets {
+                crit.push((
+                    m,
+                    vec![(Bound::Piece(i, 0), false), (Bound::Piece(j, 0), false)],
+                ));
+            }
+        }
+    }
+    let lo = verts
+        .iter()
+        .map(|v| &v[0])
+        .min()
+        .unwrap_or(&verts[0][0])
+        .clone();
+    let hi = verts
+        .iter()
+        .map(|v| &v[0])
+        .max()
+        .unwrap_or(&verts[0][0])
+        .clone();
+    let (rlo, rhi) = (Real::from_rational(lo), Real::from_rational(hi));
+    let mut crit: Vec<Event> = crit
+        .into_iter()
+        .filter(|(p, _)| p.x >= rlo && p.x <= rhi)
+        .collect();
+    crit.sort_by(|a, b| a.0.x.cmp(&b.0.x));
+    let mut lines: Vec<(Real, Vec<Event>)> = Vec::new();
+    for e in crit {
+        match lines.last_mut() {
+            Some((x, evs)) if *x == e.0.x => evs.push(e),
+            _ => lines.push((e.0.x.clone(), vec![e])),
+        }
+    }
+    let xs: Vec<Num> = lines.iter().map(|(x, _)| Num::Re(x.clone())).collect();
+    let mut cells = Vec::new();
+    let mut slabs = Vec::new();
+    let mut fixed = None;
+    for w in xs.windows(2) {
+        let x = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
+        let mut edge_y: Vec<(Rational, usize)> = Vec::new();
+        for k in 0..3 {
+            let (a, b) = (&verts[k], &verts[(k + 1) % 3]);
+            let (l, h) = if a[0] <= b[0] { (a, b) } else { (b, a) };
+            if l[0] < x && x < h[0] {
+                edge_y.push((&l[1] + (&x - &l[0]) * (&h[1] - &l[1]) / (&h[0] - &l[0]), k));
+            }
+        }
+        let (Some((ylo, klo)), Some((yhi, khi))) =
+            (edge_y.iter().min().cloned(), edge_y.iter().max().cloned())
+        else {
+            continue;
+        };
+        let (rylo, ryhi) = (
+            Real::from_rational(ylo.clone()),
+            Real::from_rational(yhi.clone()),
+        );
+        let mut ys: Vec<(Num, Bound)> = vec![
+            (Num::Re(rylo.clone()), Bound::Edge(klo)),
+            (Num::Re(ryhi.clone()), Bound::Edge(khi)),
+        ];
+        for (i, p) in pieces.iter().enumerate() {
+            for (y, branch) in p.crossings(&x) {
+                if y > rylo && y < ryhi {
+                    ys.push((Num::Re(y), Bound::Piece(i, branch)));
+                }
+            }
+        }
+        ys.sort_by(|a, b| a.0.cmp(&b.0));
+        ys.dedup_by(|a, b| a.0.cmp(&b.0) == Ordering::Equal);
+        slabs.push(Slab {
+            xl: w[0].clone(),
+            xr: w[1].clone(),
+            bounds: ys.iter().map(|(_, b)| *b).collect(),
+            first: cells.len(),
+        });
+        for v in ys.windows(2) {
+            let y =
+                between_nums(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
+            let sample = [x.clone(), y];
+            let (mode, covered) = evaluate(s, curves, t, tv, &sample, &mut fixed);
+            cells.push(Cell {
+                triangle: t,
+                sample,
+                mode,
+                covered,
+                outline: Vec::new(),
+            });
+        }
+    }
+    let mut tc = TriangleCells {
+        verts,
+        pieces: Vec::new(),
+        events: Vec::new(),
+        real: Some(RealGeometry {
+            pieces,
+            events: lines.into_iter().map(|(_, e)| e).collect(),
+        }),
+        slabs,
+        cells,
+    };
+    tc.fill_outlines();
+    Ok(tc)
+}
+
+/// The parameters u in (lo, hi) where a + u(b − a) crosses one of the pieces (exact pieces
+/// lifted to `Real`, and `Real` level-set pieces).
+pub(super) fn segment_cuts(
+    exact: &[Piece],
+    real: &[RealLevelPiece],
+    a: &QPoint,
+    b: &QPoint,
+    lo: &Rational,
+    hi: &Rational,
+) -> Vec<Real> {
+    let (ra, rb) = (
+        RealPoint::from_rationals(a[0].clone(), a[1].clone()),
+        RealPoint::from_rationals(b[0].clone(), b[1].clone()),
+    );
+    let Ok(seg) = RealSegment::new(ra.clone(), rb) else {
+        return Vec::new();
+    };
+    let seg = RPiece::Seg(seg);
+    let d = [&b[0] - &a[0], &b[1] - &a[1]];
+    let d2 = Real::from_rational(&d[0] * &d[0] + &d[1] * &d[1]);
+    let (d0, d1) = (
+        Real::from_rational(d[0].clone()),
+        Real::from_rational(d[1].clone()),
+    );
+    let (rlo, rhi) = (
+        Real::from_rational(lo.clone()),
+        Real::from_rational(hi.clone()),
+    );
+    let pieces: Vec<RPiece> = exact
+        .iter()
+        .filter_map(RPiece::from_exact)
+        .chain(real.iter().cloned().filter_map(RPiece::from_level))
+        .collect();
+    let mut out = Vec::new();
+    for p in &pieces {
+        for m in seg.meet(p) {
+            let v = m.minus(&ra);
+            if let Ok(u) = v[0].mul(&d0).add(&v[1].mul(&d1)).div(&d2) {
+                if u > rlo && u < rhi {
+                    out.push(u);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Is the rational point q on the curve of a `Real` level-set piece (exactly)?
+pub(super) fn on_level_piece(p: &RealLevelPiece, q: &QPoint) -> bool {
+    let rq = RealPoint::from_rationals(q[0].clone(), q[1].clone());
+    match p {
+        RealLevelPiece::Segment(a, b) => orient(a, b, &rq) == Sign::Zero,
+        RealLevelPiece::Arc { circle, .. } => circle.side(&rq) == Sign::Zero,
+    }
+}
