@@ -26,8 +26,14 @@ const FILES: [(&str, &str); 6] = [
     ("orthorand-1000", "agp2009a-orthorand/random-1000-1.pol"),
     ("orthorand-2500", "agp2009a-orthorand/random-2500-1.pol"),
     ("randsimple-100", "agp2009a-simplerand/randsimple-100-1.pol"),
-    ("randsimple-1000", "agp2009a-simplerand/randsimple-1000-1.pol"),
-    ("randsimple-2500", "agp2009a-simplerand/randsimple-2500-1.pol"),
+    (
+        "randsimple-1000",
+        "agp2009a-simplerand/randsimple-1000-1.pol",
+    ),
+    (
+        "randsimple-2500",
+        "agp2009a-simplerand/randsimple-2500-1.pol",
+    ),
 ];
 
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
@@ -51,7 +57,10 @@ fn median(mut v: Vec<Duration>) -> Duration {
 fn one_shot(runs: usize) {
     for (name, file) in FILES {
         let (poly, tri, cl) = load(file);
-        for r in [Rational::new(1.into(), 2.into()), Rational::from_integer(2.into())] {
+        for r in [
+            Rational::new(1.into(), 2.into()),
+            Rational::from_integer(2.into()),
+        ] {
             let (mut law_t, mut cert_t) = (Vec::new(), Vec::new());
             let mut summary = String::new();
             for _ in 0..runs {
@@ -82,7 +91,11 @@ fn one_shot(runs: usize) {
                 (l + c).as_secs_f64() * 1e3
             );
             let s = stats::snapshot();
-            for (rung, m) in [("SqrtSum", s.sqrt_sum), ("OneRoot", s.one_root), ("Real", s.real)] {
+            for (rung, m) in [
+                ("SqrtSum", s.sqrt_sum),
+                ("OneRoot", s.one_root),
+                ("Real", s.real),
+            ] {
                 println!(
                     "  {rung:8} {:>9} signs: filter {} refinement {} symbolic zero {} separation bound {}",
                     m.total(),
@@ -107,7 +120,10 @@ fn bench(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(5));
     for (name, file) in FILES.iter().filter(|(n, _)| n.ends_with("-100")) {
         let (poly, tri, cl) = load(file);
-        for r in [Rational::new(1.into(), 2.into()), Rational::from_integer(2.into())] {
+        for r in [
+            Rational::new(1.into(), 2.into()),
+            Rational::from_integer(2.into()),
+        ] {
             g.bench_function(format!("{name}/r={r}"), |b| {
                 b.iter(|| {
                     let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
