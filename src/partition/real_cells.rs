@@ -24,6 +24,9 @@ use crate::geom::real_curve::{
 use crate::strategy::Strategy;
 use std::cmp::Ordering;
 
+/// Bits spent at most on one comparison of critical x-values.
+const SORT_BITS: u64 = 1 << 16;
+
 /// A deciding curve's piece on the `Real` rung.
 #[derive(Clone, Debug)]
 pub(crate) enum RPiece {
@@ -524,13 +527,30 @@ pub(super) fn triangle_cells(
         .into_iter()
         .filter(|(p, _)| p.x >= rlo && p.x <= rhi)
         .collect();
-    crit.sort_by(|a, b| a.0.x.cmp(&b.0.x));
+    // Sorted exactly, but each comparison the doubles cannot settle (equal x-values of one
+    // point found twice, mostly) is proved within a precision budget, else refused.
+    let over_budget = std::cell::Cell::new(false);
+    let cmp = |a: &Real, b: &Real| -> Ordering {
+        match a.sub(b).try_sign_within(SORT_BITS) {
+            Ok(Sign::Negative) => Ordering::Less,
+            Ok(Sign::Zero) => Ordering::Equal,
+            Ok(Sign::Positive) => Ordering::Greater,
+            Err(_) => {
+                over_budget.set(true);
+                Ordering::Equal
+            }
+        }
+    };
+    crit.sort_by(|a, b| cmp(&a.0.x, &b.0.x));
     let mut lines: Vec<(Real, Vec<Event>)> = Vec::new();
     for e in crit {
         match lines.last_mut() {
-            Some((x, evs)) if *x == e.0.x => evs.push(e),
+            Some((x, evs)) if cmp(x, &e.0.x) == Ordering::Equal => evs.push(e),
             _ => lines.push((e.0.x.clone(), vec![e])),
         }
+    }
+    if over_budget.get() {
+        return Err(PartitionError::NearlyCoincident { triangle: t });
     }
     let xs: Vec<Num> = lines.iter().map(|(x, _)| Num::Re(x.clone())).collect();
     let mut cells = Vec::new();
