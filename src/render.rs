@@ -169,21 +169,22 @@ fn render_inner(
                 .set("fill", "#a00000"),
         );
     }
+    // Points in doubles as an SVG points list (drawing only).
+    let path = |ps: &[[f64; 2]]| {
+        ps.iter()
+            .map(|&p| {
+                let q = map(p);
+                format!("{:.3},{:.3}", q[0], q[1])
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     let mut critical = Group::new().set("id", "critical_regions");
     let mut s_ext = Group::new().set("id", "s_ext");
     let mut atoms = Group::new().set("id", "type2_atoms");
     if let Some(s) = law {
         use crate::geodesic::level::{arc_polyline_f64, LevelPiece};
         use crate::strategy::SExtPiece;
-        let path = |ps: &[[f64; 2]]| {
-            ps.iter()
-                .map(|&p| {
-                    let q = map(p);
-                    format!("{:.3},{:.3}", q[0], q[1])
-                })
-                .collect::<Vec<_>>()
-                .join(" ")
-        };
         let rp = |p: &crate::geom::curve::RootPoint| [p.x().to_f64_approx(), p.y().to_f64_approx()];
         for g in &s.guards {
             let Some(f) = g.field() else { continue };
@@ -232,15 +233,6 @@ fn render_inner(
     let mut regions = Group::new().set("id", "regions");
     let mut counterexample = Group::new().set("id", "counterexample");
     if let Some(v) = verdict {
-        let fmt = |ps: &[[f64; 2]]| {
-            ps.iter()
-                .map(|&p| {
-                    let q = map(p);
-                    format!("{:.3},{:.3}", q[0], q[1])
-                })
-                .collect::<Vec<_>>()
-                .join(" ")
-        };
         for (i, cell) in v.partition.cells.iter().enumerate() {
             let r = v.partition.region_of[i];
             let (fill, opacity) = if cell.covered {
@@ -250,7 +242,7 @@ fn render_inner(
             };
             regions = regions.add(
                 SvgPolygon::new()
-                    .set("points", fmt(&cell.outline))
+                    .set("points", path(&cell.outline))
                     .set("fill", fill)
                     .set("fill-opacity", opacity)
                     .set("stroke", "none")
@@ -262,10 +254,10 @@ fn render_inner(
         }
         if let Some(ce) = &v.counterexample {
             let f = |p: &crate::geom::curve::QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
-            let path: Vec<[f64; 2]> = ce.path.iter().map(f).collect();
+            let trail: Vec<[f64; 2]> = ce.path.iter().map(f).collect();
             counterexample = counterexample.add(
                 svg::node::element::Polyline::new()
-                    .set("points", fmt(&path))
+                    .set("points", path(&trail))
                     .set("fill", "none")
                     .set("stroke", "#c000c0")
                     .set("stroke-width", stroke * 2.5)

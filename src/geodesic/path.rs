@@ -41,7 +41,7 @@ pub fn shortest_path(
         return Some(vec![from.clone()]);
     }
     // Portals (left, right) as seen walking from `from` to `to`.
-    let mut portals = sleeve_portals(tri, t_from, t_to);
+    let mut portals = sleeve_portals(tri, t_from, t_to)?;
     // Trim: drop leading portals holding `from` and trailing ones holding `to`. Afterwards
     // `from` lies in the first remaining triangle off every portal (the closed parts of P on
     // either side of a diagonal meet only in the diagonal), and so does `to` in the last.
@@ -193,8 +193,9 @@ fn on_segment(a: &QPoint, b: &QPoint, p: &QPoint) -> bool {
 }
 
 /// The diagonals crossed by the dual-tree path from triangle `s` to `t`, in order, each as
-/// (left, right) vertex seen walking from s to t.
-fn sleeve_portals(tri: &Triangulation, s: usize, t: usize) -> Vec<[u32; 2]> {
+/// (left, right) vertex seen walking from s to t; `None` if t is not reached (never for a
+/// validated triangulation: its dual graph is a tree).
+fn sleeve_portals(tri: &Triangulation, s: usize, t: usize) -> Option<Vec<[u32; 2]>> {
     let m = tri.triangles().len();
     let mut parent = vec![NONE; m];
     parent[s] = s as u32;
@@ -211,22 +212,24 @@ fn sleeve_portals(tri: &Triangulation, s: usize, t: usize) -> Vec<[u32; 2]> {
         }
     }
     let mut chain = vec![t];
-    while *chain.last().unwrap() != s {
-        chain.push(parent[*chain.last().unwrap()] as usize);
+    let mut cur = t;
+    while cur != s {
+        cur = *parent.get(cur).filter(|&&p| p != NONE)? as usize;
+        chain.push(cur);
     }
     chain.reverse();
     chain
         .windows(2)
         .map(|w| {
             let tv = tri.triangles()[w[0]];
+            // Consecutive sleeve triangles are neighbours (BFS parents).
             let k = tri
                 .neighbors(w[0])
                 .iter()
-                .position(|&v| v as usize == w[1])
-                .expect("consecutive sleeve triangles are neighbours");
+                .position(|&v| v as usize == w[1])?;
             // Leaving the counter-clockwise triangle across (tv[k], tv[k+1]): its interior is
             // behind, so tv[k + 1] is on the left and tv[k] on the right.
-            [tv[(k + 1) % 3], tv[k]]
+            Some([tv[(k + 1) % 3], tv[k]])
         })
         .collect()
 }

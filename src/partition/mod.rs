@@ -81,6 +81,19 @@ fn zero() -> Rational {
     Rational::from_integer(0.into())
 }
 
+impl From<LevelPiece> for Piece {
+    fn from(p: LevelPiece) -> Piece {
+        match p {
+            LevelPiece::Segment(a, b, (n, k)) => Piece::Line {
+                line: K1Line { n, k },
+                a,
+                b,
+            },
+            LevelPiece::Arc(arc) => Piece::Arc(arc),
+        }
+    }
+}
+
 impl Piece {
     /// Is q (on the piece's curve) on the piece?
     fn holds(&self, q: &RootPoint) -> bool {
@@ -545,6 +558,20 @@ impl TriangleCells {
     }
 }
 
+/// τ's edges on the vertical line x (strictly between τ's extreme x-values): the lower and
+/// the upper one, each as (its y there, its index k, from vertex k to k + 1).
+fn edges_at(verts: &[QPoint; 3], x: &Rational) -> Option<((Rational, usize), (Rational, usize))> {
+    let mut edge_y: Vec<(Rational, usize)> = Vec::new();
+    for k in 0..3 {
+        let (a, b) = (&verts[k], &verts[(k + 1) % 3]);
+        let (l, h) = if a[0] <= b[0] { (a, b) } else { (b, a) };
+        if l[0] < *x && *x < h[0] {
+            edge_y.push((&l[1] + (x - &l[0]) * (&h[1] - &l[1]) / (&h[0] - &l[0]), k));
+        }
+    }
+    Some((edge_y.iter().min().cloned()?, edge_y.iter().max().cloned()?))
+}
+
 /// The mode and coverage at a sample strictly inside triangle t. A guard without a curve in τ
 /// keeps one state on int τ (`proofs/open-set.md`): evaluated at the first sample only.
 fn evaluate(
@@ -669,12 +696,7 @@ pub(crate) fn triangle_cells(
         .zip(tags)
     {
         match p {
-            SExtPiece::Exact(LevelPiece::Segment(a, b, (n, k))) => pieces.push(Piece::Line {
-                line: K1Line { n, k },
-                a,
-                b,
-            }),
-            SExtPiece::Exact(LevelPiece::Arc(arc)) => pieces.push(Piece::Arc(arc)),
+            SExtPiece::Exact(e) => pieces.push(Piece::from(e)),
             SExtPiece::Real(r) => real_pieces.push((r, tag)),
         }
     }
@@ -736,18 +758,7 @@ pub(crate) fn triangle_cells(
     let mut fixed: Option<Vec<State>> = None;
     for w in xs.windows(2) {
         let x = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
-        // τ's edges on x: the lower and upper bounds.
-        let mut edge_y: Vec<(Rational, usize)> = Vec::new();
-        for k in 0..3 {
-            let (a, b) = (&verts[k], &verts[(k + 1) % 3]);
-            let (l, h) = if a[0] <= b[0] { (a, b) } else { (b, a) };
-            if l[0] < x && x < h[0] {
-                edge_y.push((&l[1] + (&x - &l[0]) * (&h[1] - &l[1]) / (&h[0] - &l[0]), k));
-            }
-        }
-        let (Some((ylo, klo)), Some((yhi, khi))) =
-            (edge_y.iter().min().cloned(), edge_y.iter().max().cloned())
-        else {
+        let Some(((ylo, klo), (yhi, khi))) = edges_at(&verts, &x) else {
             continue;
         };
         let mut ys: Vec<(OneRoot, Bound)> = vec![

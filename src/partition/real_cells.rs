@@ -558,17 +558,7 @@ pub(super) fn triangle_cells(
     let mut fixed = None;
     for w in xs.windows(2) {
         let x = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
-        let mut edge_y: Vec<(Rational, usize)> = Vec::new();
-        for k in 0..3 {
-            let (a, b) = (&verts[k], &verts[(k + 1) % 3]);
-            let (l, h) = if a[0] <= b[0] { (a, b) } else { (b, a) };
-            if l[0] < x && x < h[0] {
-                edge_y.push((&l[1] + (&x - &l[0]) * (&h[1] - &l[1]) / (&h[0] - &l[0]), k));
-            }
-        }
-        let (Some((ylo, klo)), Some((yhi, khi))) =
-            (edge_y.iter().min().cloned(), edge_y.iter().max().cloned())
-        else {
+        let Some(((ylo, klo), (yhi, khi))) = super::edges_at(&verts, &x) else {
             continue;
         };
         let (rylo, ryhi) = (

@@ -137,15 +137,7 @@ pub fn along(
         }
         for p in curves.by_triangle.get(t).into_iter().flatten() {
             let piece = match p {
-                SExtPiece::Exact(LevelPiece::Segment(pa, pb, (n, k))) => Piece::Line {
-                    line: K1Line {
-                        n: n.clone(),
-                        k: k.clone(),
-                    },
-                    a: pa.clone(),
-                    b: pb.clone(),
-                },
-                SExtPiece::Exact(LevelPiece::Arc(arc)) => Piece::Arc(arc.clone()),
+                SExtPiece::Exact(e) => Piece::from(e.clone()),
                 SExtPiece::Real(r) => {
                     real.push(r.clone());
                     continue;
