@@ -177,6 +177,11 @@ pub fn space_partition(n: usize, m: i64, rng: &mut Rng) -> Vec<[i64; 2]> {
     chain(a, b, right, rng, &mut out);
     out.push(b);
     chain(b, a, left, rng, &mut out);
+    // Points on line ab are dropped, so a small draw can leave a triangle, which is not a
+    // valid scene: draw again (the rng has moved on, so this ends quickly).
+    if out.len() < 4 {
+        return space_partition(n, m, rng);
+    }
     // Counter-clockwise: a, right-of-ab points, b, left points.
     out
 }

@@ -266,3 +266,15 @@ fn vigil_cdt_on_large_inputs_matches_spade() {
     assert!(!has_cocircular_quad(&p, &theirs));
     assert_eq!(ours.triangles(), theirs.triangles());
 }
+
+/// A regression found by the CDT property test: the space-partition generator could return a
+/// triangle (points on the splitting line are dropped); it now always gives >= 4 vertices.
+#[test]
+fn space_partition_never_returns_a_triangle() {
+    for seed in 0..2000u64 {
+        let mut rng = Rng(seed);
+        let n = 4 + (seed % 3) as usize;
+        let v = gen::space_partition(n, 3 + (seed % 200) as i64, &mut rng);
+        assert!(v.len() >= 4, "seed {seed}: {v:?}");
+    }
+}
