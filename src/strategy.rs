@@ -364,7 +364,7 @@ pub struct GuardLaw {
     /// `d_M = r·|h_i|`.
     pub d_m: SqrtSum,
     /// `d_M² = r²·|h_i|²`, for [`Strategy::fixed_state`].
-    d_m2: Bound2,
+    pub(crate) d_m2: Bound2,
     /// The triangles of D_i^α (sorted), empty for a static guard.
     pub demand: Vec<usize>,
     /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex; under

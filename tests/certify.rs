@@ -223,7 +223,10 @@ fn verdicts_on_corpus_polygons() {
                         PartitionError::Unsupported { .. }
                         | PartitionError::NearlyCoincident { .. }
                         | PartitionError::TooThin { .. },
-                    )) => seen[2] += 1,
+                    )) => {
+                        eprintln!("refused: {f} {metric:?} r = {r}");
+                        seen[2] += 1
+                    }
                     Err(e) => panic!("{f} {metric:?} r = {r}: {e}"),
                 }
             }

@@ -1431,3 +1431,55 @@ fn cost_guards_refuse_instead_of_guessing() {
         SyntaxErrorKind::TooExpensive(vigil::exact::syntax::PRECISION_LIMIT_BITS)
     );
 }
+
+// ---------------------------------------------------------------------------------------------
+// One formula built twice (`Real::same_form`).
+// ---------------------------------------------------------------------------------------------
+
+/// A deep expression with nested roots and a division, from two inputs.
+fn formula(a: &Real, b: &Real) -> Real {
+    let s = root(&a.add(&root(b)));
+    let t = root(&a.mul(b).add(&int(1)));
+    let u = s.mul(&s).sub(&t).add(&root(&s.add(&t)));
+    u.div(&a.add(&root(&b.add(&int(3)))))
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn one_formula_built_twice_is_a_symbolic_zero() {
+    // Shared inputs (nodes), and equal rational leaves built separately.
+    let a = rt(2).add(&rt(3));
+    let (b1, b2) = (
+        int(7).div(&rt(5)).unwrap(),
+        Real::from_rational(q(14, 2)).div(&rt(5)).unwrap(),
+    );
+    let (x, y) = (formula(&a, &b1), formula(&a, &b2));
+    assert!(!x.same_node(&y), "two builds, two nodes");
+    assert!(x.same_form(&y) && y.same_form(&x));
+    let (s, c) = settle(&x.sub(&y));
+    assert_eq!(s, Sign::Zero);
+    assert_eq!(c, only_real(SYMBOLIC), "no refinement, no separation bound");
+
+    // The same value by another formula is not recognised structurally (the ladder still
+    // decides it: √8 = 2√2).
+    let (p, r) = (rt(8), int(2).mul(&rt(2)));
+    assert!(!p.same_form(&r));
+    assert_eq!(p.sub(&r).sign(), Sign::Zero);
+
+    // A leaf changed by 10^-40 deep inside: another form, and the sign is the true one.
+    let tiny = Real::from_rational(Rational::new(BigInt::one(), pow10(40)));
+    let z = formula(&a, &b1.add(&tiny));
+    assert!(!x.same_form(&z) && !z.same_form(&x));
+    let d = z.sub(&x);
+    assert_ne!(d.sign(), Sign::Zero);
+    let f = |v: &Real| v.to_f64_approx();
+    // The formula increases with b near these values (checked in doubles, far from zero).
+    let h = 1e-6;
+    let slope = (f(&formula(&a, &b1.add(&Real::from_rational(q(1, 1_000_000))))) - f(&x)) / h;
+    assert!(slope.abs() > 1e-3, "slope {slope}");
+    assert_eq!(d.sign() == Sign::Positive, slope > 0.0);
+
+    // Different operations on equal inputs: not the same form.
+    assert!(!a.add(&b1).same_form(&a.mul(&b1)));
+    assert!(!a.sub(&b1).same_form(&b1.sub(&a)));
+}

@@ -1050,3 +1050,56 @@ fn degenerate_inputs_are_typed_errors() {
         panic!("the circles cross");
     }
 }
+
+/// A segment on a line tangent to a circle elsewhere: both ends outside and the foot of the
+/// centre beyond one end, so `NoIntersect` is decided without the sign of the discriminant
+/// (an exact zero, which would cost a separation bound). With the tangent point on the
+/// segment it is `Tangent` there.
+#[test]
+fn segment_on_a_tangent_line_misses_without_a_zero_test() {
+    let r = |n: i64| Real::from_integer(n);
+    let sqrt = |n: i64| r(n).sqrt().unwrap();
+    // Nested roots (no `SqrtSum` form, so an exact zero would need the separation bound):
+    // centre (√(2 + √3), √3), radius ρ = √(5 + √2); the top tangent y = √3 + ρ.
+    let c = RealPoint::new(r(2).add(&sqrt(3)).sqrt().unwrap(), sqrt(3));
+    let rho = r(5).add(&sqrt(2)).sqrt().unwrap();
+    let circle = RealCircle::new(c.clone(), rho.clone()).unwrap();
+    let top = c.y.add(&rho);
+    let at = |dx: i64| RealPoint::new(c.x.add(&r(dx)), top.clone());
+    for (from, to) in [(1, 2), (2, 1), (-3, -1), (-1, -3)] {
+        stats::reset();
+        let seg = RealSegment::new(at(from), at(to)).unwrap();
+        let got = segment_circle_real(&seg, &circle);
+        let s = report("tangent line, tangent point off the segment");
+        assert!(matches!(got, RealLineCircle::NoIntersect), "{from}..{to}");
+        assert_eq!(s.real.separation_bound, 0, "{from}..{to}");
+    }
+    // Below the tangent line the same segment would cross: the exit must not hide that.
+    let low = top.sub(&Real::from_rational(qr(1, 10)));
+    let seg = RealSegment::new(
+        RealPoint::new(c.x.sub(&r(3)), low.clone()),
+        RealPoint::new(c.x.add(&r(3)), low),
+    )
+    .unwrap();
+    match segment_circle_real(&seg, &circle) {
+        RealLineCircle::TwoIntersects(p, q) => {
+            assert!(on_circle(&p, &circle) && on_circle(&q, &circle));
+            assert!(p.x < q.x);
+        }
+        other => panic!("expected two crossings, got {other:?}"),
+    }
+    // The tangent point on the segment.
+    let seg = RealSegment::new(at(-1), at(1)).unwrap();
+    stats::reset();
+    match segment_circle_real(&seg, &circle) {
+        RealLineCircle::Tangent(p) => {
+            assert!(p.same_point(&RealPoint::new(c.x.clone(), top.clone())));
+        }
+        other => panic!("expected a tangency, got {other:?}"),
+    }
+    let s = report("tangent point on the segment");
+    assert!(
+        s.real.separation_bound > 0,
+        "the tangency itself is an exact zero"
+    );
+}

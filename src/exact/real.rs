@@ -64,6 +64,9 @@ const START_PRECISION: u64 = 128;
 /// than this (products of sums grow multiplicatively); the refinement path takes over.
 const MAX_SQRT_SUM_TERMS: usize = 64;
 
+/// Node pairs [`Real::same_form`] visits at most.
+const SAME_FORM_PAIRS: usize = 1 << 16;
+
 /// How many characters of the argument a `NegativeRadicand` error quotes.
 const ERROR_QUOTE_CHARS: usize = 120;
 
@@ -380,6 +383,51 @@ impl Real {
         }
     }
 
+    /// The same node (clones of one value): equal with no arithmetic at all. `false` says
+    /// nothing about the values.
+    pub fn same_node(&self, other: &Real) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+
+    /// The same expression: the same operations on equal rational leaves, node for node
+    /// (shared nodes recognised by pointer, each pair of nodes visited once). Then the values
+    /// are equal: a zero test for free where two stages built one quantity by one formula
+    /// from shared inputs. `false` says nothing about the values (also when the walk would
+    /// exceed `SAME_FORM_PAIRS` node pairs).
+    pub fn same_form(&self, other: &Real) -> bool {
+        use std::collections::HashSet;
+        let mut seen: HashSet<(*const Node, *const Node)> = HashSet::new();
+        let mut stack: Vec<(&Node, &Node)> = vec![(&self.0, &other.0)];
+        while let Some((a, b)) = stack.pop() {
+            if std::ptr::eq(a, b) || !seen.insert((a, b)) {
+                continue;
+            }
+            // One formula on one input gives one enclosure: a cheap necessary condition.
+            if seen.len() > SAME_FORM_PAIRS || a.enc != b.enc {
+                return false;
+            }
+            match (&a.kind, &b.kind) {
+                (Kind::Leaf(x), Kind::Leaf(y)) => {
+                    if x != y {
+                        return false;
+                    }
+                }
+                (Kind::Neg(x), Kind::Neg(y)) | (Kind::Sqrt(x), Kind::Sqrt(y)) => {
+                    stack.push((&x.0, &y.0));
+                }
+                (Kind::Add(x1, x2), Kind::Add(y1, y2))
+                | (Kind::Sub(x1, x2), Kind::Sub(y1, y2))
+                | (Kind::Mul(x1, x2), Kind::Mul(y1, y2))
+                | (Kind::Div(x1, x2), Kind::Div(y1, y2)) => {
+                    stack.push((&x1.0, &y1.0));
+                    stack.push((&x2.0, &y2.0));
+                }
+                _ => return false,
+            }
+        }
+        true
+    }
+
     /// `self − other`.
     pub fn sub(&self, other: &Real) -> Real {
         match (self.as_leaf(), other.as_leaf()) {
@@ -558,6 +606,12 @@ impl Real {
         }
         if hi < 0.0 {
             return Ok((Sign::Negative, Settled::Filter));
+        }
+        // a − b with a and b the same expression: zero with no arithmetic.
+        if let Kind::Sub(a, b) = &self.0.kind {
+            if a.same_form(b) {
+                return Ok((Sign::Zero, Settled::SymbolicZero));
+            }
         }
         let program = Program::new(&self.0);
         if self.0.sqrt_sum_form {

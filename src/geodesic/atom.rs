@@ -588,6 +588,8 @@ pub struct AtomField {
     pub(super) segments: Vec<AtomSegment>,
     pub(super) bound: Option<SqrtSum>,
     pub(super) cut: Vec<bool>,
+    /// `∂(A ⊕ disc(c))` for one c, shared by every triangle's level set.
+    pub(super) offsets: std::sync::OnceLock<(SqrtSum, Option<Vec<super::atom_level::OPiece>>)>,
 }
 
 fn root_minus(q: &RootPoint, p: &QPoint) -> RootPoint {
@@ -655,6 +657,7 @@ impl AtomField {
                 None
             },
             cut: vec![false; nt],
+            offsets: std::sync::OnceLock::new(),
         };
         if metric == super::Metric::Geodesic {
             let t = field.atom.triangle;

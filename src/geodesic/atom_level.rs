@@ -351,7 +351,7 @@ fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> [Real; 2] {
 /// zero test (a separation bound).
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // one per endpoint, short-lived
-enum Prov {
+pub(super) enum Prov {
     /// `base + c·ν` with ν parallel to `dir`.
     Offset {
         base: RootPoint,
@@ -363,7 +363,7 @@ enum Prov {
 }
 
 #[derive(Clone, Debug)]
-enum Dir {
+pub(super) enum Dir {
     /// A rational vector.
     Vector(QPoint),
     /// `base − centre`, a radial normal.
@@ -371,14 +371,14 @@ enum Dir {
 }
 
 #[derive(Clone, Debug)]
-struct Pt {
+pub(super) struct Pt {
     p: RealPoint,
     prov: Prov,
 }
 
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // short-lived, matched at once
-enum OPiece {
+pub(super) enum OPiece {
     Segment(Pt, Pt),
     Arc {
         circle: RealCircle,
@@ -415,10 +415,26 @@ impl Atom {
                 },
             }
         };
+        // One point per junction, shared by the pieces that meet there: the offset of a
+        // corner is built once, so later stages see one `Real` (the same node), never two
+        // equal expressions whose equality would be a zero test at a separation bound.
+        let starts: Vec<Pt> = pieces.iter().map(|p| shifted(p.curve, &p.from)).collect();
         for (k, p) in pieces.iter().enumerate() {
-            let (a, b) = (shifted(p.curve, &p.from), shifted(p.curve, &p.to));
+            let next_k = (k + 1) % pieces.len();
+            let next = &pieces[next_k];
+            // Tangent at a junction of one constraint's level curve: both offsets of the
+            // junction are the same point, the next piece's start.
+            let same = !p.full
+                && self.owners[p.curve].is_some()
+                && self.owners[p.curve] == self.owners[next.curve];
+            let a = starts[k].clone();
+            let b = if same {
+                starts[next_k].clone()
+            } else {
+                shifted(p.curve, &p.to)
+            };
             match &self.curves[p.curve] {
-                Curve::Line(_) => out.push(OPiece::Segment(a, b)),
+                Curve::Line(_) => out.push(OPiece::Segment(a, b.clone())),
                 Curve::Circle(circle) => {
                     let centre = RealPoint::from_rationals(
                         circle.center[0].clone(),
@@ -429,7 +445,7 @@ impl Atom {
                         circle: RealCircle::new(centre, r).ok()?,
                         centre: RootPoint::from_rational(&circle.center),
                         start: a,
-                        end: b,
+                        end: b.clone(),
                         full: p.full,
                     });
                 }
@@ -439,9 +455,6 @@ impl Atom {
             }
             // The corner arc at p's end, towards the next piece; none at a junction of one
             // constraint's level curve (tangent there).
-            let next = &pieces[(k + 1) % pieces.len()];
-            let same =
-                self.owners[p.curve].is_some() && self.owners[p.curve] == self.owners[next.curve];
             if same {
                 continue;
             }
@@ -452,8 +465,9 @@ impl Atom {
                 out.push(OPiece::Arc {
                     circle: RealCircle::new(v, cr.clone()).ok()?,
                     centre: p.to.clone(),
-                    start: shifted(p.curve, &p.to),
-                    end: shifted(next.curve, &p.to),
+                    start: b,
+                    // p.to is next.from: the next piece's start.
+                    end: starts[next_k].clone(),
                     full: false,
                 });
             }
@@ -490,6 +504,11 @@ struct Half {
     rational: Option<(QPoint, QPoint)>,
     /// A funnel ray's line: rational origin, `RootPoint` direction.
     ray: Option<(QPoint, RootPoint)>,
+    /// On a funnel ray's line (the ray's own half-plane, or an edge of τ along it): the
+    /// level set's one crossing of the ray beyond its origin o, namely
+    /// o + (c − δ_A(o))·dir/|dir| when c > δ_A(o), with o and dir. Built once per ray and
+    /// shared.
+    canon: Option<(RealPoint, QPoint, RootPoint)>,
 }
 
 /// Are two half-planes' lines the same line, structurally (both rational, or a rational one
@@ -511,6 +530,31 @@ fn same_line(x: &Half, y: &Half) -> bool {
 }
 
 impl Half {
+    /// A cut of a level piece on this line, as the ray's shared crossing when it is that
+    /// point. Both sites beside a funnel ray give δ_A(o + t·û) = δ_A(o) + t for t >= 0 (the
+    /// ray continues their shortest paths through o), so a cut beyond o on either site's
+    /// level set is the crossing: equal in value, and now the same node, which later stages
+    /// recognise for free instead of by a zero test at a separation bound.
+    fn canonical(&self, x: RealPoint) -> RealPoint {
+        let Some((q, o, dir)) = &self.canon else {
+            return x;
+        };
+        let ((xx, xy), (qx, qy)) = (x.to_f64_approx(), q.to_f64_approx());
+        let scale = 1.0 + qx.abs() + qy.abs();
+        let close = (xx - qx).abs() <= 1e-6 * scale && (xy - qy).abs() <= 1e-6 * scale;
+        if !close {
+            return x;
+        }
+        let d = RealPoint::from(dir);
+        let w = x.minus(&RealPoint::from_rationals(o[0].clone(), o[1].clone()));
+        let forward = w[0].mul(&d.x).add(&w[1].mul(&d.y)).sign() == Sign::Positive;
+        if forward {
+            q.clone()
+        } else {
+            x
+        }
+    }
+
     fn value(&self, x: &RealPoint) -> Real {
         let d = self.line.direction();
         let w = x.minus(self.line.p());
@@ -524,6 +568,14 @@ impl Half {
 
     /// Is the point structurally on this (the k-th of `hs`) line?
     fn known_on(&self, k: usize, pt: &Pt, hs: &[Half]) -> bool {
+        // The ray's shared crossing lies on its line by construction.
+        if self
+            .canon
+            .as_ref()
+            .is_some_and(|(q, _, _)| pt.p.same_nodes(q))
+        {
+            return true;
+        }
         match &pt.prov {
             Prov::Cut(j) => *j == k || hs.get(*j).is_some_and(|h| same_line(h, self)),
             Prov::Offset { base, dir } => {
@@ -561,7 +613,22 @@ impl Half {
     }
 }
 
-fn clip_segment(a: Pt, b: Pt, hs: &[Half]) -> Option<RealLevelPiece> {
+/// Per end of a level piece in τ, the edges of τ it is known to lie on (bit k: edge k, from
+/// τ's vertex k to k + 1), read off its provenance, never tested. The partition then never
+/// asks whether a deep `Real` point lies on an edge (a zero test at a separation bound).
+pub type EdgeMarks = [u8; 2];
+
+/// The edges of τ (the first three of `hs`) that pt is structurally on.
+fn edge_marks(pt: &Pt, hs: &[Half]) -> u8 {
+    (0..hs.len().min(3))
+        .filter(|&k| hs[k].known_on(k, pt, hs))
+        .fold(0, |m, k| m | (1 << k))
+}
+
+fn clip_segment(a: Pt, b: Pt, hs: &[Half]) -> Option<(RealLevelPiece, EdgeMarks)> {
+    // Cuts are computed from the whole piece, whatever was cut before: one line's cut of one
+    // piece is then one formula, in every triangle that clips it (`Real::same_form`).
+    let (a0, b0) = (a.p.clone(), b.p.clone());
     let (mut a, mut b) = (a, b);
     for (k, h) in hs.iter().enumerate() {
         let (sa, sb) = (h.side(k, &a, hs), h.side(k, &b, hs));
@@ -571,11 +638,12 @@ fn clip_segment(a: Pt, b: Pt, hs: &[Half]) -> Option<RealLevelPiece> {
         if sa != Sign::Positive && sb != Sign::Positive {
             return None;
         }
-        // One end strictly inside, the other strictly outside: cut at t = fa/(fa − fb).
-        let (fa, fb) = (h.value(&a.p), h.value(&b.p));
+        // One end strictly inside, the other strictly outside: the line is not parallel
+        // to the piece; cut at a0 + t·(b0 − a0), t = f(a0)/(f(a0) − f(b0)).
+        let (fa, fb) = (h.value(&a0), h.value(&b0));
         let t = fa.div(&fa.sub(&fb)).ok()?;
         let x = Pt {
-            p: a.p.offset(&t, &b.p.minus(&a.p)),
+            p: h.canonical(a0.offset(&t, &b0.minus(&a0))),
             prov: Prov::Cut(k),
         };
         if sa == Sign::Negative {
@@ -584,7 +652,8 @@ fn clip_segment(a: Pt, b: Pt, hs: &[Half]) -> Option<RealLevelPiece> {
             b = x;
         }
     }
-    Some(RealLevelPiece::Segment(a.p, b.p))
+    let marks = [edge_marks(&a, hs), edge_marks(&b, hs)];
+    Some((RealLevelPiece::Segment(a.p, b.p), marks))
 }
 
 /// Is m strictly inside the ccw arc from a to b (a ≠ b) around c (Real points)? `half`: b is
@@ -650,7 +719,7 @@ fn clip_arc(
     end: Pt,
     full: bool,
     hs: &[Half],
-) -> Vec<RealLevelPiece> {
+) -> Vec<(RealLevelPiece, EdgeMarks)> {
     let mut arcs = vec![(start, end, false)];
     if full {
         // A full circle: two half circles.
@@ -722,7 +791,7 @@ fn clip_arc(
             let n_cuts = cuts.len();
             let mut ends = vec![a];
             ends.extend(cuts.into_iter().map(|p| Pt {
-                p,
+                p: h.canonical(p),
                 prov: Prov::Cut(k),
             }));
             ends.push(b);
@@ -743,15 +812,19 @@ fn clip_arc(
         arcs = next;
     }
     arcs.into_iter()
-        .map(|(start, end, _)| RealLevelPiece::Arc {
-            circle: circle.clone(),
-            start: start.p,
-            end: end.p,
+        .map(|(start, end, _)| {
+            let marks = [edge_marks(&start, hs), edge_marks(&end, hs)];
+            let arc = RealLevelPiece::Arc {
+                circle: circle.clone(),
+                start: start.p,
+                end: end.p,
+            };
+            (arc, marks)
         })
         .collect()
 }
 
-fn clip(piece: &OPiece, hs: &[Half]) -> Vec<RealLevelPiece> {
+fn clip(piece: &OPiece, hs: &[Half]) -> Vec<(RealLevelPiece, EdgeMarks)> {
     match piece {
         OPiece::Segment(a, b) => clip_segment(a.clone(), b.clone(), hs).into_iter().collect(),
         OPiece::Arc {
@@ -771,23 +844,162 @@ fn clip(piece: &OPiece, hs: &[Half]) -> Vec<RealLevelPiece> {
     }
 }
 
+/// The half-plane left of a → b. Its line runs from the lexicographically smaller end, so the
+/// two triangles beside an edge build the same line and cut pieces by the same formulas.
 fn rational_half(a: &QPoint, b: &QPoint) -> Option<Half> {
+    let (keep, a, b) = if a <= b {
+        (Sign::Positive, a, b)
+    } else {
+        (Sign::Negative, b, a)
+    };
     Some(Half {
         line: RealLine::new(
             RealPoint::from_rationals(a[0].clone(), a[1].clone()),
             RealPoint::from_rationals(b[0].clone(), b[1].clone()),
         )
         .ok()?,
-        keep: Sign::Positive,
+        keep,
         rational: Some((a.clone(), b.clone())),
         ray: None,
+        canon: None,
     })
 }
 
+/// The level set {δ_A = c}'s crossing of funnel ray k beyond its origin o (a vertex, the
+/// apex of one of the two sites beside the ray, with weight g = δ_A(o)): o + (c − g)·û,
+/// when c − g > 0 is proved within a small budget (else `None`: no sharing, never wrong).
+/// When the other site is A itself and the crossing is the offset of a point of ∂A already
+/// built (q + c·ν with q = proj_A(o)), that very point.
+fn ray_crossing(
+    arena: &[super::atom::ANode],
+    f: &super::atom::AFunnel,
+    k: usize,
+    c: &SqrtSum,
+    offset: &[OPiece],
+) -> Option<RealPoint> {
+    let r = f.rays.get(k)?;
+    let (a, b) = (*f.sites.get(k)?, *f.sites.get(k + 1)?);
+    // The ray continues the shortest paths of both sites only when one is o's site and the
+    // other its parent: then it runs from the parent through o (propagation's `dir`).
+    let (g, parent) = [(a, b), (b, a)].into_iter().find_map(|(child, parent)| {
+        let node = arena.get(child as usize)?;
+        match &node.kind {
+            super::atom::ASite::Point { c: c0, g }
+                if *c0 == r.origin && node.parent == Some(parent) =>
+            {
+                Some((g.clone(), parent))
+            }
+            _ => None,
+        }
+    })?;
+    let t = Real::from_sqrt_sum(c).sub(&g);
+    if t.try_sign_within(1 << 10) != Ok(Sign::Positive) {
+        return None;
+    }
+    if matches!(
+        arena.get(parent as usize).map(|n| &n.kind),
+        Some(super::atom::ASite::Atom)
+    ) {
+        if let Some(p) = offset_on_ray(offset, &r.origin, &r.dir) {
+            return Some(p);
+        }
+    }
+    let d = RealPoint::from(&r.dir);
+    let norm = d.x.mul(&d.x).add(&d.y.mul(&d.y)).sqrt().ok()?;
+    let s = t.div(&norm).ok()?;
+    let o = RealPoint::from_rationals(r.origin[0].clone(), r.origin[1].clone());
+    Some(o.offset(&s, &[d.x, d.y]))
+}
+
+/// The offset point q + c·ν (built by `offset_with_provenance`) whose base q is proj_A(o)
+/// and whose ν points along the ray: for o outside A, o − q along q's outward normal ν (then
+/// o − q ∈ N_A(q) says q = proj_A(o)); for o on ∂A (the ray is then an outward normal
+/// there), q = o and ν along the ray's direction.
+fn offset_on_ray(offset: &[OPiece], o: &QPoint, ray_dir: &RootPoint) -> Option<RealPoint> {
+    let ro = RealPoint::from_rationals(o[0].clone(), o[1].clone());
+    let pts = offset.iter().flat_map(|p| match p {
+        OPiece::Segment(a, b) => [a, b],
+        OPiece::Arc { start, end, .. } => [start, end],
+    });
+    for pt in pts {
+        let Prov::Offset { base, dir } = &pt.prov else {
+            continue;
+        };
+        let q = RealPoint::from(base);
+        let u = pt.p.minus(&q);
+        if base.same_point(&RootPoint::from_rational(o)) {
+            // ν ∥ the ray's direction, exactly on the `OneRoot` rung, and the same way.
+            let parallel = match dir {
+                // cross(v, dir) = v_x dir_y − v_y dir_x.
+                Dir::Vector(v) => ray_dir.linear(&zero(), &-v[1].clone(), &v[0]),
+                // ν ∥ o − c0.
+                Dir::Radial(c0) => ray_dir.linear(&zero(), &(&c0[1] - &o[1]), &(&o[0] - &c0[0])),
+            }
+            .sign()
+                == Sign::Zero;
+            let d = RealPoint::from(ray_dir);
+            if parallel && u[0].mul(&d.x).add(&u[1].mul(&d.y)).sign() == Sign::Positive {
+                return Some(pt.p.clone());
+            }
+            continue;
+        }
+        // o on q's normal line, exactly on the `OneRoot` rung.
+        let on_normal = match dir {
+            // cross(v, o − q) = (v_x o_y − v_y o_x) + v_y q_x − v_x q_y.
+            Dir::Vector(v) => {
+                let k0 = &v[0] * &o[1] - &v[1] * &o[0];
+                base.linear(&k0, &v[1], &-v[0].clone()).sign() == Sign::Zero
+            }
+            Dir::Radial(c0) => base.orient(c0, o) == Sign::Zero,
+        };
+        if !on_normal {
+            continue;
+        }
+        // On the outward side: (p − q)·(o − q) > 0, never zero (c > 0, o ∉ A).
+        let w = ro.minus(&q);
+        if u[0].mul(&w[0]).add(&u[1].mul(&w[1])).sign() == Sign::Positive {
+            return Some(pt.p.clone());
+        }
+    }
+    None
+}
+
 impl AtomField {
+    /// `∂(A ⊕ disc(c))` with provenance, built once for the last c asked (a guard asks for
+    /// its d_M in every triangle); `None` when ∂A could not be walked.
+    fn offset_pieces(&self, c: &SqrtSum) -> Option<std::borrow::Cow<'_, [OPiece]>> {
+        use std::borrow::Cow;
+        if let Some((key, o)) = self.offsets.get() {
+            if key == c {
+                return o.as_deref().map(Cow::Borrowed);
+            }
+        }
+        let o = self.atom.offset_with_provenance(c);
+        if self.offsets.set((c.clone(), o.clone())).is_ok() {
+            if let Some((_, o)) = self.offsets.get() {
+                return o.as_deref().map(Cow::Borrowed);
+            }
+        }
+        o.map(Cow::Owned)
+    }
+
     /// The level set `{δ_A = c}` inside triangle τ (c > 0), exactly, as `Real` pieces; `None`
     /// when ∂A could not be walked (reported, never guessed).
     pub fn level_set(&self, tau: usize, c: &SqrtSum) -> Option<Vec<RealLevelPiece>> {
+        Some(
+            self.level_set_marked(tau, c)?
+                .into_iter()
+                .map(|(p, _)| p)
+                .collect(),
+        )
+    }
+
+    /// [`AtomField::level_set`] with, per piece, the edges of τ its ends are known to lie on.
+    pub fn level_set_marked(
+        &self,
+        tau: usize,
+        c: &SqrtSum,
+    ) -> Option<Vec<(RealLevelPiece, EdgeMarks)>> {
         if c.sign() != Sign::Positive {
             return Some(Vec::new());
         }
@@ -800,9 +1012,8 @@ impl AtomField {
         for k in 0..3 {
             tri_half.push(rational_half(&pts[k], &pts[(k + 1) % 3])?);
         }
-        let offset = || self.atom.offset_with_provenance(c);
         if tau == self.atom.triangle || self.metric == super::Metric::Euclidean {
-            let o = offset()?;
+            let o = self.offset_pieces(c)?;
             return Some(o.iter().flat_map(|p| clip(p, &tri_half)).collect());
         }
         let mut out = Vec::new();
@@ -810,6 +1021,12 @@ impl AtomField {
             let Some(f) = seg.entry.get(tau).and_then(|e| e.as_ref()) else {
                 continue;
             };
+            // Built once (per c, for every triangle): the points it shares stay single nodes.
+            let offset = self.offset_pieces(c);
+            let built = offset.as_deref().unwrap_or(&[]);
+            let canon: Vec<Option<RealPoint>> = (0..f.rays.len())
+                .map(|k| ray_crossing(&seg.arena, f, k, c, built))
+                .collect();
             for (i, &site) in f.sites.iter().enumerate() {
                 // τ's edges first: offsets of corners on them are recognised structurally.
                 let mut hs: Vec<Half> = tri_half
@@ -819,6 +1036,7 @@ impl AtomField {
                         keep: h.keep,
                         rational: h.rational.clone(),
                         ray: None,
+                        canon: None,
                     })
                     .collect();
                 for (k, keep) in [
@@ -846,12 +1064,26 @@ impl AtomField {
                         keep,
                         rational: rational_dir,
                         ray: Some((r.origin.clone(), r.dir.clone())),
+                        canon: k
+                            .and_then(|k| canon.get(k).cloned().flatten())
+                            .map(|q| (q, r.origin.clone(), r.dir.clone())),
                     });
+                }
+                // An edge of τ along a ray cuts where the ray does: the same shared point.
+                for e in 0..3 {
+                    let along = (3..hs.len()).find(|&j| same_line(&hs[e], &hs[j]));
+                    if let Some(j) = along {
+                        hs[e].canon = hs[j].canon.clone();
+                    }
                 }
                 match &seg.arena[site as usize].kind {
                     super::atom::ASite::Atom => {
-                        for p in offset()? {
-                            out.extend(clip(&p, &hs));
+                        // ∂A could not be walked: reported, never guessed.
+                        let Some(o) = &offset else {
+                            return None;
+                        };
+                        for p in o.iter() {
+                            out.extend(clip(p, &hs));
                         }
                     }
                     super::atom::ASite::Point { c: c0, g } => {

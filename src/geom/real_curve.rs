@@ -113,6 +113,12 @@ impl RealPoint {
         RealPoint::new(self.x.neg(), self.y.clone())
     }
 
+    /// Both coordinates are the same nodes (one point built once and shared): equal for free.
+    /// `false` says nothing.
+    pub fn same_nodes(&self, o: &RealPoint) -> bool {
+        self.x.same_node(&o.x) && self.y.same_node(&o.y)
+    }
+
     /// Exact equality (both coordinates).
     pub fn same_point(&self, o: &RealPoint) -> bool {
         self.x == o.x && self.y == o.y
@@ -495,17 +501,23 @@ impl From<&CircleCircle> for RealCircleCircle {
 /// `B = d·(p − c)`, `C = |p − c|² − R²`, reduced discriminant `Δ = B² − A C`, roots
 /// `t∓ = t0 ∓ √Δ / A` with `t0 = −B / A`.
 struct LineHits {
-    b: Real,
-    c: Real,
     /// The points, by ascending `t`: none when `Δ < 0`, one when `Δ = 0`, else two.
     roots: Vec<RealPoint>,
 }
 
-fn line_hits(line: &RealLine, circle: &RealCircle) -> LineHits {
+/// `B = d·(p − c)` and `C = |p − c|² − R²` of [`LineHits`].
+fn line_coefficients(line: &RealLine, circle: &RealCircle) -> (Real, Real) {
     let w = line.p.minus(&circle.center);
+    (dot(&line.d, &w), dot(&w, &w).sub(&circle.r2))
+}
+
+fn line_hits(line: &RealLine, circle: &RealCircle) -> LineHits {
+    let (b, c) = line_coefficients(line, circle);
+    line_hits_from(line, b, c)
+}
+
+fn line_hits_from(line: &RealLine, b: Real, c: Real) -> LineHits {
     let a = &line.len2;
-    let b = dot(&line.d, &w);
-    let c = dot(&w, &w).sub(&circle.r2);
     let disc = b.mul(&b).sub(&a.mul(&c));
     let t0 = b.neg().mul(&line.inv_len2);
     let base = || line.p.offset(&t0, &line.d);
@@ -526,7 +538,7 @@ fn line_hits(line: &RealLine, circle: &RealCircle) -> LineHits {
             Err(_) => Vec::new(),
         },
     };
-    LineHits { b, c, roots }
+    LineHits { roots }
 }
 
 /// The infinite line against a circle; two points are ordered along the line's direction.
@@ -573,16 +585,22 @@ pub fn segment_circle(seg: &RealSegment, circle: &RealCircle) -> RealLineCircle 
 /// [`segment_circle`] on the `Real` rung, without delegation.
 pub fn segment_circle_real(seg: &RealSegment, circle: &RealCircle) -> RealLineCircle {
     let line = &seg.line;
-    let hits = line_hits(line, circle);
+    let a = &line.len2;
+    let (b, c) = line_coefficients(line, circle);
+    // f(0) = C, f(1) = A + 2B + C; sign(t0 − 0) = −sign(B), sign(t0 − 1) = −sign(B + A).
+    let f0 = c.sign();
+    let f1 = a.add(&b.add(&b)).add(&c).sign();
+    let v0 = b.sign().negate();
+    let v1 = b.add(a).sign().negate();
+    // Both ends outside and the foot t0 beyond one end: f > 0 on all of [0, 1], whatever Δ
+    // (so no sign of Δ, which is an exact zero for a line tangent to the circle elsewhere).
+    if f0 == Sign::Positive && f1 == Sign::Positive && v0 == v1 && v0 != Sign::Zero {
+        return RealLineCircle::NoIntersect;
+    }
+    let hits = line_hits_from(line, b, c);
     if hits.roots.is_empty() {
         return RealLineCircle::NoIntersect;
     }
-    let a = &line.len2;
-    // f(0) = C, f(1) = A + 2B + C; sign(t0 − 0) = −sign(B), sign(t0 − 1) = −sign(B + A).
-    let f0 = hits.c.sign();
-    let f1 = a.add(&hits.b.add(&hits.b)).add(&hits.c).sign();
-    let v0 = hits.b.sign().negate();
-    let v1 = hits.b.add(a).sign().negate();
     // The position of a root relative to k, for the lower (`upper = false`) or upper root.
     let cmp = |upper: bool, fk: Sign, vk: Sign| -> Ordering {
         match fk {

@@ -25,6 +25,7 @@ mod real_cells;
 mod regions;
 pub mod walk;
 use crate::geodesic::atom::{Curve, K1Line};
+use crate::geodesic::atom_level::EdgeMarks;
 use crate::geodesic::level::LevelPiece;
 use crate::geom::arc::Arc;
 use crate::geom::curve::{QPoint, RootPoint};
@@ -167,6 +168,81 @@ impl Piece {
             }
         }
     }
+
+    /// Exactly the same piece: the same segment either way round, or the same arc.
+    fn same_as(&self, o: &Piece) -> bool {
+        match (self, o) {
+            (Piece::Line { a, b, .. }, Piece::Line { a: c, b: d, .. }) => {
+                (same_point(a, c) && same_point(b, d)) || (same_point(a, d) && same_point(b, c))
+            }
+            (Piece::Arc(x), Piece::Arc(y)) => {
+                let (c, d) = (x.circle(), y.circle());
+                c.center == d.center
+                    && x.is_full() == y.is_full()
+                    && OneRoot::from_sqrt_sum(c.radius.clone())
+                        .cmp_exact(&OneRoot::from_sqrt_sum(d.radius.clone()))
+                        == Ordering::Equal
+                    && (x.is_full()
+                        || (same_point(x.start(), y.start()) && same_point(x.end(), y.end())))
+            }
+            _ => false,
+        }
+    }
+
+    /// Does the piece run along an edge of the triangle `verts`?
+    fn along_edge(&self, verts: &[QPoint; 3]) -> bool {
+        let Piece::Line { a, b, .. } = self else {
+            return false;
+        };
+        (0..3).any(|k| {
+            passes_exact(verts, None, Bound::Edge(k), a)
+                && passes_exact(verts, None, Bound::Edge(k), b)
+        })
+    }
+
+    /// An arc's leftmost and rightmost points, where they lie on it (none for a segment).
+    fn extremes(&self) -> Vec<RootPoint> {
+        let Piece::Arc(arc) = self else {
+            return Vec::new();
+        };
+        let c = arc.circle();
+        [1i64, -1]
+            .into_iter()
+            .map(|s| {
+                RootPoint::from_k1(
+                    k1(&c.center[0]) + c.radius.mul_rational(&Rational::from_integer(s.into())),
+                    k1(&c.center[1]),
+                )
+            })
+            .filter(|e| arc.contains(e))
+            .collect()
+    }
+}
+
+/// p = q exactly (doubles screen out the distant pairs first; never a decision).
+fn same_point(p: &RootPoint, q: &RootPoint) -> bool {
+    let (px, py, qx, qy) = (p.x(), p.y(), q.x(), q.y());
+    let close = |a: &OneRoot, b: &OneRoot| {
+        let (a, b) = (a.enclose_f64(), b.enclose_f64());
+        a.0 <= b.1 && b.0 <= a.1
+    };
+    close(&px, &qx)
+        && close(&py, &qy)
+        && px.cmp_exact(&qx) == Ordering::Equal
+        && py.cmp_exact(&qy) == Ordering::Equal
+}
+
+/// The pieces that add a curve to τ: one copy of each (two guards' frontiers, or a
+/// frontier and an atom's curve, may run together), none along τ's edges (they bound every
+/// slab already). Fewer pieces, fewer meets, and no meet that repeats a known point.
+fn distinct_pieces(pieces: Vec<Piece>, verts: &[QPoint; 3]) -> Vec<Piece> {
+    let mut out: Vec<Piece> = Vec::with_capacity(pieces.len());
+    for p in pieces {
+        if !p.along_edge(verts) && !out.iter().any(|q| q.same_as(&p)) {
+            out.push(p);
+        }
+    }
+    out
 }
 
 fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
@@ -260,6 +336,9 @@ pub struct Curves {
     /// shared ends); [`FIELD`] for the pieces of a field of whole triangles (supersets, which
     /// may cross each other).
     tags: Vec<Vec<usize>>,
+    /// Per triangle, parallel to `by_triangle`: the edges each end of a `Real` piece is known
+    /// to lie on (`EdgeMarks`; zero for exact pieces, whose incidences are decided exactly).
+    marks: Vec<Vec<EdgeMarks>>,
     /// Every atom's level set could be walked (else some curves are missing).
     pub(crate) complete: bool,
     /// Per triangle, the guards with a piece there (sorted): only their states can change
@@ -275,6 +354,7 @@ impl Curves {
         let mut c = Curves {
             by_triangle: vec![Vec::new(); nt],
             tags: vec![Vec::new(); nt],
+            marks: vec![Vec::new(); nt],
             complete: true,
             varying: vec![Vec::new(); nt],
             atom_curves: vec![Vec::new(); nt],
@@ -296,21 +376,29 @@ impl Curves {
             let first_tag = next_tag;
             next_tag += g.atoms.len();
             for t in 0..nt {
-                let push = |c: &mut Curves, p: SExtPiece, tag: usize| {
+                let push = |c: &mut Curves, p: SExtPiece, tag: usize, marks: EdgeMarks| {
                     c.by_triangle[t].push(p);
                     c.tags[t].push(tag);
+                    c.marks[t].push(marks);
                     if c.varying[t].last() != Some(&i) {
                         c.varying[t].push(i);
                     }
                 };
-                for p in f.level_set(t, &g.d_m) {
-                    push(&mut c, SExtPiece::Exact(p), FIELD);
+                // Certainly empty: nothing to build (a cheap bound, no level set).
+                if !f.level_set_is_empty(t, &g.d_m2) {
+                    for p in f.level_set(t, &g.d_m) {
+                        push(&mut c, SExtPiece::Exact(p), FIELD, [0, 0]);
+                    }
                 }
                 for (k, a) in g.atoms.iter().enumerate() {
-                    match a.level_set(t, &g.d_m) {
+                    // Certainly empty: nothing to build (a cheap bound, no level set).
+                    if a.level_set_is_empty(t, &g.d_m2) {
+                        continue;
+                    }
+                    match a.level_set_marked(t, &g.d_m) {
                         Some(ps) => {
-                            for p in ps {
-                                push(&mut c, SExtPiece::Real(p), first_tag + k);
+                            for (p, m) in ps {
+                                push(&mut c, SExtPiece::Real(p), first_tag + k, m);
                             }
                         }
                         None => c.complete = false,
@@ -403,6 +491,36 @@ impl Height {
     }
 }
 
+/// Does bound b (an edge of the triangle `verts`, or `piece` for `Bound::Piece`; for an arc,
+/// its branch) pass through the point e? Exact, on the `OneRoot` rung.
+fn passes_exact(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootPoint) -> bool {
+    match b {
+        Bound::Edge(k) => {
+            let (p, q) = (&verts[k], &verts[(k + 1) % 3]);
+            // (q − p) × (e − p) = 0, linear in e.
+            let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
+            e.linear(&(&dx * &p[1] - &dy * &p[0]), &dy, &(-dx.clone()))
+                .is_zero()
+        }
+        Bound::Piece(_, branch) => match piece {
+            Some(Piece::Line { line, .. }) => e
+                .linear(&zero(), &line.n[0], &line.n[1])
+                .checked_sub(&OneRoot::from_sqrt_sum(line.k.clone()))
+                .is_some_and(|d| d.is_zero()),
+            Some(Piece::Arc(arc)) => {
+                let c = arc.circle();
+                e.side_of_circle(c) == Sign::Zero
+                    && match e.y().cmp_rational(&c.center[1]) {
+                        Ordering::Greater => branch > 0,
+                        Ordering::Less => branch < 0,
+                        Ordering::Equal => true,
+                    }
+            }
+            None => false,
+        },
+    }
+}
+
 /// A triangle's cells with the slab structure that says which touch which.
 pub(crate) struct TriangleCells {
     pub(crate) verts: [QPoint; 3],
@@ -420,31 +538,11 @@ pub(crate) struct TriangleCells {
 impl TriangleCells {
     /// Does bound b (as a curve; for an arc, its branch) pass through the point e?
     fn passes(&self, b: Bound, e: &RootPoint) -> bool {
-        match b {
-            Bound::Edge(k) => {
-                let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
-                // (q − p) × (e − p) = 0, linear in e.
-                let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
-                e.linear(&(&dx * &p[1] - &dy * &p[0]), &dy, &(-dx.clone()))
-                    .is_zero()
-            }
-            Bound::Piece(i, branch) => match self.pieces.get(i) {
-                Some(Piece::Line { line, .. }) => e
-                    .linear(&zero(), &line.n[0], &line.n[1])
-                    .checked_sub(&OneRoot::from_sqrt_sum(line.k.clone()))
-                    .is_some_and(|d| d.is_zero()),
-                Some(Piece::Arc(arc)) => {
-                    let c = arc.circle();
-                    e.side_of_circle(c) == Sign::Zero
-                        && match e.y().cmp_rational(&c.center[1]) {
-                            Ordering::Greater => branch > 0,
-                            Ordering::Less => branch < 0,
-                            Ordering::Equal => true,
-                        }
-                }
-                None => false,
-            },
-        }
+        let piece = match b {
+            Bound::Piece(i, _) => self.pieces.get(i),
+            Bound::Edge(_) => None,
+        };
+        passes_exact(&self.verts, piece, b, e)
     }
 
     /// The bound's height on critical line `line` (an end of a slab where it is defined): the
@@ -687,17 +785,19 @@ pub(crate) fn triangle_cells(
     let mut pieces: Vec<Piece> = Vec::new();
     let mut real_pieces = Vec::new();
     let tags = curves.tags.get(t).map_or(&[][..], |v| v.as_slice());
-    for (p, &tag) in curves
+    let marks = curves.marks.get(t).map_or(&[][..], |v| v.as_slice());
+    for ((p, &tag), &m) in curves
         .by_triangle
         .get(t)
         .into_iter()
         .flatten()
         .cloned()
         .zip(tags)
+        .zip(marks)
     {
         match p {
             SExtPiece::Exact(e) => pieces.push(Piece::from(e)),
-            SExtPiece::Real(r) => real_pieces.push((r, tag)),
+            SExtPiece::Real(r) => real_pieces.push((r, tag, m)),
         }
     }
     // The frontier of a type-2 guard's atoms in τ (where it is at v_α): on the atoms'
@@ -705,6 +805,7 @@ pub(crate) fn triangle_cells(
     for c in curves.atom_curves.get(t).into_iter().flatten() {
         pieces.extend(clip_to_triangle(c, &verts));
     }
+    let pieces = distinct_pieces(pieces, &verts);
     if !real_pieces.is_empty() {
         return real_cells::triangle_cells(s, curves, t, tv, verts, pieces, real_pieces);
     }
@@ -713,18 +814,7 @@ pub(crate) fn triangle_cells(
     let mut crit: Vec<RootPoint> = verts.iter().map(RootPoint::from_rational).collect();
     for (i, p) in pieces.iter().enumerate() {
         crit.extend(p.ends());
-        if let Piece::Arc(arc) = p {
-            let c = arc.circle();
-            for s in [1i64, -1] {
-                let e = RootPoint::from_k1(
-                    k1(&c.center[0]) + c.radius.mul_rational(&Rational::from_integer(s.into())),
-                    k1(&c.center[1]),
-                );
-                if arc.contains(&e) {
-                    crit.push(e);
-                }
-            }
-        }
+        crit.extend(p.extremes());
         for q in &pieces[i + 1..] {
             crit.extend(meet(p, q));
         }

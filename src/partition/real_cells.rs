@@ -14,9 +14,10 @@ use super::{
     between_nums, evaluate, Bound, Cell, Curves, Height, Num, PartitionError, Piece, Slab,
     TriangleCells,
 };
-use crate::exact::{Rational, Real, Sign};
-use crate::geodesic::atom_level::RealLevelPiece;
+use crate::exact::{OneRoot, Rational, Real, Sign};
+use crate::geodesic::atom_level::{EdgeMarks, RealLevelPiece};
 use crate::geom::curve::QPoint;
+use crate::geom::curve::RootPoint;
 use crate::geom::real_curve::{
     circle_circle, orient, segment_circle, segment_segment, vertical_crossings, RealCircle,
     RealCircleCircle, RealLineCircle, RealPoint, RealSegment, SegmentSegment,
@@ -109,6 +110,37 @@ impl RPiece {
                     cross(&a, &v) != Sign::Negative || cross(&v, &b) != Sign::Negative
                 }
             }
+        }
+    }
+
+    /// Do the two pieces lie on nearly the same line or circle, in doubles (a screen, never a
+    /// decision about the geometry)? Overlapping pieces of two level sets on one curve make
+    /// every test between them an exact zero on deep expressions.
+    fn nearly_same_curve(&self, o: &RPiece) -> bool {
+        let tol = |scale: f64| 1e-9 * (1.0 + scale);
+        match (self, o) {
+            (RPiece::Seg(a), RPiece::Seg(b)) => {
+                // Both ends of each within tol of the other's line.
+                let off = |s: &RealSegment, q: (f64, f64)| {
+                    let ((px, py), (rx, ry)) = (s.p().to_f64_approx(), s.q().to_f64_approx());
+                    let (dx, dy) = (rx - px, ry - py);
+                    let len = dx.hypot(dy);
+                    let res = (dx * (q.1 - py) - dy * (q.0 - px)) / len;
+                    res.abs() <= tol(px.abs() + py.abs() + q.0.abs() + q.1.abs())
+                };
+                [b.p(), b.q()].iter().all(|q| off(a, q.to_f64_approx()))
+                    && [a.p(), a.q()].iter().all(|q| off(b, q.to_f64_approx()))
+            }
+            (RPiece::Arc { circle: c1, .. }, RPiece::Arc { circle: c2, .. }) => {
+                let ((x1, y1), (x2, y2)) =
+                    (c1.center().to_f64_approx(), c2.center().to_f64_approx());
+                let (r1, r2) = (c1.radius().to_f64_approx(), c2.radius().to_f64_approx());
+                let scale = x1.abs() + y1.abs() + r1.abs();
+                (x1 - x2).abs() <= tol(scale)
+                    && (y1 - y2).abs() <= tol(scale)
+                    && (r1 - r2).abs() <= tol(scale)
+            }
+            _ => false,
         }
     }
 
@@ -249,11 +281,45 @@ impl RPiece {
 
 /// A critical point and the bounds it is known to lie on: a piece (with its branch when
 /// known) or an edge.
-type Event = (RealPoint, Vec<(Bound, bool)>);
+pub(crate) struct Event {
+    p: RealPoint,
+    /// The same point on the `OneRoot` rung when it was built from exact curves only
+    /// (vertices, lifted pieces' ends, extremes and meets): its comparisons with other such
+    /// points are then exact and cheap, never a zero test at a separation bound.
+    exact: Option<RootPoint>,
+    x: Num,
+    y: Num,
+    on: Vec<(Bound, bool)>,
+}
+
+impl Event {
+    fn real(p: RealPoint, on: Vec<(Bound, bool)>) -> Event {
+        let (x, y) = (Num::Re(p.x.clone()), Num::Re(p.y.clone()));
+        Event {
+            p,
+            exact: None,
+            x,
+            y,
+            on,
+        }
+    }
+
+    fn exact(e: RootPoint, on: Vec<(Bound, bool)>) -> Event {
+        Event {
+            p: RealPoint::from(&e),
+            x: Num::One(e.x()),
+            y: Num::One(e.y()),
+            exact: Some(e),
+            on,
+        }
+    }
+}
 
 /// The `Real` curves of a triangle and its critical points by critical line.
 pub(crate) struct RealGeometry {
     pieces: Vec<RPiece>,
+    /// Per piece, its exact form when it lifts one.
+    exact: Vec<Option<Piece>>,
     events: Vec<Vec<Event>>,
 }
 
@@ -266,7 +332,7 @@ impl RealGeometry {
     /// Does bound b pass through e (exactly)? Known provenance first; otherwise an exact
     /// test, run only when doubles put e close to b.
     fn passes(&self, verts: &[QPoint; 3], b: Bound, e: &Event) -> bool {
-        let (p, known) = e;
+        let (p, known) = (&e.p, &e.on);
         let branch_ok = |circle: &RealCircle, branch: i8| match p.y.cmp(&circle.center().y) {
             Ordering::Greater => branch > 0,
             Ordering::Less => branch < 0,
@@ -288,6 +354,37 @@ impl RealGeometry {
                     };
                 }
                 _ => {}
+            }
+        }
+        // An exact point against an edge or an exact piece: on the `OneRoot` rung.
+        if let Some(q) = &e.exact {
+            match b {
+                Bound::Edge(_) => return super::passes_exact(verts, None, b, q),
+                Bound::Piece(i, _) => {
+                    if let Some(Some(piece)) = self.exact.get(i) {
+                        return super::passes_exact(verts, Some(piece), b, q);
+                    }
+                }
+            }
+        }
+        // On a piece of the same circle as one it is known to lie on (the halves of one
+        // circle, cut apart): on the curve, structurally; only the branch is left.
+        if let Bound::Piece(c, branch) = b {
+            if let Some(RPiece::Arc { circle, .. }) = self.pieces.get(c) {
+                let same_circle = known.iter().any(|(kb, _)| match kb {
+                    Bound::Piece(a, _) => match self.pieces.get(*a) {
+                        Some(RPiece::Arc { circle: o, .. }) => {
+                            o.center().x.same_form(&circle.center().x)
+                                && o.center().y.same_form(&circle.center().y)
+                                && o.radius_squared().same_form(circle.radius_squared())
+                        }
+                        _ => false,
+                    },
+                    Bound::Edge(_) => false,
+                });
+                if same_circle {
+                    return branch_ok(circle, branch);
+                }
             }
         }
         let (px, py) = p.to_f64_approx();
@@ -333,7 +430,7 @@ impl RealGeometry {
             .get(line)
             .and_then(|ev| ev.iter().find(|e| self.passes(verts, b, e)))
         {
-            return Height::Event(Num::Re(e.0.y.clone()));
+            return Height::Event(e.y.clone());
         }
         match b {
             Bound::Piece(i, branch) => Height::Generic(self.height(i, branch, &x.real())),
@@ -403,25 +500,28 @@ pub(super) fn triangle_cells(
     tv: [u32; 3],
     verts: [QPoint; 3],
     exact: Vec<Piece>,
-    real: Vec<(RealLevelPiece, usize)>,
+    real: Vec<(RealLevelPiece, usize, EdgeMarks)>,
 ) -> Result<TriangleCells, PartitionError> {
     let mut pieces: Vec<RPiece> = Vec::new();
     let mut tags: Vec<usize> = Vec::new();
     // Per piece, the exact piece it lifts: two of those meet where their exact forms do,
     // found on the `OneRoot` rung (cheap, and never a zero test on `Real`).
     let mut lifted: Vec<Option<usize>> = Vec::new();
+    let mut marks: Vec<EdgeMarks> = Vec::new();
     for (k, e) in exact.iter().enumerate() {
         if let Some(p) = RPiece::from_exact(e) {
             pieces.push(p);
             tags.push(super::FIELD);
             lifted.push(Some(k));
+            marks.push([0, 0]);
         }
     }
-    for (p, tag) in real {
+    for (p, tag, m) in real {
         if let Some(p) = RPiece::from_level(p) {
             pieces.push(p);
             tags.push(tag);
             lifted.push(None);
+            marks.push(m);
         }
     }
     // The same piece reached twice (two atoms' level sets, or an atom's and a field's,
@@ -454,23 +554,44 @@ pub(super) fn triangle_cells(
         k += 1;
         keep[k - 1]
     });
-    let vp: Vec<RealPoint> = verts
-        .iter()
-        .map(|v| RealPoint::from_rationals(v[0].clone(), v[1].clone()))
-        .collect();
+    let mut k = 0;
+    marks.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
     let mut crit: Vec<Event> = (0..3)
         .map(|k| {
-            (
-                vp[k].clone(),
+            Event::exact(
+                RootPoint::from_rational(&verts[k]),
                 vec![(Bound::Edge(k), true), (Bound::Edge((k + 2) % 3), true)],
             )
         })
         .collect();
     for (i, p) in pieces.iter().enumerate() {
-        for e in p.ends() {
-            crit.push((e, vec![(Bound::Piece(i, 0), false)]));
+        // A lifted piece's ends and extremes come from its exact form.
+        if let Some(e) = lifted[i].and_then(|k| exact.get(k)) {
+            for q in e.ends() {
+                crit.push(Event::exact(q, vec![(Bound::Piece(i, 0), false)]));
+            }
+            for q in e.extremes() {
+                crit.push(Event::exact(
+                    q,
+                    vec![(Bound::Piece(i, 1), true), (Bound::Piece(i, -1), true)],
+                ));
+            }
+        } else {
+            for (e, m) in p.ends().into_iter().zip(marks[i]) {
+                // The edges the end is known to lie on, from the level set's clipping.
+                let mut on = vec![(Bound::Piece(i, 0), false)];
+                on.extend(
+                    (0..3)
+                        .filter(|k| m & (1 << k) != 0)
+                        .map(|k| (Bound::Edge(k), true)),
+                );
+                crit.push(Event::real(e, on));
+            }
         }
-        if let RPiece::Arc { circle, .. } = p {
+        if let (None, RPiece::Arc { circle, .. }) = (lifted[i], p) {
             let c = circle.center();
             for sgn in [1i64, -1] {
                 let e = RealPoint::new(
@@ -478,7 +599,7 @@ pub(super) fn triangle_cells(
                     c.y.clone(),
                 );
                 if p.holds(&e) {
-                    crit.push((
+                    crit.push(Event::real(
                         e,
                         vec![(Bound::Piece(i, 1), true), (Bound::Piece(i, -1), true)],
                     ));
@@ -490,23 +611,26 @@ pub(super) fn triangle_cells(
             if tags[i] == tags[j] && tags[i] != super::FIELD {
                 continue;
             }
-            // Duplicates were dropped above; a near one left would make every test between
-            // the two a zero at the separation bound on deep expressions: refused.
-            if (lifted[i].is_none() || lifted[j].is_none()) && p.nearly_same(q) {
+            // Duplicates were dropped above; a piece left on nearly the curve of another
+            // (a near duplicate, or two level sets overlapping on one line or circle) would
+            // make every test between the two a zero at the separation bound on deep
+            // expressions: refused, at once. Unless both are arcs of circles with rational
+            // centres and `SqrtSum` radii: then one circle is recognised exactly and cheaply.
+            let lower = |x: &RPiece| matches!(x, RPiece::Arc { circle, .. } if circle.as_circle().is_some());
+            if (lifted[i].is_none() || lifted[j].is_none())
+                && !(lower(p) && lower(q))
+                && p.nearly_same_curve(q)
+            {
                 return Err(PartitionError::NearlyCoincident { triangle: t });
             }
-            let meets = match (lifted[i], lifted[j]) {
-                (Some(a), Some(b)) => super::meet(&exact[a], &exact[b])
-                    .iter()
-                    .map(RealPoint::from)
-                    .collect(),
-                _ => p.meet(q),
-            };
-            for m in meets {
-                crit.push((
-                    m,
-                    vec![(Bound::Piece(i, 0), false), (Bound::Piece(j, 0), false)],
-                ));
+            let on = vec![(Bound::Piece(i, 0), false), (Bound::Piece(j, 0), false)];
+            match (lifted[i], lifted[j]) {
+                (Some(a), Some(b)) => crit.extend(
+                    super::meet(&exact[a], &exact[b])
+                        .into_iter()
+                        .map(|m| Event::exact(m, on.clone())),
+                ),
+                _ => crit.extend(p.meet(q).into_iter().map(|m| Event::real(m, on.clone()))),
             }
         }
     }
@@ -522,16 +646,23 @@ pub(super) fn triangle_cells(
         .max()
         .unwrap_or(&verts[0][0])
         .clone();
-    let (rlo, rhi) = (Real::from_rational(lo), Real::from_rational(hi));
     let mut crit: Vec<Event> = crit
         .into_iter()
-        .filter(|(p, _)| p.x >= rlo && p.x <= rhi)
+        .filter(|e| {
+            e.x.cmp_rational(&lo) != Ordering::Less && e.x.cmp_rational(&hi) != Ordering::Greater
+        })
         .collect();
-    // Sorted exactly, but each comparison the doubles cannot settle (equal x-values of one
-    // point found twice, mostly) is proved within a precision budget, else refused.
+    // Sorted exactly: two exact points on the `OneRoot` rung; otherwise each comparison the
+    // doubles cannot settle (equal x-values of one point found twice, mostly) is proved
+    // within a precision budget, else refused.
     let over_budget = std::cell::Cell::new(false);
-    let cmp = |a: &Real, b: &Real| -> Ordering {
-        match a.sub(b).try_sign_within(SORT_BITS) {
+    let cmp = |a: &Num, b: &Num| -> Ordering {
+        match (a, b) {
+            (Num::One(a), Num::One(b)) => return a.cmp_exact(b),
+            (Num::Re(a), Num::Re(b)) if a.same_node(b) => return Ordering::Equal,
+            _ => {}
+        }
+        match a.real().sub(&b.real()).try_sign_within(SORT_BITS) {
             Ok(Sign::Negative) => Ordering::Less,
             Ok(Sign::Zero) => Ordering::Equal,
             Ok(Sign::Positive) => Ordering::Greater,
@@ -541,18 +672,27 @@ pub(super) fn triangle_cells(
             }
         }
     };
-    crit.sort_by(|a, b| cmp(&a.0.x, &b.0.x));
-    let mut lines: Vec<(Real, Vec<Event>)> = Vec::new();
+    crit.sort_by(|a, b| cmp(&a.x, &b.x));
+    let mut lines: Vec<(Num, Vec<Event>)> = Vec::new();
     for e in crit {
         match lines.last_mut() {
-            Some((x, evs)) if cmp(x, &e.0.x) == Ordering::Equal => evs.push(e),
-            _ => lines.push((e.0.x.clone(), vec![e])),
+            Some((x, evs)) if cmp(x, &e.x) == Ordering::Equal => {
+                // One point reached twice (a shared end): one event, both provenances.
+                match evs
+                    .iter_mut()
+                    .find(|f| f.p.x.same_form(&e.p.x) && f.p.y.same_form(&e.p.y))
+                {
+                    Some(f) => f.on.extend(e.on),
+                    None => evs.push(e),
+                }
+            }
+            _ => lines.push((e.x.clone(), vec![e])),
         }
     }
     if over_budget.get() {
         return Err(PartitionError::NearlyCoincident { triangle: t });
     }
-    let xs: Vec<Num> = lines.iter().map(|(x, _)| Num::Re(x.clone())).collect();
+    let xs: Vec<Num> = lines.iter().map(|(x, _)| x.clone()).collect();
     let mut cells = Vec::new();
     let mut slabs = Vec::new();
     let mut fixed = None;
@@ -561,18 +701,34 @@ pub(super) fn triangle_cells(
         let Some(((ylo, klo), (yhi, khi))) = super::edges_at(&verts, &x) else {
             continue;
         };
-        let (rylo, ryhi) = (
-            Real::from_rational(ylo.clone()),
-            Real::from_rational(yhi.clone()),
-        );
         let mut ys: Vec<(Num, Bound)> = vec![
-            (Num::Re(rylo.clone()), Bound::Edge(klo)),
-            (Num::Re(ryhi.clone()), Bound::Edge(khi)),
+            (
+                Num::One(OneRoot::from_rational(ylo.clone())),
+                Bound::Edge(klo),
+            ),
+            (
+                Num::One(OneRoot::from_rational(yhi.clone())),
+                Bound::Edge(khi),
+            ),
         ];
         for (i, p) in pieces.iter().enumerate() {
-            for (y, branch) in p.crossings(&x) {
-                if y > rylo && y < ryhi {
-                    ys.push((Num::Re(y), Bound::Piece(i, branch)));
+            let ps: Vec<(Num, i8)> = match lifted[i].and_then(|k| exact.get(k)) {
+                Some(e) => e
+                    .crossings(&x)
+                    .into_iter()
+                    .map(|(y, b)| (Num::One(y), b))
+                    .collect(),
+                None => p
+                    .crossings(&x)
+                    .into_iter()
+                    .map(|(y, b)| (Num::Re(y), b))
+                    .collect(),
+            };
+            for (y, branch) in ps {
+                if y.cmp_rational(&ylo) == Ordering::Greater
+                    && y.cmp_rational(&yhi) == Ordering::Less
+                {
+                    ys.push((y, Bound::Piece(i, branch)));
                 }
             }
         }
@@ -603,6 +759,10 @@ pub(super) fn triangle_cells(
         pieces: Vec::new(),
         events: Vec::new(),
         real: Some(RealGeometry {
+            exact: lifted
+                .iter()
+                .map(|k| k.and_then(|k| exact.get(k).cloned()))
+                .collect(),
             pieces,
             events: lines.into_iter().map(|(_, e)| e).collect(),
         }),
