@@ -1483,3 +1483,42 @@ fn one_formula_built_twice_is_a_symbolic_zero() {
     assert!(!a.add(&b1).same_form(&a.mul(&b1)));
     assert!(!a.sub(&b1).same_form(&b1.sub(&a)));
 }
+
+// ---------------------------------------------------------------------------------------------
+// A whole computation under a cap (`Real::within_budget`).
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn a_budget_refuses_a_computation_without_poisoning_its_nodes() {
+    // √(3 + 2√2) − 1 − √2 = 0 needs refinement (the separation bound), beyond 1 bit.
+    let zero = root(&(int(3) + int(2) * rt(2))) - int(1) - rt(2);
+    let positive = rt(2) - int(1);
+    stats::reset();
+    let before = stats::snapshot();
+    let refused = Real::within_budget(1, || (positive.sign(), zero.sign(), zero.is_zero()));
+    let limit = refused.expect_err("the zero needs more than 1 bit");
+    assert_eq!(limit.limit_bits, 1);
+    assert_eq!(stats::snapshot(), before, "counters put back");
+    // Nothing wrong was cached: outside the budget the signs are exact.
+    assert_eq!(zero.sign(), Sign::Zero);
+    assert_eq!(positive.sign(), Sign::Positive);
+    // With room enough the same computation goes through, and agrees.
+    let fresh = root(&(int(3) + int(2) * rt(2))) - int(1) - rt(2);
+    assert_eq!(
+        Real::within_budget(1 << 20, || fresh.sign()),
+        Ok(Sign::Zero)
+    );
+    // Nested: an inner refusal is the inner call's; the outer one goes on and succeeds.
+    let deep = root(&(int(5) + int(2) * rt(6))) - rt(2) - rt(3);
+    let outer = Real::within_budget(1 << 20, || {
+        let inner = Real::within_budget(1, || deep.sign());
+        (inner.is_err(), rt(7).sign())
+    });
+    assert_eq!(outer, Ok((true, Sign::Positive)));
+    assert_eq!(deep.sign(), Sign::Zero);
+    // The filter alone never needs the budget.
+    assert_eq!(
+        Real::within_budget(0, || rt(3).sub(&rt(2)).sign()),
+        Ok(Sign::Positive)
+    );
+}

@@ -64,6 +64,38 @@ const START_PRECISION: u64 = 128;
 /// than this (products of sums grow multiplicatively); the refinement path takes over.
 const MAX_SQRT_SUM_TERMS: usize = 64;
 
+thread_local! {
+    /// The cap of the innermost [`Real::within_budget`] on this thread.
+    static BUDGET: std::cell::Cell<Option<u64>> = const { std::cell::Cell::new(None) };
+    /// The first decision that went beyond it.
+    static BUDGET_HIT: std::cell::Cell<Option<PrecisionLimit>> = const { std::cell::Cell::new(None) };
+}
+
+impl Real {
+    /// Runs `f` with every sign decision on this thread capped at `max_bits` bits of
+    /// refinement. When one would go beyond, it gets a placeholder (never cached in a node),
+    /// `f` runs on, and its result is discarded: `Err` with the first limit, and the sign
+    /// counters are put back as they were. So a whole construction (an intersection, say)
+    /// is either exact or refused, never slow beyond the cap and never wrong.
+    pub fn within_budget<T>(max_bits: u64, f: impl FnOnce() -> T) -> Result<T, PrecisionLimit> {
+        let before = stats::snapshot();
+        let outer = BUDGET.with(|b| b.get());
+        let cap = outer.map_or(max_bits, |o| o.min(max_bits));
+        BUDGET.with(|b| b.set(Some(cap)));
+        let outer_hit = BUDGET_HIT.with(|h| h.take());
+        let out = f();
+        BUDGET.with(|b| b.set(outer));
+        let hit = BUDGET_HIT.with(|h| h.replace(outer_hit));
+        match hit {
+            Some(e) => {
+                stats::restore(&before);
+                Err(e)
+            }
+            None => Ok(out),
+        }
+    }
+}
+
 /// Node pairs [`Real::same_form`] visits at most.
 const SAME_FORM_PAIRS: usize = 1 << 16;
 
@@ -583,6 +615,20 @@ impl Real {
     fn decide(&self, cap: u64) -> Result<(Sign, Settled), PrecisionLimit> {
         if let Some(&r) = self.0.sign.get() {
             return Ok(r);
+        }
+        // Inside [`Real::within_budget`]: beyond its cap, a placeholder that is never cached
+        // (the whole computation is discarded).
+        if let Some(budget) = BUDGET.with(|b| b.get()).filter(|&b| b < cap) {
+            return match self.decide_fresh(budget) {
+                Ok(r) => {
+                    let _ = self.0.sign.set(r);
+                    Ok(r)
+                }
+                Err(e) => {
+                    BUDGET_HIT.with(|h| h.set(h.get().or(Some(e))));
+                    Ok((Sign::Zero, Settled::SeparationBound))
+                }
+            };
         }
         let r = self.decide_fresh(cap)?;
         // Another thread may have stored the same exact answer meanwhile; either is right.

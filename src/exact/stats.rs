@@ -79,6 +79,12 @@ pub fn snapshot() -> SignCounters {
     }
 }
 
+/// Set this thread's counters to `c` (a snapshot taken earlier).
+pub(crate) fn restore(c: &SignCounters) {
+    let m = |r: &MethodCounts| [r.filter, r.refinement, r.symbolic_zero, r.separation_bound];
+    COUNTS.with(|k| k.set([m(&c.sqrt_sum), m(&c.one_root), m(&c.real)]));
+}
+
 /// Set this thread's counters to zero.
 pub fn reset() {
     COUNTS.with(|c| c.set([[0; 4]; 3]));

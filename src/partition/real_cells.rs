@@ -28,6 +28,9 @@ use std::cmp::Ordering;
 /// Bits spent at most on one comparison of critical x-values.
 const SORT_BITS: u64 = 1 << 16;
 
+/// Bits spent at most on any one sign inside a meet of two pieces with `Real` data.
+const MEET_BITS: u64 = 1 << 16;
+
 /// A deciding curve's piece on the `Real` rung.
 #[derive(Clone, Debug)]
 pub(crate) enum RPiece {
@@ -110,37 +113,6 @@ impl RPiece {
                     cross(&a, &v) != Sign::Negative || cross(&v, &b) != Sign::Negative
                 }
             }
-        }
-    }
-
-    /// Do the two pieces lie on nearly the same line or circle, in doubles (a screen, never a
-    /// decision about the geometry)? Overlapping pieces of two level sets on one curve make
-    /// every test between them an exact zero on deep expressions.
-    fn nearly_same_curve(&self, o: &RPiece) -> bool {
-        let tol = |scale: f64| 1e-9 * (1.0 + scale);
-        match (self, o) {
-            (RPiece::Seg(a), RPiece::Seg(b)) => {
-                // Both ends of each within tol of the other's line.
-                let off = |s: &RealSegment, q: (f64, f64)| {
-                    let ((px, py), (rx, ry)) = (s.p().to_f64_approx(), s.q().to_f64_approx());
-                    let (dx, dy) = (rx - px, ry - py);
-                    let len = dx.hypot(dy);
-                    let res = (dx * (q.1 - py) - dy * (q.0 - px)) / len;
-                    res.abs() <= tol(px.abs() + py.abs() + q.0.abs() + q.1.abs())
-                };
-                [b.p(), b.q()].iter().all(|q| off(a, q.to_f64_approx()))
-                    && [a.p(), a.q()].iter().all(|q| off(b, q.to_f64_approx()))
-            }
-            (RPiece::Arc { circle: c1, .. }, RPiece::Arc { circle: c2, .. }) => {
-                let ((x1, y1), (x2, y2)) =
-                    (c1.center().to_f64_approx(), c2.center().to_f64_approx());
-                let (r1, r2) = (c1.radius().to_f64_approx(), c2.radius().to_f64_approx());
-                let scale = x1.abs() + y1.abs() + r1.abs();
-                (x1 - x2).abs() <= tol(scale)
-                    && (y1 - y2).abs() <= tol(scale)
-                    && (r1 - r2).abs() <= tol(scale)
-            }
-            _ => false,
         }
     }
 
@@ -611,16 +583,9 @@ pub(super) fn triangle_cells(
             if tags[i] == tags[j] && tags[i] != super::FIELD {
                 continue;
             }
-            // Duplicates were dropped above; a piece left on nearly the curve of another
-            // (a near duplicate, or two level sets overlapping on one line or circle) would
-            // make every test between the two a zero at the separation bound on deep
-            // expressions: refused, at once. Unless both are arcs of circles with rational
-            // centres and `SqrtSum` radii: then one circle is recognised exactly and cheaply.
-            let lower = |x: &RPiece| matches!(x, RPiece::Arc { circle, .. } if circle.as_circle().is_some());
-            if (lifted[i].is_none() || lifted[j].is_none())
-                && !(lower(p) && lower(q))
-                && p.nearly_same_curve(q)
-            {
+            // Duplicates were dropped above; a near one left would make every test between
+            // the two a zero at the separation bound on deep expressions: refused.
+            if (lifted[i].is_none() || lifted[j].is_none()) && p.nearly_same(q) {
                 return Err(PartitionError::NearlyCoincident { triangle: t });
             }
             let on = vec![(Bound::Piece(i, 0), false), (Bound::Piece(j, 0), false)];
@@ -630,7 +595,13 @@ pub(super) fn triangle_cells(
                         .into_iter()
                         .map(|m| Event::exact(m, on.clone())),
                 ),
-                _ => crit.extend(p.meet(q).into_iter().map(|m| Event::real(m, on.clone()))),
+                // On deep `Real` data (two level sets overlapping on one line, say) a meet can
+                // hold exact zeros far beyond the filter: exact within a cap, else refused.
+                _ => {
+                    let meets = Real::within_budget(MEET_BITS, || p.meet(q))
+                        .map_err(|_| PartitionError::NearlyCoincident { triangle: t })?;
+                    crit.extend(meets.into_iter().map(|m| Event::real(m, on.clone())));
+                }
             }
         }
     }
@@ -672,7 +643,16 @@ pub(super) fn triangle_cells(
             }
         }
     };
-    crit.sort_by(|a, b| cmp(&a.x, &b.x));
+    // An insertion sort: a comparison refused within the budget answers `Equal`, which may
+    // break transitivity, and the standard sorts may panic then (the result is discarded as
+    // a limit anyway, but must be reached).
+    for i in 1..crit.len() {
+        let mut j = i;
+        while j > 0 && cmp(&crit[j - 1].x, &crit[j].x) == Ordering::Greater {
+            crit.swap(j - 1, j);
+            j -= 1;
+        }
+    }
     let mut lines: Vec<(Num, Vec<Event>)> = Vec::new();
     for e in crit {
         match lines.last_mut() {
