@@ -14,7 +14,7 @@ use crate::exact::{SqrtSum, Value};
 use crate::geom::curve::{length, QPoint};
 use crate::geom::Triangulation;
 use crate::partition::walk::{along, on_a_curve};
-use crate::partition::{partition, Curves, Partition, PartitionError};
+use crate::partition::{partition_with, Curves, Partition, PartitionError};
 use crate::reach::{self, Fixpoint};
 use crate::strategy::{State, Strategy};
 
@@ -62,7 +62,8 @@ pub fn certify(
     tri: &Triangulation,
     start: Option<&QPoint>,
 ) -> Result<Verdict, VerdictError> {
-    let p = partition(s, tri)?;
+    let curves = Curves::of(s, tri);
+    let p = partition_with(s, tri, &curves)?;
     p.check().map_err(VerdictError::Internal)?;
     let fixpoint = reach::fixpoint(&p.graph);
     reach::check(&p.graph, &fixpoint).map_err(|e| VerdictError::Internal(format!("{e:?}")))?;
@@ -87,7 +88,6 @@ pub fn certify(
             p.cells[c].sample.clone()
         }
     };
-    let curves = Curves::of(s, tri);
     let ce = counterexample(s, tri, &curves, &start, &target.sample)?;
     Ok(Verdict {
         partition: p,

@@ -31,7 +31,7 @@ use crate::geom::arc::Arc;
 use crate::geom::curve::{QPoint, RootPoint};
 use crate::geom::Triangulation;
 use crate::strategy::{SExtPiece, State, Strategy};
-pub use regions::{partition, Partition, Region};
+pub use regions::{partition, partition_with, Partition, Region};
 use std::cmp::Ordering;
 
 /// One slab cell of a triangle.

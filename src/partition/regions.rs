@@ -188,13 +188,22 @@ fn edge_contacts(tc: &TriangleCells, k: usize) -> EdgeContacts {
 
 /// Every triangle's cells, united into regions with their adjacency.
 pub fn partition(s: &Strategy, tri: &Triangulation) -> Result<Partition, PartitionError> {
-    let curves = Curves::of(s, tri);
+    partition_with(s, tri, &Curves::of(s, tri))
+}
+
+/// [`partition`] with the curves already built (`Curves::of(s, tri)`), for a caller that
+/// needs them again (the counterexample's walk).
+pub fn partition_with(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+) -> Result<Partition, PartitionError> {
     if !curves.complete {
         return Err(PartitionError::Incomplete);
     }
     let nt = tri.triangles().len();
     let per: Vec<TriangleCells> = (0..nt)
-        .map(|t| triangle_cells(s, tri, &curves, t))
+        .map(|t| triangle_cells(s, tri, curves, t))
         .collect::<Result<_, _>>()?;
     let mut offset = Vec::with_capacity(nt + 1);
     offset.push(0);

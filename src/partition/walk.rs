@@ -65,6 +65,13 @@ fn mode_at(s: &Strategy, p: &QPoint) -> Vec<State> {
         .collect()
 }
 
+/// [`mode_at`] for p strictly inside triangle t: the law in t only (no scans).
+fn mode_in(s: &Strategy, p: &QPoint, t: usize) -> Vec<State> {
+    (0..s.guards.len())
+        .map(|i| s.state_in(i, p, t).unwrap_or(State::Moving))
+        .collect()
+}
+
 /// The segment a → b (inside P) cut into stretches, in order along it.
 pub fn along(
     s: &Strategy,
@@ -179,7 +186,9 @@ pub fn along(
         for w in cuts.windows(2) {
             let u = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
             let point = at(&u);
-            let mode = mode_at(s, &point);
+            // Strictly inside t: the open span is (its midpoint was checked), and u is
+            // strictly inside it.
+            let mode = mode_in(s, &point, t);
             let covered = s.triangle_covered(tv, &mode);
             out.push(Stretch {
                 lo: w[0].real(),
