@@ -552,7 +552,8 @@ pub(super) fn triangle_cells(
                 ));
             }
         } else {
-            for (e, m) in p.ends().into_iter().zip(marks[i]) {
+            let m_i = marks.get(i).copied().unwrap_or([0, 0]);
+            for (e, m) in p.ends().into_iter().zip(m_i) {
                 // The edges the end is known to lie on, from the level set's clipping.
                 let mut on = vec![(Bound::Piece(i, 0), false)];
                 on.extend(
