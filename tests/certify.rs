@@ -240,6 +240,27 @@ fn verdicts_on_corpus_polygons() {
     );
 }
 
+/// Large polygons whose `Real`-rung triangles used to be refused (`NearlyCoincident`: one
+/// point built by two constructions, `proofs/regions.md` §2a) now get an exact verdict, and
+/// the counterexample is re-checked independently.
+#[test]
+fn large_corpus_polygons_get_a_verdict() {
+    for (f, r) in [
+        ("agp2009a-orthorand/random-1000-1.pol", q(2, 1)),
+        ("agp2009a-simplerand/randsimple-1000-1.pol", q(1, 2)),
+    ] {
+        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let (tri, c, pts) = common::classified(&scene);
+        let s =
+            Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, Type2::Exact).unwrap();
+        let v = certify(&s, &tri, None).unwrap_or_else(|e| panic!("{f} r = {r}: {e}"));
+        match &v.counterexample {
+            Some(ce) => check_counterexample(&scene, &s, &pts, tri.triangles(), ce),
+            None => no_uncovered_sample(&s, &pts, tri.triangles(), 300, &mut Rng(11)),
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
     /// Monotone in r: never ESCAPES at r1 and TRACKED at r2 > r1.
