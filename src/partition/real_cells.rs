@@ -464,6 +464,12 @@ impl RealGeometry {
     }
 }
 
+/// Keep the items whose flag is set (parallel vectors thinned alike).
+fn retain_kept<T>(v: &mut Vec<T>, keep: &[bool]) {
+    let mut k = keep.iter();
+    v.retain(|_| k.next().copied().unwrap_or(true));
+}
+
 /// The slab cells of triangle t on the `Real` rung.
 pub(super) fn triangle_cells(
     s: &Strategy,
@@ -511,26 +517,10 @@ pub(super) fn triangle_cells(
             }
         }
     }
-    let mut k = 0;
-    pieces.retain(|_| {
-        k += 1;
-        keep[k - 1]
-    });
-    let mut k = 0;
-    tags.retain(|_| {
-        k += 1;
-        keep[k - 1]
-    });
-    let mut k = 0;
-    lifted.retain(|_| {
-        k += 1;
-        keep[k - 1]
-    });
-    let mut k = 0;
-    marks.retain(|_| {
-        k += 1;
-        keep[k - 1]
-    });
+    retain_kept(&mut pieces, &keep);
+    retain_kept(&mut tags, &keep);
+    retain_kept(&mut lifted, &keep);
+    retain_kept(&mut marks, &keep);
     let mut crit: Vec<Event> = (0..3)
         .map(|k| {
             Event::exact(
