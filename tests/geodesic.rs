@@ -532,6 +532,13 @@ fn distance_between_two_sets_with_a_closest_pair() {
             let x: Vec<usize> = (0..1 + rng.below(3)).map(|_| rng.below(nt)).collect();
             let f = DistanceField::new(&poly, &tri, &d, Metric::Geodesic).unwrap();
             let oracle = Oracle::new(&poly, &tri, &d);
+            // Only the union's boundary edges are searched: listing X's triangles twice
+            // (each edge then appears twice) must not change the answer.
+            let twice: Vec<usize> = x.iter().chain(x.iter()).copied().collect();
+            assert_eq!(
+                format!("{:?}", f.distance_to_triangles(&twice)),
+                format!("{:?}", f.distance_to_triangles(&x))
+            );
             match f.distance_to_triangles(&x) {
                 SetDistance::Touching(p) => {
                     assert_eq!(oracle.distance(&p), Some(SqrtSum::zero()));

@@ -22,7 +22,11 @@ pub struct OneRoot {
 }
 
 /// Certified outward-rounded interval helpers on f64.
-mod iv {
+pub(crate) mod iv {
+    pub fn sub(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+        add(a, (-b.1, -b.0))
+    }
+
     pub fn add(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
         ((a.0 + b.0).next_down(), (a.1 + b.1).next_up())
     }

@@ -100,7 +100,7 @@ fn circle_in_polygon(circle: &Circle, w: &[QPoint]) -> Vec<Arc> {
 fn disc_walk(circle: &Circle, w: &[QPoint]) -> (Vec<(RootPoint, RootPoint)>, Vec<Option<Arc>>) {
     // (entry, exit) of each edge's part inside the disc, in boundary order.
     let mut parts: Vec<(RootPoint, RootPoint)> = Vec::new();
-    let inside = |p: &QPoint| RootPoint::from_rational(p).side_of_circle(circle) != Sign::Positive;
+    let inside = |p: &QPoint| circle.side_of(p) != Sign::Positive;
     for k in 0..w.len() {
         let (a, b) = (&w[k], &w[(k + 1) % w.len()]);
         let (ai, bi) = (inside(a), inside(b));
@@ -144,15 +144,13 @@ fn disc_walk(circle: &Circle, w: &[QPoint]) -> (Vec<(RootPoint, RootPoint)>, Vec
             arcs.push(None);
             continue;
         }
-        arcs.push(
-            Arc::new(
-                circle.clone(),
-                exit.clone(),
-                entry.clone(),
-                Orientation::Ccw,
-            )
-            .ok(),
-        );
+        // Both ends are crossings computed on the circle, or vertices of w exactly on it.
+        arcs.push(Some(Arc::on_circle(
+            circle.clone(),
+            exit.clone(),
+            entry.clone(),
+            Orientation::Ccw,
+        )));
     }
     (parts, arcs)
 }

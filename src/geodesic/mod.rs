@@ -53,6 +53,15 @@ impl Vertices {
         Arc::new(Vertices { pts, enc, approx })
     }
 
+    /// The number of polygon vertices.
+    pub fn len(&self) -> usize {
+        self.pts.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pts.is_empty()
+    }
+
     /// Is p in the closed counter-clockwise triangle t? Certified double intervals first.
     fn in_triangle(&self, t: [u32; 3], p: &QPoint, pe: &[(f64, f64); 2]) -> bool {
         let side = |a: usize, b: usize| -> bool {
@@ -651,11 +660,21 @@ impl DistanceField {
         self.set_distance(best, beyond)
     }
 
-    /// The edges (triangle, a, b) of the triangles of `set` (vertex indices), or a point of
-    /// one lying in D.
+    /// The edges (triangle, a, b) on which dist(D, ∪ set) is attained, or a point of a
+    /// triangle of `set` lying in D. D is disjoint from ∪ set, so a nearest point lies on the
+    /// boundary of the union: an edge shared by two triangles of `set` is never needed. A
+    /// geodesic path enters the union through a diagonal it shares with a triangle outside
+    /// (its last point outside lies in the closure of P minus the union), so geodesically
+    /// the polygon's own edges are not needed either; Euclidean segments may cross the
+    /// exterior and keep them.
     fn edges_of(&self, set: &[usize]) -> Result<Vec<(usize, usize, usize)>, &QPoint> {
         let mut out = Vec::new();
-        for &s in set {
+        let mut count: std::collections::HashMap<(usize, usize), u8> =
+            std::collections::HashMap::new();
+        let mut set = set.to_vec();
+        set.sort_unstable();
+        set.dedup(); // a triangle listed twice must not make its own edges look interior
+        for &s in &set {
             let Some(tv) = self.triangles.get(s).copied() else {
                 continue;
             };
@@ -663,9 +682,17 @@ impl DistanceField {
                 return Err(&self.points[tv[0] as usize]);
             }
             for k in 0..3 {
-                out.push((s, tv[k] as usize, tv[(k + 1) % 3] as usize));
+                let (a, b) = (tv[k] as usize, tv[(k + 1) % 3] as usize);
+                *count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+                out.push((s, a, b));
             }
         }
+        let n = self.points.len();
+        let geodesic = self.metric == Metric::Geodesic;
+        let polygon_edge = |a: usize, b: usize| n > 3 && ((a + 1) % n == b || (b + 1) % n == a);
+        out.retain(|&(_, a, b)| {
+            count.get(&(a.min(b), a.max(b))) == Some(&1) && !(geodesic && polygon_edge(a, b))
+        });
         Ok(out)
     }
 

@@ -172,8 +172,14 @@ impl Arc {
         }
     }
 
-    /// Both points are known to be on the circle.
-    fn on_circle(circle: Circle, start: RootPoint, end: RootPoint, o: Orientation) -> Arc {
+    /// Both points are known to be on the circle (by construction: crossings computed on
+    /// it), so the two zero tests of [`Arc::new`] are skipped.
+    pub(crate) fn on_circle(
+        circle: Circle,
+        start: RootPoint,
+        end: RootPoint,
+        o: Orientation,
+    ) -> Arc {
         let full = start.same_point(&end);
         Arc {
             circle,

@@ -94,6 +94,9 @@ impl RootPoint {
 
     /// Where the point lies with respect to the circle: Negative inside, Zero on, Positive outside.
     pub fn side_of_circle(&self, c: &Circle) -> Sign {
+        if let Some(s) = self.side_of_circle_f64(c) {
+            return s;
+        }
         // |p − c|² − R² = (A + B√γ) with A = (ax−cx)² + (ay−cy)² + (bx² + by²)γ − R²,
         // B = 2((ax−cx)bx + (ay−cy)by).
         let ux = &self.ax - &k1(&c.center[0]);
@@ -102,6 +105,43 @@ impl RootPoint {
             - &c.radius * &c.radius;
         let b = (&ux * &self.bx + &uy * &self.by).mul_rational(&two());
         self.coord(&a, &b).sign()
+    }
+
+    /// The side of the circle by certified outward-rounded double intervals (the parts'
+    /// filter enclosures), `None` when they overlap. Skips building |p − c|² − R² in
+    /// `SqrtSum`s, whose products are the expensive part of the exact test.
+    fn side_of_circle_f64(&self, c: &Circle) -> Option<Sign> {
+        use crate::exact::oneroot::iv;
+        let coord = |a: &SqrtSum, b: &SqrtSum| {
+            let a = a.filter_f64();
+            if b.is_zero() || self.gamma.is_zero() {
+                a
+            } else {
+                iv::add(
+                    a,
+                    iv::mul(b.filter_f64(), iv::sqrt(self.gamma.filter_f64())),
+                )
+            }
+        };
+        let q = |x: &Rational| crate::exact::rational::enclose_f64(x);
+        let dx = iv::sub(coord(&self.ax, &self.bx), q(&c.center[0]));
+        let dy = iv::sub(coord(&self.ay, &self.by), q(&c.center[1]));
+        let d2 = iv::add(iv::mul(dx, dx), iv::mul(dy, dy));
+        let r = c.radius.filter_f64();
+        let r2 = iv::mul(r, r);
+        let ok = |x: (f64, f64)| x.0.is_finite() && x.1.is_finite() && x.0 <= x.1;
+        if !ok(d2) || !ok(r2) {
+            return None;
+        }
+        // d2's lower end may be below the true lower bound 0 (squares of intervals around
+        // 0 are taken as products); that only widens it.
+        if d2.0 > r2.1 {
+            Some(Sign::Positive)
+        } else if d2.1 < r2.0 {
+            Some(Sign::Negative)
+        } else {
+            None
+        }
     }
 
     /// Exact equality of two points (possibly different radicands).
@@ -220,6 +260,9 @@ pub fn line_circle(p: &QPoint, q: &QPoint, c: &Circle) -> LineCircle {
 
 /// The closed segment [p, q] against a circle: the line's points with parameter in [0, 1].
 pub fn segment_circle(p: &QPoint, q: &QPoint, c: &Circle) -> LineCircle {
+    if segment_misses_circle_f64(p, q, c) {
+        return LineCircle::NoIntersect;
+    }
     let (zero, one) = (Rational::zero(), Rational::from_integer(BigInt::from(1)));
     let all = line_circle_params(p, q, c);
     let tangent = all.len() == 1;
@@ -246,6 +289,92 @@ pub fn segment_circle(p: &QPoint, q: &QPoint, c: &Circle) -> LineCircle {
             .pop()
             .map_or(LineCircle::NoIntersect, LineCircle::OneIntersect),
         _ => LineCircle::NoIntersect,
+    }
+}
+
+/// Doubles for a circle test, with the margin that makes them certain: the coordinates,
+/// the centre and the radius's filter bounds, and a tolerance 10^-9 · m for m the largest
+/// magnitude involved. Rounding each input to a double moves it by at most 2^-53 · m and the
+/// handful of operations below adds a few such errors, so a distance computed in doubles is
+/// within about 10^-15 · m of the true one; the margin is a million times that. `None` when a
+/// magnitude leaves [10^-150, 10^150] (no filter then).
+struct CircleF64 {
+    c: [f64; 2],
+    r: (f64, f64),
+    tol: f64,
+}
+
+impl CircleF64 {
+    fn of(c: &Circle, pts: &[&QPoint]) -> Option<(CircleF64, Vec<[f64; 2]>)> {
+        use crate::exact::rational::to_f64_approx as f;
+        let cc = [f(&c.center[0]), f(&c.center[1])];
+        let r = c.radius.filter_f64();
+        let ps: Vec<[f64; 2]> = pts.iter().map(|p| [f(&p[0]), f(&p[1])]).collect();
+        let m = ps
+            .iter()
+            .chain(std::iter::once(&cc))
+            .flat_map(|p| [p[0].abs(), p[1].abs()])
+            .fold(r.1.abs().max(r.0.abs()), f64::max);
+        if !(1e-150..=1e150).contains(&m)
+            || r.0.partial_cmp(&r.1) == Some(Ordering::Greater)
+            || r.0.is_nan()
+            || r.1.is_nan()
+        {
+            return None;
+        }
+        Some((
+            CircleF64 {
+                c: cc,
+                r,
+                tol: 1e-9 * m,
+            },
+            ps,
+        ))
+    }
+
+    fn dist(&self, p: [f64; 2]) -> f64 {
+        (p[0] - self.c[0]).hypot(p[1] - self.c[1])
+    }
+}
+
+/// Certainly no common point of the segment [p, q] and the circle: the segment lies
+/// outside the disc (its distance to the centre exceeds the radius) or inside it (both ends
+/// nearer than the radius), with the margin of [`CircleF64`]. `false` means "not certain".
+fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
+    let Some((f, ps)) = CircleF64::of(c, &[p, q]) else {
+        return false;
+    };
+    let (a, b) = (ps[0], ps[1]);
+    let e = [b[0] - a[0], b[1] - a[1]];
+    let w = [f.c[0] - a[0], f.c[1] - a[1]];
+    let ee = e[0] * e[0] + e[1] * e[1];
+    let t = if ee > 0.0 {
+        ((w[0] * e[0] + w[1] * e[1]) / ee).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let near = f.dist([a[0] + t * e[0], a[1] + t * e[1]]);
+    let far = f.dist(a).max(f.dist(b));
+    if !near.is_finite() || !far.is_finite() {
+        return false;
+    }
+    near > f.r.1 + f.tol || far < f.r.0 - f.tol
+}
+
+impl Circle {
+    /// The side of a rational point: the sign of |p − c| − R (negative inside). A double
+    /// filter ([`CircleF64`]) first, the exact `OneRoot` test when it cannot tell.
+    pub fn side_of(&self, p: &QPoint) -> Sign {
+        if let Some((f, ps)) = CircleF64::of(self, &[p]) {
+            let d = f.dist(ps[0]);
+            if d.is_finite() && d > f.r.1 + f.tol {
+                return Sign::Positive;
+            }
+            if d.is_finite() && d < f.r.0 - f.tol {
+                return Sign::Negative;
+            }
+        }
+        RootPoint::from_rational(p).side_of_circle(self)
     }
 }
 

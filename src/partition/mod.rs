@@ -115,6 +115,16 @@ impl Piece {
         }
     }
 
+    /// [`Piece::holds`] for a point known to lie on the piece's line or circle (built on
+    /// it: a meet of two curves, a vertical crossing, an extreme point): for an arc only the
+    /// place along it is left to decide, and the zero test "on the circle" is skipped.
+    fn holds_on_curve(&self, q: &RootPoint) -> bool {
+        match self {
+            Piece::Line { .. } => self.holds(q),
+            Piece::Arc(arc) => arc.place_on_circle(q).is_some(),
+        }
+    }
+
     fn ends(&self) -> Vec<RootPoint> {
         match self {
             Piece::Line { a, b, .. } => vec![a.clone(), b.clone()],
@@ -162,7 +172,7 @@ impl Piece {
                             gamma: g.clone(),
                         };
                         // Never at an end: the ends' x are critical, xs lies between.
-                        arc.contains(&p).then(|| (p.y(), s))
+                        arc.place_on_circle(&p).is_some().then(|| (p.y(), s))
                     })
                     .collect()
             }
@@ -214,7 +224,7 @@ impl Piece {
                     k1(&c.center[1]),
                 )
             })
-            .filter(|e| arc.contains(e))
+            .filter(|e| arc.place_on_circle(e).is_some())
             .collect()
     }
 }
@@ -252,7 +262,7 @@ fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
     };
     crate::geodesic::atom::meet(&curve(x), &curve(y))
         .into_iter()
-        .filter(|p| x.holds(p) && y.holds(p))
+        .filter(|p| x.holds_on_curve(p) && y.holds_on_curve(p))
         .collect()
 }
 
