@@ -14,6 +14,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 mod certify;
+mod rmax;
 
 /// The built-in example floor plan, used when no scene file is given.
 pub const EXAMPLE_SCENE: &str = include_str!("../../examples/builtin.json");
@@ -239,6 +240,33 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The maximum speed ratio r_max: a certified bracket [lo, hi] (tracked at lo, a
+    /// re-checked counterexample at hi) of relative width W, or "zero" / "infinite" decided
+    /// exactly; with the paper's closed forms r' and r_{a,b} compared against it.
+    Rmax {
+        #[command(flatten)]
+        input: Input,
+        /// Relative width of the bracket (absolute near 0), exact (e.g. 1e-12 or 1/1000).
+        #[arg(long, default_value = "1e-12")]
+        width: String,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        /// Most exact verdicts to spend; the bracket reached so far is reported beyond it.
+        #[arg(long, default_value_t = 200)]
+        max_decisions: usize,
+        /// Digits after the decimal point of the decimal companions.
+        #[arg(long, default_value_t = 20)]
+        digits: usize,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
     /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
     /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
     /// rounded digits after the decimal point (ties to even).
@@ -303,6 +331,7 @@ pub fn run() -> i32 {
             | Command::Exact { json: true, .. }
             | Command::Law { json: true, .. }
             | Command::Certify { json: true, .. }
+            | Command::Rmax { json: true, .. }
             | Command::Curves { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
@@ -532,6 +561,36 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             }
             w(out, certify::report(&strategy, &tri, &v, *digits, *json))?;
             return Ok(if v.tracked() { 0 } else { 1 });
+        }
+        Command::Rmax {
+            input,
+            width,
+            metric,
+            type2,
+            guards,
+            max_decisions,
+            digits,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            scene.check_guards(&tri)?;
+            let width = parse_rational_arg("--width", width, &limits)?;
+            let d = deployment(&scene, &tri, guards.as_deref())?;
+            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+            let opts = crate::speed::RmaxOptions {
+                width,
+                metric: *metric,
+                type2: *type2,
+                max_decisions: *max_decisions,
+            };
+            let t0 = std::time::Instant::now();
+            let report = rmax::run(&scene, &tri, &c, &opts)?;
+            w(
+                out,
+                rmax::report(&report, &tri, &opts, t0.elapsed(), *digits, *json),
+            )?;
         }
         Command::Exact {
             expr,

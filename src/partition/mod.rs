@@ -273,11 +273,15 @@ fn between(lo: &OneRoot, hi: &OneRoot) -> Option<Rational> {
     between_nums(&Num::One(lo.clone()), &Num::One(hi.clone()))
 }
 
+/// Halvings spent looking for a rational between two values doubles do not separate: down
+/// to 2^-512 of their enclosure, then `TooThin`.
+const MAX_HALVINGS: usize = 512;
+
 /// [`between`] for `Num`s.
 fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
     let (a, b) = (lo.enclose_f64().1, hi.enclose_f64().0);
     if a.partial_cmp(&b) != Some(Ordering::Less) {
-        return None;
+        return between_by_halving(lo, hi);
     }
     let (l, h) = (
         Rational::from_float(a + (b - a) / 3.0)?,
@@ -289,6 +293,23 @@ fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
         Rational::from_float(a + (b - a) / 2.0)?
     };
     (lo.cmp_rational(&m) == Ordering::Less && hi.cmp_rational(&m) == Ordering::Greater).then_some(m)
+}
+
+/// A rational strictly between lo < hi when their double enclosures overlap (a cell thinner
+/// than doubles resolve, as just above a threshold ratio): halve a rational interval holding
+/// both, deciding each midpoint's side exactly, until one falls between them.
+fn between_by_halving(lo: &Num, hi: &Num) -> Option<Rational> {
+    let mut a = Rational::from_float(lo.enclose_f64().0)?;
+    let mut b = Rational::from_float(hi.enclose_f64().1)?;
+    for _ in 0..MAX_HALVINGS {
+        let m = (&a + &b) / Rational::from_integer(2.into());
+        match (lo.cmp_rational(&m), hi.cmp_rational(&m)) {
+            (Ordering::Less, Ordering::Greater) => return Some(m),
+            (Ordering::Less, _) => b = m, // lo < hi <= m
+            _ => a = m,                   // m <= lo < hi
+        }
+    }
+    None
 }
 
 /// The rational with the smallest denominator strictly inside (l, h), l < h (continued

@@ -1,0 +1,126 @@
+//! r_max over corpus families with their minimum deployments, and the paper's closed forms
+//! compared against each answer.
+//!   cargo run --release --example rmax_corpus -- FAMILY... [--max-n N] [--width W]
+//! FAMILY is a folder under ../shared/corpus/agplib (e.g. agp2009a-simplerand).
+use std::cmp::Ordering;
+use vigil::speed::{rmax, Rmax, RmaxOptions};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut max_n = 200usize;
+    let mut width = vigil::exact::Rational::new(1.into(), 1_000_000_000_000i64.into());
+    let mut families = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--max-n" => max_n = it.next().and_then(|s| s.parse().ok()).unwrap_or(max_n),
+            "--width" => {
+                width = it
+                    .next()
+                    .and_then(|s| vigil::exact::rational::parse_rational(s))
+                    .unwrap_or(width)
+            }
+            f => families.push(f.to_string()),
+        }
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let limits = vigil::limits::Limits::default();
+    let (mut zero, mut inf, mut bracket, mut refused) = (0, 0, 0, 0);
+    let (mut rp_total, mut rp_ok, mut rp_tight) = (0, 0, 0);
+    let (mut pairs_total, mut pairs_checked, mut pairs_ok) = (0, 0, 0);
+    let mut decisions = 0usize;
+    for fam in &families {
+        let mut files: Vec<_> = std::fs::read_dir(root.join(fam))
+            .expect("family folder")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .collect();
+        files.sort();
+        for path in files {
+            let Some(n) = path
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .and_then(|s| s.rsplit('-').nth(1))
+                .and_then(|s| s.parse::<usize>().ok())
+            else {
+                continue;
+            };
+            if n > max_n {
+                continue;
+            }
+            let raw = vigil::io::read_file(&path, None, &limits).expect("read");
+            let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
+            let tri = scene
+                .triangulation(Default::default())
+                .expect("triangulation");
+            let d = vigil::cli::deployment(&scene, &tri, None).expect("deployment");
+            let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+            let opts = RmaxOptions {
+                width: width.clone(),
+                metric: vigil::geodesic::Metric::Geodesic,
+                type2: vigil::strategy::Type2::Exact,
+                max_decisions: 200,
+            };
+            let t0 = std::time::Instant::now();
+            let name = path.file_name().and_then(|s| s.to_str()).unwrap_or("?");
+            let r = match rmax(&scene.polygon, &tri, &c, None, &opts, &mut |_| {}) {
+                Ok(r) => r,
+                Err(e) => {
+                    refused += 1;
+                    println!("{fam}/{name}: {e}");
+                    continue;
+                }
+            };
+            decisions += r.decisions.len();
+            let lo = match &r.rmax {
+                Rmax::Zero { .. } => {
+                    zero += 1;
+                    Some(vigil::exact::Rational::from_integer(0.into()))
+                }
+                Rmax::Infinite { .. } => {
+                    inf += 1;
+                    None
+                }
+                Rmax::Bracket { lo, .. } => {
+                    bracket += 1;
+                    Some(lo.clone())
+                }
+            };
+            if let (Some((_, v)), Some(lo)) = (r.paper.r_prime_min(), &lo) {
+                rp_total += 1;
+                if v.cmp_rational(lo) != Ordering::Less {
+                    rp_ok += 1;
+                }
+                let hi = r.witness.as_ref().map(|w| w.0.clone());
+                if hi.is_some_and(|h| v.cmp_rational(&h) != Ordering::Greater) {
+                    rp_tight += 1; // r' inside the bracket: it is r_max
+                }
+            }
+            for p in &r.paper.pairs {
+                pairs_total += 1;
+                if let Some((h, ce)) = &r.witness {
+                    if ce.triangle == p.triangle {
+                        pairs_checked += 1;
+                        if p.value.cmp_rational(h) != Ordering::Greater {
+                            pairs_ok += 1;
+                        }
+                    }
+                }
+            }
+            println!(
+                "{fam}/{name}: {:?}, {} decisions, {:.0} ms",
+                r.rmax,
+                r.decisions.len(),
+                t0.elapsed().as_secs_f64() * 1e3
+            );
+        }
+    }
+    println!(
+        "summary: {zero} zero, {inf} infinite, {bracket} brackets, {refused} refused; {decisions} decisions"
+    );
+    println!(
+        "r': {rp_total} scenes with a two-sided type-1 guard; consistent (>= lo) in {rp_ok}; equal to r_max (inside the bracket) in {rp_tight}"
+    );
+    println!(
+        "r_(a,b): {pairs_total} pairs; {pairs_checked} on the witness's triangle, lower bound holds in {pairs_ok}"
+    );
+}
