@@ -16,6 +16,7 @@ pub mod partition;
 pub mod reach;
 pub mod render;
 pub mod scene;
+pub mod sim;
 pub mod speed;
 pub mod strategy;
 pub mod verdict;

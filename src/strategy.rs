@@ -945,6 +945,11 @@ impl Strategy {
         (0..covered.len()).filter(|&t| covered[t]).collect()
     }
 
+    /// The polygon's vertices, by index.
+    pub fn points(&self) -> &[QPoint] {
+        &self.points
+    }
+
     /// Is p uncovered: no closed triangle holding p is covered?
     pub fn uncovered(&self, tri: &Triangulation, covered: &[usize], p: &QPoint) -> bool {
         use crate::exact::predicates::orient2d_rational;

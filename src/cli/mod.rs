@@ -15,6 +15,7 @@ use std::path::PathBuf;
 
 mod certify;
 mod rmax;
+mod simulate;
 
 /// The built-in example floor plan, used when no scene file is given.
 pub const EXAMPLE_SCENE: &str = include_str!("../../examples/builtin.json");
@@ -267,6 +268,41 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Simulate the law along an intruder path at speed v_e = r (v_g = 1): the mode sequence,
+    /// the exact times coverage is lost and regained (crossings of the path with the deciding
+    /// curves), and each guard's speed checked against v_g.
+    Simulate {
+        #[command(flatten)]
+        input: Input,
+        /// The speed ratio r = v_e/v_g, exact; else the scene's, else 1/2.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        /// The intruder's polyline: a JSON file `{"path": [[x, y], ...]}` (or a bare list).
+        #[arg(long, conflicts_with_all = ["adversary", "replay"])]
+        path: Option<PathBuf>,
+        /// A generated intruder: shortest:X,Y | random:SEED[:STEPS] | oscillate:GUARD[:K],
+        /// starting at the scene's intruder (else the centroid of the first triangle).
+        #[arg(long, conflicts_with = "replay", allow_hyphen_values = true)]
+        adversary: Option<String>,
+        /// Replay the counterexample of `vigil certify --json` (saved to this file): the loss
+        /// must happen at the certified time.
+        #[arg(long)]
+        replay: Option<PathBuf>,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        /// Digits after the decimal point of the decimal companions.
+        #[arg(long, default_value_t = 20)]
+        digits: usize,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
     /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
     /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
     /// rounded digits after the decimal point (ties to even).
@@ -292,6 +328,46 @@ pub enum Command {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
+}
+
+/// The scene, its triangulation, and the law at the ratio of `--ratio` (else the scene's,
+/// else 1/2), for the commands that evaluate the law everywhere (`certify`, `simulate`).
+fn law_at(
+    input: &Input,
+    ratio: Option<&str>,
+    (metric, type2): (crate::geodesic::Metric, crate::strategy::Type2),
+    guards: Option<&str>,
+    triangulator: Triangulator,
+    limits: &Limits,
+) -> Result<(Scene, Triangulation, crate::strategy::Strategy), Error> {
+    let (_, scene) = load(input, limits)?;
+    let tri = scene.triangulation(triangulator)?;
+    scene.check_guards(&tri)?;
+    let r = match (ratio, &scene.ratio) {
+        (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
+        _ => scene_ratio(&scene, ratio, limits)?,
+    };
+    let d = deployment(&scene, &tri, guards)?;
+    let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
+    let strategy = crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, metric, type2)
+        .map_err(strategy_error)?;
+    Ok((scene, tri, strategy))
+}
+
+/// The centroid of triangle 0 (a default intruder start inside P).
+fn first_centroid(scene: &Scene, tri: &Triangulation) -> Result<crate::geom::curve::QPoint, Error> {
+    let tv = tri
+        .triangles()
+        .first()
+        .ok_or_else(|| Error::Internal("no triangle".into()))?;
+    let three = crate::exact::Rational::from_integer(3.into());
+    let c = |k: usize| {
+        tv.iter()
+            .map(|&v| scene.polygon.point(v as usize)[k].clone())
+            .fold(crate::exact::Rational::from_integer(0.into()), |a, b| a + b)
+            / &three
+    };
+    Ok([c(0), c(1)])
 }
 
 /// Load and validate the scene named by `input`.
@@ -332,6 +408,7 @@ pub fn run() -> i32 {
             | Command::Law { json: true, .. }
             | Command::Certify { json: true, .. }
             | Command::Rmax { json: true, .. }
+            | Command::Simulate { json: true, .. }
             | Command::Curves { json: true, .. }
     );
     let mut out = std::io::stdout().lock();
@@ -526,18 +603,14 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
-            let r = match (ratio, &scene.ratio) {
-                (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
-                _ => scene_ratio(&scene, ratio.as_deref(), &limits)?,
-            };
-            let d = deployment(&scene, &tri, guards.as_deref())?;
-            let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
-            let strategy =
-                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
-                    .map_err(strategy_error)?;
+            let (scene, tri, strategy) = law_at(
+                input,
+                ratio.as_deref(),
+                (*metric, *type2),
+                guards.as_deref(),
+                *triangulator,
+                &limits,
+            )?;
             let v = crate::verdict::certify(&strategy, &tri, scene.intruder.as_ref())
                 .map_err(verdict_error)?;
             let write = |path: &PathBuf, text: String| {
@@ -590,6 +663,61 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             w(
                 out,
                 rmax::report(&report, &tri, &opts, t0.elapsed(), *digits, *json),
+            )?;
+        }
+        Command::Simulate {
+            input,
+            ratio,
+            path,
+            adversary,
+            replay,
+            metric,
+            type2,
+            guards,
+            digits,
+            triangulator,
+            json,
+        } => {
+            let (scene, tri, strategy) = law_at(
+                input,
+                ratio.as_deref(),
+                (*metric, *type2),
+                guards.as_deref(),
+                *triangulator,
+                &limits,
+            )?;
+            let mut certified = None;
+            let points = match (path, adversary, replay) {
+                (Some(p), _, _) => simulate::read_path(p, &limits)?,
+                (_, _, Some(p)) => {
+                    let (pts, time) = simulate::read_replay(p, &limits)?;
+                    certified = Some(time);
+                    pts
+                }
+                (_, Some(name), _) => {
+                    let start = match &scene.intruder {
+                        Some(q) => q.clone(),
+                        None => first_centroid(&scene, &tri)?,
+                    };
+                    simulate::adversary(name, &strategy, &tri, &start, &limits)?
+                }
+                _ => {
+                    return Err(Error::Parse(crate::error::ParseError::new(
+                        "give the intruder: --path FILE, --adversary NAME or --replay CERT",
+                    )))
+                }
+            };
+            let sim =
+                crate::sim::simulate(&strategy, &tri, &points).map_err(simulate::sim_error)?;
+            if !sim.speed_ok {
+                return Err(Error::Internal(
+                    "a guard moved faster than v_g: the law's Lipschitz bound is violated".into(),
+                ));
+            }
+            let rep = certified.map(|c| simulate::replay_check(&sim, &c));
+            w(
+                out,
+                simulate::report(&strategy, &sim, rep.as_ref(), *digits, *json),
             )?;
         }
         Command::Exact {
