@@ -222,6 +222,89 @@ pub fn certify(data: &[u8]) {
     }
 }
 
+/// A scene through `rmax` (a coarse width, few decisions) and `simulate` (along the
+/// counterexample at the bracket's upper end, else along a geodesic between two triangles
+/// picked by the input): no panic, no internal error, no guard faster than v_g.
+pub fn rmax_and_simulate(data: &[u8]) {
+    use crate::exact::Rational;
+    use crate::geodesic::Metric;
+    use crate::strategy::{Strategy, Type2};
+    if data.len() < 4 || data.len() > 4096 {
+        return;
+    }
+    let format =
+        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let metric = if data[1].is_multiple_of(2) {
+        Metric::Geodesic
+    } else {
+        Metric::Euclidean
+    };
+    let limits = Limits {
+        max_vertices: 24,
+        ..fuzz_limits()
+    };
+    let Ok(raw) = io::parse(&data[4..], format, &limits) else {
+        return;
+    };
+    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
+        return;
+    };
+    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
+        return;
+    };
+    let Ok(d) = crate::deploy::minimum(&scene.polygon, &tri) else {
+        return;
+    };
+    let Ok(c) = crate::classify::classify(&scene.polygon, &tri, &d) else {
+        return;
+    };
+    let opts = crate::speed::RmaxOptions {
+        width: Rational::new(1.into(), 16.into()),
+        metric,
+        type2: Type2::Exact,
+        max_decisions: 6,
+    };
+    let report = match crate::speed::rmax(&scene.polygon, &tri, &c, None, &opts, &mut |_| {}) {
+        Ok(r) => Some(r),
+        Err(e) if e.is_limit() => None,
+        Err(e) => panic!("rmax: {e}"),
+    };
+    let ratio = Rational::new((1 + i64::from(data[2] % 12)).into(), 4.into());
+    let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, Type2::Exact) else {
+        return;
+    };
+    let path = match report.and_then(|r| r.witness) {
+        Some((_, ce)) => ce.path,
+        None => {
+            let nt = tri.triangles().len();
+            let centroid = |t: usize| {
+                let tv = tri.triangles()[t % nt];
+                let three = Rational::from_integer(3.into());
+                let c = |k: usize| {
+                    tv.iter()
+                        .map(|&v| s.points()[v as usize][k].clone())
+                        .fold(Rational::from_integer(0.into()), |a, b| a + b)
+                        / &three
+                };
+                [c(0), c(1)]
+            };
+            let (a, b) = (
+                centroid(usize::from(data[3])),
+                centroid(usize::from(data[2])),
+            );
+            match crate::geodesic::path::shortest_path(s.points(), &tri, &a, &b) {
+                Some(p) => p,
+                None => return,
+            }
+        }
+    };
+    match crate::sim::simulate(&s, &tri, &path) {
+        Ok(sim) => assert!(sim.speed_ok, "a guard faster than v_g"),
+        Err(crate::sim::SimError::Partition(_)) => {}
+        Err(e) => panic!("simulate on a path inside P: {e}"),
+    }
+}
+
 /// Small limits keep each fuzz input fast.
 pub fn fuzz_limits() -> Limits {
     Limits {

@@ -15,6 +15,7 @@ pub mod limits;
 pub mod partition;
 pub mod reach;
 pub mod render;
+pub mod report;
 pub mod scene;
 pub mod sim;
 pub mod speed;

@@ -57,6 +57,50 @@ pub fn render_verdict(
     render_inner(poly, tri, c, opts, Some(law), Some(verdict))
 }
 
+/// The picture's frame: world coordinates (doubles, drawing only) onto a 1000-unit-wide
+/// canvas with a margin, y up. Shared by the SVG and the HTML report's animation.
+#[derive(Clone, Debug)]
+pub struct Canvas {
+    lo: [f64; 2],
+    hi: [f64; 2],
+    scale: f64,
+    margin: f64,
+    pub width: f64,
+    pub height: f64,
+}
+
+impl Canvas {
+    pub fn of(poly: &Polygon) -> Canvas {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for i in 0..poly.n() {
+            let p = poly.point(i);
+            let p = [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
+        let scale = 1000.0 / span;
+        let margin = 40.0;
+        Canvas {
+            lo,
+            hi,
+            scale,
+            margin,
+            width: (hi[0] - lo[0]) * scale + 2.0 * margin,
+            height: (hi[1] - lo[1]) * scale + 2.0 * margin,
+        }
+    }
+
+    pub fn map(&self, p: [f64; 2]) -> [f64; 2] {
+        [
+            self.margin + (p[0] - self.lo[0]) * self.scale,
+            self.margin + (self.hi[1] - p[1]) * self.scale,
+        ]
+    }
+}
+
 /// A colour per region: hues spread by the golden angle.
 fn region_colour(r: usize) -> String {
     let h = (r as f64 * 137.508) % 360.0;
@@ -78,25 +122,9 @@ fn render_inner(
             [to_f64_approx(&p[0]), to_f64_approx(&p[1])]
         })
         .collect();
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for p in &pts {
-        for k in 0..2 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    // Map to a 1000-unit-wide canvas, y up.
-    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
-    let scale = 1000.0 / span;
-    let margin = 40.0;
-    let map = |p: [f64; 2]| {
-        [
-            margin + (p[0] - lo[0]) * scale,
-            margin + (hi[1] - p[1]) * scale,
-        ]
-    };
-    let width = (hi[0] - lo[0]) * scale + 2.0 * margin;
-    let height = (hi[1] - lo[1]) * scale + 2.0 * margin;
+    let canvas = Canvas::of(poly);
+    let map = |p: [f64; 2]| canvas.map(p);
+    let (width, height) = (canvas.width, canvas.height);
     let stroke = 1000.0 / 500.0;
     let xy = |v: usize| map(pts[v]);
     let points = |vs: &[usize]| {

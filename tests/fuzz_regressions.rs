@@ -42,6 +42,7 @@ fn frozen_fuzz_inputs_do_not_panic() {
     total += run("arcs", vigil::fuzzing::arcs);
     total += run("law", vigil::fuzzing::law);
     total += run("certify", vigil::fuzzing::certify);
+    total += run("rmax_simulate", vigil::fuzzing::rmax_and_simulate);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }
 
@@ -122,4 +123,25 @@ fn certify_entry_point_on_the_examples() {
         }
     }
     assert!(ran >= 15);
+}
+
+/// The rmax/simulate target on the example scenes (both metrics; the witness path or a
+/// geodesic between two triangles).
+#[test]
+fn rmax_simulate_entry_point_on_the_examples() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut ran = 0;
+    for e in std::fs::read_dir(dir).expect("examples") {
+        let p = e.expect("entry").path();
+        if p.extension().is_some_and(|x| x == "json") {
+            let text = std::fs::read(&p).expect("read");
+            for head in [[0u8, 0, 3, 0], [0, 1, 7, 5]] {
+                let mut data = head.to_vec();
+                data.extend_from_slice(&text);
+                vigil::fuzzing::rmax_and_simulate(&data);
+                ran += 1;
+            }
+        }
+    }
+    assert!(ran >= 10);
 }

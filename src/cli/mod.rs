@@ -303,6 +303,43 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// A self-contained HTML report: the picture with regions, the verdict, r_max, the exact
+    /// coverage events, and an animation (the counterexample, else an adversary) with a time
+    /// slider.
+    Report {
+        #[command(flatten)]
+        input: Input,
+        /// The speed ratio r = v_e/v_g, exact; else the scene's, else 1/2.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        /// Output file.
+        #[arg(short, long, default_value = "report.html")]
+        output: PathBuf,
+        /// The animated intruder when the verdict is tracked (see `simulate --adversary`).
+        #[arg(long, default_value = "random:1:6", allow_hyphen_values = true)]
+        adversary: String,
+        /// Relative width of the r_max bracket.
+        #[arg(long, default_value = "1e-6")]
+        rmax_width: String,
+        /// Skip r_max.
+        #[arg(long)]
+        no_rmax: bool,
+        /// Animation frames (each an exact evaluation of the law), at most 240.
+        #[arg(long, default_value_t = 120)]
+        frames: usize,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+        #[arg(long)]
+        guards: Option<String>,
+        /// Digits after the decimal point of the decimal companions.
+        #[arg(long, default_value_t = 12)]
+        digits: usize,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+    },
     /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
     /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
     /// rounded digits after the decimal point (ties to even).
@@ -339,7 +376,15 @@ fn law_at(
     guards: Option<&str>,
     triangulator: Triangulator,
     limits: &Limits,
-) -> Result<(Scene, Triangulation, crate::strategy::Strategy), Error> {
+) -> Result<
+    (
+        Scene,
+        Triangulation,
+        crate::classify::Classification,
+        crate::strategy::Strategy,
+    ),
+    Error,
+> {
     let (_, scene) = load(input, limits)?;
     let tri = scene.triangulation(triangulator)?;
     scene.check_guards(&tri)?;
@@ -351,7 +396,7 @@ fn law_at(
     let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
     let strategy = crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, metric, type2)
         .map_err(strategy_error)?;
-    Ok((scene, tri, strategy))
+    Ok((scene, tri, c, strategy))
 }
 
 /// The centroid of triangle 0 (a default intruder start inside P).
@@ -603,7 +648,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (scene, tri, strategy) = law_at(
+            let (scene, tri, _, strategy) = law_at(
                 input,
                 ratio.as_deref(),
                 (*metric, *type2),
@@ -678,7 +723,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (scene, tri, strategy) = law_at(
+            let (scene, tri, _, strategy) = law_at(
                 input,
                 ratio.as_deref(),
                 (*metric, *type2),
@@ -719,6 +764,100 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 out,
                 simulate::report(&strategy, &sim, rep.as_ref(), *digits, *json),
             )?;
+        }
+        Command::Report {
+            input,
+            ratio,
+            output,
+            adversary,
+            rmax_width,
+            no_rmax,
+            frames,
+            metric,
+            type2,
+            guards,
+            digits,
+            triangulator,
+        } => {
+            let (scene, tri, c, strategy) = law_at(
+                input,
+                ratio.as_deref(),
+                (*metric, *type2),
+                guards.as_deref(),
+                *triangulator,
+                &limits,
+            )?;
+            let v = crate::verdict::certify(&strategy, &tri, scene.intruder.as_ref())
+                .map_err(verdict_error)?;
+            let rmax = if *no_rmax {
+                None
+            } else {
+                let opts = crate::speed::RmaxOptions {
+                    width: parse_rational_arg("--rmax-width", rmax_width, &limits)?,
+                    metric: *metric,
+                    type2: *type2,
+                    max_decisions: 200,
+                };
+                Some(rmax::run(&scene, &tri, &c, &opts)?)
+            };
+            let (path, animation) = match &v.counterexample {
+                Some(ce) => (ce.path.clone(), "the counterexample".to_string()),
+                None => {
+                    let start = match &scene.intruder {
+                        Some(q) => q.clone(),
+                        None => first_centroid(&scene, &tri)?,
+                    };
+                    (
+                        simulate::adversary(adversary, &strategy, &tri, &start, &limits)?,
+                        format!("adversary {adversary}"),
+                    )
+                }
+            };
+            let sim = crate::sim::simulate(&strategy, &tri, &path).map_err(simulate::sim_error)?;
+            let canvas = crate::render::Canvas::of(&scene.polygon);
+            let svg = crate::render::render_verdict(
+                &scene.polygon,
+                &tri,
+                &c,
+                &Default::default(),
+                &strategy,
+                &v,
+            );
+            let frames = crate::report::frames(
+                &strategy,
+                &tri,
+                &canvas,
+                &path,
+                (*frames).clamp(2, crate::report::MAX_FRAMES),
+            );
+            let title = match &input.file {
+                Some(f) => format!("vigil report: {}", f.display()),
+                None => "vigil report: the built-in example".to_string(),
+            };
+            let page = crate::report::html(&crate::report::ReportParts {
+                title: &title,
+                svg,
+                law: &strategy,
+                verdict: &v,
+                rmax: rmax.as_ref(),
+                sim: &sim,
+                animation: &animation,
+                frames,
+                digits: *digits,
+            });
+            std::fs::write(output, page)
+                .map_err(|e| Error::Io(format!("{}: {e}", output.display())))?;
+            w(
+                out,
+                format!(
+                    "{}: {} at r = {}, {} events\n",
+                    output.display(),
+                    if v.tracked() { "tracked" } else { "escapes" },
+                    crate::exact::rational::format_rational(&strategy.ratio),
+                    sim.events.len()
+                ),
+            )?;
+            return Ok(if v.tracked() { 0 } else { 1 });
         }
         Command::Exact {
             expr,
