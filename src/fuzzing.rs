@@ -188,23 +188,7 @@ pub fn certify(data: &[u8]) {
     } else {
         Type2::Exact
     };
-    let limits = Limits {
-        max_vertices: 40,
-        ..fuzz_limits()
-    };
-    let Ok(raw) = io::parse(&data[5..], format, &limits) else {
-        return;
-    };
-    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
-        return;
-    };
-    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
-        return;
-    };
-    let Ok(d) = crate::deploy::minimum(&scene.polygon, &tri) else {
-        return;
-    };
-    let Ok(c) = crate::classify::classify(&scene.polygon, &tri, &d) else {
+    let Some((scene, tri, c)) = classified(&data[5..], format, 40) else {
         return;
     };
     let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, type2) else {
@@ -239,23 +223,7 @@ pub fn rmax_and_simulate(data: &[u8]) {
     } else {
         Metric::Euclidean
     };
-    let limits = Limits {
-        max_vertices: 24,
-        ..fuzz_limits()
-    };
-    let Ok(raw) = io::parse(&data[4..], format, &limits) else {
-        return;
-    };
-    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
-        return;
-    };
-    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
-        return;
-    };
-    let Ok(d) = crate::deploy::minimum(&scene.polygon, &tri) else {
-        return;
-    };
-    let Ok(c) = crate::classify::classify(&scene.polygon, &tri, &d) else {
+    let Some((scene, tri, c)) = classified(&data[4..], format, 24) else {
         return;
     };
     let opts = crate::speed::RmaxOptions {
@@ -303,6 +271,29 @@ pub fn rmax_and_simulate(data: &[u8]) {
         Err(crate::sim::SimError::Partition(_)) => {}
         Err(e) => panic!("simulate on a path inside P: {e}"),
     }
+}
+
+/// A scene read from fuzz bytes (at most `max_vertices`), triangulated, with its minimum
+/// deployment classified; `None` for any input error.
+fn classified(
+    data: &[u8],
+    format: Format,
+    max_vertices: usize,
+) -> Option<(
+    Scene,
+    crate::geom::Triangulation,
+    crate::classify::Classification,
+)> {
+    let limits = Limits {
+        max_vertices,
+        ..fuzz_limits()
+    };
+    let raw = io::parse(data, format, &limits).ok()?;
+    let scene = Scene::from_raw(&raw, &limits).ok()?;
+    let tri = scene.triangulation(Triangulator::Auto).ok()?;
+    let d = crate::deploy::minimum(&scene.polygon, &tri).ok()?;
+    let c = crate::classify::classify(&scene.polygon, &tri, &d).ok()?;
+    Some((scene, tri, c))
 }
 
 /// Small limits keep each fuzz input fast.

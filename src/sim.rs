@@ -57,6 +57,20 @@ pub struct Simulation {
     pub speed_ok: bool,
     /// Per leg: the stretches (for drawing and for line-of-sight checks).
     pub legs: Vec<Vec<Stretch>>,
+    /// With `line_of_sight`: at each stretch's rational sample, which guards see the
+    /// intruder (the segment between them lies in P), beside triangle coverage.
+    pub sight: Vec<Sight>,
+}
+
+/// Line of sight at one stretch sample.
+#[derive(Clone, Debug)]
+pub struct Sight {
+    pub leg: usize,
+    /// The sample's time.
+    pub time: Real,
+    pub covered: bool,
+    /// Per guard: visible, or `None` when its position is not in K1 (an atom field's `Real`).
+    pub visible: Vec<Option<bool>>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -127,6 +141,16 @@ pub fn simulate(
     tri: &Triangulation,
     path: &[QPoint],
 ) -> Result<Simulation, SimError> {
+    simulate_with(s, tri, path, false)
+}
+
+/// [`simulate`], with line of sight at every stretch sample when `line_of_sight`.
+pub fn simulate_with(
+    s: &Strategy,
+    tri: &Triangulation,
+    path: &[QPoint],
+    line_of_sight: bool,
+) -> Result<Simulation, SimError> {
     let first = path.first().ok_or(SimError::Empty)?;
     let placements = |p: &QPoint| -> Option<Vec<crate::strategy::Placement>> {
         (0..s.guards.len()).map(|i| s.placement(i, p)).collect()
@@ -156,6 +180,7 @@ pub fn simulate(
     }];
     let mut events = Vec::new();
     let mut legs = Vec::new();
+    let mut sight = Vec::new();
     // Evaluation points in order: path vertices and stretch samples, with their a values.
     let mut evals: Vec<(QPoint, Vec<Value>)> =
         vec![(first.clone(), start.iter().map(|p| p.a.clone()).collect())];
@@ -193,6 +218,23 @@ pub fn simulate(
                 });
             }
             if let Some(pl) = placements(&st.point) {
+                if line_of_sight {
+                    sight.push(Sight {
+                        leg: j,
+                        time: Real::from_sqrt_sum(&t0)
+                            + &Real::from_rational(st.u.clone()) * &per_u,
+                        covered: st.covered,
+                        visible: pl
+                            .iter()
+                            .map(|x| match (x.position[0].as_k1(), x.position[1].as_k1()) {
+                                (Some(gx), Some(gy)) => {
+                                    Some(visible(s.points(), &[gx.clone(), gy.clone()], &st.point))
+                                }
+                                _ => None,
+                            })
+                            .collect(),
+                    });
+                }
                 evals.push((st.point.clone(), pl.iter().map(|p| p.a.clone()).collect()));
             }
         }
@@ -214,6 +256,7 @@ pub fn simulate(
         max_speed,
         speed_ok,
         legs,
+        sight,
     })
 }
 
@@ -263,4 +306,114 @@ fn speeds(s: &Strategy, evals: &[(QPoint, Vec<Value>)]) -> (Vec<Option<SqrtSum>>
         }
     }
     (best, ok)
+}
+
+/// A point with `SqrtSum` coordinates (a guard's position off its endpoints' rationals).
+type K1Point = [SqrtSum; 2];
+
+fn k1(q: &Rational) -> SqrtSum {
+    SqrtSum::from_rational(q.clone())
+}
+
+/// cross(b − a, c − a) for K1 points (exact).
+fn orient_k1(a: &K1Point, b: &K1Point, c: &K1Point) -> Sign {
+    let (bx, by) = (&b[0] - &a[0], &b[1] - &a[1]);
+    let (cx, cy) = (&c[0] - &a[0], &c[1] - &a[1]);
+    (&(&bx * &cy) - &(&by * &cx)).sign()
+}
+
+fn cross_k1(a: &K1Point, b: &K1Point) -> Sign {
+    (&(&a[0] * &b[1]) - &(&a[1] * &b[0])).sign()
+}
+
+fn dot_k1(a: &K1Point, b: &K1Point) -> Sign {
+    (&(&a[0] * &b[0]) + &(&a[1] * &b[1])).sign()
+}
+
+fn sub_k1(a: &K1Point, b: &K1Point) -> K1Point {
+    [&a[0] - &b[0], &a[1] - &b[1]]
+}
+
+/// Is the direction d inside the closed interior angle of the counter-clockwise polygon at
+/// vertex k (between the edge to next(k) and the edge to prev(k), turning counter-clockwise)?
+fn in_cone(pts: &[K1Point], k: usize, d: &K1Point) -> bool {
+    let n = pts.len();
+    let v = &pts[k];
+    let a = sub_k1(&pts[(k + 1) % n], v);
+    let b = sub_k1(&pts[(k + n - 1) % n], v);
+    let (ad, db) = (cross_k1(&a, d), cross_k1(d, &b));
+    match cross_k1(&a, &b) {
+        Sign::Positive => ad != Sign::Negative && db != Sign::Negative,
+        Sign::Negative => ad != Sign::Negative || db != Sign::Negative,
+        Sign::Zero => ad != Sign::Negative,
+    }
+}
+
+/// Line of sight (SPEC §9): does the segment from g to p lie in the closed polygon `poly`
+/// (counter-clockwise vertices), for g and p in it? No edge crosses the segment properly;
+/// at every vertex on the open segment both of its directions enter the interior angle; at
+/// an endpoint that is a vertex, the direction to the other end does. Between such touches
+/// the segment meets no boundary, so it stays on one side, and these local conditions put
+/// every side inside (`proofs/law.md` is not needed: this is plain topology). Exact in K1.
+pub fn visible(poly: &[QPoint], g: &K1Point, p: &QPoint) -> bool {
+    let mut pts: Vec<K1Point> = poly.iter().map(|q| [k1(&q[0]), k1(&q[1])]).collect();
+    // Input order may be clockwise: the cone tests need counter-clockwise.
+    let area2 = (0..poly.len()).fold(Rational::from_integer(0.into()), |acc, i| {
+        let (a, b) = (&poly[i], &poly[(i + 1) % poly.len()]);
+        acc + (&a[0] * &b[1] - &a[1] * &b[0])
+    });
+    if area2 < Rational::from_integer(0.into()) {
+        pts.reverse();
+    }
+    let p = [k1(&p[0]), k1(&p[1])];
+    let n = pts.len();
+    let (gp, pg) = (sub_k1(&p, g), sub_k1(g, &p));
+    if gp[0].is_zero() && gp[1].is_zero() {
+        return true;
+    }
+    for k in 0..n {
+        let (a, b) = (&pts[k], &pts[(k + 1) % n]);
+        let (s1, s2) = (orient_k1(a, b, g), orient_k1(a, b, &p));
+        let (s3, s4) = (orient_k1(g, &p, a), orient_k1(g, &p, b));
+        let opposite = |x: Sign, y: Sign| {
+            (x == Sign::Positive && y == Sign::Negative)
+                || (x == Sign::Negative && y == Sign::Positive)
+        };
+        if opposite(s1, s2) && opposite(s3, s4) {
+            return false; // a proper crossing
+        }
+        // An end inside this edge (not at a vertex): the segment must leave it inward.
+        let e = sub_k1(b, a);
+        for (end, dir, s) in [(g, &gp, s1), (&p, &pg, s2)] {
+            let strictly_inside = s == Sign::Zero
+                && dot_k1(&sub_k1(end, a), &e) == Sign::Positive
+                && dot_k1(&sub_k1(end, b), &sub_k1(a, b)) == Sign::Positive;
+            if strictly_inside && cross_k1(&e, dir) == Sign::Negative {
+                return false;
+            }
+        }
+    }
+    for (k, v) in pts.iter().enumerate() {
+        if orient_k1(g, &p, v) != Sign::Zero {
+            continue;
+        }
+        let (vg, vp) = (sub_k1(g, v), sub_k1(&p, v));
+        let at_g = vg[0].is_zero() && vg[1].is_zero();
+        let at_p = vp[0].is_zero() && vp[1].is_zero();
+        if at_g {
+            if !in_cone(&pts, k, &gp) {
+                return false;
+            }
+        } else if at_p {
+            if !in_cone(&pts, k, &pg) {
+                return false;
+            }
+        } else if dot_k1(&vg, &vp) == Sign::Negative {
+            // v strictly between g and p: both ways from v must enter P.
+            if !in_cone(&pts, k, &vg) || !in_cone(&pts, k, &vp) {
+                return false;
+            }
+        }
+    }
+    true
 }

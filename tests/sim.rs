@@ -263,8 +263,107 @@ fn simulate_command_line() {
         let (_, again, _) = vigil(&["simulate", "--ratio", "1/2", "--adversary", adv, "--json"]);
         assert_eq!(out, again);
     }
+    // Line of sight beside coverage: the hexagon is convex, so its guard sees the intruder
+    // even where the intruder is uncovered.
+    let p1 = dir.join("p1.json");
+    std::fs::write(&p1, r#"{"path": [["1/10","29/10"],["1","2"]]}"#).unwrap();
+    let (code, out, err) = vigil(&[
+        "simulate",
+        h,
+        "--ratio",
+        "1",
+        "--path",
+        p1.to_str().unwrap(),
+        "--line-of-sight",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["line_of_sight"]["uncovered_but_seen"], 1, "{out}");
+    assert_eq!(v["line_of_sight"]["covered_but_unseen"], 0, "{out}");
     let (code, _, _) = vigil(&["simulate", "--ratio", "1/2", "--adversary", "nonsense"]);
     assert_eq!(code, 2);
     let (code, _, _) = vigil(&["simulate", "--ratio", "1/2"]);
     assert_eq!(code, 2);
+}
+
+/// `sim::visible` (cone tests at touched vertices) against the tests' own segment-in-polygon
+/// check (midpoints of the pieces between touched vertices): on random non-convex polygons,
+/// listed both ways, between vertices (degenerate touches) and random points of triangles.
+#[test]
+fn line_of_sight_agrees_with_an_independent_check() {
+    use vigil::geom::Polygon;
+    use vigil::limits::Limits;
+    let mut rng = vigil::gen::Rng(0x51_6e7);
+    let (mut seen, mut hidden) = (0, 0);
+    for round in 0..12 {
+        let mut v = match round % 3 {
+            0 => vigil::gen::star(10 + round, 30, &mut rng),
+            1 => vigil::gen::comb(3 + round / 3),
+            _ => vigil::gen::space_partition(12 + round, 30, &mut rng),
+        };
+        if round % 2 == 1 {
+            v.reverse(); // clockwise input
+        }
+        let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+        let tri = vigil::geom::triangulate::triangulate(
+            &poly,
+            vigil::geom::triangulate::Triangulator::Auto,
+        )
+        .unwrap();
+        let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let mut cand: Vec<QPoint> = pts.clone();
+        for _ in 0..10 {
+            let tv = tri.triangles()[rng.below(tri.triangles().len())];
+            let w: Vec<i64> = (0..3).map(|_| rng.below(9) as i64 + 1).collect();
+            let total: i64 = w.iter().sum();
+            let c = |k: usize| {
+                (0..3)
+                    .map(|i| q(w[i], total) * &pts[tv[i] as usize][k])
+                    .fold(q(0, 1), |a, b| a + b)
+            };
+            cand.push([c(0), c(1)]);
+        }
+        for _ in 0..60 {
+            let a = &cand[rng.below(cand.len())];
+            let b = &cand[rng.below(cand.len())];
+            let g = [
+                SqrtSum::from_rational(a[0].clone()),
+                SqrtSum::from_rational(a[1].clone()),
+            ];
+            let ours = vigil::sim::visible(&pts, &g, b);
+            assert_eq!(ours, common::visible(&poly, a, b), "{a:?} -> {b:?}");
+            if ours {
+                seen += 1;
+            } else {
+                hidden += 1;
+            }
+        }
+    }
+    assert!(
+        seen > 50 && hidden > 50,
+        "both answers exercised: {seen} / {hidden}"
+    );
+    // An irrational guard position: on the comb's base diagonal at a √2 parameter, agreeing
+    // with rational positions just beside it (no vertex is aligned with these pairs).
+    let v = vigil::gen::comb(3);
+    let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+    let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+    let (a, b) = (&pts[0], &pts[1]);
+    let s = SqrtSum::sqrt(&q(1, 2)).unwrap(); // 1/√2 ≈ 0.7071
+    let g = [
+        SqrtSum::from_rational(a[0].clone()) + s.mul_rational(&(&b[0] - &a[0])),
+        SqrtSum::from_rational(a[1].clone()) + s.mul_rational(&(&b[1] - &a[1])),
+    ];
+    for target in &pts {
+        let near = |u: Rational| [&a[0] + &u * (&b[0] - &a[0]), &a[1] + &u * (&b[1] - &a[1])];
+        let (lo, hi) = (near(q(7071, 10000)), near(q(7072, 10000)));
+        let (vl, vh) = (
+            common::visible(&poly, &lo, target),
+            common::visible(&poly, &hi, target),
+        );
+        if vl == vh {
+            assert_eq!(vigil::sim::visible(&pts, &g, target), vl, "to {target:?}");
+        }
+    }
 }

@@ -288,6 +288,9 @@ pub enum Command {
         /// must happen at the certified time.
         #[arg(long)]
         replay: Option<PathBuf>,
+        /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
+        #[arg(long)]
+        line_of_sight: bool,
         #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
         metric: crate::geodesic::Metric,
         #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
@@ -716,6 +719,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             path,
             adversary,
             replay,
+            line_of_sight,
             metric,
             type2,
             guards,
@@ -752,8 +756,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                     )))
                 }
             };
-            let sim =
-                crate::sim::simulate(&strategy, &tri, &points).map_err(simulate::sim_error)?;
+            let sim = crate::sim::simulate_with(&strategy, &tri, &points, *line_of_sight)
+                .map_err(simulate::sim_error)?;
             if !sim.speed_ok {
                 return Err(Error::Internal(
                     "a guard moved faster than v_g: the law's Lipschitz bound is violated".into(),

@@ -241,6 +241,15 @@ pub(super) fn replay_check(sim: &Simulation, certified: &str) -> Replay {
     }
 }
 
+/// (uncovered samples some guard sees, covered samples no guard sees).
+fn sight_summary(sim: &Simulation) -> (usize, usize) {
+    let seen = |x: &crate::sim::Sight| x.visible.contains(&Some(true));
+    (
+        sim.sight.iter().filter(|x| !x.covered && seen(x)).count(),
+        sim.sight.iter().filter(|x| x.covered && !seen(x)).count(),
+    )
+}
+
 pub(super) fn report(
     s: &Strategy,
     sim: &Simulation,
@@ -269,6 +278,16 @@ pub(super) fn report(
             })).collect::<Vec<_>>(),
             "max_speed": sim.max_speed.iter().map(|v| v.as_ref().map(|v| k1_json(v, digits))).collect::<Vec<_>>(),
             "speed_ok": sim.speed_ok,
+            "line_of_sight": (!sim.sight.is_empty()).then(|| json!({
+                "samples": sim.sight.iter().map(|x| json!({
+                    "leg": x.leg,
+                    "time": real_json(&x.time, digits),
+                    "covered": x.covered,
+                    "visible": x.visible,
+                })).collect::<Vec<_>>(),
+                "uncovered_but_seen": sight_summary(sim).0,
+                "covered_but_unseen": sight_summary(sim).1,
+            })),
             "replay": replay.map(|r| json!({
                 "time_lost_certified": r.certified,
                 "reproduced": r.reproduced,
@@ -309,6 +328,13 @@ pub(super) fn report(
             "  guard {i}: largest average speed {}\n",
             v.as_ref()
                 .map_or("0 (never moves)".into(), |v| v.to_decimal(6))
+        );
+    }
+    if !sim.sight.is_empty() {
+        let (seen, unseen) = sight_summary(sim);
+        out += &format!(
+            "line of sight at {} stretch samples: {seen} uncovered but seen by a guard, {unseen} covered but seen by none\n",
+            sim.sight.len()
         );
     }
     if let Some(r) = replay {
