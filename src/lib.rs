@@ -13,6 +13,7 @@ pub mod geom;
 pub mod io;
 pub mod limits;
 pub mod partition;
+pub mod plan;
 pub mod reach;
 pub mod render;
 pub mod report;

@@ -343,6 +343,27 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
     },
+    /// Plan a deployment that certifiably tracks at a ratio: the minimum deployment,
+    /// repaired by a guard on an edge of each counterexample's triangle, then pruned; the
+    /// final deployment is TRACKED by a full verdict (the count is a heuristic).
+    Plan {
+        #[command(flatten)]
+        input: Input,
+        /// The speed ratio r = v_e/v_g, exact; else the scene's, else 1/2.
+        #[arg(long, allow_hyphen_values = true)]
+        ratio: Option<String>,
+        /// Refuse (exit 3) a plan with more guards than this.
+        #[arg(long)]
+        max_guards: Option<usize>,
+        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+        metric: crate::geodesic::Metric,
+        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+        type2: crate::strategy::Type2,
+        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+        triangulator: Triangulator,
+        #[arg(long)]
+        json: bool,
+    },
     /// Audit an exact number written in vigil's syntax (`p/q`, decimals, `+ - * /`,
     /// `sqrt(...)`, parentheses): its exact sign, whether it is exactly zero, and N correctly
     /// rounded digits after the decimal point (ties to even).
@@ -456,6 +477,7 @@ pub fn run() -> i32 {
             | Command::Law { json: true, .. }
             | Command::Certify { json: true, .. }
             | Command::Rmax { json: true, .. }
+            | Command::Plan { json: true, .. }
             | Command::Simulate { json: true, .. }
             | Command::Curves { json: true, .. }
     );
@@ -863,6 +885,79 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             )?;
             return Ok(if v.tracked() { 0 } else { 1 });
         }
+        Command::Plan {
+            input,
+            ratio,
+            max_guards,
+            metric,
+            type2,
+            triangulator,
+            json,
+        } => {
+            let (_, scene) = load(input, &limits)?;
+            let tri = scene.triangulation(*triangulator)?;
+            let r = match (ratio, &scene.ratio) {
+                (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
+                _ => scene_ratio(&scene, ratio.as_deref(), &limits)?,
+            };
+            let opts = crate::plan::PlanOptions {
+                ratio: r,
+                metric: *metric,
+                type2: *type2,
+                max_guards: *max_guards,
+            };
+            let bar = indicatif::ProgressBar::new_spinner();
+            let t0 = std::time::Instant::now();
+            let result = crate::plan::plan(
+                &scene.polygon,
+                &tri,
+                scene.intruder.as_ref(),
+                &opts,
+                &mut |k, g| {
+                    bar.set_message(format!("plan: verdict {k} on {g} guards"));
+                    bar.tick();
+                },
+            );
+            bar.finish_and_clear();
+            let p = result.map_err(plan_error)?;
+            let ms = t0.elapsed().as_secs_f64() * 1e3;
+            let text = if *json {
+                format!(
+                    "{}\n",
+                    json!({
+                        "ratio": crate::exact::rational::format_rational(&opts.ratio),
+                        "guards": p.guards,
+                        "count": p.guards.len(),
+                        "lower_bound": p.lower_bound,
+                        "optimal": p.optimal,
+                        "minimum_tracked": p.minimum_tracked,
+                        "added": p.added,
+                        "pruned": p.pruned,
+                        "certify_calls": p.certify_calls,
+                        "verdict": "tracked",
+                        "time_ms": ms,
+                    })
+                )
+            } else {
+                format!(
+                    "tracked at r = {} with {} guards ({}lower bound {}; {} added, {} pruned): {}\n{} verdicts, {:.0} ms\n",
+                    crate::exact::rational::format_rational(&opts.ratio),
+                    p.guards.len(),
+                    if p.optimal { "optimal; " } else { "" },
+                    p.lower_bound,
+                    p.added,
+                    p.pruned,
+                    p.guards
+                        .iter()
+                        .map(|g| format!("{}-{}", g[0], g[1]))
+                        .collect::<Vec<_>>()
+                        .join(","),
+                    p.certify_calls,
+                    ms
+                )
+            };
+            w(out, text)?;
+        }
         Command::Exact {
             expr,
             digits,
@@ -1089,6 +1184,22 @@ fn verdict_error(e: crate::verdict::VerdictError) -> Error {
             | P::NearlyCoincident { .. }),
         ) => Error::Unsupported(p.to_string()),
         V::Internal(m) => Error::Internal(m),
+    }
+}
+
+fn plan_error(e: crate::plan::PlanError) -> Error {
+    use crate::plan::PlanError as P;
+    match e {
+        P::Strategy(s) => strategy_error(s),
+        P::Verdict(v) => verdict_error(v),
+        P::Deploy(d) => d,
+        P::TooManyGuards { limit, count } => Error::Limit(crate::error::LimitExceeded {
+            what: "the number of guards in the plan".into(),
+            value: count.to_string(),
+            limit: limit.to_string(),
+            flag: "--max-guards",
+        }),
+        P::Internal(m) => Error::Internal(m),
     }
 }
 

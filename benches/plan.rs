@@ -1,0 +1,75 @@
+//! `plan::plan` at r = 1/2 on AGPLIB polygons of n = 100 and 1000: time and verdicts.
+//!
+//!   cargo bench --bench plan                 # the table, then criterion on n = 20
+//!   VIGIL_BENCH_QUICK=1 cargo bench --bench plan   # the table only
+
+use criterion::{criterion_group, Criterion};
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Instant;
+use vigil::exact::Rational;
+use vigil::geom::{Polygon, Triangulation};
+use vigil::plan::{plan, PlanOptions};
+
+const FILES: [&str; 3] = [
+    "agp2009a-orthorand/random-100-1.pol",
+    "agp2009a-simplerand/randsimple-100-1.pol",
+    "agp2009a-orthorand/random-1000-1.pol",
+];
+
+fn load(file: &str) -> (Polygon, Triangulation) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let limits = vigil::limits::Limits::default();
+    let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
+    let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
+    let tri = scene
+        .triangulation(Default::default())
+        .expect("triangulation");
+    (scene.polygon, tri)
+}
+
+fn opts() -> PlanOptions {
+    PlanOptions {
+        ratio: Rational::new(1.into(), 2.into()),
+        metric: vigil::geodesic::Metric::Geodesic,
+        type2: vigil::strategy::Type2::Exact,
+        max_guards: None,
+    }
+}
+
+fn main() {
+    for file in FILES {
+        let (poly, tri) = load(file);
+        let t0 = Instant::now();
+        match plan(&poly, &tri, None, &opts(), &mut |_, _| {}) {
+            Ok(p) => println!(
+                "{file}: {:.1} s, {} verdicts; {} guards (lower bound {}, floor(n/4) = {}), {} added, {} pruned",
+                t0.elapsed().as_secs_f64(),
+                p.certify_calls,
+                p.guards.len(),
+                p.lower_bound,
+                poly.n() / 4,
+                p.added,
+                p.pruned
+            ),
+            Err(e) => println!("{file}: refused after {:.1} s: {e}", t0.elapsed().as_secs_f64()),
+        }
+    }
+    if std::env::var_os("VIGIL_BENCH_QUICK").is_none() {
+        benches();
+        Criterion::default().configure_from_args().final_summary();
+    }
+}
+
+fn bench(cr: &mut Criterion) {
+    let (poly, tri) = load("agp2009a-simplerand/randsimple-20-1.pol");
+    cr.bench_function("plan randsimple-20-1 at 1/2", |b| {
+        b.iter(|| black_box(plan(&poly, &tri, None, &opts(), &mut |_, _| {}).is_ok()))
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = bench
+}

@@ -1,0 +1,186 @@
+//! `vigil::plan::plan` and `vigil plan`: every plan re-certified here independently, its size
+//! against the DP lower bound, and against brute force on a small scene.
+mod common;
+use common::{load, vigil};
+use vigil::deploy::{Deployment, Source};
+use vigil::exact::Rational;
+use vigil::geodesic::Metric;
+use vigil::geom::Triangulation;
+use vigil::plan::{plan, PlanOptions};
+use vigil::scene::Scene;
+use vigil::strategy::{Strategy, Type2};
+
+fn q(n: i64, d: i64) -> Rational {
+    Rational::new(n.into(), d.into())
+}
+
+const HEXAGON: &str = r#"{"format": "vigil-scene/1",
+ "polygon": [["0","0"],["1","-3"],["5","-3"],["5","0"],["4","3"],["0","3"]],
+ "triangulation": [[0,3],[0,4],[1,3]]}"#;
+
+fn scene_of(json: &str) -> Scene {
+    let limits = vigil::limits::Limits::default();
+    let raw = vigil::io::parse(json.as_bytes(), vigil::io::Format::Scene, &limits).unwrap();
+    Scene::from_raw(&raw, &limits).unwrap()
+}
+
+/// An independent verdict on a deployment (checked complete, classified afresh).
+fn tracked(
+    scene: &Scene,
+    tri: &Triangulation,
+    guards: &[[usize; 2]],
+    r: &Rational,
+) -> Option<bool> {
+    if !vigil::deploy::uncovered(tri, guards).is_empty() {
+        return None;
+    }
+    let d = Deployment {
+        guards: guards.to_vec(),
+        source: Source::Given,
+    };
+    let c = vigil::classify::classify(&scene.polygon, tri, &d).ok()?;
+    let s = Strategy::new(&scene.polygon, tri, &c, r, Metric::Geodesic, Type2::Exact).ok()?;
+    vigil::verdict::certify(&s, tri, scene.intruder.as_ref())
+        .ok()
+        .map(|v| v.tracked())
+}
+
+fn opts(r: Rational) -> PlanOptions {
+    PlanOptions {
+        ratio: r,
+        metric: Metric::Geodesic,
+        type2: Type2::Exact,
+        max_guards: None,
+    }
+}
+
+/// Every edge of the triangulation (polygon edges and diagonals), smaller index first.
+fn edges(tri: &Triangulation) -> Vec<[usize; 2]> {
+    let mut out: Vec<[usize; 2]> = Vec::new();
+    for t in tri.triangles() {
+        for k in 0..3 {
+            let (a, b) = (t[k] as usize, t[(k + 1) % 3] as usize);
+            let e = [a.min(b), a.max(b)];
+            if !out.contains(&e) {
+                out.push(e);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The hexagon (one guard suffices for completeness): at r = 1/2 a single guard can track
+/// (the guard 0-3 has r_max = 3/5, `tests/rmax.rs`); at r = 7/10 brute force over all complete
+/// one-guard deployments finds none that tracks, so a plan of two guards is optimal there.
+#[test]
+fn hexagon_plans_are_certified_and_optimal_by_brute_force() {
+    let scene = scene_of(HEXAGON);
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let all = edges(&tri);
+    for (r, expect) in [(q(1, 2), 1usize), (q(7, 10), 2)] {
+        let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
+        assert_eq!(
+            tracked(&scene, &tri, &p.guards, &r),
+            Some(true),
+            "plan at {r}"
+        );
+        assert_eq!(p.lower_bound, 1);
+        // Brute force: the least k for which some complete k-subset of edges tracks.
+        let mut best = None;
+        'k: for k in 1..=3usize {
+            let idx: Vec<usize> = (0..all.len()).collect();
+            for combo in combinations(&idx, k) {
+                let g: Vec<[usize; 2]> = combo.iter().map(|&i| all[i]).collect();
+                if tracked(&scene, &tri, &g, &r) == Some(true) {
+                    best = Some(k);
+                    break 'k;
+                }
+            }
+        }
+        assert_eq!(best, Some(expect), "brute force at {r}");
+        assert_eq!(p.guards.len(), expect, "plan at {r}: {:?}", p.guards);
+    }
+}
+
+fn combinations(items: &[usize], k: usize) -> Vec<Vec<usize>> {
+    if k == 0 {
+        return vec![Vec::new()];
+    }
+    let mut out = Vec::new();
+    for (i, &x) in items.iter().enumerate() {
+        for mut rest in combinations(&items[i + 1..], k - 1) {
+            rest.insert(0, x);
+            out.push(rest);
+        }
+    }
+    out
+}
+
+/// Corpus polygons whose minimum deployment has r_max = 0: plans at 1/8 and 1/2 track (an
+/// independent verdict), are complete, and are never smaller than the DP lower bound.
+#[test]
+fn corpus_plans_track_under_an_independent_verdict() {
+    for f in [
+        "agp2009a-simplerand/randsimple-20-1.pol",
+        "agp2009a-orthorand/random-20-3.pol",
+        "agp2009a-rvk/randvon-20-2.pol",
+    ] {
+        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let tri = scene.triangulation(Default::default()).unwrap();
+        for r in [q(1, 8), q(1, 2)] {
+            let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
+            assert_eq!(
+                tracked(&scene, &tri, &p.guards, &r),
+                Some(true),
+                "{f} at {r}"
+            );
+            assert!(p.guards.len() >= p.lower_bound);
+            assert!(p.certify_calls > p.added);
+            println!(
+                "{f} at {r}: {} guards (lower bound {}), {} added, {} pruned, {} verdicts",
+                p.guards.len(),
+                p.lower_bound,
+                p.added,
+                p.pruned,
+                p.certify_calls
+            );
+        }
+    }
+}
+
+/// `vigil plan --json`: the shape, a plan that `certify --guards` confirms, `--max-guards`.
+#[test]
+fn plan_command_line() {
+    let dir = std::env::temp_dir().join(format!("vigil-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let hex = dir.join("hexagon.json");
+    std::fs::write(&hex, HEXAGON).unwrap();
+    let h = hex.to_str().unwrap();
+    let (code, out, err) = vigil(&["plan", h, "--ratio", "7/10", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["verdict"], "tracked");
+    assert_eq!(v["ratio"], "7/10");
+    assert_eq!(v["count"], 2);
+    assert_eq!(v["lower_bound"], 1);
+    assert!(v["certify_calls"].as_u64().unwrap() >= 2);
+    let guards: Vec<String> = v["guards"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| format!("{}-{}", g[0], g[1]))
+        .collect();
+    let (code, _, err) = vigil(&[
+        "certify",
+        h,
+        "--ratio",
+        "7/10",
+        "--guards",
+        &guards.join(","),
+    ]);
+    assert_eq!(code, 0, "certify confirms the plan: {err}");
+    let (code, _, err) = vigil(&["plan", h, "--ratio", "7/10", "--max-guards", "1"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(err.contains("--max-guards"), "{err}");
+}
