@@ -71,10 +71,12 @@ struct Planner<'a> {
     on_call: &'a mut dyn FnMut(usize, usize),
 }
 
-/// The verdict on a deployment: `None` when tracked, else p*'s triangle.
+/// The verdict on a deployment: tracked, p*'s triangle, or a triangle whose cells this
+/// version refused to build (a limit).
 enum Outcome {
     Tracked,
     Fails(usize),
+    Refused(usize),
 }
 
 impl Planner<'_> {
@@ -90,13 +92,25 @@ impl Planner<'_> {
         let c = self.classify(guards)?;
         let o = &self.opts;
         let s = Strategy::new(self.poly, self.tri, &c, &o.ratio, o.metric, o.type2)?;
-        let v = crate::verdict::certify(&s, self.tri, self.start)?;
+        use crate::partition::PartitionError as P;
+        let v = crate::verdict::certify(&s, self.tri, self.start);
         self.calls += 1;
         (self.on_call)(self.calls, guards.len());
-        Ok(match v.counterexample {
-            None => Outcome::Tracked,
-            Some(ce) => Outcome::Fails(ce.triangle),
-        })
+        match v {
+            Ok(v) => Ok(match v.counterexample {
+                None => Outcome::Tracked,
+                Some(ce) => Outcome::Fails(ce.triangle),
+            }),
+            // A refused triangle: making it safe (a guard on one of its edges) removes it
+            // from the partition, so the planner can go on; the final plan is still decided
+            // by a full verdict.
+            Err(VerdictError::Partition(
+                P::NearlyCoincident { triangle }
+                | P::TooThin { triangle }
+                | P::Unsupported { triangle },
+            )) => Ok(Outcome::Refused(triangle)),
+            Err(e) => Err(e.into()),
+        }
     }
 }
 
@@ -212,7 +226,7 @@ pub fn plan(
                 minimum_tracked = round == 0;
                 break;
             }
-            Outcome::Fails(t) => {
+            Outcome::Fails(t) | Outcome::Refused(t) => {
                 let Some(e) = repair_edges(poly, tri, t, &guards).into_iter().next() else {
                     return Err(PlanError::Internal(format!(
                         "triangle {t} fails although every edge of it is guarded"
@@ -241,6 +255,7 @@ pub fn plan(
         if !crate::deploy::uncovered(tri, &trial).is_empty() {
             continue;
         }
+        // A refused verdict keeps the guard (its removal is not proven harmless).
         if let Outcome::Tracked = p.certify(&trial)? {
             guards = trial;
             pruned += 1;

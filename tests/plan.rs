@@ -149,6 +149,20 @@ fn corpus_plans_track_under_an_independent_verdict() {
     }
 }
 
+/// A polygon whose intermediate deployments hit verdicts this version refuses (two deep
+/// `Real` pieces nearly coinciding): the planner makes those triangles safe and goes on, and
+/// the final plan is TRACKED under an independent verdict.
+#[test]
+fn refused_verdicts_steer_the_plan_instead_of_ending_it() {
+    let f = "agp2009a-simplerand/randsimple-100-10.pol";
+    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let r = q(1, 2);
+    let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
+    assert_eq!(tracked(&scene, &tri, &p.guards, &r), Some(true), "{f}");
+    assert!(p.guards.len() >= p.lower_bound);
+}
+
 /// `vigil plan --json`: the shape, a plan that `certify --guards` confirms, `--max-guards`.
 #[test]
 fn plan_command_line() {
