@@ -14,6 +14,7 @@ pub mod io;
 pub mod limits;
 pub mod partition;
 pub mod plan;
+pub mod plan_rmax;
 pub mod reach;
 pub mod render;
 pub mod report;

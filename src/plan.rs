@@ -158,7 +158,7 @@ pub const EXHAUSTIVE_VERDICTS: usize = 64;
 pub const EXHAUSTIVE_SUBSETS: u128 = 20_000;
 
 /// Every edge of the triangulation (polygon edges and diagonals), smaller index first, sorted.
-fn all_edges(tri: &Triangulation) -> Vec<[usize; 2]> {
+pub(crate) fn all_edges(tri: &Triangulation) -> Vec<[usize; 2]> {
     let mut out: Vec<[usize; 2]> = Vec::new();
     for t in tri.triangles() {
         for k in 0..3 {
@@ -171,7 +171,7 @@ fn all_edges(tri: &Triangulation) -> Vec<[usize; 2]> {
     out
 }
 
-fn binomial(n: usize, k: usize) -> u128 {
+pub(crate) fn binomial(n: usize, k: usize) -> u128 {
     let k = k.min(n.saturating_sub(k));
     (0..k).fold(1u128, |acc, i| {
         acc.saturating_mul((n - i) as u128) / (i as u128 + 1)
@@ -179,7 +179,7 @@ fn binomial(n: usize, k: usize) -> u128 {
 }
 
 /// The k-subsets of 0..n in lexicographic order (lazily).
-fn combinations(n: usize, k: usize) -> impl Iterator<Item = Vec<usize>> {
+pub(crate) fn combinations(n: usize, k: usize) -> impl Iterator<Item = Vec<usize>> {
     let mut cur: Option<Vec<usize>> = (k <= n).then(|| (0..k).collect());
     std::iter::from_fn(move || {
         let out = cur.clone()?;

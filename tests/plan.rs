@@ -163,6 +163,59 @@ fn refused_verdicts_steer_the_plan_instead_of_ending_it() {
     assert!(p.guards.len() >= p.lower_bound);
 }
 
+/// `--maximize-rmax` on the hexagon with one guard: the search is exhaustive, and brute force
+/// here (r_max of every complete one-guard deployment, by `speed::rmax` on its own
+/// classification) agrees that no deployment has a larger proven lower end; the winner is the
+/// guard 0-3 with r_max = 3/5 (`tests/rmax.rs`).
+#[test]
+fn maximize_rmax_matches_brute_force_on_the_hexagon() {
+    use vigil::speed::{rmax, Rmax, RmaxOptions};
+    let scene = scene_of(HEXAGON);
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let ropts = RmaxOptions {
+        width: q(1, 1_000_000),
+        metric: Metric::Geodesic,
+        type2: Type2::Exact,
+        max_decisions: 200,
+    };
+    let opts = vigil::plan_rmax::MaxRmaxOptions {
+        guards: Some(1),
+        rmax: ropts.clone(),
+        budget: 200,
+    };
+    let p = vigil::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
+    assert!(p.exhaustive);
+    assert_eq!(p.guards, vec![[0, 3]]);
+    let Rmax::Bracket { lo, .. } = &p.report.rmax else {
+        panic!("{:?}", p.report.rmax)
+    };
+    assert_eq!(lo, &q(3, 5));
+    let mut best_lo = q(0, 1);
+    for e in edges(&tri) {
+        if !vigil::deploy::uncovered(&tri, &[e]).is_empty() {
+            continue;
+        }
+        let d = Deployment {
+            guards: vec![e],
+            source: Source::Given,
+        };
+        let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+        let r = rmax(&scene.polygon, &tri, &c, None, &ropts, &mut |_| {}).unwrap();
+        match r.rmax {
+            Rmax::Bracket { lo, .. } if lo > best_lo => best_lo = lo,
+            Rmax::Infinite { .. } => panic!("{e:?} tracks at every ratio"),
+            _ => {}
+        }
+    }
+    assert_eq!(best_lo, q(3, 5));
+    // And the planner's certified bracket is re-checked by two verdicts of our own.
+    let Rmax::Bracket { lo, hi } = &p.report.rmax else {
+        unreachable!()
+    };
+    assert_eq!(tracked(&scene, &tri, &p.guards, lo), Some(true));
+    assert_eq!(tracked(&scene, &tri, &p.guards, hi), Some(false));
+}
+
 /// `vigil plan --json`: the shape, a plan that `certify --guards` confirms, `--max-guards`.
 #[test]
 fn plan_command_line() {
@@ -194,6 +247,12 @@ fn plan_command_line() {
         &guards.join(","),
     ]);
     assert_eq!(code, 0, "certify confirms the plan: {err}");
+    let (code, out, err) = vigil(&["plan", h, "--maximize-rmax", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["rmax"]["lo"], "3/5", "{out}");
+    assert_eq!(v["guards"], serde_json::json!([[0, 3]]));
+    assert_eq!(v["exhaustive"], true);
     let (code, _, err) = vigil(&["plan", h, "--ratio", "7/10", "--max-guards", "1"]);
     assert_eq!(code, 3, "{err}");
     assert!(err.contains("--max-guards"), "{err}");

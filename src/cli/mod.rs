@@ -355,6 +355,19 @@ pub enum Command {
         /// Refuse (exit 3) a plan with more guards than this.
         #[arg(long)]
         max_guards: Option<usize>,
+        /// Instead: among deployments of `--guards K` guards (default the DP minimum's
+        /// size), one with the largest certified r_max found.
+        #[arg(long)]
+        maximize_rmax: bool,
+        /// With --maximize-rmax: guards per deployment.
+        #[arg(long, requires = "maximize_rmax")]
+        guards: Option<usize>,
+        /// With --maximize-rmax: relative width of each candidate's r_max bracket.
+        #[arg(long, default_value = "1e-6")]
+        width: String,
+        /// With --maximize-rmax: most candidate deployments bracketed.
+        #[arg(long, default_value_t = 200)]
+        budget: usize,
         #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
         metric: crate::geodesic::Metric,
         #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
@@ -889,6 +902,10 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             input,
             ratio,
             max_guards,
+            maximize_rmax,
+            guards,
+            width,
+            budget,
             metric,
             type2,
             triangulator,
@@ -896,6 +913,75 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         } => {
             let (_, scene) = load(input, &limits)?;
             let tri = scene.triangulation(*triangulator)?;
+            if *maximize_rmax {
+                let opts = crate::plan_rmax::MaxRmaxOptions {
+                    guards: *guards,
+                    rmax: crate::speed::RmaxOptions {
+                        width: parse_rational_arg("--width", width, &limits)?,
+                        metric: *metric,
+                        type2: *type2,
+                        max_decisions: 200,
+                    },
+                    budget: *budget,
+                };
+                let bar = indicatif::ProgressBar::new_spinner();
+                let t0 = std::time::Instant::now();
+                let result =
+                    crate::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |k| {
+                        bar.set_message(format!("plan --maximize-rmax: candidate {k}"));
+                        bar.tick();
+                    });
+                bar.finish_and_clear();
+                let p = result.map_err(plan_error)?;
+                let ms = t0.elapsed().as_secs_f64() * 1e3;
+                let (rmax_json, rmax_text) = match &p.report.rmax {
+                    crate::speed::Rmax::Zero { .. } => (json!("zero"), "r_max = 0".to_string()),
+                    crate::speed::Rmax::Infinite { .. } => {
+                        (json!("infinite"), "r_max = +inf".to_string())
+                    }
+                    crate::speed::Rmax::Bracket { lo, hi } => {
+                        let (l, h) = (
+                            crate::exact::rational::format_rational(lo),
+                            crate::exact::rational::format_rational(hi),
+                        );
+                        (json!({"lo": l, "hi": h}), format!("r_max in [{l}, {h}]"))
+                    }
+                };
+                let text = if *json {
+                    format!(
+                        "{}\n",
+                        json!({
+                            "guards": p.guards,
+                            "count": p.guards.len(),
+                            "rmax": rmax_json,
+                            "candidates": p.candidates,
+                            "exhaustive": p.exhaustive,
+                            "decisions": p.decisions,
+                            "time_ms": ms,
+                        })
+                    )
+                } else {
+                    format!(
+                        "{rmax_text} with {} guards: {}\n{} candidates ({}), {} verdicts, {:.0} ms\n",
+                        p.guards.len(),
+                        p.guards
+                            .iter()
+                            .map(|g| format!("{}-{}", g[0], g[1]))
+                            .collect::<Vec<_>>()
+                            .join(","),
+                        p.candidates,
+                        if p.exhaustive {
+                            "every complete deployment of this size"
+                        } else {
+                            "local search"
+                        },
+                        p.decisions,
+                        ms
+                    )
+                };
+                w(out, text)?;
+                return Ok(0);
+            }
             let r = match (ratio, &scene.ratio) {
                 (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
                 _ => scene_ratio(&scene, ratio.as_deref(), &limits)?,
