@@ -3,13 +3,15 @@
 //! decided exactly.
 //!
 //! The verdict is monotone in r and tracking holds at r_max itself (`proofs/monotonicity.md`),
-//! so every decision halves the unknown part of a totally ordered line. The search is cheap in
+//! so every decision splits the unknown part of a totally ordered line. The search is cheap in
 //! decisions because most thresholds are known in closed form before any decision is made:
 //!
-//! - `+∞`: one verdict at a rational r_inf > (perimeter / 2) / (shortest guard), beyond which
-//!   every guard's at-sets no longer change (`proofs/monotonicity.md` §3).
 //! - `0`: a combinatorial test per triangle face ([`zero_face`]) proves that some triangle is
-//!   uncovered at every r > 0; one verdict at a tiny ratio confirms it.
+//!   uncovered at every r > 0; one verdict at a small ratio (1/100) cross-checks it
+//!   (`proofs/monotonicity.md` §4).
+//! - `+∞`: one verdict at a rational r_inf > (perimeter / 2) / (shortest guard), beyond which
+//!   every guard's at-sets no longer change (`proofs/monotonicity.md` §5), skipped when a
+//!   combinatorial test ([`covered_beyond_r_inf`]) already shows a triangle uncovered there.
 //! - candidates: for a triangle whose only possible coverers stand at rest (types 1 and 3),
 //!   its failure threshold r*_t is `dist(t, D_k^α) / l_k` (one coverer, exact) or at least
 //!   `dist(D_a^α, D_b^α) / (l_a + l_b)` (two coverers, the paper's r_{a,b}). These K1 numbers

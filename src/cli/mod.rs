@@ -280,7 +280,8 @@ pub enum Command {
         /// The intruder's polyline: a JSON file `{"path": [[x, y], ...]}` (or a bare list).
         #[arg(long, conflicts_with_all = ["adversary", "replay"])]
         path: Option<PathBuf>,
-        /// A generated intruder: shortest:X,Y | random:SEED[:STEPS] | oscillate:GUARD[:K],
+        /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS) |
+        /// oscillate:GUARD (or oscillate:GUARD:K),
         /// starting at the scene's intruder (else the centroid of the first triangle).
         #[arg(long, conflicts_with = "replay", allow_hyphen_values = true)]
         adversary: Option<String>,

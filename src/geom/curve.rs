@@ -339,7 +339,7 @@ impl CircleF64 {
 
 /// Certainly no common point of the segment [p, q] and the circle: the segment lies
 /// outside the disc (its distance to the centre exceeds the radius) or inside it (both ends
-/// nearer than the radius), with the margin of [`CircleF64`]. `false` means "not certain".
+/// nearer than the radius), with the margin of `CircleF64`. `false` means "not certain".
 fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
     let Some((f, ps)) = CircleF64::of(c, &[p, q]) else {
         return false;
@@ -363,7 +363,7 @@ fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
 
 impl Circle {
     /// The side of a rational point: the sign of |p − c| − R (negative inside). A double
-    /// filter ([`CircleF64`]) first, the exact `OneRoot` test when it cannot tell.
+    /// filter (`CircleF64`) first, the exact `OneRoot` test when it cannot tell.
     pub fn side_of(&self, p: &QPoint) -> Sign {
         if let Some((f, ps)) = CircleF64::of(self, &[p]) {
             let d = f.dist(ps[0]);
