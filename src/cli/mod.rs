@@ -75,6 +75,15 @@ pub struct Input {
     pub format: Option<Format>,
 }
 
+/// The law's options, shared by every command that evaluates it (SPEC §11).
+#[derive(Args, Debug, Clone, Copy)]
+pub struct LawOpts {
+    #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
+    pub metric: crate::geodesic::Metric,
+    #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
+    pub type2: crate::strategy::Type2,
+}
+
 /// How to deploy guards.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum DeployMethod {
@@ -153,10 +162,8 @@ pub enum Command {
         /// red), and for ESCAPES the counterexample path and p*.
         #[arg(long, allow_hyphen_values = true)]
         ratio: Option<String>,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
     },
@@ -169,10 +176,8 @@ pub enum Command {
         /// The speed ratio r = v_e/v_g, exact (e.g. 1/2); else the scene's.
         #[arg(long, allow_hyphen_values = true)]
         ratio: Option<String>,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
         #[arg(long)]
         guards: Option<String>,
@@ -195,10 +200,8 @@ pub enum Command {
         /// The intruder position X,Y, exact rationals (e.g. 7/3,-1).
         #[arg(long, allow_hyphen_values = true)]
         at: String,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
         #[arg(long)]
         guards: Option<String>,
@@ -220,10 +223,8 @@ pub enum Command {
         /// The speed ratio r = v_e/v_g, exact (e.g. 1/2); else the scene's, else 1/2.
         #[arg(long, allow_hyphen_values = true)]
         ratio: Option<String>,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
         #[arg(long)]
         guards: Option<String>,
@@ -250,10 +251,8 @@ pub enum Command {
         /// Relative width of the bracket (absolute near 0), exact (e.g. 1e-12 or 1/1000).
         #[arg(long, default_value = "1e-12")]
         width: String,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
         #[arg(long)]
         guards: Option<String>,
@@ -292,10 +291,8 @@ pub enum Command {
         /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
         #[arg(long)]
         line_of_sight: bool,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
         #[arg(long)]
         guards: Option<String>,
@@ -331,10 +328,8 @@ pub enum Command {
         /// Animation frames (each an exact evaluation of the law), at most 240.
         #[arg(long, default_value_t = 120)]
         frames: usize,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
         #[arg(long)]
         guards: Option<String>,
@@ -369,10 +364,8 @@ pub enum Command {
         /// With --maximize-rmax: most candidate deployments bracketed.
         #[arg(long, default_value_t = 200)]
         budget: usize,
-        #[arg(long, value_enum, default_value_t = crate::geodesic::Metric::Geodesic)]
-        metric: crate::geodesic::Metric,
-        #[arg(long, value_enum, default_value_t = crate::strategy::Type2::Exact)]
-        type2: crate::strategy::Type2,
+        #[command(flatten)]
+        law: LawOpts,
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
         #[arg(long)]
@@ -410,7 +403,7 @@ pub enum Command {
 fn law_at(
     input: &Input,
     ratio: Option<&str>,
-    (metric, type2): (crate::geodesic::Metric, crate::strategy::Type2),
+    law: LawOpts,
     guards: Option<&str>,
     triangulator: Triangulator,
     limits: &Limits,
@@ -432,8 +425,9 @@ fn law_at(
     };
     let d = deployment(&scene, &tri, guards)?;
     let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
-    let strategy = crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, metric, type2)
-        .map_err(strategy_error)?;
+    let strategy =
+        crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, law.metric, law.type2)
+            .map_err(strategy_error)?;
     Ok((scene, tri, c, strategy))
 }
 
@@ -578,8 +572,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             guards,
             vertex_labels,
             ratio,
-            metric,
-            type2,
+            law,
             triangulator,
         } => {
             let (_, scene) = load(input, &limits)?;
@@ -599,8 +592,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         &tri,
                         &c,
                         &r,
-                        *metric,
-                        *type2,
+                        law.metric,
+                        law.type2,
                     )
                     .map_err(strategy_error)?;
                     // With the verdict: regions and, for ESCAPES, the path and p*. Where the
@@ -626,8 +619,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         Command::Curves {
             input,
             ratio,
-            metric,
-            type2,
+            law,
             guards,
             digits,
             triangulator,
@@ -640,7 +632,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             let strategy =
-                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
+                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, law.metric, law.type2)
                     .map_err(strategy_error)?;
             w(out, curves_report(&strategy, &c, &tri, *digits, *json))?;
         }
@@ -648,8 +640,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             input,
             ratio,
             at,
-            metric,
-            type2,
+            law,
             guards,
             digits,
             triangulator,
@@ -671,15 +662,14 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             let strategy =
-                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, *metric, *type2)
+                crate::strategy::Strategy::new(&scene.polygon, &tri, &c, &r, law.metric, law.type2)
                     .map_err(strategy_error)?;
             w(out, law_report(&strategy, &tri, &p, *digits, *json)?)?;
         }
         Command::Certify {
             input,
             ratio,
-            metric,
-            type2,
+            law,
             guards,
             automaton,
             dot,
@@ -690,7 +680,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let (scene, tri, _, strategy) = law_at(
                 input,
                 ratio.as_deref(),
-                (*metric, *type2),
+                *law,
                 guards.as_deref(),
                 *triangulator,
                 &limits,
@@ -722,8 +712,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
         Command::Rmax {
             input,
             width,
-            metric,
-            type2,
+            law,
             guards,
             max_decisions,
             digits,
@@ -738,8 +727,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             let opts = crate::speed::RmaxOptions {
                 width,
-                metric: *metric,
-                type2: *type2,
+                metric: law.metric,
+                type2: law.type2,
                 max_decisions: *max_decisions,
             };
             let t0 = std::time::Instant::now();
@@ -756,8 +745,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             adversary,
             replay,
             line_of_sight,
-            metric,
-            type2,
+            law,
             guards,
             digits,
             triangulator,
@@ -766,7 +754,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let (scene, tri, _, strategy) = law_at(
                 input,
                 ratio.as_deref(),
-                (*metric, *type2),
+                *law,
                 guards.as_deref(),
                 *triangulator,
                 &limits,
@@ -813,8 +801,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             rmax_width,
             no_rmax,
             frames,
-            metric,
-            type2,
+            law,
             guards,
             digits,
             triangulator,
@@ -822,7 +809,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let (scene, tri, c, strategy) = law_at(
                 input,
                 ratio.as_deref(),
-                (*metric, *type2),
+                *law,
                 guards.as_deref(),
                 *triangulator,
                 &limits,
@@ -834,8 +821,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             } else {
                 let opts = crate::speed::RmaxOptions {
                     width: parse_rational_arg("--rmax-width", rmax_width, &limits)?,
-                    metric: *metric,
-                    type2: *type2,
+                    metric: law.metric,
+                    type2: law.type2,
                     max_decisions: 200,
                 };
                 Some(rmax::run(&scene, &tri, &c, &opts)?)
@@ -907,8 +894,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             guards,
             width,
             budget,
-            metric,
-            type2,
+            law,
             triangulator,
             json,
         } => {
@@ -919,8 +905,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                     guards: *guards,
                     rmax: crate::speed::RmaxOptions {
                         width: parse_rational_arg("--width", width, &limits)?,
-                        metric: *metric,
-                        type2: *type2,
+                        metric: law.metric,
+                        type2: law.type2,
                         max_decisions: 200,
                     },
                     budget: *budget,
@@ -989,8 +975,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             };
             let opts = crate::plan::PlanOptions {
                 ratio: r,
-                metric: *metric,
-                type2: *type2,
+                metric: law.metric,
+                type2: law.type2,
                 max_guards: *max_guards,
             };
             let bar = indicatif::ProgressBar::new_spinner();
