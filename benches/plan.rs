@@ -43,9 +43,13 @@ fn main() {
         let t0 = Instant::now();
         match plan(&poly, &tri, None, &opts(), &mut |_, _| {}) {
             Ok(p) => println!(
-                "{file}: {:.1} s, {} verdicts; {} guards (lower bound {}, floor(n/4) = {}), {} added, {} pruned",
+                "{file}: {:.1} s, {} verdicts ({} refused, {} trials over budget), {} decided by zero triangles, {} classifications; {} guards (lower bound {}, floor(n/4) = {}), {} added, {} pruned",
                 t0.elapsed().as_secs_f64(),
                 p.certify_calls,
+                p.refused,
+                p.over_budget,
+                p.zero_decided,
+                p.classifications,
                 p.guards.len(),
                 p.lower_bound,
                 poly.n() / 4,

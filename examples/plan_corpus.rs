@@ -1,15 +1,20 @@
 //! Plans over corpus families at given ratios: the distribution of count / floor(n/4), how
 //! often the DP minimum itself tracked, and how often the plan is proven optimal.
-//!   cargo run --release --example plan_corpus -- FAMILY... [--max-n N] [--ratio R]...
+//!   cargo run --release --example plan_corpus -- FAMILY... [--min-n N] [--max-n N] [--per-n K]
+//!       [--ratio R]...
+//! (`--per-n K`: only the first K instances of each size, in file-name order.)
 use vigil::plan::{plan, PlanOptions};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let (mut max_n, mut ratios, mut families) = (100usize, Vec::new(), Vec::new());
+    let (mut min_n, mut per_n) = (0usize, usize::MAX);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--max-n" => max_n = it.next().and_then(|s| s.parse().ok()).unwrap_or(max_n),
+            "--min-n" => min_n = it.next().and_then(|s| s.parse().ok()).unwrap_or(min_n),
+            "--per-n" => per_n = it.next().and_then(|s| s.parse().ok()).unwrap_or(per_n),
             "--ratio" => ratios.extend(
                 it.next()
                     .and_then(|s| vigil::exact::rational::parse_rational(s)),
@@ -27,6 +32,8 @@ fn main() {
     let limits = vigil::limits::Limits::default();
     for r in &ratios {
         let (mut runs, mut failed, mut min_ok, mut optimal, mut calls) = (0, 0, 0, 0, 0usize);
+        let (mut steer_ok, mut zero_decided, mut min_zero_free, mut steer_zero_free) = (0, 0, 0, 0);
+        let (mut over_lb, t_all) = (0.0f64, std::time::Instant::now());
         let mut ratio_sum = 0.0f64;
         let mut hist = std::collections::BTreeMap::new();
         for fam in &families {
@@ -35,12 +42,19 @@ fn main() {
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .collect();
             files.sort();
+            let mut taken = std::collections::BTreeMap::new();
             for path in files {
                 let raw = vigil::io::read_file(&path, None, &limits).expect("read");
                 let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
-                if scene.polygon.n() > max_n {
+                let n = scene.polygon.n();
+                if n > max_n || n < min_n {
                     continue;
                 }
+                let k = taken.entry(n).or_insert(0usize);
+                if *k >= per_n {
+                    continue;
+                }
+                *k += 1;
                 let tri = scene
                     .triangulation(Default::default())
                     .expect("triangulation");
@@ -57,6 +71,11 @@ fn main() {
                         ratio_sum += q;
                         *hist.entry((q * 4.0).round() as i64).or_insert(0) += 1;
                         min_ok += usize::from(p.minimum_tracked);
+                        steer_ok += usize::from(p.steered_tracked);
+                        zero_decided += p.zero_decided;
+                        min_zero_free += usize::from(p.minimum_zero == 0);
+                        steer_zero_free += usize::from(p.steered_zero == 0);
+                        over_lb += p.guards.len() as f64 / p.lower_bound.max(1) as f64;
                         optimal += usize::from(p.optimal);
                         calls += p.certify_calls;
                     }
@@ -78,5 +97,10 @@ fn main() {
             .map(|(k, v)| format!("{:.2}: {v}", *k as f64 / 4.0))
             .collect();
         println!("  count/floor(n/4), rounded to quarters: {}", h.join(", "));
+        println!(
+            "  mean count/lower bound = {:.3}; zero-free: DP minimum {min_zero_free}, steered start {steer_zero_free}; steered start tracked in {steer_ok}; {zero_decided} repairs/rejections decided without a verdict; {:.1} s",
+            over_lb / ok.max(1) as f64,
+            t_all.elapsed().as_secs_f64()
+        );
     }
 }

@@ -275,6 +275,47 @@ pub fn rmax_and_simulate(data: &[u8]) {
 
 /// A scene read from fuzz bytes (at most `max_vertices`), triangulated, with its minimum
 /// deployment classified; `None` for any input error.
+/// A scene (at most 16 vertices) through `plan::plan` at a ratio from the input, and the
+/// steering searches: no panic, no internal error; the plan is complete, never below the DP
+/// lower bound, and its verdict is TRACKED when re-certified here; `steer` keeps the size.
+pub fn plan(data: &[u8]) {
+    use crate::exact::Rational;
+    use crate::geodesic::Metric;
+    use crate::strategy::{Strategy, Type2};
+    if data.len() < 4 || data.len() > 4096 {
+        return;
+    }
+    let format =
+        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let Some((scene, tri, c)) = classified(&data[4..], format, 16) else {
+        return;
+    };
+    let (poly, min) = (&scene.polygon, &c.guards);
+    let min: Vec<[usize; 2]> = min.iter().map(|g| g.segment).collect();
+    let s = crate::steer::steer(poly, &tri, &min, 200).expect("steer on a complete deployment");
+    assert_eq!(s.guards.len(), min.len());
+    assert!(crate::deploy::uncovered(&tri, &s.guards).is_empty());
+    let ratio = Rational::new((1 + i64::from(data[1] % 12)).into(), 8.into());
+    let opts = crate::plan::PlanOptions {
+        ratio: ratio.clone(),
+        metric: Metric::Geodesic,
+        type2: Type2::Exact,
+        max_guards: None,
+    };
+    let p = match crate::plan::plan(poly, &tri, None, &opts, &mut |_, _| {}) {
+        Ok(p) => p,
+        Err(crate::plan::PlanError::Verdict(_) | crate::plan::PlanError::Strategy(_)) => return,
+        Err(e) => panic!("plan: {e}"),
+    };
+    assert!(crate::deploy::uncovered(&tri, &p.guards).is_empty());
+    assert!(p.guards.len() >= p.lower_bound);
+    let c = crate::steer::classify(poly, &tri, &p.guards).expect("the plan classifies");
+    let s = Strategy::new(poly, &tri, &c, &ratio, Metric::Geodesic, Type2::Exact)
+        .expect("the plan's strategy builds");
+    let v = crate::verdict::certify(&s, &tri, None).expect("the plan's verdict");
+    assert!(v.tracked(), "a plan that escapes");
+}
+
 fn classified(
     data: &[u8],
     format: Format,

@@ -21,6 +21,7 @@ pub mod report;
 pub mod scene;
 pub mod sim;
 pub mod speed;
+pub mod steer;
 pub mod strategy;
 pub mod verdict;
 

@@ -3,19 +3,25 @@
 //! heuristic (`proofs/plan.md`).
 //!
 //! 1. Start from the exact minimum complete deployment (its size is the lower bound reported:
-//!    no complete deployment is smaller, trackable or not).
-//! 2. Repair, guided by counterexamples: certify; put a guard on an edge of p*'s triangle t,
-//!    which puts t in that guard's A(i), covered whatever the law does. The triangle stays
-//!    safe under every later addition, so at most one repair per triangle: the loop ends,
-//!    at worst with every triangle in some A(i), which tracks at every ratio.
-//! 3. Prune: drop each guard (newest first) whose removal keeps the deployment complete and
-//!    TRACKED, by a fresh verdict each time.
-//! 4. Small scenes: every complete deployment with fewer guards, smallest first, within a
-//!    budget of verdicts (`EXHAUSTIVE_VERDICTS`); exhausting every smaller size proves the
-//!    plan optimal (`Plan::optimal`).
+//!    no complete deployment is smaller, trackable or not), steered by swaps at that size
+//!    toward fewer zero triangles (`steer::steer`). A *zero triangle* (`speed::zero_face`)
+//!    is uncovered at every r > 0, decided from the classification alone: it refutes a
+//!    deployment like a counterexample, for a classification's cost instead of a verdict's.
+//! 2. Make every zero triangle safe (a guard on one of its edges), then shrink while complete
+//!    and zero-free (`steer::reduce`): no verdicts yet.
+//! 3. Repair until TRACKED: the failing triangle t (a zero triangle, else p*'s from a
+//!    verdict) gets a guard on an edge, which puts t in that guard's A(i), covered whatever
+//!    the law does. Of t's unguarded edges, the one leaving the fewest zero triangles is
+//!    taken. At most one repair per triangle: the loop ends, at worst with every triangle in
+//!    some A(i), which tracks at every ratio.
+//! 4. Prune (each guard, newest first) and merge (two guards replaced by one edge, within
+//!    `MERGE_VERDICTS`): a trial is kept when complete, zero-free and TRACKED by a verdict
+//!    capped at `TRIAL_BITS` per sign.
+//! 5. Small scenes: every complete deployment with fewer guards, smallest first; those with a
+//!    zero triangle are rejected without a verdict, the rest within `EXHAUSTIVE_VERDICTS`;
+//!    exhausting every smaller size proves the plan optimal (`Plan::optimal`).
 
 use crate::classify::Classification;
-use crate::deploy::{Deployment, Source};
 use crate::exact::Rational;
 use crate::geodesic::Metric;
 use crate::geom::curve::QPoint;
@@ -41,11 +47,25 @@ pub struct Plan {
     /// The minimum complete deployment's size.
     pub lower_bound: usize,
     pub certify_calls: usize,
-    /// Whether the minimum deployment itself was already TRACKED.
+    /// Whether the minimum deployment itself was already TRACKED (false without a verdict
+    /// when it has a zero triangle).
     pub minimum_tracked: bool,
+    /// Zero triangles of the DP minimum, and of the steered start (same size).
+    pub minimum_zero: usize,
+    pub steered_zero: usize,
+    /// Whether the steered start (a deployment of the lower bound's size) tracked.
+    pub steered_tracked: bool,
     /// Guards added by repairs, and removed by pruning.
     pub added: usize,
     pub pruned: usize,
+    /// Repairs and rejections decided by a zero triangle, without a verdict.
+    pub zero_decided: usize,
+    /// Classifications spent (each far cheaper than a verdict).
+    pub classifications: usize,
+    /// Verdicts refused as limits (answered like a counterexample in that triangle), and
+    /// trial verdicts stopped at their precision cap (`TRIAL_BITS`; the trial is rejected).
+    pub refused: usize,
+    pub over_budget: usize,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -68,34 +88,157 @@ struct Planner<'a> {
     start: Option<&'a QPoint>,
     opts: &'a PlanOptions,
     calls: usize,
+    classifications: usize,
+    zero_decided: usize,
+    refused: usize,
+    over_budget: usize,
     on_call: &'a mut dyn FnMut(usize, usize),
 }
 
-/// The verdict on a deployment: tracked, p*'s triangle, or a triangle whose cells this
-/// version refused to build (a limit).
+/// The verdict on a deployment: tracked, a triangle failing at every ratio (zero face, no
+/// verdict spent), p*'s triangle, or a triangle whose cells this version refused to build (a
+/// limit).
 enum Outcome {
     Tracked,
+    Zero(usize),
     Fails(usize),
     Refused(usize),
+    /// A trial verdict stopped at its precision cap.
+    OverBudget,
 }
 
 impl Planner<'_> {
-    fn classify(&self, guards: &[[usize; 2]]) -> Result<Classification, PlanError> {
-        let d = Deployment {
-            guards: guards.to_vec(),
-            source: Source::Given,
-        };
-        Ok(crate::classify::classify(self.poly, self.tri, &d)?)
+    fn classify(&mut self, guards: &[[usize; 2]]) -> Result<Classification, PlanError> {
+        self.classifications += 1;
+        Ok(crate::steer::classify(self.poly, self.tri, guards)?)
     }
 
-    fn certify(&mut self, guards: &[[usize; 2]]) -> Result<Outcome, PlanError> {
+    fn zero(&mut self, guards: &[[usize; 2]]) -> Result<Vec<usize>, PlanError> {
         let c = self.classify(guards)?;
+        Ok(crate::steer::zero_triangles_of(&c, self.tri))
+    }
+
+    /// A zero triangle if there is one (no verdict), else the verdict (capped for a trial).
+    fn check(&mut self, guards: &[[usize; 2]], trial: bool) -> Result<Outcome, PlanError> {
+        let c = self.classify(guards)?;
+        if let Some(&t) = crate::steer::zero_triangles_of(&c, self.tri).first() {
+            self.zero_decided += 1;
+            return Ok(Outcome::Zero(t));
+        }
+        self.certify_classified(guards, &c, trial)
+    }
+
+    /// The unguarded edge of failing triangle t to add: the fewest zero triangles after,
+    /// ties to `repair_edges`' order.
+    fn repair(&mut self, t: usize, guards: &[[usize; 2]]) -> Result<[usize; 2], PlanError> {
+        let edges = repair_edges(self.poly, self.tri, t, guards);
+        let mut best: Option<([usize; 2], usize)> = None;
+        for e in edges {
+            let mut g = guards.to_vec();
+            g.push(e);
+            let z = self.zero(&g)?.len();
+            if best.is_none_or(|(_, b)| z < b) {
+                best = Some((e, z));
+            }
+        }
+        best.map(|(e, _)| e).ok_or_else(|| {
+            PlanError::Internal(format!(
+                "triangle {t} fails although every edge of it is guarded"
+            ))
+        })
+    }
+
+    /// Repair until TRACKED: each round makes a failing triangle safe for good (at most one
+    /// round per triangle). `first` is the outcome for `guards` when already known.
+    fn repair_until_tracked(
+        &mut self,
+        mut guards: Vec<[usize; 2]>,
+        mut first: Option<Outcome>,
+    ) -> Result<(Vec<[usize; 2]>, usize), PlanError> {
+        let mut added = 0;
+        for _ in 0..=self.tri.triangles().len() {
+            let outcome = match first.take() {
+                Some(o) => o,
+                None => self.check(&guards, false)?,
+            };
+            match outcome {
+                Outcome::Tracked => return Ok((guards, added)),
+                Outcome::OverBudget => {
+                    return Err(PlanError::Internal(
+                        "an uncapped verdict reported a precision cap".into(),
+                    ))
+                }
+                Outcome::Zero(t) | Outcome::Fails(t) | Outcome::Refused(t) => {
+                    let e = self.repair(t, &guards)?;
+                    guards.push(e);
+                    added += 1;
+                }
+            }
+        }
+        Err(PlanError::Internal(
+            "the repair loop made more rounds than there are triangles".into(),
+        ))
+    }
+
+    /// Drop each guard, newest first, whose removal keeps the deployment complete and
+    /// TRACKED; a refused verdict keeps the guard (its removal is not proven harmless).
+    fn prune(
+        &mut self,
+        mut guards: Vec<[usize; 2]>,
+    ) -> Result<(Vec<[usize; 2]>, usize), PlanError> {
+        let mut pruned = 0;
+        for k in (0..guards.len()).rev() {
+            if guards.len() <= 1 {
+                break;
+            }
+            let mut trial = guards.clone();
+            trial.remove(k);
+            if !crate::deploy::uncovered(self.tri, &trial).is_empty() {
+                continue;
+            }
+            if let Outcome::Tracked = self.check(&trial, true)? {
+                guards = trial;
+                pruned += 1;
+            }
+        }
+        Ok((guards, pruned))
+    }
+
+    /// The verdict on a classified deployment. A `trial` (pruning, merging, the exhaustive
+    /// search: a deployment the plan can do without) has every sign decision capped at
+    /// `TRIAL_BITS`; beyond it the trial is `OverBudget`, not proven either way. A zero
+    /// proved by a separation bound can take a minute, and rejecting a trial costs nothing.
+    fn certify_classified(
+        &mut self,
+        guards: &[[usize; 2]],
+        c: &Classification,
+        trial: bool,
+    ) -> Result<Outcome, PlanError> {
         let o = &self.opts;
-        let s = Strategy::new(self.poly, self.tri, &c, &o.ratio, o.metric, o.type2)?;
+        let s = match Strategy::new(self.poly, self.tri, c, &o.ratio, o.metric, o.type2) {
+            Ok(s) => s,
+            // A type-2 B_t this version does not build: like a refused triangle, made safe
+            // by a repair (then it has no B_t), or a trial not proven.
+            Err(StrategyError::Type2Unsupported { triangle, .. }) => {
+                self.refused += 1;
+                return Ok(Outcome::Refused(triangle));
+            }
+            Err(e) => return Err(e.into()),
+        };
         use crate::partition::PartitionError as P;
-        let v = crate::verdict::certify(&s, self.tri, self.start);
+        let v = if trial {
+            crate::exact::real::Real::within_budget(TRIAL_BITS, || {
+                crate::verdict::certify(&s, self.tri, self.start)
+            })
+        } else {
+            Ok(crate::verdict::certify(&s, self.tri, self.start))
+        };
         self.calls += 1;
         (self.on_call)(self.calls, guards.len());
+        let Ok(v) = v else {
+            self.over_budget += 1;
+            return Ok(Outcome::OverBudget);
+        };
         match v {
             Ok(v) => Ok(match v.counterexample {
                 None => Outcome::Tracked,
@@ -108,7 +251,10 @@ impl Planner<'_> {
                 P::NearlyCoincident { triangle }
                 | P::TooThin { triangle }
                 | P::Unsupported { triangle },
-            )) => Ok(Outcome::Refused(triangle)),
+            )) => {
+                self.refused += 1;
+                Ok(Outcome::Refused(triangle))
+            }
             Err(e) => Err(e.into()),
         }
     }
@@ -152,13 +298,21 @@ fn repair_edges(
     edges
 }
 
+/// Classifications the swap search of the start (`steer::steer`) may spend.
+pub const STEER_CLASSIFICATIONS: usize = 2_000;
+/// Classifications the combinatorial shrinking (`steer::reduce`) may spend.
+pub const REDUCE_CLASSIFICATIONS: usize = 5_000;
+/// Bits of precision a trial verdict may spend on any one sign (`Real::within_budget`).
+pub const TRIAL_BITS: u64 = 1 << 13;
+/// Verdicts spent, in all, on merges after pruning.
+pub const MERGE_VERDICTS: usize = 16;
 /// Verdicts spent, in all, on the exhaustive search below the heuristic count.
 pub const EXHAUSTIVE_VERDICTS: usize = 64;
 /// Sizes with more edge subsets than this are not searched exhaustively.
 pub const EXHAUSTIVE_SUBSETS: u128 = 20_000;
 
 /// Every edge of the triangulation (polygon edges and diagonals), smaller index first, sorted.
-pub(crate) fn all_edges(tri: &Triangulation) -> Vec<[usize; 2]> {
+pub fn all_edges(tri: &Triangulation) -> Vec<[usize; 2]> {
     let mut out: Vec<[usize; 2]> = Vec::new();
     for t in tri.triangles() {
         for k in 0..3 {
@@ -213,56 +367,90 @@ pub fn plan(
         start,
         opts,
         calls: 0,
+        classifications: 0,
+        zero_decided: 0,
+        refused: 0,
+        over_budget: 0,
         on_call,
     };
-    let mut guards = minimum.guards.clone();
+    // The DP minimum's own verdict (a zero triangle decides it without one).
+    let minimum_zero = p.zero(&minimum.guards)?.len();
+    let mut first = Some(p.check(&minimum.guards, false)?);
+    let minimum_tracked = matches!(first, Some(Outcome::Tracked));
+    let steered = if minimum_tracked {
+        None
+    } else {
+        let s = crate::steer::steer(poly, tri, &minimum.guards, STEER_CLASSIFICATIONS)?;
+        p.classifications += s.classifications;
+        Some(s)
+    };
+    let mut guards = steered
+        .as_ref()
+        .map_or_else(|| minimum.guards.clone(), |s| s.guards.clone());
+    let steered_zero = steered.as_ref().map_or(minimum_zero, |s| s.zero_after);
+    if guards != minimum.guards {
+        first = None; // the steered start needs its own verdict
+    }
+    let mut steered_tracked = minimum_tracked;
     let mut added = 0;
-    let mut minimum_tracked = false;
-    // Repair: each round makes p*'s triangle safe for good.
-    let limit = tri.triangles().len() + 1;
-    for round in 0..=limit {
-        match p.certify(&guards)? {
-            Outcome::Tracked => {
-                minimum_tracked = round == 0;
+    let mut merged = 0;
+    if steered_zero > 0 {
+        // No verdict can pass yet: make every zero triangle safe, then shrink the result
+        // while it stays complete and zero-free (combinatorial, no verdicts).
+        let limit = tri.triangles().len();
+        for _ in 0..=limit {
+            let Some(&t) = p.zero(&guards)?.first() else {
                 break;
-            }
-            Outcome::Fails(t) | Outcome::Refused(t) => {
-                let Some(e) = repair_edges(poly, tri, t, &guards).into_iter().next() else {
-                    return Err(PlanError::Internal(format!(
-                        "triangle {t} fails although every edge of it is guarded"
-                    )));
-                };
-                guards.push(e);
-                added += 1;
-            }
+            };
+            let e = p.repair(t, &guards)?;
+            guards.push(e);
+            added += 1;
+            p.zero_decided += 1;
         }
-        if round == limit {
-            return Err(PlanError::Internal(
-                "the repair loop made more rounds than there are triangles".into(),
-            ));
+        let r = crate::steer::reduce(poly, tri, &guards, REDUCE_CLASSIFICATIONS)?;
+        p.classifications += r.classifications;
+        merged = r.removed;
+        guards = r.guards;
+    } else if first.is_none() {
+        let o = p.check(&guards, false)?;
+        steered_tracked = matches!(o, Outcome::Tracked);
+        first = Some(o);
+    }
+    let (tracked, more) = p.repair_until_tracked(guards, first)?;
+    added += more;
+    let (mut guards, fewer) = p.prune(tracked)?;
+    let mut pruned = merged + fewer;
+    // Merges under verdicts: a complete, zero-free deployment one guard smaller (two guards
+    // replaced by one edge), kept when TRACKED, within a budget of verdicts.
+    let mut merge_budget = MERGE_VERDICTS;
+    while merge_budget > 0 && guards.len() > lower_bound {
+        let mut found = None;
+        crate::steer::for_each_smaller(tri, &guards, &mut |trial| {
+            if merge_budget == 0 {
+                return Ok(true);
+            }
+            let c = p.classify(trial)?;
+            if !crate::steer::zero_triangles_of(&c, tri).is_empty() {
+                return Ok(false);
+            }
+            merge_budget -= 1;
+            if let Outcome::Tracked = p.certify_classified(trial, &c, true)? {
+                found = Some(trial.to_vec());
+                return Ok(true);
+            }
+            Ok::<bool, PlanError>(false)
+        })?;
+        match found {
+            Some(f) => {
+                guards = f;
+                pruned += 1;
+            }
+            None => break,
         }
     }
-    // Prune, newest first: keep a removal only if complete and still tracked.
-    let mut pruned = 0;
-    let mut k = guards.len();
-    while k > 0 {
-        k -= 1;
-        if guards.len() <= 1 {
-            break;
-        }
-        let mut trial = guards.clone();
-        trial.remove(k);
-        if !crate::deploy::uncovered(tri, &trial).is_empty() {
-            continue;
-        }
-        // A refused verdict keeps the guard (its removal is not proven harmless).
-        if let Outcome::Tracked = p.certify(&trial)? {
-            guards = trial;
-            pruned += 1;
-        }
-    }
-    // Small scenes: search every complete deployment of fewer guards, smallest first, within
-    // a budget of verdicts; exhausting all sizes below the count proves the plan optimal.
+    // Small scenes: search every complete deployment of fewer guards, smallest first;
+    // exhausting all sizes below the count proves the plan optimal. A zero triangle rejects
+    // a candidate exactly (it fails at every ratio), without spending the verdict budget.
     let mut optimal = guards.len() == lower_bound;
     let all = all_edges(tri);
     let mut budget = EXHAUSTIVE_VERDICTS;
@@ -277,14 +465,24 @@ pub fn plan(
             if !crate::deploy::uncovered(tri, &trial).is_empty() {
                 continue;
             }
+            let c = p.classify(&trial)?;
+            if !crate::steer::zero_triangles_of(&c, tri).is_empty() {
+                p.zero_decided += 1;
+                continue;
+            }
             if budget == 0 {
                 exhausted = false;
                 break;
             }
             budget -= 1;
-            if let Outcome::Tracked = p.certify(&trial)? {
-                found = Some(trial);
-                break;
+            match p.certify_classified(&trial, &c, true)? {
+                Outcome::Tracked => {
+                    found = Some(trial);
+                    break;
+                }
+                // Not decided: this size can no longer be proven exhausted.
+                Outcome::Refused(_) | Outcome::OverBudget => exhausted = false,
+                Outcome::Zero(_) | Outcome::Fails(_) => {}
             }
         }
         if let Some(f) = found {
@@ -313,7 +511,14 @@ pub fn plan(
         lower_bound,
         certify_calls: p.calls,
         minimum_tracked,
+        minimum_zero,
+        steered_zero,
+        steered_tracked,
         added,
         pruned,
+        zero_decided: p.zero_decided,
+        classifications: p.classifications,
+        refused: p.refused,
+        over_budget: p.over_budget,
     })
 }

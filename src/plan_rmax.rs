@@ -3,11 +3,11 @@
 //! a candidate is better when its proven lower end lo is larger (ties: the larger upper end).
 //! The search is exhaustive over complete K-subsets of triangulation edges when their number
 //! fits the budget (then the answer is the best K-guard deployment, up to the brackets'
-//! width), and otherwise a local search from the DP minimum: single-guard swaps to edges of
-//! the triangle that fails first, kept while they raise lo.
+//! width), and otherwise a local search from the DP minimum steered away from zero triangles
+//! (`steer`): single-guard swaps toward the triangle that fails first (the witness of the
+//! best bracket, or its zero triangle), kept while they raise lo. A candidate with a zero
+//! triangle has r_max = 0 exactly and is not bracketed once something is.
 
-use crate::classify::Classification;
-use crate::deploy::{Deployment, Source};
 use crate::exact::Rational;
 use crate::geom::{Polygon, Triangulation};
 use crate::plan::PlanError;
@@ -30,6 +30,8 @@ pub struct MaxRmaxPlan {
     pub candidates: usize,
     pub exhaustive: bool,
     pub decisions: usize,
+    /// Candidates with a zero triangle, not bracketed.
+    pub zero_skipped: usize,
 }
 
 /// The proven lower end of an answer (0 for zero; +∞ ranks above everything).
@@ -42,18 +44,6 @@ fn key(r: &Rmax) -> (u8, Rational, Rational) {
     }
 }
 
-fn classify(
-    poly: &Polygon,
-    tri: &Triangulation,
-    g: &[[usize; 2]],
-) -> Result<Classification, PlanError> {
-    let d = Deployment {
-        guards: g.to_vec(),
-        source: Source::Given,
-    };
-    Ok(crate::classify::classify(poly, tri, &d)?)
-}
-
 struct State<'a> {
     poly: &'a Polygon,
     tri: &'a Triangulation,
@@ -61,6 +51,8 @@ struct State<'a> {
     best: Option<(Vec<[usize; 2]>, RmaxReport)>,
     candidates: usize,
     decisions: usize,
+    /// Candidates set aside by a zero triangle, without a bracket.
+    zero_skipped: usize,
     on_candidate: &'a mut dyn FnMut(usize),
 }
 
@@ -71,7 +63,11 @@ impl State<'_> {
         if !crate::deploy::uncovered(self.tri, g).is_empty() {
             return Ok(false);
         }
-        let c = classify(self.poly, self.tri, g)?;
+        let c = crate::steer::classify(self.poly, self.tri, g)?;
+        if self.best.is_some() && !crate::steer::zero_triangles_of(&c, self.tri).is_empty() {
+            self.zero_skipped += 1; // r_max = 0 exactly: never better than the best
+            return Ok(false);
+        }
         let r = match rmax(self.poly, self.tri, &c, None, &self.opts.rmax, &mut |_| {}) {
             Ok(r) => r,
             Err(e) if e.is_limit() => return Ok(false),
@@ -93,6 +89,9 @@ impl State<'_> {
     }
 }
 
+/// Classifications the steering of the local search's start may spend.
+pub const STEER_CLASSIFICATIONS: usize = 2_000;
+
 pub fn maximize_rmax(
     poly: &Polygon,
     tri: &Triangulation,
@@ -109,6 +108,7 @@ pub fn maximize_rmax(
         best: None,
         candidates: 0,
         decisions: 0,
+        zero_skipped: 0,
         on_candidate,
     };
     let exhaustive = crate::plan::binomial(all.len(), k) <= opts.budget as u128;
@@ -118,53 +118,65 @@ pub fn maximize_rmax(
             st.evaluate(&g)?;
         }
     } else {
-        // Local search from the DP minimum (padded with its shortest unused edges to K).
+        // Local search from the DP minimum, padded to K with edges of zero triangles (then
+        // the shortest unused edges) and steered toward fewer zero triangles.
         let mut current = minimum.guards.clone();
-        for e in &all {
-            if current.len() >= k {
-                break;
-            }
-            if !current.contains(e) {
-                current.push(*e);
-            }
-        }
         current.truncate(k.max(1));
+        while current.len() < k {
+            let zero = crate::steer::zero_triangles(poly, tri, &current)?;
+            let near = zero
+                .first()
+                .map(|&z| crate::steer::moves(tri, z, &current))
+                .unwrap_or_default();
+            let next = near
+                .iter()
+                .map(|m| m.1)
+                .chain(all.iter().copied())
+                .find(|e| !current.contains(e));
+            let Some(e) = next else {
+                break;
+            };
+            current.push(e);
+        }
+        if crate::deploy::uncovered(tri, &current).is_empty() {
+            current = crate::steer::steer(poly, tri, &current, STEER_CLASSIFICATIONS)?.guards;
+        }
         st.evaluate(&current)?;
+        let mut tried = std::collections::BTreeSet::new();
+        tried.insert(current.clone());
         let mut improved = true;
         while improved && st.candidates < opts.budget {
             improved = false;
             let Some((cur, rep)) = st.best.clone() else {
                 break;
             };
-            // Swap targets: the edges of the witness's triangle (else every edge).
-            let targets: Vec<[usize; 2]> = match &rep.witness {
-                Some((_, ce)) => {
-                    let tv = tri.triangles()[ce.triangle];
-                    (0..3)
-                        .map(|j| {
-                            let (a, b) = (tv[j] as usize, tv[(j + 1) % 3] as usize);
-                            [a.min(b), a.max(b)]
-                        })
-                        .collect()
-                }
-                None => Vec::new(),
+            // Swap toward the triangle that fails first.
+            let target = match (&rep.rmax, &rep.witness) {
+                (Rmax::Zero { triangle, .. }, _) => Some(*triangle),
+                (_, Some((_, ce))) => Some(ce.triangle),
+                _ => None,
             };
-            'swap: for i in 0..cur.len() {
-                for e in &targets {
-                    if cur.contains(e) || st.candidates >= opts.budget {
-                        continue;
-                    }
-                    let mut g = cur.clone();
-                    g[i] = *e;
-                    if st.evaluate(&g)? {
-                        improved = true;
-                        break 'swap;
-                    }
+            let Some(t) = target else {
+                break;
+            };
+            for (i, e) in crate::steer::moves(tri, t, &cur) {
+                if st.candidates >= opts.budget {
+                    break;
+                }
+                let mut g = cur.clone();
+                g[i] = e;
+                if !tried.insert(g.clone()) {
+                    continue;
+                }
+                if st.evaluate(&g)? {
+                    improved = true;
+                    break;
                 }
             }
         }
     }
     let (candidates, decisions) = (st.candidates, st.decisions);
+    let zero_skipped = st.zero_skipped;
     let Some((guards, report)) = st.best else {
         return Err(PlanError::Internal(format!(
             "no complete deployment of {k} guards could be bracketed"
@@ -176,5 +188,6 @@ pub fn maximize_rmax(
         candidates,
         exhaustive,
         decisions,
+        zero_skipped,
     })
 }

@@ -125,23 +125,40 @@ fn certify_entry_point_on_the_examples() {
     assert!(ran >= 15);
 }
 
-/// The rmax/simulate target on the example scenes (both metrics; the witness path or a
-/// geodesic between two triangles).
-#[test]
-fn rmax_simulate_entry_point_on_the_examples() {
+/// Run a target on every example scene, once per head (the target's leading option bytes).
+fn on_examples(heads: &[[u8; 4]], target: fn(&[u8])) -> usize {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
     let mut ran = 0;
     for e in std::fs::read_dir(dir).expect("examples") {
         let p = e.expect("entry").path();
         if p.extension().is_some_and(|x| x == "json") {
             let text = std::fs::read(&p).expect("read");
-            for head in [[0u8, 0, 3, 0], [0, 1, 7, 5]] {
+            for head in heads {
                 let mut data = head.to_vec();
                 data.extend_from_slice(&text);
-                vigil::fuzzing::rmax_and_simulate(&data);
+                target(&data);
                 ran += 1;
             }
         }
     }
+    ran
+}
+
+/// The rmax/simulate target on the example scenes (both metrics; the witness path or a
+/// geodesic between two triangles).
+#[test]
+fn rmax_simulate_entry_point_on_the_examples() {
+    let ran = on_examples(
+        &[[0, 0, 3, 0], [0, 1, 7, 5]],
+        vigil::fuzzing::rmax_and_simulate,
+    );
+    assert!(ran >= 10);
+}
+
+/// The plan target on the example scenes small enough for it (at most 16 vertices), at two
+/// ratios.
+#[test]
+fn plan_entry_point_on_the_examples() {
+    let ran = on_examples(&[[0, 0, 0, 0], [0, 7, 0, 0]], vigil::fuzzing::plan);
     assert!(ran >= 10);
 }

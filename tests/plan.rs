@@ -103,6 +103,33 @@ fn hexagon_plans_are_certified_and_optimal_by_brute_force() {
     }
 }
 
+/// The hand-made case: the hexagon's DP minimum (guard 3-4) has r_max = 0 (a zero
+/// triangle; the verdict here says ESCAPES even at r = 1/1000), and steering finds a different
+/// minimum deployment, the guard 0-3, that tracks at 1/2: one verdict in all.
+#[test]
+fn hexagon_minimum_has_rmax_zero_and_steering_finds_a_trackable_one() {
+    let scene = scene_of(HEXAGON);
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+    assert_eq!(min, vec![[3, 4]]);
+    for r in [q(1, 1000), q(1, 2)] {
+        assert_eq!(
+            tracked(&scene, &tri, &min, &r),
+            Some(false),
+            "DP minimum at {r}"
+        );
+    }
+    let p = plan(&scene.polygon, &tri, None, &opts(q(1, 2)), &mut |_, _| {}).unwrap();
+    assert!(!p.minimum_tracked);
+    assert!(p.minimum_zero >= 1);
+    assert_eq!(p.steered_zero, 0);
+    assert!(p.steered_tracked);
+    assert_eq!(p.guards, vec![[0, 3]]);
+    assert_eq!(p.certify_calls, 1);
+    assert!(p.optimal);
+    assert_eq!(tracked(&scene, &tri, &p.guards, &q(1, 2)), Some(true));
+}
+
 fn combinations(items: &[usize], k: usize) -> Vec<Vec<usize>> {
     if k == 0 {
         return vec![Vec::new()];
@@ -136,7 +163,10 @@ fn corpus_plans_track_under_an_independent_verdict() {
                 "{f} at {r}"
             );
             assert!(p.guards.len() >= p.lower_bound);
-            assert!(p.certify_calls > p.added);
+            // Every repair answers a failing triangle, found by a verdict or a zero face, and
+            // the final deployment had its own verdict.
+            assert!(p.certify_calls >= 1);
+            assert!(p.certify_calls + p.zero_decided > p.added);
             println!(
                 "{f} at {r}: {} guards (lower bound {}), {} added, {} pruned, {} verdicts",
                 p.guards.len(),
@@ -161,6 +191,24 @@ fn refused_verdicts_steer_the_plan_instead_of_ending_it() {
     let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
     assert_eq!(tracked(&scene, &tri, &p.guards, &r), Some(true), "{f}");
     assert!(p.guards.len() >= p.lower_bound);
+    assert!(
+        p.refused >= 1,
+        "{f}: no refusal met any more; pick another scene"
+    );
+}
+
+/// A deployment whose type-2 B_t this version does not build (three co-coverers' level sets)
+/// is answered like a refused triangle: the plan goes on and is TRACKED independently. (On
+/// this scene the planner meets such a deployment; before, the plan ended with that error.)
+#[test]
+fn unsupported_type2_sets_steer_the_plan_instead_of_ending_it() {
+    let f = "agp2009a-simplerand/randsimple-80-2.pol";
+    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let r = q(1, 2);
+    let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
+    assert_eq!(tracked(&scene, &tri, &p.guards, &r), Some(true), "{f}");
+    assert!(p.refused >= 1);
 }
 
 /// `--maximize-rmax` on the hexagon with one guard: the search is exhaustive, and brute force
@@ -191,10 +239,12 @@ fn maximize_rmax_matches_brute_force_on_the_hexagon() {
     };
     assert_eq!(lo, &q(3, 5));
     let mut best_lo = q(0, 1);
+    let (mut complete, mut zero) = (0, 0);
     for e in edges(&tri) {
         if !vigil::deploy::uncovered(&tri, &[e]).is_empty() {
             continue;
         }
+        complete += 1;
         let d = Deployment {
             guards: vec![e],
             source: Source::Given,
@@ -202,12 +252,17 @@ fn maximize_rmax_matches_brute_force_on_the_hexagon() {
         let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
         let r = rmax(&scene.polygon, &tri, &c, None, &ropts, &mut |_| {}).unwrap();
         match r.rmax {
+            Rmax::Zero { .. } => zero += 1,
             Rmax::Bracket { lo, .. } if lo > best_lo => best_lo = lo,
             Rmax::Infinite { .. } => panic!("{e:?} tracks at every ratio"),
             _ => {}
         }
     }
     assert_eq!(best_lo, q(3, 5));
+    // Every complete candidate was bracketed or set aside by a zero triangle, and only
+    // candidates that brute force also finds to have r_max = 0 can have been set aside.
+    assert_eq!(p.candidates + p.zero_skipped, complete);
+    assert!(p.zero_skipped <= zero);
     // And the planner's certified bracket is re-checked by two verdicts of our own.
     let Rmax::Bracket { lo, hi } = &p.report.rmax else {
         unreachable!()
@@ -256,4 +311,35 @@ fn plan_command_line() {
     let (code, _, err) = vigil(&["plan", h, "--ratio", "7/10", "--max-guards", "1"]);
     assert_eq!(code, 3, "{err}");
     assert!(err.contains("--max-guards"), "{err}");
+}
+
+/// `--maximize-rmax` by local search (C(E, K) beyond the budget) on a corpus scene with more
+/// guards than the minimum: the steered start and swaps reach a deployment with r_max > 0,
+/// whose bracket our own verdicts confirm at both ends.
+#[test]
+fn maximize_rmax_local_search_finds_a_positive_bracket() {
+    use vigil::speed::{Rmax, RmaxOptions};
+    let f = "agp2009a-simplerand/randsimple-40-1.pol";
+    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let opts = vigil::plan_rmax::MaxRmaxOptions {
+        guards: Some(9),
+        rmax: RmaxOptions {
+            width: q(1, 1_000_000),
+            metric: Metric::Geodesic,
+            type2: Type2::Exact,
+            max_decisions: 200,
+        },
+        budget: 30,
+    };
+    let p = vigil::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
+    assert!(!p.exhaustive);
+    assert_eq!(p.guards.len(), 9);
+    assert!(p.candidates <= 30);
+    let Rmax::Bracket { lo, hi } = &p.report.rmax else {
+        panic!("{:?}", p.report.rmax)
+    };
+    assert!(lo > &q(0, 1));
+    assert_eq!(tracked(&scene, &tri, &p.guards, lo), Some(true));
+    assert_eq!(tracked(&scene, &tri, &p.guards, hi), Some(false));
 }

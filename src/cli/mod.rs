@@ -942,6 +942,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                             "count": p.guards.len(),
                             "rmax": rmax_json,
                             "candidates": p.candidates,
+                            "zero_skipped": p.zero_skipped,
                             "exhaustive": p.exhaustive,
                             "decisions": p.decisions,
                             "time_ms": ms,
@@ -949,7 +950,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                     )
                 } else {
                     format!(
-                        "{rmax_text} with {} guards: {}\n{} candidates ({}), {} verdicts, {:.0} ms\n",
+                        "{rmax_text} with {} guards: {}\n{} candidates bracketed, {} set aside by a zero triangle ({}), {} verdicts, {:.0} ms\n",
                         p.guards.len(),
                         p.guards
                             .iter()
@@ -957,6 +958,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                             .collect::<Vec<_>>()
                             .join(","),
                         p.candidates,
+                        p.zero_skipped,
                         if p.exhaustive {
                             "every complete deployment of this size"
                         } else {
@@ -1004,16 +1006,23 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         "lower_bound": p.lower_bound,
                         "optimal": p.optimal,
                         "minimum_tracked": p.minimum_tracked,
+                        "minimum_zero_triangles": p.minimum_zero,
+                        "steered_zero_triangles": p.steered_zero,
+                        "steered_tracked": p.steered_tracked,
                         "added": p.added,
                         "pruned": p.pruned,
                         "certify_calls": p.certify_calls,
+                        "decided_without_verdict": p.zero_decided,
+                        "classifications": p.classifications,
+                        "refused_verdicts": p.refused,
+                        "trial_verdicts_over_budget": p.over_budget,
                         "verdict": "tracked",
                         "time_ms": ms,
                     })
                 )
             } else {
                 format!(
-                    "tracked at r = {} with {} guards ({}lower bound {}; {} added, {} pruned): {}\n{} verdicts, {:.0} ms\n",
+                    "tracked at r = {} with {} guards ({}lower bound {}; {} added, {} pruned): {}\n{} verdicts ({} more decided by a zero triangle), {:.0} ms\n",
                     crate::exact::rational::format_rational(&opts.ratio),
                     p.guards.len(),
                     if p.optimal { "optimal; " } else { "" },
@@ -1026,6 +1035,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         .collect::<Vec<_>>()
                         .join(","),
                     p.certify_calls,
+                    p.zero_decided,
                     ms
                 )
             };
