@@ -51,8 +51,10 @@ struct State<'a> {
     best: Option<(Vec<[usize; 2]>, RmaxReport)>,
     candidates: usize,
     decisions: usize,
-    /// Candidates set aside by a zero triangle, without a bracket.
+    /// Candidates set aside by a zero triangle, without a bracket, and candidates whose
+    /// search was refused as a limit.
     zero_skipped: usize,
+    refused: usize,
     on_candidate: &'a mut dyn FnMut(usize),
 }
 
@@ -70,7 +72,10 @@ impl State<'_> {
         }
         let r = match rmax(self.poly, self.tri, &c, None, &self.opts.rmax, &mut |_| {}) {
             Ok(r) => r,
-            Err(e) if e.is_limit() => return Ok(false),
+            Err(e) if e.is_limit() => {
+                self.refused += 1;
+                return Ok(false);
+            }
             Err(crate::speed::RmaxError::Strategy(s)) => return Err(s.into()),
             Err(crate::speed::RmaxError::Verdict(v)) => return Err(v.into()),
             Err(e) => return Err(PlanError::Internal(e.to_string())),
@@ -109,6 +114,7 @@ pub fn maximize_rmax(
         candidates: 0,
         decisions: 0,
         zero_skipped: 0,
+        refused: 0,
         on_candidate,
     };
     let exhaustive = crate::plan::binomial(all.len(), k) <= opts.budget as u128;
@@ -144,6 +150,20 @@ pub fn maximize_rmax(
         st.evaluate(&current)?;
         let mut tried = std::collections::BTreeSet::new();
         tried.insert(current.clone());
+        // The start refused as a limit: its complete swaps, until one is bracketed.
+        if st.best.is_none() && crate::deploy::uncovered(tri, &current).is_empty() {
+            let zero = crate::steer::zero_triangles(poly, tri, &current)?;
+            for (i, e) in crate::steer::complete_swaps(tri, &current, &zero) {
+                if st.best.is_some() || st.refused >= opts.budget {
+                    break;
+                }
+                let mut g = current.clone();
+                g[i] = e;
+                if tried.insert(g.clone()) {
+                    st.evaluate(&g)?;
+                }
+            }
+        }
         let mut improved = true;
         while improved && st.candidates < opts.budget {
             improved = false;
@@ -178,9 +198,10 @@ pub fn maximize_rmax(
     let (candidates, decisions) = (st.candidates, st.decisions);
     let zero_skipped = st.zero_skipped;
     let Some((guards, report)) = st.best else {
-        return Err(PlanError::Internal(format!(
-            "no complete deployment of {k} guards could be bracketed"
-        )));
+        return Err(PlanError::NothingBracketed {
+            guards: k,
+            tried: st.refused,
+        });
     };
     Ok(MaxRmaxPlan {
         guards,

@@ -343,3 +343,28 @@ fn maximize_rmax_local_search_finds_a_positive_bracket() {
     assert_eq!(tracked(&scene, &tri, &p.guards, lo), Some(true));
     assert_eq!(tracked(&scene, &tri, &p.guards, hi), Some(false));
 }
+
+/// A scene whose steered start's r_max search is refused as a limit: the local search goes
+/// on to the start's complete swaps instead of failing (before, an internal error).
+#[test]
+fn maximize_rmax_survives_a_refused_start() {
+    use vigil::speed::RmaxOptions;
+    let f = "agp2009a-simplerand/randsimple-40-3.pol";
+    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let tri = scene.triangulation(Default::default()).unwrap();
+    let opts = vigil::plan_rmax::MaxRmaxOptions {
+        guards: None,
+        rmax: RmaxOptions {
+            width: q(1, 1_000_000),
+            metric: Metric::Geodesic,
+            type2: Type2::Exact,
+            max_decisions: 200,
+        },
+        budget: 200,
+    };
+    let p = vigil::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
+    let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+    assert_eq!(p.guards.len(), min.len());
+    assert!(vigil::deploy::uncovered(&tri, &p.guards).is_empty());
+    assert!(p.candidates >= 1);
+}

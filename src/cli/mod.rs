@@ -1282,6 +1282,7 @@ fn plan_error(e: crate::plan::PlanError) -> Error {
             limit: limit.to_string(),
             flag: "--max-guards",
         }),
+        P::NothingBracketed { .. } => Error::Unsupported(e.to_string()),
         P::Internal(m) => Error::Internal(m),
     }
 }
