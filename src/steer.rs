@@ -4,17 +4,21 @@
 //! law, whatever the ratio: with minimum deployments this is the rule (a two-sided guard whose
 //! two demand sets touch at the apex of a triangle of A(i), SPEC §6). The test reads the
 //! classification alone, so it costs a classification (about 0.1 ms at n = 100, 5 ms at
-//! n = 1000) where a verdict costs 10 to 1000 times more. The planners use it three ways:
+//! n = 1000) where a verdict costs 0.1 to 3 s. The planners use it four ways:
 //!
-//! - `steer`: a local search over deployments of the same size, single swaps (add an edge of
-//!   a zero triangle or of a neighbour, drop a guard the addition makes redundant), kept while
-//!   they lower the number of zero triangles. It enumerates other minimum deployments, in the
+//! - `steer`: a walk over deployments of the same size by complete single swaps
+//!   (`complete_swaps`), strictly fewer zero triangles first, else sideways to an unseen
+//!   deployment; the best one seen wins. It enumerates other minimum deployments, in the
 //!   issue's words, guided by the cause of failure.
+//! - `reduce`: drops and 2-for-1 merges (`for_each_smaller`) that keep a deployment complete
+//!   and zero-free, before any verdict;
 //! - a zero triangle is a counterexample's triangle without a verdict (repairs);
-//! - a trial deployment with a zero triangle is rejected without a verdict (pruning).
+//! - a trial deployment with a zero triangle is rejected without a verdict (pruning, merges,
+//!   the exhaustive search, `--maximize-rmax` candidates).
 //!
-//! Nothing here is certified and nothing needs to be: the test only guides the search, and
-//! every plan is decided by a full verdict. Triangles with a type-2 coverer are not judged by
+//! The test is exact (`proofs/monotonicity.md` §4); here it guides searches and rejects
+//! candidates, and every plan is still decided by a full verdict (only the exhaustive
+//! search's `optimal` claim and a set-aside candidate's r_max = 0 rest on the test itself). Triangles with a type-2 coverer are not judged by
 //! `zero_face` (their B_t depend on r), so "zero-free" means "no zero face found".
 
 use crate::classify::Classification;
