@@ -105,6 +105,12 @@ pub fn maximize_rmax(
 ) -> Result<MaxRmaxPlan, PlanError> {
     let minimum = crate::deploy::minimum(poly, tri)?;
     let k = opts.guards.unwrap_or(minimum.guards.len());
+    if k < minimum.guards.len() {
+        return Err(PlanError::TooFewGuards {
+            requested: k,
+            minimum: minimum.guards.len(),
+        });
+    }
     let all = crate::plan::all_edges(tri);
     let mut st = State {
         poly,
@@ -127,7 +133,6 @@ pub fn maximize_rmax(
         // Local search from the DP minimum, padded to K with edges of zero triangles (then
         // the shortest unused edges) and steered toward fewer zero triangles.
         let mut current = minimum.guards.clone();
-        current.truncate(k.max(1));
         while current.len() < k {
             let zero = crate::steer::zero_triangles(poly, tri, &current)?;
             let near = zero

@@ -311,6 +311,13 @@ fn plan_command_line() {
     let (code, _, err) = vigil(&["plan", h, "--ratio", "7/10", "--max-guards", "1"]);
     assert_eq!(code, 3, "{err}");
     assert!(err.contains("--max-guards"), "{err}");
+    // Fewer guards than any complete deployment: a usage error naming the minimum.
+    let (code, _, err) = vigil(&["plan", h, "--maximize-rmax", "--guards", "0"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("--guards 0") && err.contains("below 1"),
+        "{err}"
+    );
 }
 
 /// `--maximize-rmax` by local search (C(E, K) beyond the budget) on a corpus scene with more

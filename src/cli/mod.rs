@@ -1283,6 +1283,7 @@ fn plan_error(e: crate::plan::PlanError) -> Error {
             flag: "--max-guards",
         }),
         P::NothingBracketed { .. } => Error::Unsupported(e.to_string()),
+        P::TooFewGuards { .. } => Error::Parse(crate::error::ParseError::new(e.to_string())),
         P::Internal(m) => Error::Internal(m),
     }
 }
