@@ -75,6 +75,20 @@ pub struct Input {
     pub format: Option<Format>,
 }
 
+/// The deployment and output options shared by the commands that evaluate the law (`report`
+/// has its own: fewer digits by default).
+#[derive(Args, Debug, Clone)]
+pub struct GuardOpts {
+    /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
+    #[arg(long)]
+    pub guards: Option<String>,
+    /// Digits after the decimal point of the decimal companions.
+    #[arg(long, default_value_t = 20)]
+    pub digits: usize,
+    #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
+    pub triangulator: Triangulator,
+}
+
 /// The law's options, shared by every command that evaluates it (SPEC §11).
 #[derive(Args, Debug, Clone, Copy)]
 pub struct LawOpts {
@@ -178,14 +192,8 @@ pub enum Command {
         ratio: Option<String>,
         #[command(flatten)]
         law: LawOpts,
-        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
-        #[arg(long)]
-        guards: Option<String>,
-        /// Digits after the decimal point of the decimal companions.
-        #[arg(long, default_value_t = 20)]
-        digits: usize,
-        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
-        triangulator: Triangulator,
+        #[command(flatten)]
+        opts: GuardOpts,
         #[arg(long)]
         json: bool,
     },
@@ -202,14 +210,8 @@ pub enum Command {
         at: String,
         #[command(flatten)]
         law: LawOpts,
-        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
-        #[arg(long)]
-        guards: Option<String>,
-        /// Digits after the decimal point of the decimal companions.
-        #[arg(long, default_value_t = 20)]
-        digits: usize,
-        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
-        triangulator: Triangulator,
+        #[command(flatten)]
+        opts: GuardOpts,
         #[arg(long)]
         json: bool,
     },
@@ -225,20 +227,14 @@ pub enum Command {
         ratio: Option<String>,
         #[command(flatten)]
         law: LawOpts,
-        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
-        #[arg(long)]
-        guards: Option<String>,
+        #[command(flatten)]
+        opts: GuardOpts,
         /// Write the hybrid automaton (modes, laws, regions, transitions) as JSON here.
         #[arg(long)]
         automaton: Option<PathBuf>,
         /// Write the region graph as Graphviz DOT here.
         #[arg(long)]
         dot: Option<PathBuf>,
-        /// Digits after the decimal point of the decimal companions.
-        #[arg(long, default_value_t = 20)]
-        digits: usize,
-        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
-        triangulator: Triangulator,
         #[arg(long)]
         json: bool,
     },
@@ -253,17 +249,11 @@ pub enum Command {
         width: String,
         #[command(flatten)]
         law: LawOpts,
-        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
-        #[arg(long)]
-        guards: Option<String>,
+        #[command(flatten)]
+        opts: GuardOpts,
         /// Most exact verdicts to spend; the bracket reached so far is reported beyond it.
         #[arg(long, default_value_t = 200)]
         max_decisions: usize,
-        /// Digits after the decimal point of the decimal companions.
-        #[arg(long, default_value_t = 20)]
-        digits: usize,
-        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
-        triangulator: Triangulator,
         #[arg(long)]
         json: bool,
     },
@@ -293,14 +283,8 @@ pub enum Command {
         line_of_sight: bool,
         #[command(flatten)]
         law: LawOpts,
-        /// Use these guards, e.g. "0-5,3-7" (else the scene's, else the minimum deployment).
-        #[arg(long)]
-        guards: Option<String>,
-        /// Digits after the decimal point of the decimal companions.
-        #[arg(long, default_value_t = 20)]
-        digits: usize,
-        #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
-        triangulator: Triangulator,
+        #[command(flatten)]
+        opts: GuardOpts,
         #[arg(long)]
         json: bool,
     },
@@ -620,9 +604,12 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             input,
             ratio,
             law,
-            guards,
-            digits,
-            triangulator,
+            opts:
+                GuardOpts {
+                    guards,
+                    digits,
+                    triangulator,
+                },
             json,
         } => {
             let (_, scene) = load(input, &limits)?;
@@ -641,9 +628,12 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             ratio,
             at,
             law,
-            guards,
-            digits,
-            triangulator,
+            opts:
+                GuardOpts {
+                    guards,
+                    digits,
+                    triangulator,
+                },
             json,
         } => {
             let (_, scene) = load(input, &limits)?;
@@ -670,11 +660,14 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             input,
             ratio,
             law,
-            guards,
+            opts:
+                GuardOpts {
+                    guards,
+                    digits,
+                    triangulator,
+                },
             automaton,
             dot,
-            digits,
-            triangulator,
             json,
         } => {
             let (scene, tri, _, strategy) = law_at(
@@ -713,10 +706,13 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             input,
             width,
             law,
-            guards,
+            opts:
+                GuardOpts {
+                    guards,
+                    digits,
+                    triangulator,
+                },
             max_decisions,
-            digits,
-            triangulator,
             json,
         } => {
             let (_, scene) = load(input, &limits)?;
@@ -746,9 +742,12 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             replay,
             line_of_sight,
             law,
-            guards,
-            digits,
-            triangulator,
+            opts:
+                GuardOpts {
+                    guards,
+                    digits,
+                    triangulator,
+                },
             json,
         } => {
             let (scene, tri, _, strategy) = law_at(
