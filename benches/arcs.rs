@@ -188,6 +188,7 @@ fn add(a: MethodCounts, b: MethodCounts) -> MethodCounts {
         refinement: a.refinement + b.refinement,
         symbolic_zero: a.symbolic_zero + b.symbolic_zero,
         separation_bound: a.separation_bound + b.separation_bound,
+        algebraic: a.algebraic + b.algebraic,
     }
 }
 
@@ -208,12 +209,14 @@ fn one_shot(name: &str, pairs: &[(Arc, Arc)]) {
         dt.as_secs_f64() * 1e6 / pairs.len().max(1) as f64,
     );
     println!(
-        "  {} signs: filter {:.3}%, refinement {:.3}%, symbolic zero {:.3}%, separation bound {:.3}%",
+        "  {} signs: filter {:.3}%, refinement {:.3}%, symbolic zero {:.3}%, separation bound {:.3}%, \
+         algebraic {:.3}%",
         all.total(),
         pct(all.filter),
         pct(all.refinement),
         pct(all.symbolic_zero),
-        pct(all.separation_bound)
+        pct(all.separation_bound),
+        pct(all.algebraic)
     );
     for (rung, m) in [
         ("SqrtSum", s.sqrt_sum),
@@ -221,12 +224,14 @@ fn one_shot(name: &str, pairs: &[(Arc, Arc)]) {
         ("Real", s.real),
     ] {
         println!(
-            "    {rung:8} {:>10} signs: filter {} refinement {} symbolic zero {} separation bound {}",
+            "    {rung:8} {:>10} signs: filter {} refinement {} symbolic zero {} separation bound {} \
+             algebraic {}",
             m.total(),
             m.filter,
             m.refinement,
             m.symbolic_zero,
-            m.separation_bound
+            m.separation_bound,
+            m.algebraic
         );
     }
     println!(

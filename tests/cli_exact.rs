@@ -189,7 +189,13 @@ fn stats_report_how_signs_were_settled() {
     assert_eq!(code, 0);
     let v: Value = serde_json::from_str(err.lines().last().unwrap()).unwrap();
     for rung in ["sqrt_sum", "one_root", "real"] {
-        for how in ["filter", "refinement", "symbolic_zero", "separation_bound"] {
+        for how in [
+            "filter",
+            "refinement",
+            "symbolic_zero",
+            "separation_bound",
+            "algebraic",
+        ] {
             assert!(v["stats"][rung][how].is_u64(), "{rung}.{how}: {v}");
         }
     }

@@ -75,12 +75,14 @@ const SEPARATION: MethodCounts = MethodCounts {
     refinement: 0,
     symbolic_zero: 0,
     separation_bound: 1,
+    algebraic: 0,
 };
 const SYMBOLIC: MethodCounts = MethodCounts {
     filter: 0,
     refinement: 0,
     symbolic_zero: 1,
     separation_bound: 0,
+    algebraic: 0,
 };
 
 /// The nearest integer to `√m` (`m ≥ 0`; never a tie, since `(2s + 1)²` is odd and `4m` even).
@@ -1391,7 +1393,7 @@ fn edge_values() {
 }
 
 #[test]
-fn cost_guards_refuse_instead_of_guessing() {
+fn cost_guards_refuse_instead_of_guessing_and_the_tower_has_no_bound() {
     // Sums of denesting zeros √(a + b + 2√(ab)) − √a − √b: every term brings new radicals, and
     // the separation bound grows like 2^(number of radicals).
     let zeros = |n: i64| -> String {
@@ -1419,17 +1421,23 @@ fn cost_guards_refuse_instead_of_guessing() {
     let y = parse(&format!("{eight} + 1/10^30").replace("10^30", &pow10(30).to_string()));
     assert_eq!(y.try_sign_within(1 << 12), Ok(Sign::Positive));
     assert_eq!(evaluate(&y.to_string(), 3).unwrap().sign, 1);
-    // `evaluate` refuses past its cap (2^18 bits): one denesting zero with 14000-digit
-    // integers has a bound beyond it (but refining to the cap takes a moment).
+    // One denesting zero with 14000-digit integers: its separation bound is far past any cap
+    // (2^18 bits for `evaluate`), but the tower of quadratic extensions decides it exactly,
+    // at a cost that does not depend on the bound.
     let a = pow10(14_000) + 1u32;
     let b = pow10(14_000) * 3u32 + 7u32;
     let big = format!("sqrt({a} + {b} + 2*sqrt({a}*{b})) - sqrt({a}) - sqrt({b})");
-    let e = parse(&big).try_sign_within(1 << 10).unwrap_err();
-    assert!(e.bound_bits > 1 << 18, "{e:?}");
-    assert_eq!(
-        evaluate(&big, 5).unwrap_err().kind,
-        SyntaxErrorKind::TooExpensive(vigil::exact::syntax::PRECISION_LIMIT_BITS)
-    );
+    let (s, c) = settle(&parse(&big));
+    assert_eq!(s, Sign::Zero);
+    assert_eq!(c.real.algebraic, 1, "{c:?}");
+    let r = evaluate(&big, 5).unwrap();
+    assert_eq!((r.sign, r.zero), (0, true));
+    // Nudged by 10^-6000 it is non-zero: below the first refinement, so the tower decides
+    // that sign too.
+    let tiny = format!("{big} + 1/{}", pow10(6_000));
+    assert_eq!(parse(&tiny).try_sign_within(1 << 10), Ok(Sign::Positive));
+    let tiny = format!("{big} - 1/{}", pow10(6_000));
+    assert_eq!(parse(&tiny).try_sign_within(1 << 10), Ok(Sign::Negative));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -179,11 +179,12 @@ fn corpus_plans_track_under_an_independent_verdict() {
     }
 }
 
-/// A polygon whose intermediate deployments hit verdicts this version refuses (two deep
-/// `Real` pieces nearly coinciding): the planner makes those triangles safe and goes on, and
-/// the final plan is TRACKED under an independent verdict.
+/// A polygon whose intermediate deployments used to hit refused verdicts (two deep `Real`
+/// pieces nearly coinciding, before coincidences were decided exactly): every trial is now
+/// decided, so the plan meets no refusal, and the final plan is TRACKED under an independent
+/// verdict. (The steering on a refusal is still exercised below, by an unsupported B_t.)
 #[test]
-fn refused_verdicts_steer_the_plan_instead_of_ending_it() {
+fn formerly_refused_trials_are_decided() {
     let f = "agp2009a-simplerand/randsimple-100-10.pol";
     let scene = load(&format!("../shared/corpus/agplib/{f}"));
     let tri = scene.triangulation(Default::default()).unwrap();
@@ -191,10 +192,7 @@ fn refused_verdicts_steer_the_plan_instead_of_ending_it() {
     let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
     assert_eq!(tracked(&scene, &tri, &p.guards, &r), Some(true), "{f}");
     assert!(p.guards.len() >= p.lower_bound);
-    assert!(
-        p.refused >= 1,
-        "{f}: no refusal met any more; pick another scene"
-    );
+    assert_eq!(p.refused, 0, "{f}: a trial was refused");
 }
 
 /// A deployment whose type-2 B_t this version does not build (three co-coverers' level sets)

@@ -16,6 +16,7 @@ pub mod real;
 pub mod sqrtsum;
 pub mod stats;
 pub mod syntax;
+mod tower;
 pub mod value;
 
 pub use num_bigint::BigInt;

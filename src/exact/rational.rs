@@ -230,7 +230,70 @@ pub(crate) fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
         (Some(x), Some(y)) => BigInt::from(gcd_u64(x, y)),
         (Some(x), None) => BigInt::from(gcd_u64(x, mod_u64(bm, x))),
         (None, Some(y)) => BigInt::from(gcd_u64(mod_u64(am, y), y)),
-        (None, None) => a.gcd(b),
+        (None, None) => BigInt::from(lehmer_gcd(am.clone(), bm.clone())),
+    }
+}
+
+/// Lehmer's gcd (Knuth, TAOCP 2, 4.5.2, Algorithm L) on 63-bit leading parts. num-bigint's
+/// binary gcd shifts and subtracts the whole operands once per bit, which dominated the
+/// tower's coefficient arithmetic (thousands of bits); Lehmer does one multiprecision step per
+/// ~63 bits of quotients. Correct whatever the leading parts give: each step maps `(u, v)` by
+/// a matrix of determinant ±1 (or by one Euclidean division), which keeps the gcd; Knuth's
+/// quotient test keeps both results non-negative, and `abs` is taken regardless.
+pub(crate) fn lehmer_gcd(mut u: BigUint, mut v: BigUint) -> BigUint {
+    if u < v {
+        std::mem::swap(&mut u, &mut v);
+    }
+    // A power of two (the dyadic denominators of most coordinates): gcd by trailing zeros.
+    for x in [&u, &v] {
+        if let Some(t) = x.trailing_zeros() {
+            if x.bits() == t + 1 {
+                let other = if std::ptr::eq(x, &u) { &v } else { &u };
+                let s = other.trailing_zeros().map_or(t, |o| o.min(t));
+                return BigUint::one() << s;
+            }
+        }
+    }
+    loop {
+        if v.is_zero() {
+            return u;
+        }
+        if let (Some(x), Some(y)) = (u.to_u64(), v.to_u64()) {
+            return BigUint::from(gcd_u64(x, y));
+        }
+        if let Some(y) = v.to_u64() {
+            return BigUint::from(gcd_u64(mod_u64(&u, y), y));
+        }
+        let shift = u.bits().saturating_sub(63);
+        let mut uh = (&u >> shift).to_i128().unwrap_or(0);
+        let mut vh = (&v >> shift).to_i128().unwrap_or(0);
+        let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+        loop {
+            if vh + c == 0 || vh + d == 0 {
+                break;
+            }
+            let q = (uh + a) / (vh + c);
+            if q != (uh + b) / (vh + d) {
+                break;
+            }
+            (a, c) = (c, a - q * c);
+            (b, d) = (d, b - q * d);
+            (uh, vh) = (vh, uh - q * vh);
+        }
+        if b == 0 {
+            let r = &u % &v;
+            u = v;
+            v = r;
+        } else {
+            let (ub, vb) = (BigInt::from(u), BigInt::from(v));
+            let t = BigInt::from(a) * &ub + BigInt::from(b) * &vb;
+            let w = BigInt::from(c) * &ub + BigInt::from(d) * &vb;
+            u = t.into_parts().1;
+            v = w.into_parts().1;
+            if u < v {
+                std::mem::swap(&mut u, &mut v);
+            }
+        }
     }
 }
 
@@ -416,10 +479,18 @@ fn round_magnitude(n: &BigUint, d: &BigUint) -> Rounded {
     // quotient Q lies in [2^65, 2^67).
     let e = n.bits() as i64 - d.bits() as i64;
     let k = 66 - e;
-    let (q, r) = if k >= 0 {
-        (n << (k as usize)).div_rem(d)
+    let (q, sticky) = if d.is_one() && k < 0 {
+        // An integer: Q is n's top bits, the sticky bit whether any bit below them is set
+        // (a shift, not a division by a power of two).
+        let drop = (-k) as u64;
+        (n >> drop, n.trailing_zeros().is_some_and(|z| z < drop))
     } else {
-        n.div_rem(&(d << ((-k) as usize)))
+        let (q, r) = if k >= 0 {
+            (n << (k as usize)).div_rem(d)
+        } else {
+            n.div_rem(&(d << ((-k) as usize)))
+        };
+        (q, !r.is_zero())
     };
     let Some(q) = q.to_u128() else {
         // Unreachable (Q < 2^67); answer with a valid but useless enclosure.
@@ -430,7 +501,6 @@ fn round_magnitude(n: &BigUint, d: &BigUint) -> Rounded {
             nearest: 0.0,
         };
     };
-    let sticky = !r.is_zero();
     let b = i64::from(128 - q.leading_zeros());
     // The value lies in [2^top, 2^(top+1)).
     let top = b - 1 - k;
@@ -502,6 +572,42 @@ mod tests {
             None => hi == f64::INFINITY,
         };
         below && above && lo <= hi
+    }
+
+    /// Lehmer against num-bigint's binary gcd, on products with a known common factor, Fibonacci
+    /// neighbours (the worst case: all quotients 1), powers of two and equal operands.
+    #[test]
+    fn lehmer_gcd_agrees_with_the_binary_gcd() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut word = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut big = |words: usize| {
+            let digits: Vec<u32> = (0..2 * words).map(|_| word() as u32).collect();
+            BigUint::new(digits)
+        };
+        for round in 0..200 {
+            let g = big(1 + round % 5);
+            let a = &g * big(1 + round % 23);
+            let b = &g * big(1 + round % 17);
+            assert_eq!(lehmer_gcd(a.clone(), b.clone()), a.gcd(&b), "round {round}");
+            assert_eq!(lehmer_gcd(a.clone(), a.clone()), a);
+            assert_eq!(lehmer_gcd(a.clone(), BigUint::zero()), a);
+            let two: BigUint = BigUint::one() << (round * 7);
+            assert_eq!(
+                lehmer_gcd(a.clone() << 5u32, two.clone()),
+                (a << 5u32).gcd(&two)
+            );
+        }
+        let (mut f0, mut f1) = (BigUint::one(), BigUint::one());
+        for _ in 0..3000 {
+            (f0, f1) = (f1.clone(), f0 + f1);
+        }
+        assert!(lehmer_gcd(f1.clone(), f0.clone()).is_one());
+        assert_eq!(lehmer_gcd(&f1 * 12u32, &f0 * 18u32), BigUint::from(6u32));
     }
 
     #[test]

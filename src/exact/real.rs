@@ -64,6 +64,14 @@ const START_PRECISION: u64 = 128;
 /// than this (products of sums grow multiplicatively); the refinement path takes over.
 const MAX_SQRT_SUM_TERMS: usize = 64;
 
+/// Refinement beyond this precision gives way to the exact tower evaluation (zeros are then
+/// proved algebraically instead of by refining to the separation bound).
+const TOWER_AFTER_BITS: u64 = 512;
+
+/// Products of K1 coefficients one tower evaluation may spend; beyond, refinement to the
+/// separation bound decides (also exact, and always ending).
+const TOWER_WORK: u64 = 1 << 22;
+
 thread_local! {
     /// The cap of the innermost [`Real::within_budget`] on this thread.
     static BUDGET: std::cell::Cell<Option<u64>> = const { std::cell::Cell::new(None) };
@@ -190,7 +198,7 @@ impl Drop for Node {
 // ---------------------------------------------------------------------------------------------
 
 /// One ulp down; NaN (from ∞ − ∞ or ∞/∞) becomes the safe bound −∞.
-fn down(x: f64) -> f64 {
+pub(super) fn down(x: f64) -> f64 {
     if x.is_nan() {
         f64::NEG_INFINITY
     } else {
@@ -199,7 +207,7 @@ fn down(x: f64) -> f64 {
 }
 
 /// One ulp up; NaN becomes +∞.
-fn up(x: f64) -> f64 {
+pub(super) fn up(x: f64) -> f64 {
     if x.is_nan() {
         f64::INFINITY
     } else {
@@ -217,11 +225,11 @@ fn corner(x: f64, y: f64) -> f64 {
     }
 }
 
-fn enc_add((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
+pub(super) fn enc_add((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
     (down(al + bl), up(ah + bh))
 }
 
-fn enc_mul((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
+pub(super) fn enc_mul((al, ah): (f64, f64), (bl, bh): (f64, f64)) -> (f64, f64) {
     let c = [
         corner(al, bl),
         corner(al, bh),
@@ -669,6 +677,22 @@ impl Real {
                 });
             }
         }
+        // A short refinement settles most non-zero signs (and zeros whose separation bound
+        // is small); the rest, zeros above all, are decided exactly in the tower of
+        // quadratic extensions, whose cost does not grow with the separation bound.
+        match program.refine_sign(cap.min(TOWER_AFTER_BITS)) {
+            Ok(r) => return Ok(r),
+            Err(e) if cap <= TOWER_AFTER_BITS => return Err(e),
+            Err(_) => {}
+        }
+        if let Some(s) = program.tower_sign(TOWER_WORK) {
+            let how = if s == Sign::Zero {
+                Settled::Algebraic
+            } else {
+                Settled::Refinement
+            };
+            return Ok((s, how));
+        }
         program.refine_sign(cap)
     }
 }
@@ -1000,6 +1024,32 @@ impl<'a> Program<'a> {
         v.into_iter().nth(self.root).flatten()
     }
 
+    /// The exact sign in the tower of quadratic extensions (`exact::tower`), or `None` when
+    /// the evaluation would go beyond `work` products of K1 coefficients.
+    fn tower_sign(&self, work: u64) -> Option<Sign> {
+        use super::tower::{Frac, Tower};
+        let mut t = Tower::new(work);
+        let mut v: Vec<Frac> = Vec::with_capacity(self.ins.len());
+        for ins in &self.ins {
+            let x = match ins.op {
+                Op::Zero => t.rational(Rational::zero()),
+                Op::Leaf(n, d) => t.rational(Rational::new_raw(n.clone(), d.clone())),
+                Op::Neg(a) => t.f_neg(&v[a]),
+                Op::Add(a, b) => t.f_add(&v[a], &v[b]).ok()?,
+                Op::Sub(a, b) => t.f_sub(&v[a], &v[b]).ok()?,
+                Op::Mul(a, b) => t.f_mul(&v[a], &v[b]).ok()?,
+                Op::Div(a, b) => {
+                    let known = self.ins[b].known;
+                    t.f_div(&v[a], &v[b], known).ok()??
+                }
+                Op::Sqrt(a) => t.f_sqrt(&v[a]).ok()?,
+            };
+            v.push(x);
+        }
+        let root = v.get(self.root)?;
+        t.f_sign(root).ok()
+    }
+
     /// BFMSS: with `u`, `l` from the rules in `proofs/separation-bound.md` and
     /// `D = 2^sqrt_count`, a non-zero value has `|E| ≥ 1 / (u^(D−1) · l) ≥ 2^-k` for the
     /// returned `k` (saturated at `u64::MAX`).
@@ -1092,11 +1142,11 @@ fn both<'x>(a: &'x Interval, b: &'x Interval) -> Option<(&'x Bounds, &'x Bounds)
 }
 
 /// `ceil(x / 2^p)` (the `>>` of a `BigInt` floors).
-fn ceil_shr(x: BigInt, p: usize) -> BigInt {
+pub(super) fn ceil_shr(x: BigInt, p: usize) -> BigInt {
     -((-x) >> p)
 }
 
-fn leaf_interval(n: &BigInt, d: &BigInt, p: usize) -> (BigInt, BigInt) {
+pub(super) fn leaf_interval(n: &BigInt, d: &BigInt, p: usize) -> (BigInt, BigInt) {
     let a = n << p;
     if d.is_one() {
         return (a.clone(), a);
@@ -1106,7 +1156,7 @@ fn leaf_interval(n: &BigInt, d: &BigInt, p: usize) -> (BigInt, BigInt) {
 
 /// Product bounds by the signs of the factors (two multiplications except when both
 /// straddle zero), at scale `2^-2p`, then rounded outwards to scale `2^-p`.
-fn mul_interval(
+pub(super) fn mul_interval(
     (al, ah): &(BigInt, BigInt),
     (bl, bh): &(BigInt, BigInt),
     p: usize,
@@ -1138,7 +1188,7 @@ fn mul_interval(
 }
 
 /// `x²` is non-negative: tighter than the general product when `x` straddles zero.
-fn square_interval((l, h): &(BigInt, BigInt), p: usize) -> (BigInt, BigInt) {
+pub(super) fn square_interval((l, h): &(BigInt, BigInt), p: usize) -> (BigInt, BigInt) {
     let (lo, hi) = if !l.is_negative() {
         (l * l, h * h)
     } else if !h.is_positive() {
@@ -1170,7 +1220,7 @@ fn div_interval(x: &(BigInt, BigInt), y: &(BigInt, BigInt), p: usize) -> Interva
 
 /// `√(x 2^-p) = √(x 2^p) 2^-p`: floor of the root of the clamped lower end, ceiling of the
 /// root of the upper end.
-fn sqrt_interval((l, h): &(BigInt, BigInt), p: usize) -> Interval {
+pub(super) fn sqrt_interval((l, h): &(BigInt, BigInt), p: usize) -> Interval {
     if h.is_negative() {
         // Impossible for a sound interval around a positive argument; stay safe.
         return None;

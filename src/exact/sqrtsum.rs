@@ -309,18 +309,65 @@ fn multiply_terms(a: &Term, b: &Term, rational: &mut Rational, out: &mut Vec<Ter
         *rational = rational::add(rational, &rational::mul_int(&coef, &a.rad));
         return;
     }
-    let g = rational::gcd(&a.rad, &b.rad);
-    let (m, coef) = if g.is_one() {
-        (&a.rad * &b.rad, coef)
+    match radical_product(a, b) {
+        RadicalProduct::Rational(k) => {
+            *rational = rational::add(rational, &rational::mul_int(&coef, &k))
+        }
+        RadicalProduct::Term(k, t) => {
+            let coef = if k.is_one() {
+                coef
+            } else {
+                rational::mul_int(&coef, &k)
+            };
+            out.push(t.with_coef(coef));
+        }
+    }
+}
+
+/// `√a · √b` for two distinct stripped radicands: `k` (a square product) or `k √m`.
+#[derive(Clone)]
+enum RadicalProduct {
+    Rational(BigInt),
+    /// The factor k and a term `1 · √m` (its cached data reused).
+    Term(BigInt, Term),
+}
+
+/// Products of radicand pairs met before on this thread. The same few radicands (lengths of a
+/// scene's segments, its guards' d_M) multiply again and again; each product costs a gcd, an
+/// integer square root and a class key, so they are remembered (bounded: cleared when full).
+const RADICAL_MEMO_SIZE: usize = 1 << 14;
+
+thread_local! {
+    static RADICAL_MEMO: std::cell::RefCell<std::collections::HashMap<(BigInt, BigInt), RadicalProduct>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
+}
+
+fn radical_product(a: &Term, b: &Term) -> RadicalProduct {
+    let (x, y) = if a.rad <= b.rad { (a, b) } else { (b, a) };
+    let key = (x.rad.clone(), y.rad.clone());
+    if let Some(p) = RADICAL_MEMO.with(|m| m.borrow().get(&key).cloned()) {
+        return p;
+    }
+    let g = rational::gcd(&x.rad, &y.rad);
+    let (m, k) = if g.is_one() {
+        (&x.rad * &y.rad, BigInt::one())
     } else {
-        ((&a.rad / &g) * (&b.rad / &g), rational::mul_int(&coef, &g))
+        ((&x.rad / &g) * (&y.rad / &g), g)
     };
-    match isqrt_exact(&m) {
-        Some(root) => *rational = rational::add(rational, &rational::mul_int(&coef, &root)),
+    let p = match isqrt_exact(&m) {
+        Some(root) => RadicalProduct::Rational(k * root),
         // A small prime divides at most one of the coprime stripped cofactors, exactly when
         // it divides one of a, b but not both.
-        None => out.push(Term::new(coef, m, a.key.mask ^ b.key.mask)),
-    }
+        None => RadicalProduct::Term(k, Term::new(Rational::one(), m, x.key.mask ^ y.key.mask)),
+    };
+    RADICAL_MEMO.with(|memo| {
+        let mut memo = memo.borrow_mut();
+        if memo.len() >= RADICAL_MEMO_SIZE {
+            memo.clear();
+        }
+        memo.insert(key, p.clone());
+    });
+    p
 }
 
 /// Outward-rounded product of `[cl, ch] × [sl, sh]` with `sl > 0`. NaN (from `0 · ∞`) makes
@@ -511,7 +558,7 @@ impl SqrtSum {
     /// `ceil(a 2^p / b)`; a term `(a/b) √N` with `s = isqrt(N 4^p)`, so that
     /// `s < √N 2^p < s + 1` (strict: `N` is not a square), contributes the floor and ceiling of
     /// `a s / b` and `a (s+1) / b`, in the order given by the sign of `a/b`.
-    fn bounds_at(&self, p: usize) -> (BigInt, BigInt) {
+    pub(crate) fn bounds_at(&self, p: usize) -> (BigInt, BigInt) {
         let mut lo = BigInt::zero();
         let mut hi = BigInt::zero();
         if !self.rational.is_zero() {

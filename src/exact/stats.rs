@@ -24,6 +24,9 @@ pub enum Settled {
     SymbolicZero = 2,
     /// Zero proven by a separation bound (the `Real` rung).
     SeparationBound = 3,
+    /// Zero proven exactly in the tower of quadratic extensions (the `Real` rung,
+    /// `exact::tower`).
+    Algebraic = 4,
 }
 
 /// Counts per method for one rung.
@@ -33,11 +36,13 @@ pub struct MethodCounts {
     pub refinement: u64,
     pub symbolic_zero: u64,
     pub separation_bound: u64,
+    /// Zeros proved in the tower of quadratic extensions.
+    pub algebraic: u64,
 }
 
 impl MethodCounts {
     pub fn total(&self) -> u64 {
-        self.filter + self.refinement + self.symbolic_zero + self.separation_bound
+        self.filter + self.refinement + self.symbolic_zero + self.separation_bound + self.algebraic
     }
 }
 
@@ -50,7 +55,7 @@ pub struct SignCounters {
 }
 
 thread_local! {
-    static COUNTS: Cell<[[u64; 4]; 3]> = const { Cell::new([[0; 4]; 3]) };
+    static COUNTS: Cell<[[u64; 5]; 3]> = const { Cell::new([[0; 5]; 3]) };
 }
 
 /// Record one settled sign.
@@ -66,11 +71,12 @@ pub fn record(rung: Rung, how: Settled) {
 /// The counters of this thread.
 pub fn snapshot() -> SignCounters {
     let a = COUNTS.with(|c| c.get());
-    let m = |r: [u64; 4]| MethodCounts {
+    let m = |r: [u64; 5]| MethodCounts {
         filter: r[0],
         refinement: r[1],
         symbolic_zero: r[2],
         separation_bound: r[3],
+        algebraic: r[4],
     };
     SignCounters {
         sqrt_sum: m(a[0]),
@@ -81,13 +87,21 @@ pub fn snapshot() -> SignCounters {
 
 /// Set this thread's counters to `c` (a snapshot taken earlier).
 pub(crate) fn restore(c: &SignCounters) {
-    let m = |r: &MethodCounts| [r.filter, r.refinement, r.symbolic_zero, r.separation_bound];
+    let m = |r: &MethodCounts| {
+        [
+            r.filter,
+            r.refinement,
+            r.symbolic_zero,
+            r.separation_bound,
+            r.algebraic,
+        ]
+    };
     COUNTS.with(|k| k.set([m(&c.sqrt_sum), m(&c.one_root), m(&c.real)]));
 }
 
 /// Set this thread's counters to zero.
 pub fn reset() {
-    COUNTS.with(|c| c.set([[0; 4]; 3]));
+    COUNTS.with(|c| c.set([[0; 5]; 3]));
 }
 
 #[cfg(test)]

@@ -533,12 +533,13 @@ impl Half {
     /// A cut of a level piece on this line, as the ray's shared crossing when it is that
     /// point. Both sites beside a funnel ray give δ_A(o + t·û) = δ_A(o) + t for t >= 0 (the
     /// ray continues their shortest paths through o), so a cut beyond o on either site's
-    /// level set is the crossing: equal in value, and now the same node, which later stages
-    /// recognise for free instead of by a zero test at a separation bound.
+    /// level set is the crossing: equal in value (proved here exactly, never assumed), and
+    /// now the same node, which later stages recognise for free.
     fn canonical(&self, x: RealPoint) -> RealPoint {
         let Some((q, o, dir)) = &self.canon else {
             return x;
         };
+        // Doubles only screen: equal values have doubles within a few ulps.
         let ((xx, xy), (qx, qy)) = (x.to_f64_approx(), q.to_f64_approx());
         let scale = 1.0 + qx.abs() + qy.abs();
         let close = (xx - qx).abs() <= 1e-6 * scale && (xy - qy).abs() <= 1e-6 * scale;
@@ -548,7 +549,7 @@ impl Half {
         let d = RealPoint::from(dir);
         let w = x.minus(&RealPoint::from_rationals(o[0].clone(), o[1].clone()));
         let forward = w[0].mul(&d.x).add(&w[1].mul(&d.y)).sign() == Sign::Positive;
-        if forward {
+        if forward && x.same_point(q) {
             q.clone()
         } else {
             x
@@ -867,7 +868,7 @@ fn rational_half(a: &QPoint, b: &QPoint) -> Option<Half> {
 
 /// The level set {δ_A = c}'s crossing of funnel ray k beyond its origin o (a vertex, the
 /// apex of one of the two sites beside the ray, with weight g = δ_A(o)): o + (c − g)·û,
-/// when c − g > 0 is proved within a small budget (else `None`: no sharing, never wrong).
+/// when c − g > 0 (else `None`).
 /// When the other site is A itself and the crossing is the offset of a point of ∂A already
 /// built (q + c·ν with q = proj_A(o)), that very point.
 fn ray_crossing(
@@ -893,7 +894,7 @@ fn ray_crossing(
         }
     })?;
     let t = Real::from_sqrt_sum(c).sub(&g);
-    if t.try_sign_within(1 << 10) != Ok(Sign::Positive) {
+    if t.sign() != Sign::Positive {
         return None;
     }
     if matches!(

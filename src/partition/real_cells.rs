@@ -25,12 +25,6 @@ use crate::geom::real_curve::{
 use crate::strategy::Strategy;
 use std::cmp::Ordering;
 
-/// Bits spent at most on one comparison of critical x-values.
-const SORT_BITS: u64 = 1 << 16;
-
-/// Bits spent at most on any one sign inside a meet of two pieces with `Real` data.
-const MEET_BITS: u64 = 1 << 16;
-
 /// A deciding curve's piece on the `Real` rung.
 #[derive(Clone, Debug)]
 pub(crate) enum RPiece {
@@ -144,11 +138,9 @@ impl RPiece {
         }
     }
 
-    /// Exactly the same piece (same curve, same ends; a segment either way), proved within
-    /// a precision budget; `false` when unproved.
+    /// Exactly the same piece (same curve, same ends; a segment either way).
     fn same_as(&self, o: &RPiece) -> bool {
-        const BITS: u64 = 4096;
-        let zero = |x: &Real, y: &Real| x.sub(y).try_sign_within(BITS) == Ok(Sign::Zero);
+        let zero = |x: &Real, y: &Real| x.sub(y).sign() == Sign::Zero;
         let pt = |a: &RealPoint, b: &RealPoint| zero(&a.x, &b.x) && zero(&a.y, &b.y);
         match (self, o) {
             (RPiece::Seg(a), RPiece::Seg(b)) => {
@@ -574,11 +566,6 @@ pub(super) fn triangle_cells(
             if tags[i] == tags[j] && tags[i] != super::FIELD {
                 continue;
             }
-            // Duplicates were dropped above; a near one left would make every test between
-            // the two a zero at the separation bound on deep expressions: refused.
-            if (lifted[i].is_none() || lifted[j].is_none()) && p.nearly_same(q) {
-                return Err(PartitionError::NearlyCoincident { triangle: t });
-            }
             let on = vec![(Bound::Piece(i, 0), false), (Bound::Piece(j, 0), false)];
             match (lifted[i], lifted[j]) {
                 (Some(a), Some(b)) => crit.extend(
@@ -586,13 +573,9 @@ pub(super) fn triangle_cells(
                         .into_iter()
                         .map(|m| Event::exact(m, on.clone())),
                 ),
-                // On deep `Real` data (two level sets overlapping on one line, say) a meet can
-                // hold exact zeros far beyond the filter: exact within a cap, else refused.
-                _ => {
-                    let meets = Real::within_budget(MEET_BITS, || p.meet(q))
-                        .map_err(|_| PartitionError::NearlyCoincident { triangle: t })?;
-                    crit.extend(meets.into_iter().map(|m| Event::real(m, on.clone())));
-                }
+                // On deep `Real` data (two level sets overlapping on one curve, say) a meet
+                // holds exact zeros; the tower decides them (`exact::tower`).
+                _ => crit.extend(p.meet(q).into_iter().map(|m| Event::real(m, on.clone()))),
             }
         }
     }
@@ -614,36 +597,16 @@ pub(super) fn triangle_cells(
             e.x.cmp_rational(&lo) != Ordering::Less && e.x.cmp_rational(&hi) != Ordering::Greater
         })
         .collect();
-    // Sorted exactly: two exact points on the `OneRoot` rung; otherwise each comparison the
-    // doubles cannot settle (equal x-values of one point found twice, mostly) is proved
-    // within a precision budget, else refused.
-    let over_budget = std::cell::Cell::new(false);
+    // Sorted exactly: two exact points on the `OneRoot` rung, the same node at once, else a
+    // `Real` sign (equal x-values of one point found twice are zeros the tower proves).
     let cmp = |a: &Num, b: &Num| -> Ordering {
         match (a, b) {
-            (Num::One(a), Num::One(b)) => return a.cmp_exact(b),
-            (Num::Re(a), Num::Re(b)) if a.same_node(b) => return Ordering::Equal,
-            _ => {}
-        }
-        match a.real().sub(&b.real()).try_sign_within(SORT_BITS) {
-            Ok(Sign::Negative) => Ordering::Less,
-            Ok(Sign::Zero) => Ordering::Equal,
-            Ok(Sign::Positive) => Ordering::Greater,
-            Err(_) => {
-                over_budget.set(true);
-                Ordering::Equal
-            }
+            (Num::One(a), Num::One(b)) => a.cmp_exact(b),
+            (Num::Re(a), Num::Re(b)) if a.same_node(b) => Ordering::Equal,
+            _ => a.real().sub(&b.real()).sign().to_ordering(),
         }
     };
-    // An insertion sort: a comparison refused within the budget answers `Equal`, which may
-    // break transitivity, and the standard sorts may panic then (the result is discarded as
-    // a limit anyway, but must be reached).
-    for i in 1..crit.len() {
-        let mut j = i;
-        while j > 0 && cmp(&crit[j - 1].x, &crit[j].x) == Ordering::Greater {
-            crit.swap(j - 1, j);
-            j -= 1;
-        }
-    }
+    crit.sort_by(|a, b| cmp(&a.x, &b.x));
     let mut lines: Vec<(Num, Vec<Event>)> = Vec::new();
     for e in crit {
         match lines.last_mut() {
@@ -659,9 +622,6 @@ pub(super) fn triangle_cells(
             }
             _ => lines.push((e.x.clone(), vec![e])),
         }
-    }
-    if over_budget.get() {
-        return Err(PartitionError::NearlyCoincident { triangle: t });
     }
     let xs: Vec<Num> = lines.iter().map(|(x, _)| x.clone()).collect();
     let mut cells = Vec::new();
