@@ -143,7 +143,7 @@ fn one_bigint() -> &'static BigInt {
 
 /// `n = k² · m` with no `p²` (`p < 100`) dividing `m`; returns `(k, m, mask of m)`. Trial
 /// division by residues only: correctness of the rung never depends on this being complete.
-fn strip_small_squares(mut n: BigUint) -> (BigUint, BigUint, u32) {
+pub(crate) fn strip_small_squares(mut n: BigUint) -> (BigUint, BigUint, u32) {
     let mut k = BigUint::one();
     let mut mask = 0u32;
     if n.is_zero() {

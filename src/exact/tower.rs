@@ -4,7 +4,9 @@
 //! Every square root of the expression whose radicand is not rational becomes a *generator*
 //! `s_j = √R_j > 0`, with `R_j` a polynomial in the earlier generators. A value is a fraction
 //! `N / D` of polynomials that are multilinear in the generators with K1 coefficients, reduced
-//! by `s_j² = R_j`; the denominator is kept positive. Nothing assumes the generators are
+//! by `s_j² = R_j`; the denominator is kept positive. Every K1 coefficient is kept integral
+//! (denominators live in `D`), so K1 arithmetic needs no gcd: with reduced rationals, the
+//! gcds of normalisation were 60% of the tower's time. Nothing assumes the generators are
 //! independent: the representation of a value need not be unique, and no step needs it to be.
 //!
 //! The sign of `A + B·s_j` (A, B free of `s_j` and of every later generator) follows from the
@@ -73,6 +75,22 @@ pub(crate) struct Tower {
     gens: Vec<Gen>,
     work: Cell<u64>,
     limit: u64,
+}
+
+/// Every K1 coefficient of p (with repetitions).
+fn visit_coefficients(p: &Poly, f: &mut impl FnMut(&Rational)) {
+    match &p.0.kind {
+        PKind::K(c) => c.terms().for_each(|(q, _)| f(q)),
+        PKind::E { a, b, .. } => {
+            visit_coefficients(a, f);
+            visit_coefficients(b, f);
+        }
+    }
+}
+
+/// An integer as a polynomial.
+fn int(k: BigInt) -> Poly {
+    Poly::k(SqrtSum::from_rational(Rational::from_integer(k)))
 }
 
 impl Poly {
@@ -219,6 +237,10 @@ impl Tower {
                 self.mk(*g, a, b)
             }
         }
+    }
+
+    fn scale_int(&self, p: &Poly, k: &BigInt) -> Poly {
+        self.scale(p, &Rational::from_integer(k.clone()))
     }
 
     fn mul(&self, p: &Poly, q: &Poly) -> Result<Poly, Over> {
@@ -389,28 +411,29 @@ impl Tower {
     // generators (conjugates) was measured slower: it squares coefficient sizes at every level.
     // -----------------------------------------------------------------------------------------
 
-    /// A rational value.
+    /// A rational value `p/q`: the integers `p` over `q`. Every K1 coefficient in the tower
+    /// stays an integer (leaves, products, sums and integer radicands keep it so), which
+    /// makes K1 arithmetic free of gcds; denominators live in the fractions' `d`.
     pub(crate) fn rational(&self, q: Rational) -> Frac {
-        Frac {
-            n: Poly::k(SqrtSum::from_rational(q)),
-            d: Poly::one(),
-        }
+        let (p, q) = q.into_raw();
+        let d = if q.is_one() { Poly::one() } else { int(q) };
+        Frac { n: int(p), d }
     }
 
-    /// `n / d` with d > 0; a rational d is folded into n.
+    /// `n / d` with d > 0.
     fn frac(&self, n: Poly, d: Poly) -> Frac {
-        match d.as_rational() {
-            Some(q) if q.is_one() => Frac { n, d },
-            Some(q) => Frac {
-                n: self.scale(&n, &q.recip()),
-                d: Poly::one(),
-            },
-            None => Frac { n, d },
-        }
+        Frac { n, d }
     }
 
     fn unit(d: &Poly) -> bool {
         d.as_rational().is_some_and(|q| q.is_one())
+    }
+
+    /// The integer a polynomial holds, if it is one.
+    fn integer(d: &Poly) -> Option<BigInt> {
+        d.as_rational()
+            .filter(|q| q.denom().is_one())
+            .map(|q| q.numer().clone())
     }
 
     pub(crate) fn f_neg(&self, x: &Frac) -> Frac {
@@ -435,6 +458,19 @@ impl Tower {
                 d: x.d.clone(),
             }),
             (false, false) => {
+                if Rc::ptr_eq(&x.d.0, &y.d.0) {
+                    return Ok(Frac {
+                        n: self.add(&x.n, &y.n)?,
+                        d: x.d.clone(),
+                    });
+                }
+                // Two integer denominators: over their lcm, as rationals add.
+                if let (Some(a), Some(b)) = (Self::integer(&x.d), Self::integer(&y.d)) {
+                    let g = super::rational::gcd(&a, &b);
+                    let (fa, fb) = (&b / &g, &a / &g);
+                    let n = self.add(&self.scale_int(&x.n, &fa), &self.scale_int(&y.n, &fb))?;
+                    return Ok(self.frac(n, int(fb * b)));
+                }
                 let n = self.add(&self.mul(&x.n, &y.d)?, &self.mul(&y.n, &x.d)?)?;
                 Ok(self.frac(n, self.mul(&x.d, &y.d)?))
             }
@@ -502,9 +538,39 @@ impl Tower {
                 Sign::Positive => {}
             }
         }
+        // √(f²·R) = f·√R: radicands made primitive up to square factors, so that equal
+        // radicands built with different scales share one generator, and stay small.
+        let (rad, f) = self.square_free_content(&rad);
         let g = self.generator(rad)?;
-        let s = self.mk(g, Poly::zero(), Poly::one());
+        let s = self.mk(g, Poly::zero(), int(f));
         Ok(self.frac(s, x.d.clone()))
+    }
+
+    /// `p = f²·q` with `f` the square part of the content of p's integer coefficients that
+    /// small primes and an exact square root find (any `f` is correct; a larger one merges
+    /// more generators).
+    fn square_free_content(&self, p: &Poly) -> (Poly, BigInt) {
+        let mut g = BigInt::zero();
+        let mut integral = true;
+        visit_coefficients(p, &mut |c: &Rational| {
+            integral &= c.denom().is_one();
+            if !g.is_one() {
+                g = super::rational::gcd(&g, c.numer());
+            }
+        });
+        if !integral || g.is_zero() || g.is_one() {
+            return (p.clone(), BigInt::one());
+        }
+        let (mut f, rest, _) = super::sqrtsum::strip_small_squares(g.magnitude().clone());
+        if let Some(r) = super::rational::isqrt_exact(&BigInt::from(rest)) {
+            f *= r.magnitude();
+        }
+        if f.is_one() {
+            return (p.clone(), BigInt::one());
+        }
+        let f = BigInt::from(f);
+        let f2 = Rational::new_raw(BigInt::one(), &f * &f);
+        (self.scale(p, &f2), f)
     }
 
     /// The exact sign of a fraction (its denominator is positive).

@@ -591,26 +591,41 @@ pub(super) fn triangle_cells(
         .max()
         .unwrap_or(&verts[0][0])
         .clone();
-    let mut crit: Vec<Event> = crit
+    let crit: Vec<Event> = crit
         .into_iter()
         .filter(|e| {
             e.x.cmp_rational(&lo) != Ordering::Less && e.x.cmp_rational(&hi) != Ordering::Greater
         })
         .collect();
     // Sorted exactly: two exact points on the `OneRoot` rung, the same node at once, else a
-    // `Real` sign (equal x-values of one point found twice are zeros the tower proves).
-    let cmp = |a: &Num, b: &Num| -> Ordering {
+    // `Real` sign (equal x-values of one point found twice are zeros the tower proves). Each
+    // pair is decided once: grouping below asks again about pairs the sort compared, and a
+    // `Real` difference is a new node whose sign is not cached.
+    let memo = std::cell::RefCell::new(std::collections::HashMap::new());
+    let keys: Vec<Num> = crit.iter().map(|e| e.x.clone()).collect();
+    let cmp = |i: usize, j: usize| -> Ordering {
+        let (a, b) = (&keys[i], &keys[j]);
         match (a, b) {
-            (Num::One(a), Num::One(b)) => a.cmp_exact(b),
-            (Num::Re(a), Num::Re(b)) if a.same_node(b) => Ordering::Equal,
-            _ => a.real().sub(&b.real()).sign().to_ordering(),
+            (Num::One(a), Num::One(b)) => return a.cmp_exact(b),
+            (Num::Re(a), Num::Re(b)) if a.same_node(b) => return Ordering::Equal,
+            _ => {}
         }
+        if let Some(&o) = memo.borrow().get(&(i, j)) {
+            return o;
+        }
+        let o = a.real().sub(&b.real()).sign().to_ordering();
+        memo.borrow_mut().insert((i, j), o);
+        memo.borrow_mut().insert((j, i), o.reverse());
+        o
     };
-    crit.sort_by(|a, b| cmp(&a.x, &b.x));
-    let mut lines: Vec<(Num, Vec<Event>)> = Vec::new();
-    for e in crit {
+    let mut order: Vec<usize> = (0..crit.len()).collect();
+    order.sort_by(|&i, &j| cmp(i, j));
+    let mut lines: Vec<(usize, Vec<Event>)> = Vec::new();
+    let mut crit: Vec<Option<Event>> = crit.into_iter().map(Some).collect();
+    for i in order {
+        let Some(e) = crit[i].take() else { continue };
         match lines.last_mut() {
-            Some((x, evs)) if cmp(x, &e.x) == Ordering::Equal => {
+            Some((first, evs)) if cmp(*first, i) == Ordering::Equal => {
                 // One point reached twice (a shared end): one event, both provenances.
                 match evs
                     .iter_mut()
@@ -620,10 +635,10 @@ pub(super) fn triangle_cells(
                     None => evs.push(e),
                 }
             }
-            _ => lines.push((e.x.clone(), vec![e])),
+            _ => lines.push((i, vec![e])),
         }
     }
-    let xs: Vec<Num> = lines.iter().map(|(x, _)| x.clone()).collect();
+    let xs: Vec<Num> = lines.iter().map(|(_, evs)| evs[0].x.clone()).collect();
     let mut cells = Vec::new();
     let mut slabs = Vec::new();
     let mut fixed = None;
