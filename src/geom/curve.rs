@@ -86,10 +86,54 @@ impl RootPoint {
 
     /// Orientation of (p, q, self): Positive when counter-clockwise.
     pub fn orient(&self, p: &QPoint, q: &QPoint) -> Sign {
+        if let Some(s) = self.orient_f64(p, q) {
+            return s;
+        }
         // (q − p) × (self − p) = dx (y − py) − dy (x − px).
         let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
         let k0 = &dy * &p[0] - &dx * &p[1];
         self.linear(&k0, &-dy, &dx).sign()
+    }
+
+    /// Certified double enclosures of the coordinates (the parts' filter enclosures, outward
+    /// rounded; `iv` widens NaN to the whole line).
+    fn enclosure_f64(&self) -> ((f64, f64), (f64, f64)) {
+        use crate::exact::oneroot::iv;
+        let coord = |a: &SqrtSum, b: &SqrtSum| {
+            let a = a.filter_f64();
+            if b.is_zero() || self.gamma.is_zero() {
+                a
+            } else {
+                iv::add(
+                    a,
+                    iv::mul(b.filter_f64(), iv::sqrt(self.gamma.filter_f64())),
+                )
+            }
+        };
+        (coord(&self.ax, &self.bx), coord(&self.ay, &self.by))
+    }
+
+    /// [`RootPoint::orient`] by certified double intervals, `None` when they do not settle
+    /// it: (q − p) × (self − p) from enclosures of every input, each operation rounded
+    /// outwards (`oneroot::iv`), so an interval excluding 0 has the true sign.
+    fn orient_f64(&self, p: &QPoint, q: &QPoint) -> Option<Sign> {
+        use crate::exact::oneroot::iv;
+        let e = crate::exact::rational::enclose_f64;
+        let (x, y) = self.enclosure_f64();
+        let (px, py) = (e(&p[0]), e(&p[1]));
+        let dx = iv::sub(e(&q[0]), px);
+        let dy = iv::sub(e(&q[1]), py);
+        let v = iv::sub(iv::mul(dx, iv::sub(y, py)), iv::mul(dy, iv::sub(x, px)));
+        if !(v.0.is_finite() && v.1.is_finite()) {
+            return None;
+        }
+        if v.0 > 0.0 {
+            Some(Sign::Positive)
+        } else if v.1 < 0.0 {
+            Some(Sign::Negative)
+        } else {
+            None
+        }
     }
 
     /// Where the point lies with respect to the circle: Negative inside, Zero on, Positive outside.
@@ -112,20 +156,10 @@ impl RootPoint {
     /// `SqrtSum`s, whose products are the expensive part of the exact test.
     fn side_of_circle_f64(&self, c: &Circle) -> Option<Sign> {
         use crate::exact::oneroot::iv;
-        let coord = |a: &SqrtSum, b: &SqrtSum| {
-            let a = a.filter_f64();
-            if b.is_zero() || self.gamma.is_zero() {
-                a
-            } else {
-                iv::add(
-                    a,
-                    iv::mul(b.filter_f64(), iv::sqrt(self.gamma.filter_f64())),
-                )
-            }
-        };
+        let (x, y) = self.enclosure_f64();
         let q = |x: &Rational| crate::exact::rational::enclose_f64(x);
-        let dx = iv::sub(coord(&self.ax, &self.bx), q(&c.center[0]));
-        let dy = iv::sub(coord(&self.ay, &self.by), q(&c.center[1]));
+        let dx = iv::sub(x, q(&c.center[0]));
+        let dy = iv::sub(y, q(&c.center[1]));
         let d2 = iv::add(iv::mul(dx, dx), iv::mul(dy, dy));
         let r = c.radius.filter_f64();
         let r2 = iv::mul(r, r);
