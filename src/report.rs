@@ -127,11 +127,12 @@ pub fn html(p: &ReportParts) -> String {
             format_rational(&p.law.ratio)
         ),
         Some(ce) => format!(
-            "<b>escapes</b> at r = {}: p* = ({}, {}) is uncovered; the intruder reaches it at t = {}",
+            "<b>escapes</b> at r = {}: p* = ({}, {}) is uncovered; first loss at t = {}, reaches p* at t = {}",
             format_rational(&p.law.ratio),
             esc(&format_rational(&ce.point[0])),
             esc(&format_rational(&ce.point[1])),
-            ce.time_lost.to_decimal(p.digits)
+            ce.time_lost.to_decimal(p.digits),
+            ce.time_at_point.to_decimal(p.digits)
         ),
     };
     let rmax = match p.rmax.map(|r| &r.rmax) {

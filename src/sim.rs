@@ -171,7 +171,6 @@ pub fn simulate_with(
     let curves = Curves::of(s, tri);
     let start = placements(first).ok_or_else(|| SimError::PointOutside(0, pt(first)))?;
     let covered_at_start = !s.uncovered(tri, &s.covered(tri, &start), first);
-    let r = Real::from_rational(s.ratio.clone());
     let mut t0 = SqrtSum::zero(); // time at the start of the leg
     let mut modes: Vec<ModeSpan> = vec![ModeSpan {
         from: Real::zero(),
@@ -187,12 +186,10 @@ pub fn simulate_with(
     for (j, w) in path.windows(2).enumerate() {
         let d: QPoint = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
         let len = length(&d);
-        let per_u = Real::from_sqrt_sum(&len)
-            .div(&r)
-            .map_err(|_| PartitionError::Incomplete)?;
+        let per_u = per_u(&len, &s.ratio).ok_or(PartitionError::Incomplete)?;
         let stretches = along(s, tri, &curves, &w[0], &w[1])?;
         for st in &stretches {
-            let time = Real::from_sqrt_sum(&t0) + &st.lo * &per_u;
+            let time = leg_time(&t0, &st.lo, &per_u);
             let last = modes.last().map(|m| (m.mode.clone(), m.covered));
             if last.as_ref().map(|l| &l.0) != Some(&st.mode)
                 || last.as_ref().map(|l| l.1) != Some(st.covered)
@@ -258,6 +255,41 @@ pub fn simulate_with(
         legs,
         sight,
     })
+}
+
+/// The time at parameter u of a leg that starts at time t0 and takes `per_u` = |leg|/r: the
+/// one formula of the simulation and of the verdict's first loss (so both print the same
+/// exact text), on the lowest rung that holds it (a `SqrtSum` when the value is one).
+pub fn leg_time(t0: &SqrtSum, u: &Real, per_u: &Real) -> Real {
+    let t = Real::from_sqrt_sum(t0) + u * per_u;
+    match t.to_sqrt_sum() {
+        Some(k) => Real::from_sqrt_sum(&k),
+        None => t,
+    }
+}
+
+/// |leg| / r as a `Real` (the factor of [`leg_time`]).
+pub fn per_u(len: &SqrtSum, ratio: &Rational) -> Option<Real> {
+    Real::from_sqrt_sum(len)
+        .div(&Real::from_rational(ratio.clone()))
+        .ok()
+}
+
+impl Simulation {
+    /// The first loss: the infimum of the times at which the intruder is uncovered (0 when
+    /// it is uncovered at the start or right after it; else the first `Lost` event), `None`
+    /// when it is covered all along. The uncovered set is relatively open
+    /// (`proofs/open-set.md`), so an uncovered start is followed by an uncovered stretch,
+    /// and a cut between covered stretches is covered (`proofs/first-loss.md`).
+    pub fn first_loss(&self) -> Option<Real> {
+        if !self.covered_at_start {
+            return Some(Real::zero());
+        }
+        self.events
+            .iter()
+            .find(|e| e.kind == EventKind::Lost)
+            .map(|e| e.time.clone())
+    }
 }
 
 /// Average speed of each guard between consecutive evaluation points, |Δa|·l·r / |Δp|, exact

@@ -6,11 +6,14 @@
 //! path is cut where it crosses a triangle edge or a deciding curve (`partition::walk`); p* is
 //! a rational point inside the first open stretch, strictly inside a triangle and on no curve,
 //! whose triangle is uncovered, and the path ends there (a prefix of a geodesic is one). The
-//! intruder reaches p* at time |path|/r (v_e = r, v_g = 1): `time_lost`, when the guards stand
-//! at `guards_at_loss`, none at a vertex of p*'s triangle. Before every claim is reported it is
-//! re-checked directly against the law; a failure is an internal error, not an answer.
+//! intruder reaches p* at time |path|/r (v_e = r, v_g = 1): `time_at_point`, when the guards
+//! stand at `guards_at_loss`, none at a vertex of p*'s triangle. It is first uncovered earlier,
+//! at `time_lost`: the start of the first uncovered stretch of the reported path, the infimum
+//! of the times at which it is uncovered (`proofs/first-loss.md`). Before every claim is
+//! reported it is re-checked directly against the law; a failure is an internal error, not an
+//! answer.
 
-use crate::exact::{SqrtSum, Value};
+use crate::exact::{Real, SqrtSum, Value};
 use crate::geom::curve::{length, QPoint};
 use crate::geom::Triangulation;
 use crate::partition::walk::{along, on_a_curve};
@@ -28,8 +31,18 @@ pub struct Counterexample {
     pub path: Vec<QPoint>,
     /// The modes met along the path, in order (consecutive repeats removed).
     pub modes: Vec<Vec<State>>,
-    /// |path| / r: when the intruder, at speed r, reaches p*.
-    pub time_lost: SqrtSum,
+    /// The first loss: the infimum of the times at which the intruder, at speed r along
+    /// `path`, is uncovered (it is uncovered right after it) — the start of the path's first
+    /// uncovered stretch; 0 when that stretch starts the path. Exact, on the lowest rung that
+    /// holds it (`sim::leg_time`: a crossing with an arc may need nested roots).
+    pub time_lost: Real,
+    /// Where the first loss happens: the leg of `path` and the parameter u on it (of
+    /// a + u(b − a)); the stretch (u, `loss_hi`) of that leg is uncovered.
+    pub loss_leg: usize,
+    pub loss_u: Real,
+    pub loss_hi: Real,
+    /// |path| / r: when the intruder, at speed r, reaches p* (after `time_lost`).
+    pub time_at_point: SqrtSum,
     pub states_at_loss: Vec<State>,
     pub guards_at_loss: Vec<[Value; 2]>,
 }
@@ -145,21 +158,117 @@ fn counterexample(
             "p* is covered under a direct evaluation of the law",
         ));
     }
+    let loss = first_loss(s, tri, curves, &path)?;
     let mut len = SqrtSum::zero();
     for w in path.windows(2) {
         len += length(&[&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]]);
     }
-    let time_lost = len
+    let time_at_point = len
         .div_rational(&s.ratio)
         .map_err(|_| internal("a zero ratio"))?;
+    if loss.time > Real::from_sqrt_sum(&time_at_point) {
+        return Err(internal("the first loss comes after p* is reached"));
+    }
     Ok(Counterexample {
         start: start.clone(),
         point,
         triangle,
         path,
         modes,
-        time_lost,
+        time_lost: loss.time,
+        loss_leg: loss.leg,
+        loss_u: loss.u,
+        loss_hi: loss.hi,
+        time_at_point,
         states_at_loss: placements.iter().map(|p| p.state).collect(),
         guards_at_loss: placements.into_iter().map(|p| p.position).collect(),
     })
+}
+
+struct FirstLoss {
+    time: Real,
+    leg: usize,
+    u: Real,
+    hi: Real,
+}
+
+/// Is the intruder at q uncovered, by a direct evaluation of the law (every guard placed by
+/// the general `placement`, coverage of every triangle holding q)?
+fn uncovered_at(s: &Strategy, tri: &Triangulation, q: &QPoint) -> Result<bool, VerdictError> {
+    let placements: Vec<_> = (0..s.guards.len())
+        .map(|i| s.placement(i, q))
+        .collect::<Option<_>>()
+        .ok_or_else(|| VerdictError::Internal("a point of the path outside P".into()))?;
+    Ok(s.uncovered(tri, &s.covered(tri, &placements), q))
+}
+
+/// The first loss on `path` (`proofs/first-loss.md`): walk the reported path leg by leg
+/// (`partition::walk::along`: open stretches of constant mode, cut at triangle edges and
+/// deciding curves); the first uncovered stretch starts at the infimum of the uncovered times.
+/// Re-checked: the sample of every earlier stretch is covered, and that stretch's sample, and a
+/// second rational point in it nearer its start, are uncovered, under a direct evaluation of
+/// the law.
+fn first_loss(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    path: &[QPoint],
+) -> Result<FirstLoss, VerdictError> {
+    let internal = |m: &str| VerdictError::Internal(m.to_string());
+    // An uncovered start is followed by uncovered points (U is relatively open): the first
+    // stretch must be uncovered then, and the first loss is 0.
+    let start_uncovered = match path.first() {
+        Some(p) => uncovered_at(s, tri, p)?,
+        None => false,
+    };
+    let mut t0 = SqrtSum::zero();
+    for (j, w) in path.windows(2).enumerate() {
+        let d = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
+        let len = length(&d);
+        let per_u = crate::sim::per_u(&len, &s.ratio).ok_or_else(|| internal("a zero ratio"))?;
+        for st in along(s, tri, curves, &w[0], &w[1])? {
+            let uncovered = uncovered_at(s, tri, &st.point)?;
+            if uncovered == st.covered {
+                return Err(internal(
+                    "a stretch's coverage disagrees with a direct evaluation of the law",
+                ));
+            }
+            if st.covered {
+                if start_uncovered {
+                    return Err(internal(
+                        "the start is uncovered but the path's first stretch is covered",
+                    ));
+                }
+                continue;
+            }
+            // A second rational point of the stretch, between its start and its sample.
+            let nearer = crate::exact::Rational::from_float(
+                st.lo.to_f64_approx() * 0.5 + crate::exact::rational::to_f64_approx(&st.u) * 0.5,
+            )
+            .filter(|v| st.lo < Real::from_rational(v.clone()) && *v < st.u);
+            if let Some(v) = nearer {
+                let q = [&w[0][0] + &d[0] * &v, &w[0][1] + &d[1] * &v];
+                if !uncovered_at(s, tri, &q)? {
+                    return Err(internal(
+                        "the first uncovered stretch is covered near its start",
+                    ));
+                }
+            }
+            let time = if j == 0 && st.lo.is_zero() {
+                Real::zero()
+            } else {
+                crate::sim::leg_time(&t0, &st.lo, &per_u)
+            };
+            return Ok(FirstLoss {
+                time,
+                leg: j,
+                u: st.lo,
+                hi: st.hi,
+            });
+        }
+        t0 += len
+            .div_rational(&s.ratio)
+            .map_err(|_| internal("a zero ratio"))?;
+    }
+    Err(internal("the reported path met no uncovered stretch"))
 }

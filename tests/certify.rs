@@ -7,10 +7,11 @@ mod common;
 use common::{load, vigil};
 use proptest::prelude::*;
 use vigil::exact::predicates::orient2d_rational;
-use vigil::exact::{Rational, Sign, SqrtSum};
+use vigil::exact::{Rational, Real, Sign, SqrtSum};
 use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
+use vigil::geom::Triangulation;
 use vigil::partition::PartitionError;
 use vigil::scene::Scene;
 use vigil::strategy::{State, Strategy, Type2};
@@ -106,11 +107,169 @@ fn check_counterexample(
     }
     let t = len.div_rational(&s.ratio).unwrap();
     assert_eq!(
-        (t - ce.time_lost.clone()).sign(),
+        (t - ce.time_at_point.clone()).sign(),
         Sign::Zero,
-        "time_lost = |path|/r"
+        "time_at_point = |path|/r"
+    );
+    // p* lies strictly inside the first uncovered stretch, after its start.
+    assert!(
+        ce.time_lost < Real::from_sqrt_sum(&ce.time_at_point),
+        "time_lost < time_at_point"
     );
     assert!(!ce.modes.is_empty() && ce.modes.last() == Some(&ce.states_at_loss));
+}
+
+/// Is the intruder at p uncovered: no closed triangle holding p is covered, by the law at p
+/// (SPEC §5.5 written out here)?
+fn uncovered_direct(s: &Strategy, pts: &[QPoint], tris: &[[u32; 3]], p: &QPoint) -> bool {
+    let states = states_at(s, p);
+    !tris.iter().any(|w| {
+        let [x, y, z] = w.map(|v| &pts[v as usize]);
+        [(x, y), (y, z), (z, x)]
+            .iter()
+            .all(|(u, v)| orient2d_rational(u, v, p) != Sign::Negative)
+            && covered(s, *w, &states)
+    })
+}
+
+/// A rational strictly between the reals lo < hi, at about lo + f·(hi − lo) (0 < f < 1),
+/// checked exactly.
+fn rational_between(lo: &Real, hi: &Real, f: f64) -> Rational {
+    let (l, h) = (lo.to_f64_approx(), hi.to_f64_approx());
+    for k in 0..40 {
+        let g = f / f64::from(1u32 << (k % 20)).max(1.0);
+        let x = Rational::from_float(l + (h - l) * if k < 20 { g } else { 0.5 }).unwrap();
+        let xr = Real::from_rational(x.clone());
+        if *lo < xr && xr < *hi {
+            return x;
+        }
+    }
+    panic!("no rational found between {lo} and {hi}");
+}
+
+/// `time_lost` is the first loss (`proofs/first-loss.md`), checked by direct evaluations of
+/// the law: covered at a rational sample of every stretch of the path before it (and just
+/// before it), uncovered just after it; and equal to T_j + u·|leg_j|/r at its reported place.
+/// The stretches come from the walk (`partition::walk::along`), their coverage from the law
+/// evaluated here.
+fn check_first_loss(s: &Strategy, tri: &Triangulation, ce: &Counterexample) {
+    let (pts, tris) = (s.points(), tri.triangles());
+    let curves = vigil::partition::Curves::of(s, tri);
+    let per_r = Real::from_rational(q(1, 1) / &s.ratio); // 1/r
+    let mut t0 = Real::zero();
+    let mut before: Option<(Real, Real, QPoint, QPoint)> = None; // (lo, hi, a, b) of the last stretch
+    for (j, w) in ce.path.windows(2).enumerate().take(ce.loss_leg + 1) {
+        let d = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
+        let len = Real::from_sqrt_sum(&SqrtSum::sqrt(&(&d[0] * &d[0] + &d[1] * &d[1])).unwrap());
+        let at = |u: &Rational| -> QPoint { [&w[0][0] + &d[0] * u, &w[0][1] + &d[1] * u] };
+        let time = |u: &Real| &t0 + &(&(u * &len) * &per_r);
+        for st in vigil::partition::walk::along(s, tri, &curves, &w[0], &w[1]).unwrap() {
+            if j == ce.loss_leg && st.lo >= ce.loss_u {
+                assert_eq!(
+                    st.lo.cmp(&ce.loss_u),
+                    std::cmp::Ordering::Equal,
+                    "loss at a cut"
+                );
+                assert_eq!(st.hi.cmp(&ce.loss_hi), std::cmp::Ordering::Equal);
+                break;
+            }
+            assert!(
+                time(&st.hi) <= ce.time_lost,
+                "a stretch before the first loss ends after it"
+            );
+            assert!(
+                !uncovered_direct(s, pts, tris, &at(&st.u)),
+                "uncovered at {:?}, before the first loss",
+                st.point
+            );
+            before = Some((st.lo, st.hi, w[0].clone(), w[1].clone()));
+        }
+        if j == ce.loss_leg {
+            assert_eq!(
+                time(&ce.loss_u).cmp(&ce.time_lost),
+                std::cmp::Ordering::Equal,
+                "time_lost = T_j + u·|leg|/r"
+            );
+            // Uncovered just after the first loss (and at a rational time after it).
+            for f in [1e-6, 1e-3, 0.5] {
+                let u = rational_between(&ce.loss_u, &ce.loss_hi, f);
+                assert!(
+                    uncovered_direct(s, pts, tris, &at(&u)),
+                    "covered just after the first loss (f = {f})"
+                );
+                assert!(time(&Real::from_rational(u)) > ce.time_lost);
+            }
+        }
+        t0 = &t0 + &(&len * &per_r);
+    }
+    // Covered just before it (unless it is at t = 0), in the stretch that ends there.
+    match &before {
+        None => {
+            assert!(ce.loss_leg == 0 || ce.path[..=ce.loss_leg].windows(2).all(|w| w[0] == w[1]))
+        }
+        Some((lo, hi, a, b)) => {
+            let d = [&b[0] - &a[0], &b[1] - &a[1]];
+            for f in [1.0 - 1e-6, 1.0 - 1e-3] {
+                let u = rational_between(lo, hi, f);
+                let p = [&a[0] + &d[0] * &u, &a[1] + &d[1] * &u];
+                assert!(
+                    !uncovered_direct(s, pts, tris, &p),
+                    "uncovered just before the first loss"
+                );
+            }
+        }
+    }
+    if ce.time_lost.is_zero() {
+        assert!(before.is_none());
+    } else {
+        assert!(
+            before.is_some(),
+            "a positive first loss with nothing before it"
+        );
+    }
+}
+
+/// The first loss on the in-repo examples at several ratios (both metrics), all re-checked;
+/// it comes strictly before p* is reached, and after the start when the start is covered; an
+/// intruder starting at an uncovered point is lost at t = 0.
+#[test]
+fn first_loss_is_the_infimum_of_uncovered_times() {
+    let mut positive = 0;
+    for f in [
+        "examples/builtin.json",
+        "examples/floorplan.json",
+        "examples/fig3-type1.json",
+        "examples/fig4-type2.json",
+        "examples/fig5-type3.json",
+    ] {
+        let scene = load(f);
+        let (tri, c, pts) = common::classified(&scene);
+        for metric in [Metric::Geodesic, Metric::Euclidean] {
+            for r in [q(1, 2), q(1, 1), q(2, 1)] {
+                let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
+                let v = certify(&s, &tri, scene.intruder.as_ref()).unwrap();
+                let Some(ce) = &v.counterexample else {
+                    continue;
+                };
+                check_counterexample(&scene, &s, &pts, tri.triangles(), ce);
+                check_first_loss(&s, &tri, ce);
+                if !uncovered_direct(&s, &pts, tri.triangles(), &ce.start) {
+                    assert!(!ce.time_lost.is_zero(), "{f} r = {r}: a covered start");
+                    positive += 1;
+                }
+                // Starting at p* (uncovered): lost at once.
+                let again = certify(&s, &tri, Some(&ce.point)).unwrap();
+                let ce2 = again.counterexample.as_ref().expect("escapes");
+                assert!(
+                    ce2.time_lost.is_zero(),
+                    "{f} r = {r}: from p*, {}",
+                    ce2.time_lost
+                );
+                check_first_loss(&s, &tri, ce2);
+            }
+        }
+    }
+    assert!(positive > 0, "no example with a covered start");
 }
 
 /// Random rational points strictly inside random triangles: none may be uncovered.
@@ -326,6 +485,7 @@ fn certify_command_line() {
         "path",
         "modes",
         "time_lost",
+        "time_at_point",
         "guards_at_loss",
     ] {
         assert!(!ce[key].is_null(), "counterexample.{key}");

@@ -168,8 +168,10 @@ fn random_paths_agree_with_dense_evaluation() {
     );
 }
 
-/// certify's counterexamples replay: the intruder ends at p* uncovered exactly at the
-/// certified time, and coverage is first lost no later than that.
+/// certify's counterexamples replay: the intruder is first uncovered exactly at the certified
+/// `time_lost` (the simulation's own first loss, compared exactly, printed with the same
+/// exact text) and ends at p* uncovered exactly at `time_at_point`; forged times are not
+/// reproduced.
 #[test]
 fn counterexamples_replay_at_the_certified_time() {
     let dir = std::env::temp_dir().join(format!("vigil-sim-{}", std::process::id()));
@@ -186,6 +188,7 @@ fn counterexamples_replay_at_the_certified_time() {
         assert_eq!(code, 1, "{scene} at {r}: {err}");
         let cert = dir.join("cert.json");
         std::fs::write(&cert, &out).unwrap();
+        let certified = out.clone();
         let (code, out, err) = vigil(&[
             "simulate",
             scene,
@@ -198,9 +201,62 @@ fn counterexamples_replay_at_the_certified_time() {
         assert_eq!(code, 0, "{err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
         assert_eq!(v["replay"]["reproduced"], true, "{scene} at {r}: {out}");
+        assert_eq!(v["replay"]["first_loss_matches"], true);
+        assert_eq!(v["replay"]["reaches_point"], true);
         assert_eq!(v["speed_ok"], true);
         let first = &v["replay"]["first_loss"];
         assert!(!first.is_null());
+        // The same exact first loss as the certificate, and both certified times echoed.
+        let c: serde_json::Value = serde_json::from_str(&certified).unwrap();
+        let ce = &c["counterexample"];
+        assert_eq!(first["exact"], ce["time_lost"]["exact"], "{scene} at {r}");
+        assert_eq!(v["replay"]["time_lost_certified"], ce["time_lost"]["exact"]);
+        assert_eq!(
+            v["replay"]["time_at_point_certified"],
+            ce["time_at_point"]["exact"]
+        );
+        let exact = |x: &serde_json::Value| {
+            vigil::exact::syntax::parse_real(x["exact"].as_str().unwrap()).unwrap()
+        };
+        assert!(exact(&ce["time_lost"]) < exact(&ce["time_at_point"]));
+        // The human output prints the same exact first loss.
+        let (_, text, _) = vigil(&[
+            "simulate",
+            scene,
+            "--ratio",
+            r,
+            "--replay",
+            cert.to_str().unwrap(),
+        ]);
+        let loss = ce["time_lost"]["exact"].as_str().unwrap();
+        assert!(
+            text.contains("first loss at t = ") && text.contains(loss),
+            "{text}"
+        );
+        assert!(text.contains("replay: reproduced"), "{text}");
+        // A certificate claiming the loss at p* (the old |path|/r) is not reproduced; one
+        // claiming another arrival time neither.
+        for (key, value) in [
+            ("time_lost", ce["time_at_point"].clone()),
+            ("time_at_point", ce["time_lost"].clone()),
+        ] {
+            let mut bad = c.clone();
+            bad["counterexample"][key] = value;
+            let forged = dir.join("forged.json");
+            std::fs::write(&forged, bad.to_string()).unwrap();
+            let (code, out, err) = vigil(&[
+                "simulate",
+                scene,
+                "--ratio",
+                r,
+                "--replay",
+                forged.to_str().unwrap(),
+                "--json",
+            ]);
+            assert_eq!(code, 0, "{err}");
+            let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+            assert_eq!(v["replay"]["reproduced"], false, "forged {key}: {out}");
+        }
         // Decimal companions (display only) are enough for "no later than".
         let dec = |x: &serde_json::Value| -> f64 {
             match x.get("decimal").and_then(|d| d.as_str()) {

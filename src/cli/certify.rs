@@ -37,7 +37,8 @@ pub(super) fn report(
                 "start": point_json(&c.start),
                 "path": c.path.iter().map(point_json).collect::<Vec<_>>(),
                 "modes": c.modes,
-                "time_lost": {"exact": c.time_lost.to_string(), "decimal": c.time_lost.to_decimal(digits)},
+                "time_lost": super::simulate::exact_json(&c.time_lost, digits),
+                "time_at_point": {"exact": c.time_at_point.to_string(), "decimal": c.time_at_point.to_decimal(digits)},
                 "states_at_loss": c.states_at_loss,
                 "guards_at_loss": c.guards_at_loss.iter()
                     .map(|p| json!([value_json(&p[0], digits), value_json(&p[1], digits)]))
@@ -71,12 +72,16 @@ pub(super) fn report(
     if let Some(c) = ce {
         let pt = |p: &QPoint| format!("({}, {})", format_rational(&p[0]), format_rational(&p[1]));
         out += &format!(
-            "uncovered point p* = {} in triangle {:?}\npath: {}\ncoverage lost at t = {} (= {})\n",
+            "uncovered point p* = {} in triangle {:?}\npath: {}\nfirst loss at t = {} (= {}), reaches p* at t = {} (= {})\n",
             pt(&c.point),
             tri.triangles()[c.triangle],
             c.path.iter().map(pt).collect::<Vec<_>>().join(" -> "),
             c.time_lost.to_decimal(digits),
-            c.time_lost
+            super::simulate::exact_json(&c.time_lost, digits)["exact"]
+                .as_str()
+                .unwrap_or_default(),
+            c.time_at_point.to_decimal(digits),
+            c.time_at_point
         );
         for (g, (st, p)) in s
             .guards

@@ -274,8 +274,9 @@ pub enum Command {
         /// starting at the scene's intruder (else the centroid of the first triangle).
         #[arg(long, conflicts_with = "replay", allow_hyphen_values = true)]
         adversary: Option<String>,
-        /// Replay the counterexample of `vigil certify --json` (saved to this file): the loss
-        /// must happen at the certified time.
+        /// Replay the counterexample of `vigil certify --json` (saved to this file): the
+        /// intruder must be first uncovered exactly at the certified `time_lost` and reach p*
+        /// uncovered exactly at `time_at_point`.
         #[arg(long)]
         replay: Option<PathBuf>,
         /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
@@ -762,8 +763,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             let points = match (path, adversary, replay) {
                 (Some(p), _, _) => simulate::read_path(p, &limits)?,
                 (_, _, Some(p)) => {
-                    let (pts, time) = simulate::read_replay(p, &limits)?;
-                    certified = Some(time);
+                    let (pts, times) = simulate::read_replay(p, &limits)?;
+                    certified = Some(times);
                     pts
                 }
                 (_, Some(name), _) => {
@@ -786,7 +787,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                     "a guard moved faster than v_g: the law's Lipschitz bound is violated".into(),
                 ));
             }
-            let rep = certified.map(|c| simulate::replay_check(&sim, &c));
+            let rep = certified.map(|c| simulate::replay_check(&sim, c));
             w(
                 out,
                 simulate::report(&strategy, &sim, rep.as_ref(), *digits, *json),

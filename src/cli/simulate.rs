@@ -50,11 +50,18 @@ pub(super) fn read_path(path: &std::path::Path, limits: &Limits) -> Result<Vec<Q
     points(v.get("path").unwrap_or(&v), limits)
 }
 
-/// The counterexample of a `vigil certify --json` output: its path and certified loss time.
+/// What a replay checks: the certified first loss and arrival at p* (exact texts; empty when
+/// absent).
+pub(super) struct Certified {
+    pub time_lost: String,
+    pub time_at_point: String,
+}
+
+/// The counterexample of a `vigil certify --json` output: its path and certified times.
 pub(super) fn read_replay(
     path: &std::path::Path,
     limits: &Limits,
-) -> Result<(Vec<QPoint>, String), Error> {
+) -> Result<(Vec<QPoint>, Certified), Error> {
     let text =
         std::fs::read_to_string(path).map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
     let v: serde_json::Value = serde_json::from_str(&text)
@@ -68,13 +75,20 @@ pub(super) fn read_replay(
             .ok_or_else(|| bad("the counterexample has no path"))?,
         limits,
     )?;
-    let time = ce
-        .get("time_lost")
-        .and_then(|t| t.get("exact"))
-        .and_then(|t| t.as_str())
-        .unwrap_or("")
-        .to_string();
-    Ok((pts, time))
+    let text = |key: &str| -> String {
+        ce.get(key)
+            .and_then(|t| t.get("exact"))
+            .and_then(|t| t.as_str())
+            .unwrap_or("")
+            .to_string()
+    };
+    Ok((
+        pts,
+        Certified {
+            time_lost: text("time_lost"),
+            time_at_point: text("time_at_point"),
+        },
+    ))
 }
 
 fn centroid(s: &Strategy, tri: &Triangulation, t: usize) -> Option<QPoint> {
@@ -208,36 +222,59 @@ fn real_json(x: &Real, digits: usize) -> serde_json::Value {
     }
 }
 
+/// An exact time as `{"exact", "decimal"}` whatever its rung (the shape of certify's
+/// `time_lost` and `time_at_point`): the `SqrtSum` text when it is one, else the `Real`'s.
+pub(super) fn exact_json(x: &Real, digits: usize) -> serde_json::Value {
+    match x.to_sqrt_sum() {
+        Some(s) => json!({"exact": s.to_string(), "decimal": s.to_decimal(digits)}),
+        None => json!({"exact": x.to_string(), "decimal": x.to_decimal(digits)}),
+    }
+}
+
 fn k1_json(x: &SqrtSum, digits: usize) -> serde_json::Value {
     real_json(&Real::from_sqrt_sum(x), digits)
 }
 
-/// The replay's verdict: the intruder ends at p* uncovered, at the certified time.
+/// The replay's verdict: the intruder is first uncovered exactly at the certified first loss,
+/// and ends at p* uncovered exactly at the certified arrival time.
 pub(super) struct Replay {
-    pub certified: String,
+    pub certified: Certified,
+    /// The simulation's own first loss (`Simulation::first_loss`) equals the certified
+    /// `time_lost` (exact comparison of values).
+    pub first_loss_matches: bool,
+    /// The simulated duration equals the certified `time_at_point` and the last stretch is
+    /// uncovered.
+    pub reaches_point: bool,
     pub reproduced: bool,
     pub first_loss: Option<Real>,
 }
 
-pub(super) fn replay_check(sim: &Simulation, certified: &str) -> Replay {
+pub(super) fn replay_check(sim: &Simulation, certified: Certified) -> Replay {
     let ends_uncovered = sim
         .legs
         .iter()
         .rev()
         .find_map(|l| l.last())
         .is_some_and(|st| !st.covered);
-    let same_time = crate::exact::syntax::parse_real(certified)
+    let same_time = crate::exact::syntax::parse_real(&certified.time_at_point)
         .ok()
         .and_then(|v| v.to_sqrt_sum())
         .is_some_and(|t| t == sim.duration);
+    let first_loss = sim.first_loss();
+    let first_loss_matches = match (
+        crate::exact::syntax::parse_real(&certified.time_lost),
+        &first_loss,
+    ) {
+        (Ok(c), Some(f)) => (&c - f).sign() == crate::exact::Sign::Zero,
+        _ => false,
+    };
+    let reaches_point = ends_uncovered && same_time;
     Replay {
-        certified: certified.to_string(),
-        reproduced: ends_uncovered && same_time,
-        first_loss: sim
-            .events
-            .iter()
-            .find(|e| e.kind == EventKind::Lost)
-            .map(|e| e.time.clone()),
+        certified,
+        first_loss_matches,
+        reaches_point,
+        reproduced: reaches_point && first_loss_matches,
+        first_loss,
     }
 }
 
@@ -289,9 +326,12 @@ pub(super) fn report(
                 "covered_but_unseen": sight_summary(sim).1,
             })),
             "replay": replay.map(|r| json!({
-                "time_lost_certified": r.certified,
+                "time_lost_certified": r.certified.time_lost,
+                "time_at_point_certified": r.certified.time_at_point,
+                "first_loss": r.first_loss.as_ref().map(|t| exact_json(t, digits)),
+                "first_loss_matches": r.first_loss_matches,
+                "reaches_point": r.reaches_point,
                 "reproduced": r.reproduced,
-                "first_loss": r.first_loss.as_ref().map(|t| real_json(t, digits)),
             })),
         });
         return format!("{out}\n");
@@ -338,17 +378,20 @@ pub(super) fn report(
         );
     }
     if let Some(r) = replay {
+        let yes = |b: bool| if b { "" } else { "NOT " };
         out += &format!(
-            "replay: {} (certified loss at t = {}; coverage first lost at {})\n",
-            if r.reproduced {
-                "reproduced"
-            } else {
-                "NOT reproduced"
-            },
-            r.certified,
-            r.first_loss
-                .as_ref()
-                .map_or("never".into(), |t| t.to_decimal(digits))
+            "replay: {}reproduced: first loss at t = {} ({}as certified: {}), reaches p* at t = {} ({}as certified: {})\n",
+            yes(r.reproduced),
+            r.first_loss.as_ref().map_or("never".into(), |t| format!(
+                "{} (= {})",
+                t.to_decimal(digits),
+                exact_json(t, digits)["exact"].as_str().unwrap_or_default()
+            )),
+            yes(r.first_loss_matches),
+            r.certified.time_lost,
+            sim.duration.to_decimal(digits),
+            yes(r.reaches_point),
+            r.certified.time_at_point,
         );
     }
     out

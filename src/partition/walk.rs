@@ -100,100 +100,117 @@ pub fn along(
         }
     }
     spans.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.cmp(&y.1)));
+    // The cuts strictly inside (lo, hi) by triangle t's curves (and its atoms' frontiers):
+    // the segment's meets with them, and the ends of a line piece the segment runs along.
+    let cuts_by = |t: usize, v: &[QPoint; 3], lo: &Rational, hi: &Rational| -> Vec<Num> {
+        let mut cuts = Vec::new();
+        let mut exact: Vec<Piece> = Vec::new();
+        let mut real = Vec::new();
+        for c in curves.atom_curves.get(t).into_iter().flatten() {
+            exact.extend(super::clip_to_triangle(c, v));
+        }
+        for p in curves.by_triangle.get(t).into_iter().flatten() {
+            match p {
+                SExtPiece::Exact(e) => exact.push(Piece::from(e.clone())),
+                SExtPiece::Real(r) => real.push(r.clone()),
+            }
+        }
+        if !real.is_empty() {
+            cuts.extend(
+                super::real_cells::segment_cuts(&exact, &real, a, b, lo, hi)
+                    .into_iter()
+                    .map(Num::Re),
+            );
+        }
+        let param = |x: &crate::geom::curve::RootPoint| -> Option<OneRoot> {
+            // u = (x − a)·d / |d|².
+            let u = x
+                .linear(&-(&a[0] * &d[0] + &a[1] * &d[1]), &d[0], &d[1])
+                .div_rational(&d2)
+                .ok()?;
+            (u.cmp_rational(lo) == Ordering::Greater && u.cmp_rational(hi) == Ordering::Less)
+                .then_some(u)
+        };
+        for piece in exact.iter().filter(|_| real.is_empty()) {
+            let curve = match &piece {
+                Piece::Line { line, .. } => Curve::Line(line.clone()),
+                Piece::Arc(arc) => Curve::Circle(arc.circle().clone()),
+            };
+            if let Piece::Line { line, a: pa, b: pb } = piece {
+                // Along the segment's own line: no meet, but the state may change at its ends.
+                let along_line = (&line.n[0] * &d[0] + &line.n[1] * &d[1]) == zero
+                    && (SqrtSum::from_rational(&line.n[0] * &a[0] + &line.n[1] * &a[1])
+                        - line.k.clone())
+                    .sign()
+                        == Sign::Zero;
+                if along_line {
+                    cuts.extend([pa, pb].into_iter().filter_map(param).map(Num::One));
+                    continue;
+                }
+            }
+            for x in crate::geodesic::atom::meet(&seg, &curve) {
+                if piece.holds(&x) {
+                    cuts.extend(param(&x).map(Num::One));
+                }
+            }
+        }
+        cuts
+    };
     let mut out = Vec::new();
     let mut last_edge: Option<(Rational, Rational)> = None;
-    for (lo, hi, t) in spans {
+    for (k, (lo, hi, t)) in spans.iter().enumerate() {
+        let (lo, hi, t) = (lo.clone(), hi.clone(), *t);
         let tv = tri.triangles()[t];
         let v = tv.map(|i| s.points[i as usize].clone());
         let mid = (&lo + &hi) / Rational::from_integer(2.into());
         let m = at(&mid);
         let inside =
             (0..3).all(|k| orient2d_rational(&v[k], &v[(k + 1) % 3], &m) == Sign::Positive);
-        if !inside {
-            // Along an edge: both triangles at it report it; keep it once.
-            if last_edge.as_ref() == Some(&(lo.clone(), hi.clone())) {
-                continue;
-            }
-            last_edge = Some((lo.clone(), hi.clone()));
-            let mode = mode_at(s, &m);
-            let covered = tri.triangles().iter().any(|w| {
-                let wv = w.map(|i| s.points[i as usize].clone());
-                (0..3).all(|k| orient2d_rational(&wv[k], &wv[(k + 1) % 3], &m) != Sign::Negative)
-                    && s.triangle_covered(*w, &mode)
-            });
-            out.push(Stretch {
-                lo: Real::from_rational(lo),
-                hi: Real::from_rational(hi),
-                triangle: None,
-                u: mid,
-                point: m,
-                mode,
-                covered,
-            });
-            continue;
-        }
-        // Cuts by the triangle's curves (and its atoms' frontiers), strictly inside (lo, hi).
         let mut cuts: Vec<Num> = vec![
             Num::One(OneRoot::from_rational(lo.clone())),
             Num::One(OneRoot::from_rational(hi.clone())),
         ];
-        let mut exact: Vec<Piece> = Vec::new();
-        let mut real = Vec::new();
-        for c in curves.atom_curves.get(t).into_iter().flatten() {
-            exact.extend(super::clip_to_triangle(c, &v));
-        }
-        for p in curves.by_triangle.get(t).into_iter().flatten() {
-            let piece = match p {
-                SExtPiece::Exact(e) => Piece::from(e.clone()),
-                SExtPiece::Real(r) => {
-                    real.push(r.clone());
-                    continue;
-                }
-            };
-            exact.push(piece);
-        }
-        if !real.is_empty() {
-            cuts.extend(
-                super::real_cells::segment_cuts(&exact, &real, a, b, &lo, &hi)
-                    .into_iter()
-                    .map(Num::Re),
-            );
-        }
-        for piece in exact.iter().filter(|_| real.is_empty()) {
-            let curve = match &piece {
-                Piece::Line { line, .. } => Curve::Line(line.clone()),
-                Piece::Arc(arc) => Curve::Circle(arc.circle().clone()),
-            };
-            for x in crate::geodesic::atom::meet(&seg, &curve) {
-                if !piece.holds(&x) {
-                    continue;
-                }
-                // u = (x − a)·d / |d|².
-                let Ok(u) = x
-                    .linear(&-(&a[0] * &d[0] + &a[1] * &d[1]), &d[0], &d[1])
-                    .div_rational(&d2)
-                else {
-                    continue;
-                };
-                if u.cmp_rational(&lo) == Ordering::Greater && u.cmp_rational(&hi) == Ordering::Less
-                {
-                    cuts.push(Num::One(u));
+        if !inside {
+            // Along an edge: both triangles at it report it; keep it once, cut by the curves
+            // of both (the state may change along the edge).
+            if last_edge.as_ref() == Some(&(lo.clone(), hi.clone())) {
+                continue;
+            }
+            last_edge = Some((lo.clone(), hi.clone()));
+            for (l2, h2, t2) in &spans[k..] {
+                if (l2, h2) == (&lo, &hi) {
+                    let v2 = tri.triangles()[*t2].map(|i| s.points[i as usize].clone());
+                    cuts.extend(cuts_by(*t2, &v2, &lo, &hi));
                 }
             }
+        } else {
+            cuts.extend(cuts_by(t, &v, &lo, &hi));
         }
         cuts.sort_by(|x, y| x.cmp(y));
         cuts.dedup_by(|x, y| x.cmp(y) == Ordering::Equal);
         for w in cuts.windows(2) {
             let u = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
             let point = at(&u);
-            // Strictly inside t: the open span is (its midpoint was checked), and u is
-            // strictly inside it.
-            let mode = mode_in(s, &point, t);
-            let covered = s.triangle_covered(tv, &mode);
+            let (mode, covered) = if inside {
+                // Strictly inside t: the open span is (its midpoint was checked), and u is
+                // strictly inside it.
+                let mode = mode_in(s, &point, t);
+                let covered = s.triangle_covered(tv, &mode);
+                (mode, covered)
+            } else {
+                let mode = mode_at(s, &point);
+                let covered = tri.triangles().iter().any(|w| {
+                    let wv = w.map(|i| s.points[i as usize].clone());
+                    (0..3).all(|k| {
+                        orient2d_rational(&wv[k], &wv[(k + 1) % 3], &point) != Sign::Negative
+                    }) && s.triangle_covered(*w, &mode)
+                });
+                (mode, covered)
+            };
             out.push(Stretch {
                 lo: w[0].real(),
                 hi: w[1].real(),
-                triangle: Some(t),
+                triangle: inside.then_some(t),
                 u,
                 point,
                 mode,
