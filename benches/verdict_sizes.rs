@@ -31,7 +31,9 @@ fn scene(path: &Path) -> Option<Scene> {
 /// Law + verdict once: (seconds, decided).
 fn run(scene: &Scene, r: &Rational) -> (f64, bool) {
     let t0 = Instant::now();
-    let tri = scene.triangulation(Triangulator::Auto).expect("triangulation");
+    let tri = scene
+        .triangulation(Triangulator::Auto)
+        .expect("triangulation");
     let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let ok = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact)
@@ -105,7 +107,9 @@ fn bench(c: &mut Criterion) {
         let Some(sc) = scene(&dir.join(file)) else {
             continue;
         };
-        g.bench_function(format!("{file}/r={r}"), |b| b.iter(|| black_box(run(&sc, &r))));
+        g.bench_function(format!("{file}/r={r}"), |b| {
+            b.iter(|| black_box(run(&sc, &r)))
+        });
     }
     g.finish();
 }

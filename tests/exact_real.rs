@@ -734,7 +734,10 @@ fn squares_of_roots_of_huge_non_squares_are_symbolic_zeros() {
         let (sign, c) = settle(&z);
         assert_eq!(sign, Sign::Negative);
         assert_eq!(c.real.total(), 1);
-        assert_eq!(c.real.symbolic_zero + c.real.separation_bound, 0);
+        assert_eq!(
+            c.real.symbolic_zero + c.real.separation_bound + c.real.algebraic,
+            0
+        );
         assert_eq!(c.sqrt_sum.total(), 1, "{c:?}");
         // The square root to 10 decimals, against BigInt::sqrt.
         let want = fmt_scaled(&round_sqrt(&(&a * pow10(20))), 10);
@@ -989,7 +992,7 @@ fn assert_exact_zero(x: &Real, what: &str) {
     // A zero is never a filter or refinement decision.
     assert_eq!(c.real.filter + c.real.refinement, 0, "{what}: {c:?}");
     assert_eq!(
-        c.real.symbolic_zero + c.real.separation_bound,
+        c.real.symbolic_zero + c.real.separation_bound + c.real.algebraic,
         1,
         "{what}: {c:?}"
     );

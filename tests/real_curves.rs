@@ -1099,7 +1099,7 @@ fn segment_on_a_tangent_line_misses_without_a_zero_test() {
     }
     let s = report("tangent point on the segment");
     assert!(
-        s.real.separation_bound > 0,
+        s.real.separation_bound + s.real.algebraic > 0,
         "the tangency itself is an exact zero"
     );
 }
