@@ -21,6 +21,8 @@
 
 use super::funnel::{dist2, Ray, SiteKind};
 use super::{closest_on_segment, DistanceField, Vertices};
+use crate::exact::oneroot::iv;
+use crate::exact::rational::enclose_f64;
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 use crate::geom::curve::{circle_circle, segment_segment, Circle, CircleCircle, QPoint, RootPoint};
 use crate::geom::triangulation::NONE;
@@ -142,6 +144,59 @@ pub(super) fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
         return OneRoot::from_sqrt_sum(a);
     }
     OneRoot::new(a.clone(), b, q.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
+}
+
+/// A certified lower bound of x² for x in the interval (0 when it holds 0 or is not finite).
+fn sq_lower((lo, hi): (f64, f64)) -> f64 {
+    let m = if lo > 0.0 {
+        lo
+    } else if hi < 0.0 {
+        -hi
+    } else {
+        return 0.0;
+    };
+    if m.is_finite() {
+        (m * m).next_down().max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// A certified lower bound of dist(p, curve)² from double enclosures of p (`px`, `py`):
+/// `(n·p − k)² / |n|²` for a line, `(|p − c| − R)²` (when positive) for a circle. Every
+/// step is rounded outwards (`oneroot::iv`), and an unbounded or NaN step gives 0.
+fn curve_dist2_lower(c: &Curve, px: (f64, f64), py: (f64, f64)) -> f64 {
+    let lower = match c {
+        Curve::Line(l) => {
+            let (n0, n1) = (enclose_f64(&l.n[0]), enclose_f64(&l.n[1]));
+            let v = iv::sub(iv::add(iv::mul(n0, px), iv::mul(n1, py)), l.k.filter_f64());
+            let n2 = iv::add(iv::mul(n0, n0), iv::mul(n1, n1)).1;
+            if !(n2 > 0.0 && n2.is_finite()) {
+                return 0.0;
+            }
+            (sq_lower(v) / n2).next_down()
+        }
+        Curve::Circle(c) => {
+            let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
+            let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
+            let d2 = (sq_lower(dx) + sq_lower(dy)).next_down();
+            let d2_hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
+            let d = iv::sqrt((d2.max(0.0), d2_hi));
+            let r = c.radius.filter_f64();
+            // |p − c| − R ≥ d.lo − R.hi, and R − |p − c| ≥ R.lo − d.hi.
+            let gap = iv::sub(d, r).0.max(iv::sub(r, d).0);
+            if gap > 0.0 {
+                (gap * gap).next_down()
+            } else {
+                0.0
+            }
+        }
+    };
+    if lower.is_finite() {
+        lower.max(0.0)
+    } else {
+        0.0
+    }
 }
 
 /// `n·q − k` as a `OneRoot`.
@@ -439,13 +494,41 @@ impl Atom {
         if self.contains(&here) {
             return Some((OneRoot::from_rational(zero()), here));
         }
+        // Every corner is a point of A, so the least certified upper bound `u` of a corner's
+        // dist² bounds the minimum; a candidate whose certified lower bound exceeds `u` is
+        // strictly farther than that corner and cannot be the (first) nearest: skipping it
+        // changes nothing but the time (exact projections and distances dominated here).
+        // The bounds are finite and not NaN (`sq_lower`, `curve_dist2_lower`), u may be ∞.
+        let (px, py) = (enclose_f64(&p[0]), enclose_f64(&p[1]));
+        let corner_bounds: Vec<(f64, f64)> = self
+            .corners
+            .iter()
+            .map(|q| {
+                let (x, y) = q.enclosure_f64();
+                let (dx, dy) = (iv::sub(x, px), iv::sub(y, py));
+                let hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
+                (sq_lower(dx) + sq_lower(dy), hi)
+            })
+            .collect();
+        let u = corner_bounds
+            .iter()
+            .map(|b| b.1)
+            .filter(|h| h.is_finite())
+            .fold(f64::INFINITY, f64::min);
         let projections = self
             .curves
             .iter()
+            .filter(|c| curve_dist2_lower(c, px, py) <= u)
             .filter_map(|c| project(c, p))
             .filter(|q| self.contains(q));
+        let corners = self
+            .corners
+            .iter()
+            .zip(&corner_bounds)
+            .filter(|(_, b)| b.0.next_down() <= u)
+            .map(|(q, _)| q.clone());
         let mut best: Option<(OneRoot, RootPoint)> = None;
-        for q in projections.chain(self.corners.iter().cloned()) {
+        for q in projections.chain(corners) {
             let d = dist2_root(&q, p);
             if best
                 .as_ref()

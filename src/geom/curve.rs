@@ -97,7 +97,7 @@ impl RootPoint {
 
     /// Certified double enclosures of the coordinates (the parts' filter enclosures, outward
     /// rounded; `iv` widens NaN to the whole line).
-    fn enclosure_f64(&self) -> ((f64, f64), (f64, f64)) {
+    pub(crate) fn enclosure_f64(&self) -> ((f64, f64), (f64, f64)) {
         use crate::exact::oneroot::iv;
         let coord = |a: &SqrtSum, b: &SqrtSum| {
             let a = a.filter_f64();
