@@ -160,3 +160,28 @@ fn report_pages_load_animate_and_draw_in_a_browser() {
         );
     }
 }
+
+/// `report --json` writes the same page and prints a summary whose verdict and exit status
+/// agree with `certify` on the same scene (the census tool passes `--json` to every command).
+#[test]
+fn report_json_summary_agrees_with_certify() {
+    let dir = std::env::temp_dir().join(format!("vigil-report-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for r in ["1/2", "2"] {
+        let out = dir.join(format!("r{}.html", r.replace('/', "_")));
+        let out_s = out.to_str().unwrap();
+        let (code, stdout, err) =
+            vigil(&["report", "--ratio", r, "--no-rmax", "--json", "-o", out_s]);
+        let v: serde_json::Value =
+            serde_json::from_str(stdout.trim()).unwrap_or_else(|e| panic!("{e}: {stdout} {err}"));
+        let (ccode, cout, _) = vigil(&["certify", "--ratio", r, "--json"]);
+        let c: serde_json::Value = serde_json::from_str(cout.trim()).unwrap();
+        assert_eq!(code, ccode, "r = {r}");
+        assert_eq!(v["verdict"], c["verdict"], "r = {r}");
+        assert_eq!(v["ratio"], r);
+        assert_eq!(v["rmax"], false);
+        assert_eq!(v["output"], out_s);
+        self_contained(&std::fs::read_to_string(&out).unwrap());
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

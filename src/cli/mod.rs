@@ -323,6 +323,10 @@ pub enum Command {
         digits: usize,
         #[arg(long, value_enum, default_value_t = Triangulator::Auto)]
         triangulator: Triangulator,
+        /// Print a JSON summary of the written report (file, verdict, ratio, events, r_max
+        /// computed) instead of the one-line text.
+        #[arg(long)]
+        json: bool,
     },
     /// Plan a deployment that certifiably tracks at a ratio: the minimum deployment,
     /// repaired by a guard on an edge of each counterexample's triangle, then pruned; the
@@ -805,6 +809,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             guards,
             digits,
             triangulator,
+            json,
         } => {
             let (scene, tri, c, strategy) = law_at(
                 input,
@@ -874,6 +879,18 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             });
             std::fs::write(output, page)
                 .map_err(|e| Error::Io(format!("{}: {e}", output.display())))?;
+            if *json {
+                let summary = serde_json::json!({
+                    "output": output.display().to_string(),
+                    "verdict": if v.tracked() { "tracked" } else { "escapes" },
+                    "ratio": crate::exact::rational::format_rational(&strategy.ratio),
+                    "events": sim.events.len(),
+                    "rmax": rmax.is_some(),
+                    "animation": animation,
+                });
+                w(out, format!("{summary}\n"))?;
+                return Ok(if v.tracked() { 0 } else { 1 });
+            }
             w(
                 out,
                 format!(
