@@ -16,7 +16,7 @@
 use crate::exact::{Real, SqrtSum, Value};
 use crate::geom::curve::{length, QPoint};
 use crate::geom::Triangulation;
-use crate::partition::walk::{along, on_a_curve};
+use crate::partition::walk::{along, on_a_curve, Stretch};
 use crate::partition::{partition_with, Curves, Partition, PartitionError};
 use crate::reach::{self, Fixpoint};
 use crate::strategy::{State, Strategy};
@@ -122,19 +122,24 @@ fn counterexample(
     let mut modes: Vec<Vec<State>> = Vec::new();
     let mut path: Vec<QPoint> = vec![full[0].clone()];
     let mut found: Option<(QPoint, usize)> = None;
+    // The stretches of every leg walked whole: the reported path repeats those legs, and
+    // `first_loss` reuses them instead of cutting them again.
+    let mut walked: Vec<Vec<Stretch>> = Vec::new();
     'walk: for w in full.windows(2) {
-        for st in along(s, tri, curves, &w[0], &w[1])? {
+        let stretches = along(s, tri, curves, &w[0], &w[1])?;
+        for st in &stretches {
             if modes.last() != Some(&st.mode) {
                 modes.push(st.mode.clone());
             }
             if let Some(t) = st.triangle {
                 if !st.covered && !on_a_curve(curves, t, &st.point) {
                     path.push(st.point.clone());
-                    found = Some((st.point, t));
+                    found = Some((st.point.clone(), t));
                     break 'walk;
                 }
             }
         }
+        walked.push(stretches);
         path.push(w[1].clone());
     }
     let (point, triangle) = match found {
@@ -158,7 +163,7 @@ fn counterexample(
             "p* is covered under a direct evaluation of the law",
         ));
     }
-    let loss = first_loss(s, tri, curves, &path)?;
+    let loss = first_loss(s, tri, curves, &path, &walked)?;
     let mut len = SqrtSum::zero();
     for w in path.windows(2) {
         len += length(&[&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]]);
@@ -213,6 +218,7 @@ fn first_loss(
     tri: &Triangulation,
     curves: &Curves,
     path: &[QPoint],
+    walked: &[Vec<Stretch>],
 ) -> Result<FirstLoss, VerdictError> {
     let internal = |m: &str| VerdictError::Internal(m.to_string());
     // An uncovered start is followed by uncovered points (U is relatively open): the first
@@ -226,7 +232,13 @@ fn first_loss(
         let d = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
         let len = length(&d);
         let per_u = crate::sim::per_u(&len, &s.ratio).ok_or_else(|| internal("a zero ratio"))?;
-        for st in along(s, tri, curves, &w[0], &w[1])? {
+        // Leg j of the path is leg j of the walk when that leg was walked whole (same ends,
+        // so the same stretches); the last leg ends at p* and is cut here.
+        let stretches = match walked.get(j) {
+            Some(v) => v.clone(),
+            None => along(s, tri, curves, &w[0], &w[1])?,
+        };
+        for st in stretches {
             let uncovered = uncovered_at(s, tri, &st.point)?;
             if uncovered == st.covered {
                 return Err(internal(
