@@ -58,6 +58,8 @@ pub enum PartitionError {
     TooThin { triangle: usize },
     #[error("a type-2 atom's level set could not be walked (a gap between break points too small for doubles), so some curves are missing")]
     Incomplete,
+    /// Kept for callers; no longer produced: coincidences of pieces with deep `Real` data are
+    /// decided exactly (`exact::tower`, `proofs/tower-sign.md`).
     #[error("triangle {triangle}: two curve pieces with deep `Real` data nearly coincide (in doubles); deciding them exactly is beyond this version's budget")]
     NearlyCoincident { triangle: usize },
 }
