@@ -365,6 +365,16 @@ pub(crate) fn add(a: &Rational, b: &Rational) -> Rational {
     reduced(an * bd + bn * ad, ad * bd)
 }
 
+/// `a − b` for normalised rationals, with the fast gcd.
+pub(crate) fn sub(a: &Rational, b: &Rational) -> Rational {
+    add(a, &-b)
+}
+
+/// `a / b` (b ≠ 0) for normalised rationals, with the fast gcd (`recip` needs none).
+pub(crate) fn div(a: &Rational, b: &Rational) -> Rational {
+    mul(a, &b.recip())
+}
+
 /// `p/q` in lowest terms with a positive denominator, or `p` when the denominator is one.
 pub fn format_rational(q: &Rational) -> String {
     let (n, d) = (q.numer(), q.denom());

@@ -35,7 +35,10 @@ fn zero() -> Rational {
 /// Keep the part of the convex polygon where `orient(ray) * keep >= 0` (Sutherland–Hodgman on
 /// one line, rational).
 fn clip(poly: &[QPoint], r: &Ray, keep: Sign) -> Vec<QPoint> {
-    let tip = [&r.origin[0] + &r.dir[0], &r.origin[1] + &r.dir[1]];
+    // Rational arithmetic through `exact::rational` (Lehmer's gcd): num-rational's operators
+    // normalise with a binary gcd, a fifth of the time at n = 1000.
+    use crate::exact::rational::{add, div, mul, sub};
+    let tip = [add(&r.origin[0], &r.dir[0]), add(&r.origin[1], &r.dir[1])];
     let side = |p: &QPoint| orient2d_rational(&r.origin, &tip, p).mul(keep);
     let mut out = Vec::new();
     for k in 0..poly.len() {
@@ -48,12 +51,12 @@ fn clip(poly: &[QPoint], r: &Ray, keep: Sign) -> Vec<QPoint> {
             || (sa == Sign::Positive && sb == Sign::Negative)
         {
             // The crossing of [a, b] with the line: a + t(b − a), t = cross(o − a, dir)/cross(b − a, dir).
-            let d = [&b[0] - &a[0], &b[1] - &a[1]];
-            let w = [&r.origin[0] - &a[0], &r.origin[1] - &a[1]];
-            let den = &d[0] * &r.dir[1] - &d[1] * &r.dir[0];
+            let d = [sub(&b[0], &a[0]), sub(&b[1], &a[1])];
+            let w = [sub(&r.origin[0], &a[0]), sub(&r.origin[1], &a[1])];
+            let den = sub(&mul(&d[0], &r.dir[1]), &mul(&d[1], &r.dir[0]));
             if den != zero() {
-                let t = (&w[0] * &r.dir[1] - &w[1] * &r.dir[0]) / den;
-                out.push([&a[0] + &t * &d[0], &a[1] + &t * &d[1]]);
+                let t = div(&sub(&mul(&w[0], &r.dir[1]), &mul(&w[1], &r.dir[0])), &den);
+                out.push([add(&a[0], &mul(&t, &d[0])), add(&a[1], &mul(&t, &d[1]))]);
             }
         }
     }
@@ -64,14 +67,14 @@ fn clip(poly: &[QPoint], r: &Ray, keep: Sign) -> Vec<QPoint> {
     out
 }
 
-/// Twice the signed area (to drop regions of zero area).
-fn area2(poly: &[QPoint]) -> Rational {
-    let mut s = zero();
-    for k in 0..poly.len() {
-        let (a, b) = (&poly[k], &poly[(k + 1) % poly.len()]);
-        s += &a[0] * &b[1] - &a[1] * &b[0];
-    }
-    s
+/// Does the convex polygon have positive area, i.e. are its vertices not all on one line?
+/// Exact orientations against the line through the first vertex and the first vertex
+/// distinct from it (vertices before that one equal the first), no area sum.
+fn has_area(poly: &[QPoint]) -> bool {
+    let Some(j) = (1..poly.len()).find(|&k| poly[k] != poly[0]) else {
+        return false;
+    };
+    (j + 1..poly.len()).any(|k| orient2d_rational(&poly[0], &poly[j], &poly[k]) != Sign::Zero)
 }
 
 /// The region of site position i inside triangle `tri` (counter-clockwise, rational).
@@ -241,7 +244,7 @@ impl DistanceField {
                     (clip(&tri, &ray(b), Sign::Negative), point(v, b)),
                 ];
                 for (w, kind) in parts {
-                    if w.len() >= 3 && area2(&w) != zero() {
+                    if has_area(&w) {
                         out.push((w, Cow::Owned(kind)));
                     }
                 }
@@ -252,7 +255,7 @@ impl DistanceField {
             let Some(f) = &seg.entry[t] else { continue };
             for (i, &s) in f.sites.iter().enumerate() {
                 let w = region(f, i, &tri);
-                if w.len() >= 3 && area2(&w) != zero() {
+                if has_area(&w) {
                     out.push((w, Cow::Borrowed(&seg.arena[s as usize].kind)));
                 }
             }

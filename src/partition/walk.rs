@@ -93,7 +93,36 @@ pub fn along(
     });
     // One interval per triangle the segment runs through (or along an edge of).
     let mut spans: Vec<(Rational, Rational, usize)> = Vec::new();
+    // A triangle whose certified double box misses the segment's cannot meet it: skipped
+    // before the exact clip (every triangle is tried; the clip's rationals dominated).
+    let e = crate::exact::rational::enclose_f64;
+    let boxed = |p: &QPoint| (e(&p[0]), e(&p[1]));
+    let (ea, eb) = (boxed(a), boxed(b));
+    let seg_box = [
+        (ea.0 .0.min(eb.0 .0), ea.0 .1.max(eb.0 .1)),
+        (ea.1 .0.min(eb.1 .0), ea.1 .1.max(eb.1 .1)),
+    ];
+    let vertex_box: Vec<((f64, f64), (f64, f64))> = s.points.iter().map(boxed).collect();
     for (t, tv) in tri.triangles().iter().enumerate() {
+        let disjoint = (0..2).any(|k| {
+            let axis = |i: &u32| {
+                let b = vertex_box[*i as usize];
+                if k == 0 {
+                    b.0
+                } else {
+                    b.1
+                }
+            };
+            let lo = tv.iter().map(|i| axis(i).0).fold(f64::INFINITY, f64::min);
+            let hi = tv
+                .iter()
+                .map(|i| axis(i).1)
+                .fold(f64::NEG_INFINITY, f64::max);
+            hi < seg_box[k].0 || lo > seg_box[k].1
+        });
+        if disjoint {
+            continue;
+        }
         let v = tv.map(|i| s.points[i as usize].clone());
         if let Some((lo, hi)) = clip(&v, a, &d) {
             spans.push((lo, hi, t));
