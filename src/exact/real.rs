@@ -1142,11 +1142,11 @@ fn both<'x>(a: &'x Interval, b: &'x Interval) -> Option<(&'x Bounds, &'x Bounds)
 }
 
 /// `ceil(x / 2^p)` (the `>>` of a `BigInt` floors).
-pub(super) fn ceil_shr(x: BigInt, p: usize) -> BigInt {
+fn ceil_shr(x: BigInt, p: usize) -> BigInt {
     -((-x) >> p)
 }
 
-pub(super) fn leaf_interval(n: &BigInt, d: &BigInt, p: usize) -> (BigInt, BigInt) {
+fn leaf_interval(n: &BigInt, d: &BigInt, p: usize) -> (BigInt, BigInt) {
     let a = n << p;
     if d.is_one() {
         return (a.clone(), a);
@@ -1188,7 +1188,7 @@ pub(super) fn mul_interval(
 }
 
 /// `x²` is non-negative: tighter than the general product when `x` straddles zero.
-pub(super) fn square_interval((l, h): &(BigInt, BigInt), p: usize) -> (BigInt, BigInt) {
+fn square_interval((l, h): &(BigInt, BigInt), p: usize) -> (BigInt, BigInt) {
     let (lo, hi) = if !l.is_negative() {
         (l * l, h * h)
     } else if !h.is_positive() {

@@ -592,18 +592,21 @@ mod tests {
         t.f_sqrt(x).unwrap()
     }
 
+    /// √(3 + 2√2) − 1 − √2: a zero built with one K1 root and one generator.
+    fn denesting_zero(t: &mut Tower) -> Frac {
+        let two = q(t, 2);
+        let r2 = sqrt(t, &two);
+        let inner = t.f_add(&q(t, 3), &t.f_mul(&q(t, 2), &r2).unwrap()).unwrap();
+        let outer = sqrt(t, &inner);
+        t.f_sub(&t.f_sub(&outer, &q(t, 1)).unwrap(), &r2).unwrap()
+    }
+
     #[test]
     fn denesting_identity_is_an_exact_zero() {
         // √(3 + 2√2) − 1 − √2 = 0: √2 is K1, √(3 + 2√2) a generator.
         let mut t = Tower::new(u64::MAX);
-        let two = q(&t, 2);
-        let r2 = sqrt(&mut t, &two);
-        let inner = t
-            .f_add(&q(&t, 3), &t.f_mul(&q(&t, 2), &r2).unwrap())
-            .unwrap();
-        let outer = sqrt(&mut t, &inner);
+        let d = denesting_zero(&mut t);
         assert_eq!(t.generators(), 1);
-        let d = t.f_sub(&t.f_sub(&outer, &q(&t, 1)).unwrap(), &r2).unwrap();
         assert_eq!(t.f_sign(&d).unwrap(), Sign::Zero);
         // Perturbed by 10^-40: non-zero, with the right sign.
         let eps = t.rational(Rational::new(1.into(), BigInt::from(10).pow(40)));
@@ -618,13 +621,7 @@ mod tests {
         // √(√(3 + 2√2) − 1 − √2) = 0, though its radicand is not structurally zero; adding 1
         // must give exactly 1 (a positive generator would make the sum's sign rule wrong).
         let mut t = Tower::new(u64::MAX);
-        let two = q(&t, 2);
-        let r2 = sqrt(&mut t, &two);
-        let inner = t
-            .f_add(&q(&t, 3), &t.f_mul(&q(&t, 2), &r2).unwrap())
-            .unwrap();
-        let outer = sqrt(&mut t, &inner);
-        let zero = t.f_sub(&t.f_sub(&outer, &q(&t, 1)).unwrap(), &r2).unwrap();
+        let zero = denesting_zero(&mut t);
         let root = sqrt(&mut t, &zero);
         assert_eq!(t.f_sign(&root).unwrap(), Sign::Zero);
         let neg = t.f_neg(&root);
