@@ -17,7 +17,9 @@ use crate::exact::{Real, SqrtSum, Value};
 use crate::geom::curve::{length, QPoint};
 use crate::geom::Triangulation;
 use crate::partition::walk::{along, on_a_curve, Stretch};
-use crate::partition::{partition_with, Curves, Partition, PartitionError};
+use crate::partition::{
+    partition_with, partition_with_outlines, Curves, Partition, PartitionError,
+};
 use crate::reach::{self, Fixpoint};
 use crate::strategy::{State, Strategy};
 
@@ -75,8 +77,30 @@ pub fn certify(
     tri: &Triangulation,
     start: Option<&QPoint>,
 ) -> Result<Verdict, VerdictError> {
+    certify_with(s, tri, start, false)
+}
+
+/// [`certify`], with every cell's outline in doubles (`Cell::outline`), for drawing.
+pub fn certify_drawn(
+    s: &Strategy,
+    tri: &Triangulation,
+    start: Option<&QPoint>,
+) -> Result<Verdict, VerdictError> {
+    certify_with(s, tri, start, true)
+}
+
+fn certify_with(
+    s: &Strategy,
+    tri: &Triangulation,
+    start: Option<&QPoint>,
+    outlines: bool,
+) -> Result<Verdict, VerdictError> {
     let curves = Curves::of(s, tri);
-    let p = partition_with(s, tri, &curves)?;
+    let p = if outlines {
+        partition_with_outlines(s, tri, &curves)?
+    } else {
+        partition_with(s, tri, &curves)?
+    };
     p.check().map_err(VerdictError::Internal)?;
     let fixpoint = reach::fixpoint(&p.graph);
     reach::check(&p.graph, &fixpoint).map_err(|e| VerdictError::Internal(format!("{e:?}")))?;

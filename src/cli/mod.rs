@@ -587,7 +587,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                     .map_err(strategy_error)?;
                     // With the verdict: regions and, for ESCAPES, the path and p*. Where the
                     // cells cannot be built yet (type-2 atoms), the law alone is drawn.
-                    match crate::verdict::certify(&s, &tri, scene.intruder.as_ref()) {
+                    match crate::verdict::certify_drawn(&s, &tri, scene.intruder.as_ref()) {
                         Ok(v) => {
                             crate::render::render_verdict(&scene.polygon, &tri, &c, &opts, &s, &v)
                         }
@@ -819,7 +819,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 *triangulator,
                 &limits,
             )?;
-            let v = crate::verdict::certify(&strategy, &tri, scene.intruder.as_ref())
+            let v = crate::verdict::certify_drawn(&strategy, &tri, scene.intruder.as_ref())
                 .map_err(verdict_error)?;
             let rmax = if *no_rmax {
                 None

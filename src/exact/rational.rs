@@ -22,6 +22,69 @@ pub fn enclose_f64(q: &Rational) -> (f64, f64) {
     enclose_parts(q.numer(), q.denom())
 }
 
+/// A certified enclosure of `q`, up to about four ulps wide, without a big division: the
+/// filters' conversion (`proofs/double-filters.md`, "fast rational enclosure").
+///
+/// With `m`'s top 53 bits `a` and `e` the bits below them, `a 2^e <= m < (a + 1) 2^e` (and
+/// `m = a 2^e` when no bit was dropped); so `n/d` lies in `[a/(b + 1), (a + 1)/b] 2^(e_n - e_d)`
+/// for the numerator's `(a, e_n)` and the denominator's `(b, e_d)`. The integers below
+/// 2^53 + 1 are doubles, each quotient is rounded outwards, and the power of two is applied
+/// exactly while the exponent keeps the result normal (else the exact conversion).
+pub(crate) fn enclose_f64_fast(q: &Rational) -> (f64, f64) {
+    let (n, d) = (q.numer(), q.denom());
+    if n.is_zero() || d.is_zero() {
+        return enclose_parts(n, d);
+    }
+    let (Some((a, a_hi, ea)), Some((b, b_hi, eb))) = (top53(n.magnitude()), top53(d.magnitude()))
+    else {
+        return enclose_parts(n, d);
+    };
+    let e = ea - eb;
+    // a/b_hi and a_hi/b lie in [2^-54, 2^54]: with |e| <= 960 the scaled bounds stay normal.
+    if e.abs() > 960 {
+        return enclose_parts(n, d);
+    }
+    let scale = f64::from_bits(((1023 + e) as u64) << 52);
+    let lo = (a / b_hi).next_down() * scale;
+    let hi = (a_hi / b).next_up() * scale;
+    apply_sign(n.is_negative() != d.is_negative(), (lo, hi))
+}
+
+/// `m`'s top 53 bits as a double `a`, `a_hi` (`a + 1` when lower bits were dropped, else `a`)
+/// and the exponent e with `a 2^e <= m <= a_hi 2^e`; `None` for zero.
+fn top53(m: &BigUint) -> Option<(f64, f64, i64)> {
+    let bits = m.bits();
+    if bits == 0 {
+        return None;
+    }
+    if bits <= 64 {
+        let v = m.to_u64()?;
+        if bits <= 53 {
+            let x = v as f64; // exact
+            return Some((x, x, 0));
+        }
+        let drop = bits - 53;
+        let a = v >> drop;
+        let exact = v & ((1u64 << drop) - 1) == 0;
+        return Some(from_top(a, exact, drop as i64));
+    }
+    // The top two 64-bit limbs hold the top 53 bits (bits > 64).
+    let mut limbs = m.iter_u64_digits().rev();
+    let (hi, lo) = (limbs.next()?, limbs.next()?);
+    let top_bits = 64 - u64::from(hi.leading_zeros()); // bits in the top limb, >= 1
+    let two = (u128::from(hi) << 64) | u128::from(lo);
+    let width = top_bits + 64; // bits held by `two`
+    let drop = width - 53;
+    let a = (two >> drop) as u64;
+    let exact = two & ((1u128 << drop) - 1) == 0 && limbs.all(|l| l == 0);
+    Some(from_top(a, exact, (bits - 53) as i64))
+}
+
+fn from_top(a: u64, exact: bool, e: i64) -> (f64, f64, i64) {
+    let x = a as f64; // a < 2^53: exact
+    (x, if exact { x } else { x + 1.0 }, e)
+}
+
 /// A certified enclosure of the integer `n` (no `Rational` needs to be built).
 pub(crate) fn enclose_integer(n: &BigInt) -> (f64, f64) {
     if let Some(m) = n.magnitude().to_u64() {
@@ -582,6 +645,67 @@ mod tests {
             None => hi == f64::INFINITY,
         };
         below && above && lo <= hi
+    }
+
+    /// The fast enclosure contains the value exactly and is at most eight ulps wide, on
+    /// operands of 1 to 300 bits (limb edges, exact and truncated tops, both signs), and
+    /// agrees with the exact one's containment near the exponent cut-offs.
+    #[test]
+    fn fast_enclosure_contains_the_value_and_is_tight() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut word = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let big = |bits: u64, word: &mut dyn FnMut() -> u64| -> BigInt {
+            let mut v = BigInt::zero();
+            for _ in 0..bits.div_ceil(64) {
+                v = (v << 64) + BigInt::from(word());
+            }
+            let v = v >> (bits.div_ceil(64) * 64 - bits);
+            v | (BigInt::one() << (bits - 1)) // exactly `bits` bits
+        };
+        let sizes = [
+            1u64, 2, 52, 53, 54, 63, 64, 65, 116, 117, 118, 127, 128, 129, 200, 300,
+        ];
+        for &bn in &sizes {
+            for &bd in &sizes {
+                for k in 0..6 {
+                    let mut n = big(bn, &mut word);
+                    let d = big(bd, &mut word);
+                    if k == 1 {
+                        // Trailing zeros: the top bits are the whole value.
+                        n = (n >> 40u32) << 40u32;
+                        if n.is_zero() {
+                            n = BigInt::one() << 40u32;
+                        }
+                    }
+                    if k % 2 == 0 {
+                        n = -n;
+                    }
+                    let q = Rational::new(n, d);
+                    let (lo, hi) = enclose_f64_fast(&q);
+                    assert!(contains(&q, (lo, hi)), "{q} not in [{lo}, {hi}]");
+                    let mut w = lo;
+                    for _ in 0..8 {
+                        w = w.next_up();
+                    }
+                    assert!(hi <= w, "{q}: [{lo}, {hi}] wider than 8 ulps");
+                }
+            }
+        }
+        for q in [
+            Rational::new(BigInt::one() << 1100u32, BigInt::from(3)),
+            Rational::new(BigInt::from(3), BigInt::one() << 1100u32),
+            Rational::new(BigInt::from(-7), BigInt::one() << 1070u32),
+            r(0, 1),
+            r(-5, 1),
+        ] {
+            let e = enclose_f64_fast(&q);
+            assert!(contains(&q, e), "{q}: {e:?}");
+        }
     }
 
     /// Lehmer against num-bigint's binary gcd, on products with a known common factor, Fibonacci

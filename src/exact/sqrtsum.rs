@@ -544,9 +544,9 @@ impl SqrtSum {
     /// Sum of certified double enclosures of the rational part and every term, rounded
     /// outwards after each operation.
     fn filter_interval(&self) -> (f64, f64) {
-        let (mut lo, mut hi) = rational::enclose_f64(&self.rational);
+        let (mut lo, mut hi) = rational::enclose_f64_fast(&self.rational);
         for t in &self.terms {
-            let (cl, ch) = rational::enclose_f64(&t.coef);
+            let (cl, ch) = rational::enclose_f64_fast(&t.coef);
             let (pl, ph) = mul_interval(cl, ch, t.sqrt_lo, t.sqrt_hi);
             lo = (lo + pl).next_down();
             hi = (hi + ph).next_up();

@@ -201,10 +201,20 @@ impl DistanceField {
             .map(|&v| self.points[v as usize].clone())
             .collect();
         if self.metric == super::Metric::Euclidean {
+            // c² rounded up: c's certified enclosure squared, one rounding, then up one ulp.
+            let (_, c_hi) = c.enclose_f64();
+            let c2_hi = (c_hi * c_hi).next_up();
+            let here = self.points.triangle_box(self.triangles[t]);
             // Per boundary segment [u, v] of D, its Voronoi pieces in t: the slab between the
             // perpendiculars at u and v (the line's distance, both sides: a superset where the
             // inner side is inside D) and the parts beyond u and beyond v (their distance).
-            for &[u, v] in &self.boundary {
+            for (&[u, v], b) in self.boundary.iter().zip(&self.boundary_box) {
+                // Farther than c from all of the closed t (certified box gap,
+                // `proofs/double-filters.md`): every site of [u, v] exceeds c on t, so none of
+                // its level curves meets t.
+                if here.gap2_lower(b) > c2_hi {
+                    continue;
+                }
                 let (a, b) = (&self.points[u], &self.points[v]);
                 let d = [&b[0] - &a[0], &b[1] - &a[1]];
                 let n = [-d[1].clone(), d[0].clone()];

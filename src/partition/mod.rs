@@ -31,7 +31,7 @@ use crate::geom::arc::Arc;
 use crate::geom::curve::{QPoint, RootPoint};
 use crate::geom::Triangulation;
 use crate::strategy::{SExtPiece, State, Strategy};
-pub use regions::{partition, partition_with, Partition, Region};
+pub use regions::{partition, partition_with, partition_with_outlines, Partition, Region};
 use std::cmp::Ordering;
 
 /// One slab cell of a triangle.
@@ -46,6 +46,8 @@ pub struct Cell {
     /// when the segment is an edge of the triangle (SPEC §5.5).
     pub covered: bool,
     /// The cell's outline in doubles, for drawing only (bottom left to right, top back).
+    /// Empty unless drawn: [`cells`], [`partition_with_outlines`],
+    /// `verdict::certify_drawn`.
     pub outline: Vec<[f64; 2]>,
 }
 
@@ -212,6 +214,40 @@ impl Piece {
         })
     }
 
+    /// A certified double box containing the piece (outward-rounded enclosures: a segment's
+    /// ends, an arc's whole circle), `[x, y]` intervals; the whole plane where doubles fail.
+    /// Two pieces with disjoint boxes do not meet, and a piece whose x-interval excludes x does
+    /// not cross the vertical line there (`proofs/double-filters.md`).
+    fn bbox_f64(&self) -> [(f64, f64); 2] {
+        use crate::exact::oneroot::iv;
+        let b = match self {
+            Piece::Line { a, b, .. } => {
+                let (ea, eb) = (a.enclosure_f64(), b.enclosure_f64());
+                [
+                    (ea.0 .0.min(eb.0 .0), ea.0 .1.max(eb.0 .1)),
+                    (ea.1 .0.min(eb.1 .0), ea.1 .1.max(eb.1 .1)),
+                ]
+            }
+            Piece::Arc(arc) => {
+                let c = arc.circle();
+                let r = c.radius.filter_f64();
+                let m = r.0.abs().max(r.1.abs()); // |radius| <= m
+                let r = (-m, m);
+                let e = crate::exact::rational::enclose_f64;
+                let (cx, cy) = (e(&c.center[0]), e(&c.center[1]));
+                let (x, y) = (iv::add(cx, r), iv::add(cy, r));
+                [x, y]
+            }
+        };
+        if b.iter()
+            .all(|(l, h)| l.is_finite() && h.is_finite() && l <= h)
+        {
+            b
+        } else {
+            [(f64::NEG_INFINITY, f64::INFINITY); 2]
+        }
+    }
+
     /// An arc's leftmost and rightmost points, where they lie on it (none for a segment).
     fn extremes(&self) -> Vec<RootPoint> {
         let Piece::Arc(arc) = self else {
@@ -247,14 +283,30 @@ fn same_point(p: &RootPoint, q: &RootPoint) -> bool {
 /// The pieces that add a curve to τ: one copy of each (two guards' frontiers, or a
 /// frontier and an atom's curve, may run together), none along τ's edges (they bound every
 /// slab already). Fewer pieces, fewer meets, and no meet that repeats a known point.
-fn distinct_pieces(pieces: Vec<Piece>, verts: &[QPoint; 3]) -> Vec<Piece> {
+fn distinct_pieces(
+    pieces: Vec<(Piece, usize)>,
+    verts: &[QPoint; 3],
+) -> (Vec<Piece>, Vec<Vec<usize>>) {
     let mut out: Vec<Piece> = Vec::with_capacity(pieces.len());
-    for p in pieces {
-        if !p.along_edge(verts) && !out.iter().any(|q| q.same_as(&p)) {
-            out.push(p);
+    let mut owners: Vec<Vec<usize>> = Vec::with_capacity(pieces.len());
+    for (p, i) in pieces {
+        if p.along_edge(verts) {
+            continue;
+        }
+        match out.iter().position(|q| q.same_as(&p)) {
+            Some(k) => {
+                if !owners[k].contains(&i) {
+                    owners[k].push(i);
+                    owners[k].sort_unstable();
+                }
+            }
+            None => {
+                out.push(p);
+                owners.push(vec![i]);
+            }
         }
     }
-    out
+    (out, owners)
 }
 
 fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
@@ -379,6 +431,11 @@ pub struct Curves {
     varying: Vec<Vec<usize>>,
     /// Per triangle, the supporting curves of the type-2 atoms in it.
     atom_curves: Vec<Vec<Curve>>,
+    /// Per triangle, parallel to `by_triangle` and then `atom_curves`: the guard whose curve
+    /// it is. Guard i's state changes only across guard i's curves (`proofs/open-set.md` §3),
+    /// so a cell inherits every other guard's state from its neighbour in the slab.
+    owner: Vec<Vec<usize>>,
+    atom_owner: Vec<Vec<usize>>,
 }
 
 impl Curves {
@@ -391,13 +448,17 @@ impl Curves {
             complete: true,
             varying: vec![Vec::new(); nt],
             atom_curves: vec![Vec::new(); nt],
+            owner: vec![Vec::new(); nt],
+            atom_owner: vec![Vec::new(); nt],
         };
         let mut next_tag = 0;
         for (i, g) in s.guards.iter().enumerate() {
             for a in &g.atoms {
                 let t = a.atom.triangle;
                 if let Some(list) = c.atom_curves.get_mut(t) {
-                    list.extend(a.atom.supporting_curves().iter().cloned());
+                    let curves = a.atom.supporting_curves();
+                    list.extend(curves.iter().cloned());
+                    c.atom_owner[t].extend(std::iter::repeat_n(i, curves.len()));
                     // The guard is at v_α on A and not off it: its state varies in t.
                     if c.varying[t].last() != Some(&i) {
                         c.varying[t].push(i);
@@ -411,6 +472,7 @@ impl Curves {
             for t in 0..nt {
                 let push = |c: &mut Curves, p: SExtPiece, tag: usize, marks: EdgeMarks| {
                     c.by_triangle[t].push(p);
+                    c.owner[t].push(i);
                     c.tags[t].push(tag);
                     c.marks[t].push(marks);
                     if c.varying[t].last() != Some(&i) {
@@ -703,40 +765,100 @@ fn edges_at(verts: &[QPoint; 3], x: &Rational) -> Option<((Rational, usize), (Ra
     Some((edge_y.iter().min().cloned()?, edge_y.iter().max().cloned()?))
 }
 
-/// The mode and coverage at a sample strictly inside triangle t. A guard without a curve in τ
-/// keeps one state on int τ (`proofs/open-set.md`): evaluated at the first sample only.
-fn evaluate(
-    s: &Strategy,
-    curves: &Curves,
+/// The modes and coverage of one triangle's cells, each guard's state evaluated only where it
+/// can change. A guard without a curve in τ keeps one state on int τ (`proofs/open-set.md`):
+/// evaluated at the first sample only. Up a slab, a cell inherits every state but those of the
+/// guards owning the pieces crossed from the cell below (the corollary of §2 there).
+struct Modes<'a> {
+    s: &'a Strategy,
     t: usize,
     tv: [u32; 3],
-    sample: &QPoint,
-    fixed: &mut Option<Vec<State>>,
-) -> (Vec<State>, bool) {
-    let varying = curves.varying.get(t).map_or(&[][..], |v| v.as_slice());
-    // The sample is strictly inside t: no locating scan.
-    let state = |i: usize| s.state_in(i, sample, t).unwrap_or(State::Moving);
-    let mode: Vec<State> = match &fixed {
-        // A guard whose state on t is known without a point (static, t in D, the field far
-        // from t) is not evaluated at all.
-        None => (0..s.guards.len())
-            .map(|i| s.fixed_state(i, t).unwrap_or_else(|| state(i)))
-            .collect(),
-        Some(first) => (0..s.guards.len())
-            .map(|i| {
-                if varying.binary_search(&i).is_ok() {
-                    state(i)
-                } else {
-                    first[i]
-                }
-            })
-            .collect(),
-    };
-    if fixed.is_none() {
-        *fixed = Some(mode.clone());
+    varying: &'a [usize],
+    fixed: Option<Vec<State>>,
+}
+
+impl<'a> Modes<'a> {
+    fn new(s: &'a Strategy, curves: &'a Curves, t: usize, tv: [u32; 3]) -> Modes<'a> {
+        Modes {
+            s,
+            t,
+            tv,
+            varying: curves.varying.get(t).map_or(&[][..], |v| v.as_slice()),
+            fixed: None,
+        }
     }
-    let covered = s.triangle_covered(tv, &mode);
-    (mode, covered)
+
+    /// Guard i's state at a sample strictly inside t (no locating scan).
+    fn state(&self, i: usize, sample: &QPoint) -> State {
+        self.s.state_in(i, sample, self.t).unwrap_or(State::Moving)
+    }
+
+    /// The mode and coverage at the first cell of a slab.
+    fn fresh(&mut self, sample: &QPoint) -> (Vec<State>, bool) {
+        let mode: Vec<State> = match &self.fixed {
+            // A guard whose state on t is known without a point (static, t in D, the field
+            // far from t) is not evaluated at all.
+            None => (0..self.s.guards.len())
+                .map(|i| {
+                    self.s
+                        .fixed_state(i, self.t)
+                        .unwrap_or_else(|| self.state(i, sample))
+                })
+                .collect(),
+            Some(first) => (0..self.s.guards.len())
+                .map(|i| {
+                    if self.varying.binary_search(&i).is_ok() {
+                        self.state(i, sample)
+                    } else {
+                        first[i]
+                    }
+                })
+                .collect(),
+        };
+        if self.fixed.is_none() {
+            self.fixed = Some(mode.clone());
+        }
+        let covered = self.s.triangle_covered(self.tv, &mode);
+        (mode, covered)
+    }
+
+    /// The mode and coverage at the next cell up a slab from a cell of mode `below`, across
+    /// pieces owned by the guards `crossed`.
+    fn across(&self, below: &[State], crossed: &[usize], sample: &QPoint) -> (Vec<State>, bool) {
+        let mut mode = below.to_vec();
+        for &i in crossed {
+            if let Some(m) = mode.get_mut(i) {
+                *m = self.state(i, sample);
+            }
+        }
+        let covered = self.s.triangle_covered(self.tv, &mode);
+        (mode, covered)
+    }
+}
+
+/// Crossings of a vertical line sorted by height, grouped where heights are equal: one bound
+/// per height (the first piece's) and the owners of every piece crossing there.
+fn group_crossings<Y>(
+    ys: Vec<(Y, Bound)>,
+    owners: &[Vec<usize>],
+    eq: impl Fn(&Y, &Y) -> bool,
+) -> Vec<(Y, Bound, Vec<usize>)> {
+    let mut out: Vec<(Y, Bound, Vec<usize>)> = Vec::with_capacity(ys.len());
+    for (y, b) in ys {
+        let own: &[usize] = match b {
+            Bound::Piece(i, _) => owners.get(i).map_or(&[][..], |o| o.as_slice()),
+            Bound::Edge(_) => &[],
+        };
+        match out.last_mut() {
+            Some((ly, _, lo)) if eq(ly, &y) => {
+                lo.extend_from_slice(own);
+                lo.sort_unstable();
+                lo.dedup();
+            }
+            _ => out.push((y, b, own.to_vec())),
+        }
+    }
+    out
 }
 
 /// A supporting curve of an atom's boundary as pieces inside the closed triangle: a line
@@ -804,7 +926,10 @@ pub fn cells(
     curves: &Curves,
     t: usize,
 ) -> Result<Vec<Cell>, PartitionError> {
-    triangle_cells(s, tri, curves, t).map(|tc| tc.cells)
+    triangle_cells(s, tri, curves, t).map(|mut tc| {
+        tc.fill_outlines();
+        tc.cells
+    })
 }
 
 pub(crate) fn triangle_cells(
@@ -815,11 +940,12 @@ pub(crate) fn triangle_cells(
 ) -> Result<TriangleCells, PartitionError> {
     let tv = tri.triangles()[t];
     let verts: [QPoint; 3] = tv.map(|v| s.points[v as usize].clone());
-    let mut pieces: Vec<Piece> = Vec::new();
+    let mut pieces: Vec<(Piece, usize)> = Vec::new();
     let mut real_pieces = Vec::new();
     let tags = curves.tags.get(t).map_or(&[][..], |v| v.as_slice());
     let marks = curves.marks.get(t).map_or(&[][..], |v| v.as_slice());
-    for ((p, &tag), &m) in curves
+    let owner = curves.owner.get(t).map_or(&[][..], |v| v.as_slice());
+    for (((p, &tag), &m), &i) in curves
         .by_triangle
         .get(t)
         .into_iter()
@@ -827,28 +953,42 @@ pub(crate) fn triangle_cells(
         .cloned()
         .zip(tags)
         .zip(marks)
+        .zip(owner)
     {
         match p {
-            SExtPiece::Exact(e) => pieces.push(Piece::from(e)),
-            SExtPiece::Real(r) => real_pieces.push((r, tag, m)),
+            SExtPiece::Exact(e) => pieces.push((Piece::from(e), i)),
+            SExtPiece::Real(r) => real_pieces.push((r, tag, m, i)),
         }
     }
     // The frontier of a type-2 guard's atoms in τ (where it is at v_α): on the atoms'
     // supporting curves, clipped to τ.
-    for c in curves.atom_curves.get(t).into_iter().flatten() {
-        pieces.extend(clip_to_triangle(c, &verts));
+    let atom_owner = curves.atom_owner.get(t).map_or(&[][..], |v| v.as_slice());
+    for (c, &i) in curves
+        .atom_curves
+        .get(t)
+        .into_iter()
+        .flatten()
+        .zip(atom_owner)
+    {
+        pieces.extend(clip_to_triangle(c, &verts).into_iter().map(|p| (p, i)));
     }
-    let pieces = distinct_pieces(pieces, &verts);
+    let (pieces, owners) = distinct_pieces(pieces, &verts);
     if !real_pieces.is_empty() {
-        return real_cells::triangle_cells(s, curves, t, tv, verts, pieces, real_pieces);
+        return real_cells::triangle_cells(s, curves, t, tv, verts, (pieces, owners), real_pieces);
     }
     // Critical points (their x-values are the critical values): τ's vertices, the pieces'
     // ends, arcs' extreme points, pairwise meets.
     let mut crit: Vec<RootPoint> = verts.iter().map(RootPoint::from_rational).collect();
+    let boxes: Vec<[(f64, f64); 2]> = pieces.iter().map(Piece::bbox_f64).collect();
+    let apart = |a: &(f64, f64), b: &(f64, f64)| a.1 < b.0 || b.1 < a.0;
     for (i, p) in pieces.iter().enumerate() {
         crit.extend(p.ends());
         crit.extend(p.extremes());
-        for q in &pieces[i + 1..] {
+        for (j, q) in pieces.iter().enumerate().skip(i + 1) {
+            // Disjoint certified boxes: no meet to look for.
+            if apart(&boxes[i][0], &boxes[j][0]) || apart(&boxes[i][1], &boxes[j][1]) {
+                continue;
+            }
             crit.extend(meet(p, q));
         }
     }
@@ -876,9 +1016,9 @@ pub(crate) fn triangle_cells(
         }
     }
     let xs: Vec<OneRoot> = lines.iter().map(|(x, _)| x.clone()).collect();
-    let mut out = Vec::new();
+    let mut out: Vec<Cell> = Vec::new();
     let mut slabs = Vec::new();
-    let mut fixed: Option<Vec<State>> = None;
+    let mut modes = Modes::new(s, curves, t, tv);
     for w in xs.windows(2) {
         let x = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
         let Some(((ylo, klo), (yhi, khi))) = edges_at(&verts, &x) else {
@@ -888,7 +1028,12 @@ pub(crate) fn triangle_cells(
             (OneRoot::from_rational(ylo.clone()), Bound::Edge(klo)),
             (OneRoot::from_rational(yhi.clone()), Bound::Edge(khi)),
         ];
+        let xe = crate::exact::rational::enclose_f64(&x);
         for (i, p) in pieces.iter().enumerate() {
+            // x outside the piece's certified x-interval: no crossing.
+            if apart(&xe, &boxes[i][0]) {
+                continue;
+            }
             ys.extend(
                 p.crossings(&x)
                     .into_iter()
@@ -900,17 +1045,21 @@ pub(crate) fn triangle_cells(
             );
         }
         ys.sort_by(|a, b| a.0.cmp_exact(&b.0));
-        ys.dedup_by(|a, b| a.0.cmp_exact(&b.0) == Ordering::Equal);
+        let ys = group_crossings(ys, &owners, |a, b| a.cmp_exact(b) == Ordering::Equal);
         slabs.push(Slab {
             xl: Num::One(w[0].clone()),
             xr: Num::One(w[1].clone()),
-            bounds: ys.iter().map(|(_, b)| *b).collect(),
+            bounds: ys.iter().map(|(_, b, _)| *b).collect(),
             first: out.len(),
         });
-        for v in ys.windows(2) {
+        for (k, v) in ys.windows(2).enumerate() {
             let y = between(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
             let sample = [x.clone(), y];
-            let (mode, covered) = evaluate(s, curves, t, tv, &sample, &mut fixed);
+            // Up the slab from the cell below, across the pieces at height v[0].
+            let (mode, covered) = match (k, out.last()) {
+                (1.., Some(below)) => modes.across(&below.mode, &v[0].2, &sample),
+                _ => modes.fresh(&sample),
+            };
             out.push(Cell {
                 triangle: t,
                 sample,
@@ -920,7 +1069,7 @@ pub(crate) fn triangle_cells(
             });
         }
     }
-    let mut tc = TriangleCells {
+    let tc = TriangleCells {
         verts,
         pieces,
         events: lines.into_iter().map(|(_, ps)| ps).collect(),
@@ -928,13 +1077,13 @@ pub(crate) fn triangle_cells(
         slabs,
         cells: out,
     };
-    tc.fill_outlines();
     Ok(tc)
 }
 
 impl TriangleCells {
-    /// Every cell's outline in doubles (drawing only).
-    fn fill_outlines(&mut self) {
+    /// Every cell's outline in doubles (drawing only; a seventh of a Euclidean verdict's time,
+    /// so only when asked for).
+    pub(crate) fn fill_outlines(&mut self) {
         let tc = self;
         for j in 0..tc.slabs.len() {
             let slab = &tc.slabs[j];
@@ -963,7 +1112,8 @@ pub fn first_uncovered(s: &Strategy, tri: &Triangulation) -> Result<Option<Cell>
         return Err(PartitionError::Incomplete);
     }
     for t in 0..tri.triangles().len() {
-        if let Some(c) = cells(s, tri, &curves, t)?.into_iter().find(|c| !c.covered) {
+        let tc = triangle_cells(s, tri, &curves, t)?;
+        if let Some(c) = tc.cells.into_iter().find(|c| !c.covered) {
             return Ok(Some(c));
         }
     }

@@ -11,7 +11,7 @@
 //! within 1e-9 of the curve, and exactly then.
 
 use super::{
-    between_nums, evaluate, Bound, Cell, Curves, Height, Num, PartitionError, Piece, Slab,
+    between_nums, group_crossings, Bound, Cell, Curves, Height, Num, PartitionError, Piece, Slab,
     TriangleCells,
 };
 use crate::exact::{OneRoot, Rational, Real, Sign};
@@ -469,11 +469,13 @@ pub(super) fn triangle_cells(
     t: usize,
     tv: [u32; 3],
     verts: [QPoint; 3],
-    exact: Vec<Piece>,
-    real: Vec<(RealLevelPiece, usize, EdgeMarks)>,
+    (exact, exact_owners): (Vec<Piece>, Vec<Vec<usize>>),
+    real: Vec<(RealLevelPiece, usize, EdgeMarks, usize)>,
 ) -> Result<TriangleCells, PartitionError> {
     let mut pieces: Vec<RPiece> = Vec::new();
     let mut tags: Vec<usize> = Vec::new();
+    // Per piece, the guards whose curve it is (`super::Modes`).
+    let mut owners: Vec<Vec<usize>> = Vec::new();
     // Per piece, the exact piece it lifts: two of those meet where their exact forms do,
     // found on the `OneRoot` rung (cheap, and never a zero test on `Real`).
     let mut lifted: Vec<Option<usize>> = Vec::new();
@@ -481,14 +483,16 @@ pub(super) fn triangle_cells(
     for (k, e) in exact.iter().enumerate() {
         if let Some(p) = RPiece::from_exact(e) {
             pieces.push(p);
+            owners.push(exact_owners.get(k).cloned().unwrap_or_default());
             tags.push(super::FIELD);
             lifted.push(Some(k));
             marks.push([0, 0]);
         }
     }
-    for (p, tag, m) in real {
+    for (p, tag, m, i) in real {
         if let Some(p) = RPiece::from_level(p) {
             pieces.push(p);
+            owners.push(vec![i]);
             tags.push(tag);
             lifted.push(None);
             marks.push(m);
@@ -506,10 +510,15 @@ pub(super) fn triangle_cells(
                 && pieces[i].same_as(&pieces[j])
             {
                 keep[j] = false;
+                let o = std::mem::take(&mut owners[j]);
+                owners[i].extend(o);
+                owners[i].sort_unstable();
+                owners[i].dedup();
             }
         }
     }
     retain_kept(&mut pieces, &keep);
+    retain_kept(&mut owners, &keep);
     retain_kept(&mut tags, &keep);
     retain_kept(&mut lifted, &keep);
     retain_kept(&mut marks, &keep);
@@ -639,9 +648,9 @@ pub(super) fn triangle_cells(
         }
     }
     let xs: Vec<Num> = lines.iter().map(|(_, evs)| evs[0].x.clone()).collect();
-    let mut cells = Vec::new();
+    let mut cells: Vec<Cell> = Vec::new();
     let mut slabs = Vec::new();
-    let mut fixed = None;
+    let mut modes = super::Modes::new(s, curves, t, tv);
     for w in xs.windows(2) {
         let x = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
         let Some(((ylo, klo), (yhi, khi))) = super::edges_at(&verts, &x) else {
@@ -679,18 +688,22 @@ pub(super) fn triangle_cells(
             }
         }
         ys.sort_by(|a, b| a.0.cmp(&b.0));
-        ys.dedup_by(|a, b| a.0.cmp(&b.0) == Ordering::Equal);
+        let ys = group_crossings(ys, &owners, |a, b| a.cmp(b) == Ordering::Equal);
         slabs.push(Slab {
             xl: w[0].clone(),
             xr: w[1].clone(),
-            bounds: ys.iter().map(|(_, b)| *b).collect(),
+            bounds: ys.iter().map(|(_, b, _)| *b).collect(),
             first: cells.len(),
         });
-        for v in ys.windows(2) {
+        for (k, v) in ys.windows(2).enumerate() {
             let y =
                 between_nums(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
             let sample = [x.clone(), y];
-            let (mode, covered) = evaluate(s, curves, t, tv, &sample, &mut fixed);
+            // Up the slab from the cell below, across the pieces at height v[0].
+            let (mode, covered) = match (k, cells.last()) {
+                (1.., Some(below)) => modes.across(&below.mode, &v[0].2, &sample),
+                _ => modes.fresh(&sample),
+            };
             cells.push(Cell {
                 triangle: t,
                 sample,
@@ -700,7 +713,7 @@ pub(super) fn triangle_cells(
             });
         }
     }
-    let mut tc = TriangleCells {
+    let tc = TriangleCells {
         verts,
         pieces: Vec::new(),
         events: Vec::new(),
@@ -715,7 +728,6 @@ pub(super) fn triangle_cells(
         slabs,
         cells,
     };
-    tc.fill_outlines();
     Ok(tc)
 }
 

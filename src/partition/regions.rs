@@ -192,19 +192,40 @@ pub fn partition(s: &Strategy, tri: &Triangulation) -> Result<Partition, Partiti
 }
 
 /// [`partition`] with the curves already built (`Curves::of(s, tri)`), for a caller that
-/// needs them again (the counterexample's walk).
+/// needs them again (the counterexample's walk). Cells carry no outline.
 pub fn partition_with(
     s: &Strategy,
     tri: &Triangulation,
     curves: &Curves,
 ) -> Result<Partition, PartitionError> {
+    build(s, tri, curves, false)
+}
+
+/// [`partition_with`], every cell with its outline in doubles (for drawing).
+pub fn partition_with_outlines(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+) -> Result<Partition, PartitionError> {
+    build(s, tri, curves, true)
+}
+
+fn build(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    outlines: bool,
+) -> Result<Partition, PartitionError> {
     if !curves.complete {
         return Err(PartitionError::Incomplete);
     }
     let nt = tri.triangles().len();
-    let per: Vec<TriangleCells> = (0..nt)
+    let mut per: Vec<TriangleCells> = (0..nt)
         .map(|t| triangle_cells(s, tri, curves, t))
         .collect::<Result<_, _>>()?;
+    if outlines {
+        per.iter_mut().for_each(TriangleCells::fill_outlines);
+    }
     let mut offset = Vec::with_capacity(nt + 1);
     offset.push(0);
     for tc in &per {
