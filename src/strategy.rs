@@ -17,7 +17,7 @@
 
 use crate::classify::Classification;
 use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
-use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField};
+use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField, AtomSide};
 use crate::geodesic::atom_dist::AtomSetDistance;
 use crate::geodesic::atom_pair::atom_pair_distance;
 use crate::geodesic::{Bound2, Distance, DistanceField, FieldError, Metric, SetDistance};
@@ -137,10 +137,15 @@ fn b_t(
             let atoms: Vec<Vec<(usize, usize)>> = fields
                 .iter()
                 .enumerate()
-                .filter(|(_, f)| match f.distance_to_triangles(&[t]) {
-                    SetDistance::Touching(_) => true,
-                    SetDistance::Apart { distance, .. } => distance < law.d_m,
-                    SetDistance::AtLeastBound | SetDistance::Unreachable => false,
+                .filter(|(_, f)| {
+                    // Euclidean: the threshold test alone, mostly in certified doubles.
+                    f.triangles_nearer_than(&[t], &law.d_m2).unwrap_or_else(|| {
+                        match f.distance_to_triangles(&[t]) {
+                            SetDistance::Touching(_) => true,
+                            SetDistance::Apart { distance, .. } => distance < law.d_m,
+                            SetDistance::AtLeastBound | SetDistance::Unreachable => false,
+                        }
+                    })
                 })
                 .map(|(j, _)| vec![(*l, j)])
                 .collect();
@@ -745,9 +750,10 @@ impl Strategy {
 
     /// The state of [`Strategy::placement_in`]`(i, p, t)` (same precondition: p strictly
     /// inside t), without computing the position when only the state is needed. Euclidean
-    /// guards without atoms compare δ² with d_M² = r²|h|² (`DistanceField::euclidean_below`,
-    /// mostly by certified doubles), which is the comparison `d >= d_M` of the law, δ being
-    /// `√dist(p, ∂D)²` outside D; everything else goes through `placement_in`.
+    /// guards compare δ² with d_M² = r²|h|² part by part (`DistanceField::euclidean_below`,
+    /// `AtomField::euclidean_side_in`, mostly by certified doubles), which is the comparison
+    /// `d >= d_M` of the law, δ being the least of `√dist(p, ∂D)²` and the atoms'
+    /// `√dist(p, A)²` outside D and the atoms; geodesic guards go through `placement_in`.
     pub fn state_in(&self, i: usize, p: &QPoint, t: usize) -> Option<State> {
         let g = self.guards.get(i)?;
         let state_at = |v: usize| {
@@ -761,7 +767,7 @@ impl Strategy {
             return Some(state_at(g.rest));
         };
         let field = g.field.as_ref()?;
-        if self.metric != Metric::Euclidean || !g.atoms.is_empty() || g.d_m.is_zero() {
+        if self.metric != Metric::Euclidean || g.d_m.is_zero() {
             return self.placement_in(i, p, t).map(|pl| pl.state);
         }
         if t >= field.triangle_count() {
@@ -774,10 +780,23 @@ impl Strategy {
         if field.in_source(t) {
             return Some(state_at(alpha));
         }
-        Some(match field.euclidean_below(p, &g.d_m2) {
-            Some(true) => State::Moving,
-            // δ >= d_M, or D without boundary (δ unreachable): at rest.
-            Some(false) | None => state_at(g.rest),
+        // δ = min(dist(p, ∂D), dist(p, A) over the atoms): at v_α where some atom holds p,
+        // moving where some part is below d_M, else at rest (δ >= d_M, or unreachable).
+        let mut below = false;
+        for a in &g.atoms {
+            match a.euclidean_side_in(p, t, &g.d_m2)? {
+                AtomSide::Inside => return Some(state_at(alpha)),
+                AtomSide::Below => below = true,
+                AtomSide::NotBelow => {}
+            }
+        }
+        if !below {
+            below = field.euclidean_below(p, &g.d_m2) == Some(true);
+        }
+        Some(if below {
+            State::Moving
+        } else {
+            state_at(g.rest)
         })
     }
 

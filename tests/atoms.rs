@@ -279,6 +279,72 @@ fn nearest_points_of_atoms_are_exactly_optimal() {
     assert!(constraints[1] > 0 && constraints[2] > 0, "{constraints:?}");
 }
 
+/// `Atom::side` (certified double bounds, exact fallback) against the exact comparison of
+/// `Atom::nearest`'s dist² with c², for levels c² at the rational ends of dist²'s enclosure,
+/// nudged by 2^-40 either way, exactly dist² where it is rational (strictness), and far
+/// above and below; query points in A's triangle, its neighbours and their neighbours.
+#[test]
+fn atom_side_agrees_with_the_exact_nearest_distance() {
+    use vigil::exact::rational::from_f64_exact;
+    use vigil::geodesic::atom::AtomSide;
+    use vigil::geodesic::Bound2;
+    let mut rng = Rng(0x51de);
+    let mut seen = [0usize; 3];
+    for (scene, tri, atoms) in corpus_atoms() {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        let ring = |t: usize| -> Vec<usize> {
+            tri.neighbors(t)
+                .into_iter()
+                .filter(|&n| n != vigil::geom::triangulation::NONE)
+                .map(|n| n as usize)
+                .collect()
+        };
+        for f in &atoms {
+            let a = &f.atom;
+            let mut around = vec![a.triangle];
+            for n in ring(a.triangle) {
+                around.push(n);
+                around.extend(ring(n));
+            }
+            for _ in 0..10 {
+                let tt = around[rng.below(around.len())];
+                let p = in_triangle(&pts, tri.triangles()[tt], &mut rng);
+                let (dist2, _) = a.nearest(&p).unwrap();
+                let (lo, hi) = dist2.enclose_f64();
+                let mut levels: Vec<Rational> = Vec::new();
+                for x in [lo, hi] {
+                    if let Some(x) = from_f64_exact(x) {
+                        let nudge = q(1, 1 << 40) * &x;
+                        levels.extend([&x - &nudge, x.clone(), &x + &nudge]);
+                    }
+                }
+                if dist2.cmp_rational(&from_f64_exact(lo).unwrap_or_else(|| q(0, 1)))
+                    == std::cmp::Ordering::Equal
+                {
+                    levels.push(from_f64_exact(lo).unwrap()); // dist² itself
+                }
+                levels.extend([q(1, 1_000_000), q(1_000_000_000, 1)]);
+                for c2 in levels.into_iter().filter(|c| *c > q(0, 1)) {
+                    let want = if dist2.is_zero() {
+                        AtomSide::Inside
+                    } else if dist2.cmp_rational(&c2) == std::cmp::Ordering::Less {
+                        AtomSide::Below
+                    } else {
+                        AtomSide::NotBelow
+                    };
+                    let got = a.side(&p, &Bound2::new(c2.clone())).unwrap();
+                    assert_eq!(got, want, "p {p:?}, c² {c2}, dist² {dist2:?}");
+                    seen[want as usize] += 1;
+                }
+            }
+        }
+    }
+    eprintln!("sides [inside, below, not below]: {seen:?}");
+    assert!(seen.iter().all(|&k| k > 20), "{seen:?}");
+}
+
 /// The independent reference: δ_A(p) = min(direct(p), min over reflex w visible from p of
 /// |p − w| + G(w)), G by Dijkstra over the reflex vertices from G₀(w) = direct(w), where
 /// direct(x) = |x − proj_A(x)| when x sees its projection on A (a geodesic to a convex set ends

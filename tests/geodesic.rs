@@ -576,6 +576,24 @@ fn distance_between_two_sets_with_a_closest_pair() {
                 .map(|(a, b)| triangle_distance2(&pts, tri.triangles()[a], tri.triangles()[b]))
                 .min()
                 .unwrap();
+            // The threshold test alone, at levels around the distance (strictly below
+            // it, exactly it, and above), against the same minimum.
+            let mut levels = vec![q(1, 1_000_000), q(1_000_000, 1)];
+            if want > q(0, 1) {
+                let nudge = &want * q(1, 1 << 40);
+                levels.extend([&want - &nudge, want.clone(), &want + &nudge]);
+            }
+            for c2 in levels {
+                assert_eq!(
+                    e.triangles_nearer_than(&x, &vigil::geodesic::Bound2::new(c2.clone())),
+                    Some(want < c2),
+                    "dist² {want}, c² {c2}"
+                );
+            }
+            assert_eq!(
+                f.triangles_nearer_than(&x, &vigil::geodesic::Bound2::new(q(1, 1))),
+                None
+            );
             match e.distance_to_triangles(&x) {
                 SetDistance::Touching(_) => assert_eq!(want, q(0, 1)),
                 SetDistance::Apart { distance, from, to } => {

@@ -653,7 +653,7 @@ impl SqrtSum {
     /// wider than [`SqrtSum::enclose_f64`], which tightens it by refinement.
     pub fn filter_f64(&self) -> (f64, f64) {
         if self.terms.is_empty() {
-            return rational::enclose_f64(&self.rational);
+            return rational::enclose_f64_fast(&self.rational);
         }
         self.filter_interval()
     }

@@ -298,6 +298,60 @@ fn project(curve: &Curve, p: &QPoint) -> Option<RootPoint> {
     }
 }
 
+/// A certified double enclosure of [`project`]`(curve, p)` from p's enclosure, `None` where
+/// doubles do not bound it (p near a circle's centre, overflow). Every step rounds outwards
+/// (`oneroot::iv`).
+fn project_f64(curve: &Curve, px: (f64, f64), py: (f64, f64)) -> Option<[(f64, f64); 2]> {
+    // 1/x for an interval x with 0 < lo.
+    let recip = |(lo, hi): (f64, f64)| ((1.0 / hi).next_down(), (1.0 / lo).next_up());
+    let q = match curve {
+        Curve::Line(l) => {
+            let (n0, n1) = (enclose_f64(&l.n[0]), enclose_f64(&l.n[1]));
+            let n2 = iv::add(iv::mul(n0, n0), iv::mul(n1, n1));
+            if !(n2.0 > 0.0) {
+                return None;
+            }
+            let v = iv::sub(iv::add(iv::mul(n0, px), iv::mul(n1, py)), l.k.filter_f64());
+            let lambda = iv::mul(v, recip(n2));
+            [
+                iv::sub(px, iv::mul(lambda, n0)),
+                iv::sub(py, iv::mul(lambda, n1)),
+            ]
+        }
+        Curve::Circle(c) => {
+            let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
+            let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
+            let d = iv::sqrt(iv::add(iv::mul(dx, dx), iv::mul(dy, dy)));
+            if !(d.0 > 0.0) {
+                return None;
+            }
+            let s = iv::mul(c.radius.filter_f64(), recip(d));
+            [iv::add(cx, iv::mul(s, dx)), iv::add(cy, iv::mul(s, dy))]
+        }
+    };
+    q.iter()
+        .all(|(l, h)| l.is_finite() && h.is_finite())
+        .then_some(q)
+}
+
+/// Is every point of the box `q` strictly outside the counter-clockwise triangle t? Some edge
+/// has the whole box on its right: cross(b − a, q − a) < 0 in certified doubles.
+fn outside_f64(t: &[QPoint; 3], q: [(f64, f64); 2]) -> bool {
+    (0..3).any(|i| {
+        let (a, b) = (&t[i], &t[(i + 1) % 3]);
+        let (ax, ay) = (enclose_f64(&a[0]), enclose_f64(&a[1]));
+        let (ex, ey) = (
+            iv::sub(enclose_f64(&b[0]), ax),
+            iv::sub(enclose_f64(&b[1]), ay),
+        );
+        let v = iv::sub(
+            iv::mul(ex, iv::sub(q[1], ay)),
+            iv::mul(ey, iv::sub(q[0], ax)),
+        );
+        v.1 < 0.0
+    })
+}
+
 impl Local {
     fn of(field: &DistanceField, t: usize, c: &SqrtSum) -> Local {
         let inside = field.in_source.get(t).copied().unwrap_or(false);
@@ -540,6 +594,49 @@ impl Atom {
         best
     }
 
+    /// Where p stands against A for a law at level c (`c2` holds c²): inside the closed A,
+    /// or whether `dist(p, A)² < c²`; the comparison of [`Atom::nearest`]'s answer with c²,
+    /// settled by certified double bounds where they can (`proofs/double-filters.md`,
+    /// "`Atom::side`"), else exactly. `None` where `nearest` is.
+    pub fn side(&self, p: &QPoint, c2: &super::Bound2) -> Option<AtomSide> {
+        if self.contains(&RootPoint::from_rational(p)) {
+            return Some(AtomSide::Inside);
+        }
+        let (px, py) = (enclose_f64(&p[0]), enclose_f64(&p[1]));
+        // Some corner (a point of A) is certainly nearer than c.
+        let near_corner = self.corners.iter().any(|q| {
+            let (x, y) = q.enclosure_f64();
+            let (dx, dy) = (iv::sub(x, px), iv::sub(y, py));
+            iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1 < c2.lo
+        });
+        if near_corner {
+            return Some(AtomSide::Below);
+        }
+        // p is outside A, so its nearest point of A is a corner or the foot of p on one
+        // supporting curve ([`Atom::nearest`]'s candidates); a foot certainly outside A's
+        // triangle is none. The least lower bound over the rest bounds dist(p, A)² below.
+        let far = |lower: f64| lower > c2.hi;
+        let corners_far = self.corners.iter().all(|q| {
+            let (x, y) = q.enclosure_f64();
+            far((sq_lower(iv::sub(x, px)) + sq_lower(iv::sub(y, py))).next_down())
+        });
+        let feet_far = || {
+            self.curves.iter().all(|c| {
+                project_f64(c, px, py).is_some_and(|q| outside_f64(&self.t, q))
+                    || far(curve_dist2_lower(c, px, py))
+            })
+        };
+        if !self.corners.is_empty() && corners_far && feet_far() {
+            return Some(AtomSide::NotBelow);
+        }
+        let (d2, _) = self.nearest(p)?;
+        Some(if d2.cmp_rational(&c2.value) == Ordering::Less {
+            AtomSide::Below
+        } else {
+            AtomSide::NotBelow
+        })
+    }
+
     /// Is q a corner of A: a point of A where two of its boundary curves meet (a vertex of t,
     /// a point of an edge of t on a constraint's level set, or a point on the level sets of
     /// two constraints)?
@@ -650,6 +747,17 @@ impl AFunnel {
 pub(super) struct AtomSegment {
     pub(super) arena: Vec<ANode>,
     pub(super) entry: Vec<Option<AFunnel>>,
+}
+
+/// p against an atom A and a level c ([`Atom::side`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AtomSide {
+    /// p ∈ A (δ_A = 0).
+    Inside,
+    /// 0 < dist(p, A) < c.
+    Below,
+    /// dist(p, A) >= c.
+    NotBelow,
 }
 
 /// δ_A(p) at a rational point.
@@ -971,6 +1079,26 @@ impl AtomField {
             "distance_in: {p:?} not strictly inside triangle {tau}"
         );
         self.distance_located(p, tau, tau == self.atom.triangle)
+    }
+
+    /// Euclidean fields: [`AtomField::distance_in`] compared with c (`c2` holds c²), by
+    /// [`Atom::side`]: `Inside` iff it answers `Inside`, `Below` iff `Outside(d)` with d < c.
+    /// `None` for a geodesic field (and where `distance_in` is `None`).
+    pub fn euclidean_side_in(
+        &self,
+        p: &QPoint,
+        tau: usize,
+        c2: &super::Bound2,
+    ) -> Option<AtomSide> {
+        if self.metric != super::Metric::Euclidean {
+            return None;
+        }
+        let tv = *self.triangles.get(tau)?;
+        debug_assert!(
+            self.points.strictly_inside(tv, p),
+            "euclidean_side_in: {p:?} not strictly inside triangle {tau}"
+        );
+        self.atom.side(p, c2)
     }
 
     /// Does [`AtomField::distance_in`] answer, at every point strictly inside τ,

@@ -715,6 +715,43 @@ impl DistanceField {
         }
     }
 
+    /// Euclidean fields: is [`DistanceField::distance_to_triangles`]`(set)` `Touching`, or
+    /// `Apart` at a distance d with d² < `c2.value`? The threshold test alone, as
+    /// [`DistanceField::euclidean_below`] does for a point: a pair (edge of the union, boundary
+    /// segment of D) certified nearer settles it, pairs certified at least as far are
+    /// dropped, the rest are computed exactly. `None` for a geodesic field or c = 0.
+    pub fn triangles_nearer_than(&self, set: &[usize], c2: &Bound2) -> Option<bool> {
+        if self.metric != Metric::Euclidean || c2.value == Rational::from_integer(0.into()) {
+            return None;
+        }
+        let Ok(edges) = self.edges_of(set) else {
+            return Some(true); // a triangle of the set lies in D: Touching
+        };
+        let f = &self.points.approx;
+        let mut undecided = Vec::new();
+        for (_, a, b) in edges {
+            for (i, &[u, v]) in self.boundary.iter().enumerate() {
+                let (lo, hi) = segment_distance_bounds_f64(f[a], f[b], f[u], f[v]);
+                if hi < c2.lo {
+                    return Some(true);
+                }
+                if lo < c2.hi {
+                    undecided.push((a, b, i));
+                }
+            }
+        }
+        Some(undecided.into_iter().any(|(a, b, i)| {
+            let [u, v] = self.boundary[i];
+            segment_distance_exact(
+                &self.points[a],
+                &self.points[b],
+                &self.points[u],
+                &self.points[v],
+            )
+            .0 < c2.value
+        }))
+    }
+
     /// [`DistanceField::distance_to_triangles`], Euclidean: the minimum over pairs (edge of X,
     /// boundary segment of D) of the segment distance. Certified double bounds are taken for
     /// every pair first; only pairs whose lower bound does not exceed the least upper bound are
