@@ -104,13 +104,22 @@ fn disc_walk(circle: &Circle, w: &[QPoint]) -> (Vec<(RootPoint, RootPoint)>, Vec
     // (entry, exit) of each edge's part inside the disc, in boundary order.
     let mut parts: Vec<(RootPoint, RootPoint)> = Vec::new();
     let inside = |p: &QPoint| circle.side_of(p) != Sign::Positive;
+    let disc_box = disc_box_f64(circle);
     for k in 0..w.len() {
         let (a, b) = (&w[k], &w[(k + 1) % w.len()]);
         let (ai, bi) = (inside(a), inside(b));
-        let crossings: Vec<RootPoint> = match segment_circle(a, b, circle) {
-            LineCircle::NoIntersect => vec![],
-            LineCircle::Tangent(x) | LineCircle::OneIntersect(x) => vec![x],
-            LineCircle::TwoIntersects(x, y) => vec![x, y],
+        // Both ends in the closed disc: the edge is in it (convex), no crossing needed. Two
+        // ends outside and the edge's box apart from the disc's box (certified doubles,
+        // `proofs/double-filters.md`): no crossing.
+        let crossings: Vec<RootPoint> = if (ai && bi) || (!ai && !bi && apart_f64(&disc_box, a, b))
+        {
+            Vec::new()
+        } else {
+            match segment_circle(a, b, circle) {
+                LineCircle::NoIntersect => vec![],
+                LineCircle::Tangent(x) | LineCircle::OneIntersect(x) => vec![x],
+                LineCircle::TwoIntersects(x, y) => vec![x, y],
+            }
         };
         let part = match (ai, bi) {
             (true, true) => Some((RootPoint::from_rational(a), RootPoint::from_rational(b))),
@@ -156,6 +165,26 @@ fn disc_walk(circle: &Circle, w: &[QPoint]) -> (Vec<(RootPoint, RootPoint)>, Vec
         )));
     }
     (parts, arcs)
+}
+
+/// A certified double box containing the circle's disc: centre ± an upper bound of |R|.
+fn disc_box_f64(c: &Circle) -> [(f64, f64); 2] {
+    use crate::exact::oneroot::iv;
+    let e = crate::exact::rational::enclose_f64;
+    let r = c.radius.filter_f64();
+    let m = r.0.abs().max(r.1.abs());
+    [iv::add(e(&c.center[0]), (-m, m)), iv::add(e(&c.center[1]), (-m, m))]
+}
+
+/// Is the box of the rational segment [a, b] strictly apart from `bx` on some axis? A NaN or
+/// infinite bound never separates.
+fn apart_f64(bx: &[(f64, f64); 2], a: &QPoint, b: &QPoint) -> bool {
+    let e = crate::exact::rational::enclose_f64;
+    (0..2).any(|k| {
+        let (ea, eb) = (e(&a[k]), e(&b[k]));
+        let (lo, hi) = (ea.0.min(eb.0), ea.1.max(eb.1));
+        hi < bx[k].0 || bx[k].1 < lo
+    })
 }
 
 /// The segment of the line `n·p = level` (level ∈ K1) inside the convex polygon `w`.

@@ -377,37 +377,44 @@ pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Rational {
     if *h <= zero {
         return -simplest_between(&-h, &-l);
     }
-    // 0 <= l < h. Collect the continued-fraction terms, then fold them back.
-    let (mut l, mut h) = (l.clone(), Some(h.clone()));
-    let mut terms: Vec<Rational> = Vec::new();
+    // 0 <= l < h. Collect the continued-fraction terms, then fold them back, on integer
+    // pairs: l = a/b, h = c/d (or ∞), no gcd until the end. Each step is a step of Euclid's
+    // algorithm on both ends, so it ends (no cap needed).
+    use num_bigint::BigInt;
+    use num_integer::Integer;
+    let (mut a, mut b) = (l.numer().clone(), l.denom().clone());
+    let mut h: Option<(BigInt, BigInt)> = Some((h.numer().clone(), h.denom().clone()));
+    let mut terms: Vec<BigInt> = Vec::new();
     let last = loop {
-        let fl = l.floor();
-        let next = &fl + Rational::one();
-        match &h {
+        let fl = a.div_floor(&b);
+        let next = &fl + BigInt::one();
+        match h {
             // (l, ∞): the integer after l.
             None => break next,
-            Some(hh) if next < *hh => break next,
-            Some(hh) => {
-                // No integer strictly inside: (l, h) ⊂ [fl, fl + 1].
-                terms.push(fl.clone());
-                let nl = Rational::one() / (hh - &fl);
-                let nh = if l == fl {
+            Some((ref c, ref d)) if &next * d < *c => break next,
+            Some((c, d)) => {
+                // No integer strictly inside: (l, h) ⊂ [fl, fl + 1]. Then
+                // (l, h) ↦ (1/(h − fl), 1/(l − fl)), the upper end ∞ when l = fl.
+                let rest = &a - &fl * &b;
+                h = if rest.is_zero() {
                     None
                 } else {
-                    Some(Rational::one() / (&l - &fl))
+                    Some((b, rest))
                 };
-                l = nl;
-                h = nh;
+                a = d.clone();
+                b = c - &fl * &d;
+                terms.push(fl);
             }
         }
-        if terms.len() > 4096 {
-            break l.floor() + Rational::one(); // never: doubles have short expansions
-        }
     };
-    terms
-        .into_iter()
-        .rev()
-        .fold(last, |acc, t| t + Rational::one() / acc)
+    // t_0 + 1/(t_1 + 1/(… + 1/last)) by the convergent recurrence.
+    let (mut p, mut q) = (last, BigInt::one());
+    for t in terms.into_iter().rev() {
+        let np = &t * &p + &q;
+        q = p;
+        p = np;
+    }
+    Rational::new(p, q)
 }
 
 /// The tag of pieces that belong to no single atom's level set.
@@ -589,6 +596,9 @@ impl Height {
 /// Does bound b (an edge of the triangle `verts`, or `piece` for `Bound::Piece`; for an arc,
 /// its branch) pass through the point e? Exact, on the `OneRoot` rung.
 fn passes_exact(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootPoint) -> bool {
+    if certainly_off(verts, piece, b, e) {
+        return false;
+    }
     match b {
         Bound::Edge(k) => {
             let (p, q) = (&verts[k], &verts[(k + 1) % 3]);
@@ -614,6 +624,35 @@ fn passes_exact(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootPo
             None => false,
         },
     }
+}
+
+/// Is e certainly off bound b's curve? The curve's equation at e (edge: (q − p) × (e − p);
+/// line: n·e − k; circle: |e − c|² − R²) in certified doubles (`oneroot::iv`) excludes 0
+/// (`proofs/double-filters.md`). `false` when unsure: the exact test decides.
+fn certainly_off(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootPoint) -> bool {
+    use crate::exact::oneroot::iv;
+    let q = crate::exact::rational::enclose_f64;
+    let (ex, ey) = e.enclosure_f64();
+    let v = match (b, piece) {
+        (Bound::Edge(k), _) => {
+            let (p, r) = (&verts[k], &verts[(k + 1) % 3]);
+            let (px, py) = (q(&p[0]), q(&p[1]));
+            let (dx, dy) = (iv::sub(q(&r[0]), px), iv::sub(q(&r[1]), py));
+            iv::sub(iv::mul(dx, iv::sub(ey, py)), iv::mul(dy, iv::sub(ex, px)))
+        }
+        (Bound::Piece(..), Some(Piece::Line { line, .. })) => iv::sub(
+            iv::add(iv::mul(q(&line.n[0]), ex), iv::mul(q(&line.n[1]), ey)),
+            line.k.filter_f64(),
+        ),
+        (Bound::Piece(..), Some(Piece::Arc(arc))) => {
+            let c = arc.circle();
+            let (dx, dy) = (iv::sub(ex, q(&c.center[0])), iv::sub(ey, q(&c.center[1])));
+            let r = c.radius.filter_f64();
+            iv::sub(iv::add(iv::mul(dx, dx), iv::mul(dy, dy)), iv::mul(r, r))
+        }
+        (Bound::Piece(..), None) => return false,
+    };
+    v.0 > 0.0 || v.1 < 0.0
 }
 
 /// A triangle's cells with the slab structure that says which touch which.
