@@ -307,6 +307,106 @@ impl DistanceField {
     /// like the union over sources). Empty inside D (δ = 0 < c
     /// there unless c = 0) and in triangles the propagation never reached.
     pub fn level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
+        let mut out = self.site_level_set(t, c);
+        if self.metric == super::Metric::Euclidean && out.len() > 1 {
+            // Pieces inside {δ < c} hold no point of {δ = c} (`proofs/double-filters.md`,
+            // "pieces inside the sublevel set"): one site's level curve where another
+            // boundary segment is nearer than c. They only add cells.
+            let (c_lo, _) = c.enclose_f64();
+            if c_lo > 0.0 {
+                let c2_lo = (c_lo * c_lo).next_down();
+                out.retain(|p| !self.in_sublevel_f64(p, c2_lo));
+            }
+        }
+        out
+    }
+
+    /// Is every point of the piece certainly within distance √c2_lo of one boundary segment
+    /// of D? The piece lies in a box (a segment: in the hull of its ends' boxes; an arc: in
+    /// the box of its ends and the extreme points of its circle that lie on it); the distance
+    /// to a segment is convex, so its largest value over a box is at a corner. A corner is
+    /// certainly within when a point of the segment (at a parameter chosen in doubles, then
+    /// enclosed exactly) is, by a certified upper bound.
+    fn in_sublevel_f64(&self, piece: &LevelPiece, c2_lo: f64) -> bool {
+        use crate::exact::oneroot::iv;
+        let corners: Vec<[f64; 2]> = match piece {
+            LevelPiece::Segment(a, b, _) => {
+                let mut v = Vec::with_capacity(8);
+                for e in [a.enclosure_f64(), b.enclosure_f64()] {
+                    for x in [e.0 .0, e.0 .1] {
+                        for y in [e.1 .0, e.1 .1] {
+                            v.push([x, y]);
+                        }
+                    }
+                }
+                v
+            }
+            LevelPiece::Arc(arc) => {
+                let mut lo = [f64::INFINITY; 2];
+                let mut hi = [f64::NEG_INFINITY; 2];
+                let mut add = |e: ((f64, f64), (f64, f64))| {
+                    lo = [lo[0].min(e.0 .0), lo[1].min(e.1 .0)];
+                    hi = [hi[0].max(e.0 .1), hi[1].max(e.1 .1)];
+                };
+                if arc.is_full() {
+                    return false;
+                }
+                add(arc.start().enclosure_f64());
+                add(arc.end().enclosure_f64());
+                let c = arc.circle();
+                let k1 = |q: &Rational| SqrtSum::from_rational(q.clone());
+                for (dx, dy) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
+                    let r = |s: i64| c.radius.mul_rational(&Rational::from_integer(s.into()));
+                    let e = RootPoint::from_k1(k1(&c.center[0]) + r(dx), k1(&c.center[1]) + r(dy));
+                    if arc.place_on_circle(&e).is_some() {
+                        add(e.enclosure_f64());
+                    }
+                }
+                let mut v = Vec::with_capacity(4);
+                for x in [lo[0], hi[0]] {
+                    for y in [lo[1], hi[1]] {
+                        v.push([x, y]);
+                    }
+                }
+                v
+            }
+        };
+        if corners.iter().flatten().any(|x| !x.is_finite()) {
+            return false;
+        }
+        let (lo, hi) = corners.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(l, h), p| ([l[0].min(p[0]), l[1].min(p[1])], [h[0].max(p[0]), h[1].max(p[1])]),
+        );
+        let piece_box = super::Box2 { lo, hi };
+        let enc = &self.points.enc;
+        let within = |p: &[f64; 2], u: usize, v: usize| -> bool {
+            let (a, b) = (enc[u], enc[v]);
+            let am = [(a[0].0 + a[0].1) / 2.0, (a[1].0 + a[1].1) / 2.0];
+            let bm = [(b[0].0 + b[0].1) / 2.0, (b[1].0 + b[1].1) / 2.0];
+            let d = [bm[0] - am[0], bm[1] - am[1]];
+            let l2 = d[0] * d[0] + d[1] * d[1];
+            // Any t in [0, 1] gives a point of the segment; the nearest in doubles is best.
+            let t = if l2 > 0.0 {
+                (((p[0] - am[0]) * d[0] + (p[1] - am[1]) * d[1]) / l2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let q = [0, 1].map(|k| iv::add(a[k], iv::mul((t, t), iv::sub(b[k], a[k]))));
+            let (ex, ey) = (iv::sub((p[0], p[0]), q[0]), iv::sub((p[1], p[1]), q[1]));
+            let d2 = iv::add(iv::mul(ex, ex), iv::mul(ey, ey)).1;
+            d2 < c2_lo
+        };
+        self.boundary
+            .iter()
+            .zip(&self.boundary_box)
+            .any(|(&[u, v], b)| {
+                piece_box.gap2_lower(b) < c2_lo && corners.iter().all(|p| within(p, u, v))
+            })
+    }
+
+    /// [`DistanceField::level_set`] before pruning: every site's level curve in its region.
+    fn site_level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
         let mut out = Vec::new();
         for (w, kind) in self.regions_for_level(t, c) {
             match kind.as_ref() {

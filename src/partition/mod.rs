@@ -446,6 +446,18 @@ pub struct Curves {
 }
 
 impl Curves {
+    /// How many curves run in triangle t: (exact s_ext pieces, `Real` s_ext pieces, atoms'
+    /// supporting curves), before merging equal ones (diagnostics).
+    pub fn pieces_in(&self, t: usize) -> (usize, usize, usize) {
+        let list = self.by_triangle.get(t).map_or(&[][..], |v| v.as_slice());
+        let exact = list
+            .iter()
+            .filter(|p| matches!(p, SExtPiece::Exact(_)))
+            .count();
+        let atoms = self.atom_curves.get(t).map_or(0, Vec::len);
+        (exact, list.len() - exact, atoms)
+    }
+
     pub fn of(s: &Strategy, tri: &Triangulation) -> Curves {
         let nt = tri.triangles().len();
         let mut c = Curves {

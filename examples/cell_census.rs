@@ -1,0 +1,41 @@
+//! Where a scene's cells come from: per triangle, its cell count and time, the largest first
+//! (for finding the triangles that dominate a partition).
+//!   cargo run --release --example cell_census -- FILE RATIO [euclidean] [TOP]
+use vigil::geodesic::Metric;
+use vigil::partition::{cells, Curves};
+use vigil::strategy::{Strategy, Type2};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let limits = vigil::limits::Limits::default();
+    let raw = vigil::io::read_file(std::path::Path::new(&args[1]), None, &limits).expect("read");
+    let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
+    let r = vigil::io::number::parse_num(&args[2], &limits)
+        .expect("ratio")
+        .to_rational();
+    let metric = if args.get(3).map(String::as_str) == Some("euclidean") {
+        Metric::Euclidean
+    } else {
+        Metric::Geodesic
+    };
+    let top: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(10);
+    let tri = scene
+        .triangulation(Default::default())
+        .expect("triangulation");
+    let d = vigil::cli::deployment(&scene, &tri, None).expect("deployment");
+    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
+    let curves = Curves::of(&s, &tri);
+    let mut rows = Vec::new();
+    for t in 0..tri.triangles().len() {
+        let t0 = std::time::Instant::now();
+        let n = cells(&s, &tri, &curves, t).map(|c| c.len()).unwrap_or(0);
+        rows.push((n, t0.elapsed(), t, curves.pieces_in(t)));
+    }
+    let total: usize = rows.iter().map(|r| r.0).sum();
+    rows.sort_by(|a, b| b.1.cmp(&a.1));
+    println!("{total} cells in {} triangles", rows.len());
+    for (n, dt, t, k) in rows.iter().take(top) {
+        println!("triangle {t}: {n} cells, {k:?} pieces (exact, real, atom curves), {dt:?}");
+    }
+}
