@@ -357,7 +357,19 @@ impl Local {
         let inside = field.in_source.get(t).copied().unwrap_or(false);
         let mut funnels = Vec::new();
         if !inside && field.metric == super::Metric::Euclidean {
-            for &[u, v] in &field.boundary {
+            // A boundary segment farther than c from all of the closed t (certified box gap,
+            // as in `level::regions_for_level`): its three sites exceed c on t, so its funnel
+            // never decides the side (the least sign over funnels) nor adds a curve meeting t.
+            let (_, c_hi) = c.enclose_f64();
+            let c2_hi = (c_hi * c_hi).next_up();
+            let here = field
+                .triangles
+                .get(t)
+                .map(|&tv| field.points.triangle_box(tv));
+            for (&[u, v], bx) in field.boundary.iter().zip(&field.boundary_box) {
+                if here.is_some_and(|h| h.gap2_lower(bx) > c2_hi) {
+                    continue;
+                }
                 let (a, b) = (field.points[u].clone(), field.points[v].clone());
                 let d = [&b[0] - &a[0], &b[1] - &a[1]];
                 let n = [-d[1].clone(), d[0].clone()];
