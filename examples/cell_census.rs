@@ -33,9 +33,29 @@ fn main() {
         rows.push((n, t0.elapsed(), t, curves.pieces_in(t)));
     }
     let total: usize = rows.iter().map(|r| r.0).sum();
-    rows.sort_by(|a, b| b.1.cmp(&a.1));
+    rows.sort_by_key(|r| std::cmp::Reverse(r.1));
     println!("{total} cells in {} triangles", rows.len());
     for (n, dt, t, k) in rows.iter().take(top) {
         println!("triangle {t}: {n} cells, {k:?} pieces (exact, real, atom curves), {dt:?}");
+        let a = atoms_in(&s, *t);
+        if !a.is_empty() {
+            println!(
+                "  {} atoms (guard, constraints, corners): {:?}",
+                a.len(),
+                &a[..a.len().min(12)]
+            );
+        }
     }
+}
+
+fn atoms_in(s: &Strategy, t: usize) -> Vec<(usize, usize, usize)> {
+    let mut out = Vec::new();
+    for (i, g) in s.guards.iter().enumerate() {
+        for a in &g.atoms {
+            if a.atom.triangle == t {
+                out.push((i, a.atom.constraint_count(), a.atom.vertices().len()));
+            }
+        }
+    }
+    out
 }

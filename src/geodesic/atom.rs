@@ -308,7 +308,7 @@ fn project_f64(curve: &Curve, px: (f64, f64), py: (f64, f64)) -> Option<[(f64, f
         Curve::Line(l) => {
             let (n0, n1) = (enclose_f64(&l.n[0]), enclose_f64(&l.n[1]));
             let n2 = iv::add(iv::mul(n0, n0), iv::mul(n1, n1));
-            if !(n2.0 > 0.0) {
+            if n2.0.partial_cmp(&0.0) != Some(Ordering::Greater) {
                 return None;
             }
             let v = iv::sub(iv::add(iv::mul(n0, px), iv::mul(n1, py)), l.k.filter_f64());
@@ -322,7 +322,7 @@ fn project_f64(curve: &Curve, px: (f64, f64), py: (f64, f64)) -> Option<[(f64, f
             let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
             let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
             let d = iv::sqrt(iv::add(iv::mul(dx, dx), iv::mul(dy, dy)));
-            if !(d.0 > 0.0) {
+            if d.0.partial_cmp(&0.0) != Some(Ordering::Greater) {
                 return None;
             }
             let s = iv::mul(c.radius.filter_f64(), recip(d));

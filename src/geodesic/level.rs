@@ -167,13 +167,49 @@ fn disc_walk(circle: &Circle, w: &[QPoint]) -> (Vec<(RootPoint, RootPoint)>, Vec
     (parts, arcs)
 }
 
+/// The corners of a certified double box holding the arc: the box of its ends' enclosures
+/// and of the axis-extreme points of its circle that lie on it (decided exactly). `None` for
+/// a full circle.
+pub(crate) fn arc_box_corners_f64(arc: &Arc) -> Option<[[f64; 2]; 4]> {
+    if arc.is_full() {
+        return None;
+    }
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    let mut add = |e: ((f64, f64), (f64, f64))| {
+        lo = [lo[0].min(e.0 .0), lo[1].min(e.1 .0)];
+        hi = [hi[0].max(e.0 .1), hi[1].max(e.1 .1)];
+    };
+    add(arc.start().enclosure_f64());
+    add(arc.end().enclosure_f64());
+    let c = arc.circle();
+    let k1 = |q: &Rational| SqrtSum::from_rational(q.clone());
+    for (dx, dy) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
+        let r = |s: i64| c.radius.mul_rational(&Rational::from_integer(s.into()));
+        let e = RootPoint::from_k1(k1(&c.center[0]) + r(dx), k1(&c.center[1]) + r(dy));
+        if arc.place_on_circle(&e).is_some() {
+            add(e.enclosure_f64());
+        }
+    }
+    let v = [
+        [lo[0], lo[1]],
+        [lo[0], hi[1]],
+        [hi[0], lo[1]],
+        [hi[0], hi[1]],
+    ];
+    v.iter().flatten().all(|x| x.is_finite()).then_some(v)
+}
+
 /// A certified double box containing the circle's disc: centre ± an upper bound of |R|.
 fn disc_box_f64(c: &Circle) -> [(f64, f64); 2] {
     use crate::exact::oneroot::iv;
     let e = crate::exact::rational::enclose_f64;
     let r = c.radius.filter_f64();
     let m = r.0.abs().max(r.1.abs());
-    [iv::add(e(&c.center[0]), (-m, m)), iv::add(e(&c.center[1]), (-m, m))]
+    [
+        iv::add(e(&c.center[0]), (-m, m)),
+        iv::add(e(&c.center[1]), (-m, m)),
+    ]
 }
 
 /// Is the box of the rational segment [a, b] strictly apart from `bx` on some axis? A NaN or
@@ -328,7 +364,6 @@ impl DistanceField {
     /// certainly within when a point of the segment (at a parameter chosen in doubles, then
     /// enclosed exactly) is, by a certified upper bound.
     fn in_sublevel_f64(&self, piece: &LevelPiece, c2_lo: f64) -> bool {
-        use crate::exact::oneroot::iv;
         let corners: Vec<[f64; 2]> = match piece {
             LevelPiece::Segment(a, b, _) => {
                 let mut v = Vec::with_capacity(8);
@@ -341,67 +376,33 @@ impl DistanceField {
                 }
                 v
             }
-            LevelPiece::Arc(arc) => {
-                let mut lo = [f64::INFINITY; 2];
-                let mut hi = [f64::NEG_INFINITY; 2];
-                let mut add = |e: ((f64, f64), (f64, f64))| {
-                    lo = [lo[0].min(e.0 .0), lo[1].min(e.1 .0)];
-                    hi = [hi[0].max(e.0 .1), hi[1].max(e.1 .1)];
-                };
-                if arc.is_full() {
-                    return false;
-                }
-                add(arc.start().enclosure_f64());
-                add(arc.end().enclosure_f64());
-                let c = arc.circle();
-                let k1 = |q: &Rational| SqrtSum::from_rational(q.clone());
-                for (dx, dy) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
-                    let r = |s: i64| c.radius.mul_rational(&Rational::from_integer(s.into()));
-                    let e = RootPoint::from_k1(k1(&c.center[0]) + r(dx), k1(&c.center[1]) + r(dy));
-                    if arc.place_on_circle(&e).is_some() {
-                        add(e.enclosure_f64());
-                    }
-                }
-                let mut v = Vec::with_capacity(4);
-                for x in [lo[0], hi[0]] {
-                    for y in [lo[1], hi[1]] {
-                        v.push([x, y]);
-                    }
-                }
-                v
-            }
+            LevelPiece::Arc(arc) => match arc_box_corners_f64(arc) {
+                Some(v) => v.to_vec(),
+                None => return false,
+            },
         };
         if corners.iter().flatten().any(|x| !x.is_finite()) {
             return false;
         }
-        let (lo, hi) = corners.iter().fold(
-            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
-            |(l, h), p| ([l[0].min(p[0]), l[1].min(p[1])], [h[0].max(p[0]), h[1].max(p[1])]),
-        );
+        let (lo, hi) =
+            corners
+                .iter()
+                .fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(l, h), p| {
+                    (
+                        [l[0].min(p[0]), l[1].min(p[1])],
+                        [h[0].max(p[0]), h[1].max(p[1])],
+                    )
+                });
         let piece_box = super::Box2 { lo, hi };
         let enc = &self.points.enc;
-        let within = |p: &[f64; 2], u: usize, v: usize| -> bool {
-            let (a, b) = (enc[u], enc[v]);
-            let am = [(a[0].0 + a[0].1) / 2.0, (a[1].0 + a[1].1) / 2.0];
-            let bm = [(b[0].0 + b[0].1) / 2.0, (b[1].0 + b[1].1) / 2.0];
-            let d = [bm[0] - am[0], bm[1] - am[1]];
-            let l2 = d[0] * d[0] + d[1] * d[1];
-            // Any t in [0, 1] gives a point of the segment; the nearest in doubles is best.
-            let t = if l2 > 0.0 {
-                (((p[0] - am[0]) * d[0] + (p[1] - am[1]) * d[1]) / l2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let q = [0, 1].map(|k| iv::add(a[k], iv::mul((t, t), iv::sub(b[k], a[k]))));
-            let (ex, ey) = (iv::sub((p[0], p[0]), q[0]), iv::sub((p[1], p[1]), q[1]));
-            let d2 = iv::add(iv::mul(ex, ex), iv::mul(ey, ey)).1;
-            d2 < c2_lo
-        };
         self.boundary
             .iter()
             .zip(&self.boundary_box)
             .any(|(&[u, v], b)| {
-                piece_box.gap2_lower(b) < c2_lo && corners.iter().all(|p| within(p, u, v))
+                piece_box.gap2_lower(b) < c2_lo
+                    && corners
+                        .iter()
+                        .all(|p| super::within_segment_f64(p, &enc[u], &enc[v], c2_lo))
             })
     }
 

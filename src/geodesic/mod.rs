@@ -961,6 +961,35 @@ pub fn closest_on_segment(p: &QPoint, a: &QPoint, b: &QPoint) -> QPoint {
     }
 }
 
+/// Is the point p (doubles, exact) certainly at distance² below `c2_lo` from the segment
+/// with end enclosures `a`, `b`? A point of the segment at a parameter t ∈ [0, 1] chosen in
+/// doubles (the nearest, approximately) is enclosed exactly (`a + t(b − a)` in `iv`), and the
+/// certified upper bound of its distance² to p is compared (`proofs/double-filters.md`).
+pub(crate) fn within_segment_f64(
+    p: &[f64; 2],
+    a: &[(f64, f64); 2],
+    b: &[(f64, f64); 2],
+    c2_lo: f64,
+) -> bool {
+    use crate::exact::oneroot::iv;
+    let am = [(a[0].0 + a[0].1) / 2.0, (a[1].0 + a[1].1) / 2.0];
+    let bm = [(b[0].0 + b[0].1) / 2.0, (b[1].0 + b[1].1) / 2.0];
+    let d = [bm[0] - am[0], bm[1] - am[1]];
+    let l2 = d[0] * d[0] + d[1] * d[1];
+    // Any t in [0, 1] gives a point of the segment; the nearest in doubles is best.
+    let t = if l2 > 0.0 {
+        (((p[0] - am[0]) * d[0] + (p[1] - am[1]) * d[1]) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    if !t.is_finite() {
+        return false;
+    }
+    let q = [0, 1].map(|k| iv::add(a[k], iv::mul((t, t), iv::sub(b[k], a[k]))));
+    let (ex, ey) = (iv::sub((p[0], p[0]), q[0]), iv::sub((p[1], p[1]), q[1]));
+    iv::add(iv::mul(ex, ex), iv::mul(ey, ey)).1 < c2_lo
+}
+
 /// An axis-aligned box enclosing some rational points, by certified double enclosures.
 #[derive(Clone, Copy, Debug)]
 struct Box2 {
