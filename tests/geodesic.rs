@@ -709,14 +709,17 @@ fn level_sets_bracket_every_sign_change() {
     let mut changes = 0;
     let mut pieces_seen = 0;
     let mut euclidean_pieces = 0;
-    for round in 0..36 {
+    let mut pruned = 0;
+    for round in 0..48 {
         let v = match round % 3 {
             0 => gen::star(12 + round, 40, &mut rng),
             1 => gen::skyline(5 + round / 2, 16, &mut rng),
             _ => gen::space_partition(14 + round, 30, &mut rng),
         };
-        // One round in four Euclidean (the level set per boundary segment's Voronoi pieces).
-        let metric = if round % 4 == 3 {
+        // One round in four Euclidean (the level set per boundary segment's Voronoi pieces),
+        // and the last twelve, with sources of many triangles (long boundaries, where pieces
+        // inside the sublevel set of another segment are dropped).
+        let metric = if round % 4 == 3 || round >= 36 {
             Metric::Euclidean
         } else {
             Metric::Geodesic
@@ -725,7 +728,11 @@ fn level_sets_bracket_every_sign_change() {
         let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
         let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
         let nt = tri.triangles().len();
-        let src = vec![rng.below(nt)];
+        let src: Vec<usize> = if round >= 36 {
+            (0..1 + nt / 3).map(|_| rng.below(nt)).collect()
+        } else {
+            vec![rng.below(nt)]
+        };
         let f = DistanceField::new(&poly, &tri, &src, metric).unwrap();
         // A level through a random point, so that it meets P.
         let probe = random_point(&pts, tri.triangles()[rng.below(nt)], &mut rng);
@@ -739,6 +746,7 @@ fn level_sets_bracket_every_sign_change() {
         for t in 0..nt {
             let tv = tri.triangles()[t];
             let pieces = f.level_set(t, &c);
+            pruned += f.site_level_set(t, &c).len() - pieces.len();
             pieces_seen += pieces.len();
             if metric == Metric::Euclidean {
                 euclidean_pieces += pieces.len();
@@ -815,8 +823,8 @@ fn level_sets_bracket_every_sign_change() {
         }
     }
     assert!(
-        changes >= 20 && pieces_seen >= 50 && euclidean_pieces >= 10,
-        "changes {changes}, pieces {pieces_seen} (Euclidean {euclidean_pieces})"
+        changes >= 20 && pieces_seen >= 50 && euclidean_pieces >= 10 && pruned >= 10,
+        "changes {changes}, pieces {pieces_seen} (Euclidean {euclidean_pieces}), pruned {pruned}"
     );
 }
 

@@ -406,8 +406,9 @@ impl DistanceField {
             })
     }
 
-    /// [`DistanceField::level_set`] before pruning: every site's level curve in its region.
-    fn site_level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
+    /// [`DistanceField::level_set`] before pruning: every site's level curve in its region
+    /// (a larger superset of `{δ = c} ∩ t`; for diagnostics and tests).
+    pub fn site_level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
         let mut out = Vec::new();
         for (w, kind) in self.regions_for_level(t, c) {
             match kind.as_ref() {
