@@ -146,6 +146,15 @@ pub(super) fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
     OneRoot::new(a.clone(), b, q.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
 }
 
+/// Certified bounds `(lo, hi)` of `|q − p|²` for a corner q and p's enclosure: the lower
+/// from `sq_lower` per axis, moved down one ulp after the sum; the upper by `iv`.
+fn corner_dist2_f64(q: &RootPoint, px: (f64, f64), py: (f64, f64)) -> (f64, f64) {
+    let (x, y) = q.enclosure_f64();
+    let (dx, dy) = (iv::sub(x, px), iv::sub(y, py));
+    let hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
+    ((sq_lower(dx) + sq_lower(dy)).next_down(), hi)
+}
+
 /// A certified lower bound of x² for x in the interval (0 when it holds 0 or is not finite).
 fn sq_lower((lo, hi): (f64, f64)) -> f64 {
     let m = if lo > 0.0 {
@@ -569,12 +578,7 @@ impl Atom {
         let corner_bounds: Vec<(f64, f64)> = self
             .corners
             .iter()
-            .map(|q| {
-                let (x, y) = q.enclosure_f64();
-                let (dx, dy) = (iv::sub(x, px), iv::sub(y, py));
-                let hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
-                (sq_lower(dx) + sq_lower(dy), hi)
-            })
+            .map(|q| corner_dist2_f64(q, px, py))
             .collect();
         let u = corner_bounds
             .iter()
@@ -591,7 +595,7 @@ impl Atom {
             .corners
             .iter()
             .zip(&corner_bounds)
-            .filter(|(_, b)| b.0.next_down() <= u)
+            .filter(|(_, b)| b.0 <= u)
             .map(|(q, _)| q.clone());
         let mut best: Option<(OneRoot, RootPoint)> = None;
         for q in projections.chain(corners) {
@@ -615,23 +619,20 @@ impl Atom {
             return Some(AtomSide::Inside);
         }
         let (px, py) = (enclose_f64(&p[0]), enclose_f64(&p[1]));
+        let corner_bounds: Vec<(f64, f64)> = self
+            .corners
+            .iter()
+            .map(|q| corner_dist2_f64(q, px, py))
+            .collect();
         // Some corner (a point of A) is certainly nearer than c.
-        let near_corner = self.corners.iter().any(|q| {
-            let (x, y) = q.enclosure_f64();
-            let (dx, dy) = (iv::sub(x, px), iv::sub(y, py));
-            iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1 < c2.lo
-        });
-        if near_corner {
+        if corner_bounds.iter().any(|b| b.1 < c2.lo) {
             return Some(AtomSide::Below);
         }
         // p is outside A, so its nearest point of A is a corner or the foot of p on one
         // supporting curve ([`Atom::nearest`]'s candidates); a foot certainly outside A's
         // triangle is none. The least lower bound over the rest bounds dist(p, A)² below.
         let far = |lower: f64| lower > c2.hi;
-        let corners_far = self.corners.iter().all(|q| {
-            let (x, y) = q.enclosure_f64();
-            far((sq_lower(iv::sub(x, px)) + sq_lower(iv::sub(y, py))).next_down())
-        });
+        let corners_far = corner_bounds.iter().all(|b| far(b.0));
         let feet_far = || {
             self.curves.iter().all(|c| {
                 project_f64(c, px, py).is_some_and(|q| outside_f64(&self.t, q))
