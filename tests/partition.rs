@@ -132,6 +132,50 @@ fn cells_of_corpus_polygons() {
     assert!(total[0] > 200 && total[2] > 0, "{total:?}");
 }
 
+/// Polygons whose type-2 guards get atoms, in both metrics. A type-2 guard's frontier ∂B_t is
+/// not a curve of its own: it runs on its co-coverers' level sets (`proofs/open-set.md` §2a),
+/// and cells inherit the other guards' states. Every cell's mode is checked against the law
+/// at its sample (`check_scene`), and the test asserts that inside some atom's triangle the
+/// type-2 guard is at v_α in one cell and not in another: the inherited frontier is crossed.
+#[test]
+fn cells_of_polygons_with_atoms() {
+    let mut rng = Rng(0xa7035);
+    let mut split = 0usize;
+    for f in [
+        "agp2009a-orthorand/random-20-18.pol",
+        "agp2009a-rvk/randvon-20-17.pol",
+        "agp2009a-simplerand/randsimple-40-6.pol",
+        "agp2009a-rvk/randvon-40-14.pol",
+    ] {
+        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        for metric in [Metric::Geodesic, Metric::Euclidean] {
+            let seen = check_scene(&scene, &[q(1, 2)], metric, &mut rng);
+            assert_eq!(seen[3], 0, "{f} {metric:?}: {seen:?}");
+            let (tri, c, _) = common::classified(&scene);
+            let s =
+                Strategy::new(&scene.polygon, &tri, &c, &q(1, 2), metric, Type2::Exact).unwrap();
+            let curves = Curves::of(&s, &tri);
+            for (i, g) in s.guards.iter().enumerate() {
+                let Some(alpha) = g.active else { continue };
+                let at = if alpha == g.segment[0] {
+                    State::AtV1
+                } else {
+                    State::AtV2
+                };
+                for a in &g.atoms {
+                    let list = cells(&s, &tri, &curves, a.atom.triangle).unwrap();
+                    let on = list.iter().filter(|c| c.mode[i] == at).count();
+                    split += usize::from(on > 0 && on < list.len());
+                }
+            }
+        }
+    }
+    assert!(
+        split > 0,
+        "no atom triangle where a type-2 guard's state changes"
+    );
+}
+
 /// The cell verdict is monotone in r (SPEC §8): escaping at r1 and tracking at some r2 > r1
 /// never happens, on corpus polygons over a ladder of ratios, in both metrics. A witness is
 /// re-checked by the law: no guard at a vertex of its triangle.

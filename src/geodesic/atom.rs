@@ -668,12 +668,6 @@ impl Atom {
         edges + tight >= 2
     }
 
-    /// The curves that support A's boundary (t's edges' lines and the constraints' level
-    /// curves): ∂A lies on their union.
-    pub(crate) fn supporting_curves(&self) -> &[Curve] {
-        &self.curves
-    }
-
     /// The corners of A ([`Atom::is_corner`]) without repeats, in counter-clockwise order
     /// (ordered by angle around their mean in doubles, a presentation order only). Between
     /// consecutive corners A's boundary follows one edge of t or one constraint's level set.

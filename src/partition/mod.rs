@@ -12,8 +12,8 @@
 //! open slab no piece starts, ends or crosses another, so every 2-cell of the arrangement meets
 //! some slab cell, which is one of ours.
 //!
-//! A type-2 atom A in τ adds its supporting curves (lines clipped to τ, whole circles): its
-//! frontier, where the guard stops being at v_α. Where an atom's level set runs (pieces with
+//! A type-2 guard's frontier in τ (∂B_t, where it stops being at v_α) lies on its
+//! co-coverers' level sets, whose pieces are in τ's list already: they become its curves too. Where an atom's level set runs (pieces with
 //! `Real` data), the triangle is decomposed the same way on the `Real` rung (`real_cells`).
 //! Regions, adjacency and the automaton: `regions`, `automaton`; the law along a segment:
 //! `walk`.
@@ -436,26 +436,28 @@ pub struct Curves {
     /// Per triangle, the guards with a piece there (sorted): only their states can change
     /// inside it.
     varying: Vec<Vec<usize>>,
-    /// Per triangle, the supporting curves of the type-2 atoms in it.
-    atom_curves: Vec<Vec<Curve>>,
-    /// Per triangle, parallel to `by_triangle` and then `atom_curves`: the guard whose curve
-    /// it is. Guard i's state changes only across guard i's curves (`proofs/open-set.md` §3),
-    /// so a cell inherits every other guard's state from its neighbour in the slab.
+    /// Per triangle, parallel to `by_triangle`: the guard whose curve it is. Guard i's state
+    /// changes only across guard i's curves (`proofs/open-set.md` §2, corollary), so a cell inherits
+    /// every other guard's state from its neighbour in the slab.
     owner: Vec<Vec<usize>>,
-    atom_owner: Vec<Vec<usize>>,
+    /// Per triangle, pairs (l, i): type-2 guard i has atoms there cut by co-coverer l's
+    /// sublevel constraint, so i's frontier ∂B_t runs on l's field pieces, and those pieces
+    /// are i's curves too (`proofs/open-set.md` §2a).
+    co_owners: Vec<Vec<(usize, usize)>>,
 }
 
 impl Curves {
-    /// How many curves run in triangle t: (exact s_ext pieces, `Real` s_ext pieces, atoms'
-    /// supporting curves), before merging equal ones (diagnostics).
+    /// How many curves run in triangle t: (exact s_ext pieces, `Real` s_ext pieces, guards
+    /// whose atoms' frontier runs on another guard's pieces), before merging equal ones
+    /// (diagnostics).
     pub fn pieces_in(&self, t: usize) -> (usize, usize, usize) {
         let list = self.by_triangle.get(t).map_or(&[][..], |v| v.as_slice());
         let exact = list
             .iter()
             .filter(|p| matches!(p, SExtPiece::Exact(_)))
             .count();
-        let atoms = self.atom_curves.get(t).map_or(0, Vec::len);
-        (exact, list.len() - exact, atoms)
+        let co = self.co_owners.get(t).map_or(0, Vec::len);
+        (exact, list.len() - exact, co)
     }
 
     pub fn of(s: &Strategy, tri: &Triangulation) -> Curves {
@@ -466,18 +468,22 @@ impl Curves {
             marks: vec![Vec::new(); nt],
             complete: true,
             varying: vec![Vec::new(); nt],
-            atom_curves: vec![Vec::new(); nt],
+            co_owners: vec![Vec::new(); nt],
             owner: vec![Vec::new(); nt],
-            atom_owner: vec![Vec::new(); nt],
         };
         let mut next_tag = 0;
         for (i, g) in s.guards.iter().enumerate() {
             for a in &g.atoms {
                 let t = a.atom.triangle;
-                if let Some(list) = c.atom_curves.get_mut(t) {
-                    let curves = a.atom.supporting_curves();
-                    list.extend(curves.iter().cloned());
-                    c.atom_owner[t].extend(std::iter::repeat_n(i, curves.len()));
+                if let Some(list) = c.co_owners.get_mut(t) {
+                    // A = t ∩ ⋂ {φ_(l,k) <= d_M^l}, and B_t = t ∩ ⋂_l {δ_l <= d_M^l}: the
+                    // frontier lies on the co-coverers' level sets {δ_l = d_M^l} ∩ t, which
+                    // guard l's own field pieces in t cover (`proofs/open-set.md` §2a).
+                    for &(l, _) in &a.atom.sources {
+                        if !list.contains(&(l, i)) {
+                            list.push((l, i));
+                        }
+                    }
                     // The guard is at v_α on A and not off it: its state varies in t.
                     if c.varying[t].last() != Some(&i) {
                         c.varying[t].push(i);
@@ -912,64 +918,6 @@ fn group_crossings<Y>(
     out
 }
 
-/// A supporting curve of an atom's boundary as pieces inside the closed triangle: a line
-/// clipped to it (between its extreme meets with the edges), a circle whole (its parts
-/// outside τ add critical values only, never cells).
-fn clip_to_triangle(c: &Curve, v: &[QPoint; 3]) -> Vec<Piece> {
-    match c {
-        Curve::Circle(circle) => {
-            let p = RootPoint::from_k1(
-                k1(&circle.center[0]) + circle.radius.clone(),
-                k1(&circle.center[1]),
-            );
-            Arc::new(
-                circle.clone(),
-                p.clone(),
-                p,
-                crate::geom::polygon::Orientation::Ccw,
-            )
-            .ok()
-            .map(Piece::Arc)
-            .into_iter()
-            .collect()
-        }
-        Curve::Line(line) => {
-            let mut hits: Vec<RootPoint> = Vec::new();
-            for k in 0..3 {
-                let (a, b) = (&v[k], &v[(k + 1) % 3]);
-                let edge = K1Line {
-                    n: [&b[1] - &a[1], &a[0] - &b[0]],
-                    k: k1(&((&b[1] - &a[1]) * &a[0] + (&a[0] - &b[0]) * &a[1])),
-                };
-                for x in crate::geodesic::atom::meet(&Curve::Line(line.clone()), &Curve::Line(edge))
-                {
-                    // On the closed edge: between a and b along it.
-                    let d = [&b[0] - &a[0], &b[1] - &a[1]];
-                    let u = x.linear(&-(&a[0] * &d[0] + &a[1] * &d[1]), &d[0], &d[1]);
-                    let len2 = &d[0] * &d[0] + &d[1] * &d[1];
-                    if u.sign() != Sign::Negative && u.cmp_rational(&len2) != Ordering::Greater {
-                        hits.push(x);
-                    }
-                }
-            }
-            // The two extreme hits along the line's direction.
-            let dir = [line.n[1].clone(), -&line.n[0]];
-            let key = |p: &RootPoint| p.linear(&zero(), &dir[0], &dir[1]);
-            hits.sort_by(|a, b| key(a).cmp_exact(&key(b)));
-            match (hits.first(), hits.last()) {
-                (Some(a), Some(b)) if key(a).cmp_exact(&key(b)) == Ordering::Less => {
-                    vec![Piece::Line {
-                        line: line.clone(),
-                        a: a.clone(),
-                        b: b.clone(),
-                    }]
-                }
-                _ => Vec::new(),
-            }
-        }
-    }
-}
-
 /// The slab cells of triangle `t` under the law `s` (curves from [`Curves::of`]).
 pub fn cells(
     s: &Strategy,
@@ -996,6 +944,7 @@ pub(crate) fn triangle_cells(
     let tags = curves.tags.get(t).map_or(&[][..], |v| v.as_slice());
     let marks = curves.marks.get(t).map_or(&[][..], |v| v.as_slice());
     let owner = curves.owner.get(t).map_or(&[][..], |v| v.as_slice());
+    let co_owners = curves.co_owners.get(t).map_or(&[][..], |v| v.as_slice());
     for (((p, &tag), &m), &i) in curves
         .by_triangle
         .get(t)
@@ -1007,21 +956,17 @@ pub(crate) fn triangle_cells(
         .zip(owner)
     {
         match p {
-            SExtPiece::Exact(e) => pieces.push((Piece::from(e), i)),
+            SExtPiece::Exact(e) => {
+                let p = Piece::from(e);
+                // Guard l's field pieces carry the frontier of the atoms l cuts: a second
+                // copy per such guard, merged with its owners by `distinct_pieces`.
+                for &(_, g) in co_owners.iter().filter(|(l, _)| *l == i) {
+                    pieces.push((p.clone(), g));
+                }
+                pieces.push((p, i));
+            }
             SExtPiece::Real(r) => real_pieces.push((r, tag, m, i)),
         }
-    }
-    // The frontier of a type-2 guard's atoms in τ (where it is at v_α): on the atoms'
-    // supporting curves, clipped to τ.
-    let atom_owner = curves.atom_owner.get(t).map_or(&[][..], |v| v.as_slice());
-    for (c, &i) in curves
-        .atom_curves
-        .get(t)
-        .into_iter()
-        .flatten()
-        .zip(atom_owner)
-    {
-        pieces.extend(clip_to_triangle(c, &verts).into_iter().map(|p| (p, i)));
     }
     let (pieces, owners) = distinct_pieces(pieces, &verts);
     if !real_pieces.is_empty() {

@@ -131,13 +131,10 @@ pub fn along(
     spans.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.cmp(&y.1)));
     // The cuts strictly inside (lo, hi) by triangle t's curves (and its atoms' frontiers):
     // the segment's meets with them, and the ends of a line piece the segment runs along.
-    let cuts_by = |t: usize, v: &[QPoint; 3], lo: &Rational, hi: &Rational| -> Vec<Num> {
+    let cuts_by = |t: usize, lo: &Rational, hi: &Rational| -> Vec<Num> {
         let mut cuts = Vec::new();
         let mut exact: Vec<Piece> = Vec::new();
         let mut real = Vec::new();
-        for c in curves.atom_curves.get(t).into_iter().flatten() {
-            exact.extend(super::clip_to_triangle(c, v));
-        }
         for p in curves.by_triangle.get(t).into_iter().flatten() {
             match p {
                 SExtPiece::Exact(e) => exact.push(Piece::from(e.clone())),
@@ -208,12 +205,11 @@ pub fn along(
             last_edge = Some((lo.clone(), hi.clone()));
             for (l2, h2, t2) in &spans[k..] {
                 if (l2, h2) == (&lo, &hi) {
-                    let v2 = tri.triangles()[*t2].map(|i| s.points[i as usize].clone());
-                    cuts.extend(cuts_by(*t2, &v2, &lo, &hi));
+                    cuts.extend(cuts_by(*t2, &lo, &hi));
                 }
             }
         } else {
-            cuts.extend(cuts_by(t, &v, &lo, &hi));
+            cuts.extend(cuts_by(t, &lo, &hi));
         }
         cuts.sort_by(|x, y| x.cmp(y));
         cuts.dedup_by(|x, y| x.cmp(y) == Ordering::Equal);
@@ -268,18 +264,4 @@ pub fn on_a_curve(curves: &Curves, t: usize, q: &QPoint) -> bool {
             }
             SExtPiece::Real(r) => super::real_cells::on_level_piece(r, q),
         })
-        || curves
-            .atom_curves
-            .get(t)
-            .into_iter()
-            .flatten()
-            .any(|c| match c {
-                Curve::Line(l) => {
-                    (SqrtSum::from_rational(&l.n[0] * &q[0] + &l.n[1] * &q[1]) - l.k.clone()).sign()
-                        == Sign::Zero
-                }
-                Curve::Circle(c) => {
-                    crate::geom::curve::RootPoint::from_rational(q).side_of_circle(c) == Sign::Zero
-                }
-            })
 }
