@@ -251,10 +251,13 @@ fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPie
 impl DistanceField {
     /// The funnel regions inside triangle t that have positive area, with their sites, over
     /// every segment source reaching t; empty when t is in D (or out of range) or c <= 0.
+    /// `prune` (Euclidean): leave out regions certainly inside {δ < c} ([`DistanceField::
+    /// region_in_sublevel_f64`]); the level curve there holds no point of {δ = c}.
     fn regions_for_level(
         &self,
         t: usize,
         c: &SqrtSum,
+        prune: bool,
     ) -> Vec<(Vec<QPoint>, std::borrow::Cow<'_, SiteKind>)> {
         use std::borrow::Cow;
         let mut out = Vec::new();
@@ -267,8 +270,10 @@ impl DistanceField {
             .collect();
         if self.metric == super::Metric::Euclidean {
             // c² rounded up: c's certified enclosure squared, one rounding, then up one ulp.
-            let (_, c_hi) = c.enclose_f64();
+            let (c_lo, c_hi) = c.enclose_f64();
             let c2_hi = (c_hi * c_hi).next_up();
+            // c² rounded down; pruning only when c is certainly positive.
+            let c2_lo = (prune && c_lo > 0.0).then(|| (c_lo * c_lo).next_down());
             let here = self.points.triangle_box(self.triangles[t]);
             // Per boundary segment [u, v] of D, its Voronoi pieces in t: the slab between the
             // perpendiculars at u and v (the line's distance, both sides: a superset where the
@@ -319,7 +324,8 @@ impl DistanceField {
                     (clip(&tri, &ray(b), Sign::Negative), point(v, b)),
                 ];
                 for (w, kind) in parts {
-                    if has_area(&w) {
+                    if has_area(&w) && !c2_lo.is_some_and(|c2| self.region_in_sublevel_f64(&w, c2))
+                    {
                         out.push((w, Cow::Owned(kind)));
                     }
                 }
@@ -343,7 +349,7 @@ impl DistanceField {
     /// like the union over sources). Empty inside D (δ = 0 < c
     /// there unless c = 0) and in triangles the propagation never reached.
     pub fn level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
-        let mut out = self.site_level_set(t, c);
+        let mut out = self.level_pieces(t, c, true);
         if self.metric == super::Metric::Euclidean && out.len() > 1 {
             // Pieces inside {δ < c} hold no point of {δ = c} (`proofs/double-filters.md`,
             // "pieces inside the sublevel set"): one site's level curve where another
@@ -355,6 +361,54 @@ impl DistanceField {
             }
         }
         out
+    }
+
+    /// Is every point of the convex polygon w (rational vertices) certainly within distance
+    /// √c2_lo of one boundary segment of D? As for pieces: the distance to a segment is
+    /// convex, so over w it is largest at a vertex, and over a vertex's enclosure box at a
+    /// corner of the box.
+    pub(crate) fn region_in_sublevel_f64(&self, w: &[QPoint], c2_lo: f64) -> bool {
+        let mut corners: Vec<[f64; 2]> = Vec::with_capacity(4 * w.len());
+        for p in w {
+            let (ex, ey) = (
+                crate::exact::rational::enclose_f64(&p[0]),
+                crate::exact::rational::enclose_f64(&p[1]),
+            );
+            for x in [ex.0, ex.1] {
+                for y in [ey.0, ey.1] {
+                    corners.push([x, y]);
+                }
+            }
+        }
+        self.corners_in_sublevel_f64(&corners, c2_lo)
+    }
+
+    /// Are all these points (doubles, exact) certainly within distance √c2_lo of one
+    /// boundary segment of D (the same for all)?
+    pub(crate) fn corners_in_sublevel_f64(&self, corners: &[[f64; 2]], c2_lo: f64) -> bool {
+        if corners.is_empty() || corners.iter().flatten().any(|x| !x.is_finite()) {
+            return false;
+        }
+        let (lo, hi) =
+            corners
+                .iter()
+                .fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(l, h), p| {
+                    (
+                        [l[0].min(p[0]), l[1].min(p[1])],
+                        [h[0].max(p[0]), h[1].max(p[1])],
+                    )
+                });
+        let piece_box = super::Box2 { lo, hi };
+        let enc = &self.points.enc;
+        self.boundary
+            .iter()
+            .zip(&self.boundary_box)
+            .any(|(&[u, v], b)| {
+                piece_box.gap2_lower(b) < c2_lo
+                    && corners
+                        .iter()
+                        .all(|p| super::within_segment_f64(p, &enc[u], &enc[v], c2_lo))
+            })
     }
 
     /// Is every point of the piece certainly within distance √c2_lo of one boundary segment
@@ -381,36 +435,20 @@ impl DistanceField {
                 None => return false,
             },
         };
-        if corners.iter().flatten().any(|x| !x.is_finite()) {
-            return false;
-        }
-        let (lo, hi) =
-            corners
-                .iter()
-                .fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(l, h), p| {
-                    (
-                        [l[0].min(p[0]), l[1].min(p[1])],
-                        [h[0].max(p[0]), h[1].max(p[1])],
-                    )
-                });
-        let piece_box = super::Box2 { lo, hi };
-        let enc = &self.points.enc;
-        self.boundary
-            .iter()
-            .zip(&self.boundary_box)
-            .any(|(&[u, v], b)| {
-                piece_box.gap2_lower(b) < c2_lo
-                    && corners
-                        .iter()
-                        .all(|p| super::within_segment_f64(p, &enc[u], &enc[v], c2_lo))
-            })
+        self.corners_in_sublevel_f64(&corners, c2_lo)
     }
 
     /// [`DistanceField::level_set`] before pruning: every site's level curve in its region
     /// (a larger superset of `{δ = c} ∩ t`; for diagnostics and tests).
     pub fn site_level_set(&self, t: usize, c: &SqrtSum) -> Vec<LevelPiece> {
+        self.level_pieces(t, c, false)
+    }
+
+    /// Every site's level curve in its region, regions certainly inside {δ < c} left out
+    /// when `prune`.
+    fn level_pieces(&self, t: usize, c: &SqrtSum, prune: bool) -> Vec<LevelPiece> {
         let mut out = Vec::new();
-        for (w, kind) in self.regions_for_level(t, c) {
+        for (w, kind) in self.regions_for_level(t, c, prune) {
             match kind.as_ref() {
                 SiteKind::Point { c: centre, g, .. } => {
                     if let Some(circle) = Circle::new(centre.clone(), c - g) {
@@ -489,7 +527,7 @@ impl DistanceField {
             ]
         };
         let mut out = Vec::new();
-        for (w, kind) in self.regions_for_level(t, c) {
+        for (w, kind) in self.regions_for_level(t, c, false) {
             let mut poly: Vec<[f64; 2]> = Vec::new();
             match kind.as_ref() {
                 SiteKind::Point { c: centre, g, .. } => {

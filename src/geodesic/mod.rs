@@ -475,11 +475,26 @@ impl DistanceField {
     /// than c from t, strictly: each of s's sites (its line inside the slab of s, where the
     /// line's distance is the distance to s, and its two ends beyond) then exceeds c on all of
     /// the closed t, so none of their level curves meets t.
+    ///
+    /// Also in the Euclidean metric when all of t is certainly within c of one boundary
+    /// segment (its vertices' enclosure corners, the distance being convex): then δ < c on
+    /// t, and `level_set` drops every piece there (`proofs/double-filters.md`, "pieces inside
+    /// the sublevel set").
     pub fn level_set_is_empty(&self, t: usize, c2: &Bound2) -> bool {
         if self.in_source.get(t).is_none_or(|&x| x) {
             return true;
         }
         self.beyond_on(t, c2, true)
+            || (self.metric == Metric::Euclidean && c2.lo > 0.0 && {
+                let corners: Vec<[f64; 2]> = self.triangles[t]
+                    .iter()
+                    .flat_map(|&v| {
+                        let e = self.points.enc[v as usize];
+                        [[e[0].0, e[1].0], [e[0].0, e[1].1], [e[0].1, e[1].0], [e[0].1, e[1].1]]
+                    })
+                    .collect();
+                self.corners_in_sublevel_f64(&corners, c2.lo)
+            })
     }
 
     /// [`DistanceField::rests_on`] for t not in D, with `d² > c²` when `strict` (Euclidean).
