@@ -1,6 +1,7 @@
 //! Where a scene's cells come from: per triangle, its cell count and time, the largest first
 //! (for finding the triangles that dominate a partition).
 //!   cargo run --release --example cell_census -- FILE RATIO [euclidean] [TOP]
+//! With PIECES_ONLY set: only the triangles with the most pieces, no cells.
 use vigil::geodesic::Metric;
 use vigil::partition::{cells, Curves};
 use vigil::strategy::{Strategy, Type2};
@@ -26,6 +27,25 @@ fn main() {
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
     let curves = Curves::of(&s, &tri);
+    if std::env::var_os("PIECES_ONLY").is_some() {
+        // Without cells: the triangles with the most pieces (exact, real, co-owners).
+        let mut rows: Vec<(usize, (usize, usize, usize))> = (0..tri.triangles().len())
+            .map(|t| (t, curves.pieces_in(t)))
+            .collect();
+        rows.sort_by_key(|r| std::cmp::Reverse(r.1 .0 + 4 * r.1 .1));
+        for (t, k) in rows.iter().take(top) {
+            println!("triangle {t}: {k:?} pieces (exact, real, co-owners)");
+            println!(
+                "  by guard (guard, exact, real): {:?}",
+                curves.owners_in(*t)
+            );
+            let a = atoms_in(&s, *t);
+            if !a.is_empty() {
+                println!("  {} atoms (guard, constraints, corners)", a.len());
+            }
+        }
+        return;
+    }
     let mut rows = Vec::new();
     for t in 0..tri.triangles().len() {
         let t0 = std::time::Instant::now();
@@ -36,7 +56,7 @@ fn main() {
     rows.sort_by_key(|r| std::cmp::Reverse(r.1));
     println!("{total} cells in {} triangles", rows.len());
     for (n, dt, t, k) in rows.iter().take(top) {
-        println!("triangle {t}: {n} cells, {k:?} pieces (exact, real, atom curves), {dt:?}");
+        println!("triangle {t}: {n} cells, {k:?} pieces (exact, real, co-owners), {dt:?}");
         let a = atoms_in(&s, *t);
         if !a.is_empty() {
             println!(

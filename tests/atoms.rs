@@ -550,6 +550,57 @@ fn piece_points(p: &RealLevelPiece, k: usize) -> Vec<[f64; 2]> {
     vigil::geodesic::atom_level::polyline_f64(p, k)
 }
 
+/// `RealLevelPiece::bbox_f64` holds its piece: dense points of every level piece of corpus
+/// atoms (at the law's d_M, in every triangle the level set reaches) lie in the box, up to the
+/// doubles that place them; and for arcs the box is often tighter than the circle's (an
+/// axis-extreme point certainly off the arc left out).
+#[test]
+fn level_piece_boxes_hold_their_pieces() {
+    let (mut points, mut tighter, mut arcs) = (0usize, 0usize, 0usize);
+    for (scene, tri, atoms) in corpus_atoms().into_iter().take(6) {
+        let (s, _) = strategy(&scene, &q(1, 2));
+        for f in atoms {
+            let g = s
+                .guards
+                .iter()
+                .find(|g| g.atoms.iter().any(|a| a.atom.triangle == f.atom.triangle))
+                .unwrap();
+            for t in 0..tri.triangles().len() {
+                let Some(ps) = f.level_set(t, &g.d_m) else {
+                    continue;
+                };
+                for p in &ps {
+                    let b = p.bbox_f64().expect("finite enclosures");
+                    let slack = 1e-9 * (1.0 + b[0].1.abs().max(b[1].1.abs()));
+                    for x in piece_points(p, 64) {
+                        for k in 0..2 {
+                            assert!(
+                                b[k].0 - slack <= x[k] && x[k] <= b[k].1 + slack,
+                                "point {x:?} of a piece outside its box {b:?}"
+                            );
+                        }
+                        points += 1;
+                    }
+                    if let RealLevelPiece::Arc { circle, .. } = p {
+                        arcs += 1;
+                        let (cx, cy) = circle.center().to_f64_approx();
+                        let r = circle.radius().to_f64_approx();
+                        let w = (b[0].1 - b[0].0).max(b[1].1 - b[1].0);
+                        tighter += usize::from(
+                            w < 2.0 * r * 0.999 && r > 0.0 && cx.is_finite() && cy.is_finite(),
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(points > 1000 && arcs > 10, "points {points}, arcs {arcs}");
+    assert!(
+        tighter * 2 > arcs,
+        "{tighter} of {arcs} arc boxes tighter than the circle's"
+    );
+}
+
 /// The level sets `{δ_A = c}` of atom fields: at points of every piece δ is c up to the
 /// doubles used to place the points; moved off the piece along its normal by a small step δ is
 /// exactly below c on one side and exactly above on the other (the sublevel side is the side

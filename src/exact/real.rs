@@ -777,6 +777,13 @@ impl Real {
         }
     }
 
+    /// The certified enclosure carried by the node since it was built (outward-rounded
+    /// interval arithmetic over its expression, the filter of [`Real::sign`]): no refinement,
+    /// possibly wide or infinite.
+    pub fn enclose_cached_f64(&self) -> (f64, f64) {
+        self.0.enc
+    }
+
     /// A certified enclosure `lo <= self <= hi` by doubles, at most two ulps wide (with an
     /// infinite bound on the far side beyond the double range); exact zero gives `(0, 0)`.
     pub fn enclose_f64(&self) -> (f64, f64) {

@@ -36,6 +36,91 @@ pub enum RealLevelPiece {
     },
 }
 
+impl RealLevelPiece {
+    /// A certified double box `[x, y]` holding the piece (`proofs/double-filters.md`, "atom
+    /// level pieces inside the sublevel set"): a segment in the box of its ends' cached
+    /// enclosures; an arc in the box of its ends and of those axis-extreme points of its
+    /// circle (centre ± radius) that are not certainly off it. `None` when an enclosure is
+    /// infinite.
+    pub fn bbox_f64(&self) -> Option<[(f64, f64); 2]> {
+        use crate::exact::oneroot::iv;
+        let enc = |p: &RealPoint| [p.x.enclose_cached_f64(), p.y.enclose_cached_f64()];
+        let hull = |a: [(f64, f64); 2], b: [(f64, f64); 2]| {
+            [0, 1].map(|k| (a[k].0.min(b[k].0), a[k].1.max(b[k].1)))
+        };
+        let b = match self {
+            RealLevelPiece::Segment(a, b) => hull(enc(a), enc(b)),
+            RealLevelPiece::Arc { circle, start, end } => {
+                let (s, e, c) = (enc(start), enc(end), enc(circle.center()));
+                let r = circle.radius().enclose_cached_f64();
+                let vs = [iv::sub(s[0], c[0]), iv::sub(s[1], c[1])];
+                let ve = [iv::sub(e[0], c[0]), iv::sub(e[1], c[1])];
+                let pos = |x: (f64, f64)| x.0 > 0.0;
+                let neg = |x: (f64, f64)| x.1 < 0.0;
+                let arc_cross = iv::sub(iv::mul(vs[0], ve[1]), iv::mul(vs[1], ve[0]));
+                let mut out = hull(s, e);
+                // The extreme in unit direction u (an axis, sign sg): cross(v, u) and
+                // cross(u, v) in terms of v's coordinates.
+                for (axis, sg) in [(0usize, 1.0f64), (1, 1.0), (0, -1.0), (1, -1.0)] {
+                    let cross_vu = |v: &[(f64, f64); 2]| -> (f64, f64) {
+                        // u = sg·e_axis: cross(v, e_x) = −v_y, cross(v, e_y) = v_x.
+                        let w = if axis == 0 { (-v[1].1, -v[1].0) } else { v[0] };
+                        if sg > 0.0 {
+                            w
+                        } else {
+                            (-w.1, -w.0)
+                        }
+                    };
+                    let neg_iv = |x: (f64, f64)| (-x.1, -x.0);
+                    // E strictly inside the complementary ccw arc from e to s (a minor arc):
+                    // certainly off.
+                    let off_minor_complement =
+                        neg(arc_cross) && pos(cross_vu(&ve)) && pos(neg_iv(cross_vu(&vs)));
+                    // The arc itself minor and E certainly outside its angle.
+                    let off_minor_arc =
+                        pos(arc_cross) && (neg(cross_vu(&vs)) || neg(neg_iv(cross_vu(&ve))));
+                    if off_minor_complement || off_minor_arc {
+                        continue;
+                    }
+                    let mut pt = c;
+                    pt[axis] = if sg > 0.0 {
+                        iv::add(c[axis], r)
+                    } else {
+                        iv::sub(c[axis], r)
+                    };
+                    out = hull(out, pt);
+                }
+                out
+            }
+        };
+        b.iter()
+            .all(|(l, h)| l.is_finite() && h.is_finite() && l <= h)
+            .then_some(b)
+    }
+}
+
+/// Is every point of the box certainly within √c2_lo of the convex set holding the points
+/// enclosed by `qs`? The distance to a convex set is convex, so a box corner each; a corner is
+/// within when it is within of the segment between two of those points (in the set).
+pub(crate) fn box_within_points_f64(
+    qs: &[[(f64, f64); 2]],
+    b: &[(f64, f64); 2],
+    c2_lo: f64,
+) -> bool {
+    if qs.is_empty() {
+        return false;
+    }
+    let corners = [
+        [b[0].0, b[1].0],
+        [b[0].0, b[1].1],
+        [b[0].1, b[1].0],
+        [b[0].1, b[1].1],
+    ];
+    corners.iter().all(|p| {
+        (0..qs.len()).any(|k| super::within_segment_f64(p, &qs[k], &qs[(k + 1) % qs.len()], c2_lo))
+    })
+}
+
 /// One piece of ∂A: along curve `curve` from `from` to `to`, A on the left; `full` for a
 /// whole circle (then `from` = `to`).
 #[derive(Clone, Debug)]

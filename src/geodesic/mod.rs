@@ -490,7 +490,12 @@ impl DistanceField {
                     .iter()
                     .flat_map(|&v| {
                         let e = self.points.enc[v as usize];
-                        [[e[0].0, e[1].0], [e[0].0, e[1].1], [e[0].1, e[1].0], [e[0].1, e[1].1]]
+                        [
+                            [e[0].0, e[1].0],
+                            [e[0].0, e[1].1],
+                            [e[0].1, e[1].0],
+                            [e[0].1, e[1].1],
+                        ]
                     })
                     .collect();
                 self.corners_in_sublevel_f64(&corners, c2.lo)

@@ -450,6 +450,28 @@ impl Curves {
     /// How many curves run in triangle t: (exact s_ext pieces, `Real` s_ext pieces, guards
     /// whose atoms' frontier runs on another guard's pieces), before merging equal ones
     /// (diagnostics).
+    /// Per guard with pieces in triangle t: (guard, exact pieces, `Real` pieces), before
+    /// merging (diagnostics).
+    pub fn owners_in(&self, t: usize) -> Vec<(usize, usize, usize)> {
+        let mut out: Vec<(usize, usize, usize)> = Vec::new();
+        let list = self.by_triangle.get(t).map_or(&[][..], |v| v.as_slice());
+        let owner = self.owner.get(t).map_or(&[][..], |v| v.as_slice());
+        for (p, &i) in list.iter().zip(owner) {
+            let k = match out.iter().position(|r| r.0 == i) {
+                Some(k) => k,
+                None => {
+                    out.push((i, 0, 0));
+                    out.len() - 1
+                }
+            };
+            match p {
+                SExtPiece::Exact(_) => out[k].1 += 1,
+                SExtPiece::Real(_) => out[k].2 += 1,
+            }
+        }
+        out
+    }
+
     pub fn pieces_in(&self, t: usize) -> (usize, usize, usize) {
         let list = self.by_triangle.get(t).map_or(&[][..], |v| v.as_slice());
         let exact = list
@@ -494,6 +516,7 @@ impl Curves {
             let Some(f) = g.field() else { continue };
             let first_tag = next_tag;
             next_tag += g.atoms.len();
+            let prune = AtomPrune::of(s, g);
             for t in 0..nt {
                 let push = |c: &mut Curves, p: SExtPiece, tag: usize, marks: EdgeMarks| {
                     c.by_triangle[t].push(p);
@@ -518,6 +541,9 @@ impl Curves {
                     match a.level_set_marked(t, &g.d_m) {
                         Some(ps) => {
                             for (p, m) in ps {
+                                if prune.as_ref().is_some_and(|pr| pr.inside(f, k, &p)) {
+                                    continue;
+                                }
                                 push(&mut c, SExtPiece::Real(p), first_tag + k, m);
                             }
                         }
@@ -527,6 +553,83 @@ impl Curves {
             }
         }
         c
+    }
+}
+
+/// Euclidean atoms' level pieces certainly inside {δ_i < d_M} (`proofs/double-filters.md`,
+/// "atom level pieces inside the sublevel set"): δ_i is the least of the field of D's
+/// triangles and the atoms' distances, so a piece of atom k's level set within d_M of D's
+/// boundary or of another atom holds no point of {δ_i = d_M}. Such pieces only add cells.
+struct AtomPrune {
+    /// lo(d_M²), rounded down.
+    c2_lo: f64,
+    /// Per atom: its corners' enclosures (points of the atom, which is convex), and their box.
+    corners: Vec<(Vec<[(f64, f64); 2]>, [(f64, f64); 2])>,
+}
+
+impl AtomPrune {
+    fn of(s: &Strategy, g: &crate::strategy::GuardLaw) -> Option<AtomPrune> {
+        if s.metric != crate::geodesic::Metric::Euclidean || g.atoms.is_empty() {
+            return None;
+        }
+        let (lo, _) = g.d_m.enclose_f64();
+        if !(lo > 0.0) {
+            return None;
+        }
+        let corners = g
+            .atoms
+            .iter()
+            .map(|a| {
+                let qs: Vec<[(f64, f64); 2]> = a
+                    .atom
+                    .vertices()
+                    .iter()
+                    .map(|q| {
+                        let (x, y) = q.enclosure_f64();
+                        [x, y]
+                    })
+                    .collect();
+                let bx = qs
+                    .iter()
+                    .fold([(f64::INFINITY, f64::NEG_INFINITY); 2], |b, q| {
+                        [0, 1].map(|k| (b[k].0.min(q[k].0), b[k].1.max(q[k].1)))
+                    });
+                (qs, bx)
+            })
+            .collect();
+        Some(AtomPrune {
+            c2_lo: (lo * lo).next_down(),
+            corners,
+        })
+    }
+
+    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}?
+    fn inside(
+        &self,
+        f: &crate::geodesic::DistanceField,
+        k: usize,
+        p: &crate::geodesic::atom_level::RealLevelPiece,
+    ) -> bool {
+        let Some(b) = p.bbox_f64() else {
+            return false;
+        };
+        // A box gap at least √c2_lo (in doubles, a screen only: a pair it skips is one not
+        // tried, never a wrong drop).
+        let near = |o: &[(f64, f64); 2]| {
+            let g = |k: usize| (o[k].0 - b[k].1).max(b[k].0 - o[k].1).max(0.0);
+            g(0) * g(0) + g(1) * g(1) < self.c2_lo
+        };
+        let box_corners = [
+            [b[0].0, b[1].0],
+            [b[0].0, b[1].1],
+            [b[0].1, b[1].0],
+            [b[0].1, b[1].1],
+        ];
+        self.corners.iter().enumerate().any(|(j, (qs, bx))| {
+            j != k
+                && near(bx)
+                && crate::geodesic::atom_level::box_within_points_f64(qs, &b, self.c2_lo)
+        }) || f.corners_in_sublevel_f64(&box_corners, self.c2_lo)
     }
 }
 
