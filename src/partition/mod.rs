@@ -560,11 +560,14 @@ impl Curves {
 /// "atom level pieces inside the sublevel set"): δ_i is the least of the field of D's
 /// triangles and the atoms' distances, so a piece of atom k's level set within d_M of D's
 /// boundary or of another atom holds no point of {δ_i = d_M}. Such pieces only add cells.
+/// A certified double box `[x, y]`.
+type Box64 = [(f64, f64); 2];
+
 struct AtomPrune {
     /// lo(d_M²), rounded down.
     c2_lo: f64,
     /// Per atom: its corners' enclosures (points of the atom, which is convex), and their box.
-    corners: Vec<(Vec<[(f64, f64); 2]>, [(f64, f64); 2])>,
+    corners: Vec<(Vec<Box64>, Box64)>,
 }
 
 impl AtomPrune {
@@ -573,7 +576,7 @@ impl AtomPrune {
             return None;
         }
         let (lo, _) = g.d_m.enclose_f64();
-        if !(lo > 0.0) {
+        if lo.is_nan() || lo <= 0.0 {
             return None;
         }
         let corners = g
