@@ -710,6 +710,7 @@ fn level_sets_bracket_every_sign_change() {
     let mut pieces_seen = 0;
     let mut euclidean_pieces = 0;
     let mut pruned = 0;
+    let mut trimmed = 0;
     for round in 0..48 {
         let v = match round % 3 {
             0 => gen::star(12 + round, 40, &mut rng),
@@ -747,6 +748,18 @@ fn level_sets_bracket_every_sign_change() {
             let tv = tri.triangles()[t];
             let pieces = f.level_set(t, &c);
             pruned += f.site_level_set(t, &c).len() - pieces.len();
+            // What the partition uses: Euclidean pieces trimmed at their meets. It must
+            // bracket every sign change too (then so does the larger untrimmed set).
+            let trimmed_set = vigil::partition::partition_level_set(&f, t, &c);
+            if trimmed_set.len() != pieces.len()
+                || trimmed_set
+                    .iter()
+                    .zip(&pieces)
+                    .any(|(a, b)| format!("{a:?}") != format!("{b:?}"))
+            {
+                trimmed += 1;
+            }
+            let pieces = trimmed_set;
             pieces_seen += pieces.len();
             if metric == Metric::Euclidean {
                 euclidean_pieces += pieces.len();
@@ -823,8 +836,13 @@ fn level_sets_bracket_every_sign_change() {
         }
     }
     assert!(
-        changes >= 20 && pieces_seen >= 50 && euclidean_pieces >= 10 && pruned >= 10,
-        "changes {changes}, pieces {pieces_seen} (Euclidean {euclidean_pieces}), pruned {pruned}"
+        changes >= 20
+            && pieces_seen >= 50
+            && euclidean_pieces >= 10
+            && pruned >= 10
+            && trimmed >= 5,
+        "changes {changes}, pieces {pieces_seen} (Euclidean {euclidean_pieces}), pruned \
+         {pruned}, triangles trimmed {trimmed}"
     );
 }
 

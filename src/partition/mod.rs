@@ -21,6 +21,7 @@
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 
 pub mod automaton;
+mod envelope;
 mod real_cells;
 mod regions;
 pub mod walk;
@@ -417,6 +418,22 @@ pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Rational {
     Rational::new(p, q)
 }
 
+/// The level pieces of `f` at c in triangle t as the partition uses them: in the Euclidean
+/// metric trimmed at their meets to drop parts certainly inside {δ < c} (`envelope`); the
+/// field's own `level_set` otherwise. Still a superset of {δ = c} ∩ t.
+pub fn partition_level_set(
+    f: &crate::geodesic::DistanceField,
+    t: usize,
+    c: &SqrtSum,
+) -> Vec<LevelPiece> {
+    let pieces = f.level_set(t, c);
+    if f.metric() == crate::geodesic::Metric::Euclidean {
+        envelope::trim(f, pieces, c)
+    } else {
+        pieces
+    }
+}
+
 /// The tag of pieces that belong to no single atom's level set.
 pub(crate) const FIELD: usize = usize::MAX;
 
@@ -529,7 +546,7 @@ impl Curves {
                 };
                 // Certainly empty: nothing to build (a cheap bound, no level set).
                 if !f.level_set_is_empty(t, &g.d_m2) {
-                    for p in f.level_set(t, &g.d_m) {
+                    for p in partition_level_set(f, t, &g.d_m) {
                         push(&mut c, SExtPiece::Exact(p), FIELD, [0, 0]);
                     }
                 }
