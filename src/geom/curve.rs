@@ -234,29 +234,37 @@ pub enum CircleCircle {
 
 /// The points of the line p + t (q − p) (p ≠ q) on the circle, with their parameters t.
 fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootPoint)> {
-    let d = [&q[0] - &p[0], &q[1] - &p[1]];
-    let w = [&p[0] - &c.center[0], &p[1] - &c.center[1]];
+    // Rational arithmetic through `exact::rational` (Lehmer's gcd): num-rational's operators
+    // normalise with a binary gcd, which dominated Euclidean level sets at n = 1500.
+    use crate::exact::rational::{add, div, mul, mul_int, sub};
+    let d = [sub(&q[0], &p[0]), sub(&q[1], &p[1])];
+    let w = [sub(&p[0], &c.center[0]), sub(&p[1], &c.center[1])];
     // |w + t d|² = R²: A t² + B t + C = 0 with A = |d|², B = 2 d·w, C = |w|² − R².
-    let a = &d[0] * &d[0] + &d[1] * &d[1];
+    let a = add(&mul(&d[0], &d[0]), &mul(&d[1], &d[1]));
     if a.is_zero() {
         return Vec::new();
     }
-    let b = (&d[0] * &w[0] + &d[1] * &w[1]) * two();
-    let cc = k1(&(&w[0] * &w[0] + &w[1] * &w[1])) - &c.radius * &c.radius;
+    let b = mul_int(
+        &add(&mul(&d[0], &w[0]), &mul(&d[1], &w[1])),
+        &BigInt::from(2),
+    );
+    let cc = k1(&add(&mul(&w[0], &w[0]), &mul(&w[1], &w[1]))) - &c.radius * &c.radius;
     // Δ = B² − 4AC ∈ K1; t = (−B ± √Δ) / (2A).
-    let disc = k1(&(&b * &b)) - cc.mul_rational(&(&a * Rational::from_integer(BigInt::from(4))));
-    let two_a = &a * two();
-    let t0 = -&b / &two_a;
-    let inv = Rational::from_integer(BigInt::from(1)) / &two_a;
+    let disc = k1(&mul(&b, &b)) - cc.mul_rational(&mul_int(&a, &BigInt::from(4)));
+    let two_a = mul_int(&a, &BigInt::from(2));
+    let t0 = div(&-&b, &two_a);
+    let inv = two_a.recip();
+    let at = |t: &Rational| [add(&p[0], &mul(t, &d[0])), add(&p[1], &mul(t, &d[1]))];
     let point = |sign: i64| -> (OneRoot, RootPoint) {
-        let beta = &inv * Rational::from_integer(BigInt::from(sign));
+        let beta = if sign < 0 { -&inv } else { inv.clone() };
         let t = OneRoot::new(k1(&t0), k1(&beta), disc.clone())
             .unwrap_or_else(|_| OneRoot::from_rational(t0.clone()));
+        let [ax, ay] = at(&t0);
         let pt = RootPoint {
-            ax: k1(&(&p[0] + &t0 * &d[0])),
-            ay: k1(&(&p[1] + &t0 * &d[1])),
-            bx: k1(&(&beta * &d[0])),
-            by: k1(&(&beta * &d[1])),
+            ax: k1(&ax),
+            ay: k1(&ay),
+            bx: k1(&mul(&beta, &d[0])),
+            by: k1(&mul(&beta, &d[1])),
             gamma: disc.clone(),
         };
         (t, pt)
@@ -265,7 +273,7 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
         Sign::Negative => Vec::new(),
         Sign::Zero => {
             let t = OneRoot::from_rational(t0.clone());
-            let pt = RootPoint::from_rational(&[&p[0] + &t0 * &d[0], &p[1] + &t0 * &d[1]]);
+            let pt = RootPoint::from_rational(&at(&t0));
             vec![(t, pt)]
         }
         // β < 0 first: t0 − √Δ/(2A) < t0 + √Δ/(2A) since A > 0.
