@@ -988,3 +988,45 @@ fn pair_test_on_the_octagon_of_the_design_note() {
         assert_eq!(pair_nonempty(t, &b, &a), want, "r = {r}, swapped");
     }
 }
+
+/// `DistanceField::euclidean_below` (which visits only the boundary segments a grid puts near
+/// p once D has many) answers as the exact Euclidean distance does: at levels just below, at
+/// and just above δ(p)², for random points of P and sources of many triangles.
+#[test]
+fn euclidean_below_agrees_with_the_exact_distance() {
+    use vigil::geodesic::Bound2;
+    let mut rng = Rng(0xb1e0);
+    let (mut below, mut not_below) = (0, 0);
+    for round in 0..6 {
+        let v = gen::space_partition(150 + 20 * round, 60, &mut rng);
+        let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+        let tri = vigil::geom::triangulate::triangulate(&poly, Triangulator::Auto).unwrap();
+        let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
+        let nt = tri.triangles().len();
+        let src: Vec<usize> = (0..nt / 3).map(|_| rng.below(nt)).collect();
+        let f = DistanceField::new(&poly, &tri, &src, Metric::Euclidean).unwrap();
+        for _ in 0..60 {
+            let p = random_point(&pts, tri.triangles()[rng.below(nt)], &mut rng);
+            let Some(Distance::Outside(d)) = f.distance(&p) else {
+                continue;
+            };
+            let d2 = (&d * &d)
+                .as_rational()
+                .expect("a squared Euclidean distance is rational");
+            let eps = &d2 / Rational::from_integer(BigInt::from(1u64 << 40));
+            for (level, want) in [(&d2 - &eps, false), (d2.clone(), false), (&d2 + &eps, true)] {
+                let got = f.euclidean_below(&p, &Bound2::new(level)).unwrap();
+                assert_eq!(got, want, "round {round}, p = {p:?}");
+                if want {
+                    below += 1;
+                } else {
+                    not_below += 1;
+                }
+            }
+        }
+    }
+    assert!(
+        below > 100 && not_below > 200,
+        "{below} below, {not_below} not"
+    );
+}

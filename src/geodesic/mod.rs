@@ -192,6 +192,9 @@ pub struct DistanceField {
     boundary_box: Vec<Box2>,
     /// The box of all of them (`None` when D has no boundary segment).
     boundary_hull: Option<Box2>,
+    /// A uniform grid over the boundary boxes (Euclidean, many segments), built on the first
+    /// query that scans them: `euclidean_below` then visits only segments near p.
+    boundary_grid: std::sync::OnceLock<Option<SegmentGrid>>,
     /// Geodesic propagation stops where δ >= bound is certain.
     bound: Option<SqrtSum>,
     /// Triangles some propagation skipped because of the bound.
@@ -297,6 +300,7 @@ impl DistanceField {
             boundary: Vec::new(),
             boundary_box: Vec::new(),
             boundary_hull: None,
+            boundary_grid: std::sync::OnceLock::new(),
             bound: if metric == Metric::Geodesic {
                 bound
             } else {
@@ -558,7 +562,24 @@ impl DistanceField {
         let pf = [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
         let f = &self.points.approx;
         let mut undecided = Vec::new();
-        for (i, &[a, b]) in self.boundary.iter().enumerate() {
+        // Only segments whose box meets a box around the disc of radius c at p can be within
+        // c; the others exceed c and never answer `true` (the grid finds a superset).
+        let near: Option<Vec<u32>> = self.grid_for(c2).map(|g| {
+            let r = c2.hi.sqrt() * (1.0 + 1e-12);
+            let margin = 1e-12 * (pf[0].abs().max(pf[1].abs()) + r) + f64::MIN_POSITIVE;
+            let q = Box2 {
+                lo: [pf[0] - r - margin, pf[1] - r - margin],
+                hi: [pf[0] + r + margin, pf[1] + r + margin],
+            };
+            g.candidates(&q)
+        });
+        let all = 0..self.boundary.len();
+        let order: Box<dyn Iterator<Item = usize>> = match &near {
+            Some(v) => Box::new(v.iter().map(|&i| i as usize)),
+            None => Box::new(all),
+        };
+        for i in order {
+            let [a, b] = self.boundary[i];
             let (lo, hi) = point_segment_bounds_f64(pf, f[a], f[b]);
             if hi < c2.lo {
                 return Some(true);
@@ -571,6 +592,20 @@ impl DistanceField {
             let [a, b] = self.boundary[i];
             point_segment_dist2_direct(p, &self.points[a], &self.points[b]) < c2.value
         }))
+    }
+
+    /// The boundary grid (built once, with cells about c wide), `None` for few segments or
+    /// boxes doubles cannot place.
+    fn grid_for(&self, c2: &Bound2) -> Option<&SegmentGrid> {
+        if self.boundary.len() < GRID_MIN_SEGMENTS {
+            return None;
+        }
+        self.boundary_grid
+            .get_or_init(|| {
+                let hull = self.boundary_hull?;
+                SegmentGrid::new(&self.boundary_box, &hull, c2.hi.sqrt())
+            })
+            .as_ref()
     }
 
     /// δ at p in triangle t, given whether p lies in D (the tail of `distance`).
@@ -1008,6 +1043,75 @@ pub(crate) fn within_segment_f64(
     let q = [0, 1].map(|k| iv::add(a[k], iv::mul((t, t), iv::sub(b[k], a[k]))));
     let (ex, ey) = (iv::sub((p[0], p[0]), q[0]), iv::sub((p[1], p[1]), q[1]));
     iv::add(iv::mul(ex, ex), iv::mul(ey, ey)).1 < c2_lo
+}
+
+/// Fewer boundary segments than this: scanned in full.
+const GRID_MIN_SEGMENTS: usize = 48;
+
+/// Boundary segments bucketed by the cells of a uniform grid their certified boxes meet.
+/// Cell indices are `floor((v − origin)/size)` clamped to the grid, the same monotone map for
+/// boxes and queries: two boxes that meet share a cell, so a query box gets every segment
+/// whose box meets it (and maybe more).
+#[derive(Clone, Debug)]
+struct SegmentGrid {
+    origin: [f64; 2],
+    size: f64,
+    n: [usize; 2],
+    cells: Vec<Vec<u32>>,
+}
+
+impl SegmentGrid {
+    fn new(boxes: &[Box2], hull: &Box2, c: f64) -> Option<SegmentGrid> {
+        let (w, h) = (hull.hi[0] - hull.lo[0], hull.hi[1] - hull.lo[1]);
+        if !(w.is_finite() && h.is_finite() && c.is_finite()) {
+            return None;
+        }
+        // About c wide, but at most ~4 cells per segment and 1024 per side.
+        let m = boxes.len() as f64;
+        let size = c.max((w * h / (4.0 * m)).sqrt()).max(w.max(h) / 1024.0);
+        if !(size > 0.0 && size.is_finite()) {
+            return None;
+        }
+        let n = [w, h].map(|e| ((e / size).floor() as usize).saturating_add(1).min(1025));
+        let mut grid = SegmentGrid {
+            origin: hull.lo,
+            size,
+            n,
+            cells: vec![Vec::new(); n[0] * n[1]],
+        };
+        for (i, b) in boxes.iter().enumerate() {
+            let (x0, x1) = (grid.index(0, b.lo[0]), grid.index(0, b.hi[0]));
+            let (y0, y1) = (grid.index(1, b.lo[1]), grid.index(1, b.hi[1]));
+            for x in x0..=x1 {
+                for y in y0..=y1 {
+                    grid.cells[x * n[1] + y].push(i as u32);
+                }
+            }
+        }
+        Some(grid)
+    }
+
+    fn index(&self, k: usize, v: f64) -> usize {
+        let f = ((v - self.origin[k]) / self.size).floor();
+        if f.is_nan() || f < 0.0 {
+            0
+        } else {
+            (f as usize).min(self.n[k] - 1)
+        }
+    }
+
+    /// The segments whose box may meet q, sorted, without repeats.
+    fn candidates(&self, q: &Box2) -> Vec<u32> {
+        let mut out = Vec::new();
+        for x in self.index(0, q.lo[0])..=self.index(0, q.hi[0]) {
+            for y in self.index(1, q.lo[1])..=self.index(1, q.hi[1]) {
+                out.extend_from_slice(&self.cells[x * self.n[1] + y]);
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
 }
 
 /// An axis-aligned box enclosing some rational points, by certified double enclosures.
