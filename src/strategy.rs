@@ -314,7 +314,22 @@ fn rest_check_of(
             break;
         }
         let rho = AtomField::new(vertices, tri, ra.clone(), metric, Some(d_m.clone()));
+        // d_M² rounded up, for the certified box screen below.
+        let dm2_hi = {
+            let h = d_m.enclose_f64().1;
+            (h * h).next_up()
+        };
         for aa in atoms {
+            // Atoms in triangles whose certified boxes are farther apart than d_M: at least
+            // d_M apart (`proofs/double-filters.md`, "far atom pairs").
+            let (ta, tb) = (
+                tri.triangles()[ra.triangle],
+                tri.triangles()[aa.atom.triangle],
+            );
+            if dm2_hi.is_finite() && vertices.triangles_apart_f64(ta, tb, dm2_hi) {
+                atom_distances.push(AtomSetDistance::AtLeastBound);
+                continue;
+            }
             let Some(x) = atom_pair_distance(&rho, aa) else {
                 return Ok(None);
             };

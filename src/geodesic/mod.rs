@@ -92,6 +92,13 @@ impl Vertices {
     }
 
     /// Is the rational point p strictly inside the counter-clockwise triangle t (exact)?
+    /// Are the two triangles certainly farther apart than √c2_hi (certified box gap)? Then
+    /// so are any sets inside them, in both metrics (a geodesic is at least as long as the
+    /// straight segment).
+    pub(crate) fn triangles_apart_f64(&self, a: [u32; 3], b: [u32; 3], c2_hi: f64) -> bool {
+        self.triangle_box(a).gap2_lower(&self.triangle_box(b)) > c2_hi
+    }
+
     pub(crate) fn strictly_inside(&self, t: [u32; 3], p: &QPoint) -> bool {
         let [a, b, c] = t.map(|v| &self.pts[v as usize]);
         orient2d_rational(a, b, p) == Sign::Positive
