@@ -19,7 +19,7 @@ use crate::classify::Classification;
 use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
 use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField, AtomSide};
 use crate::geodesic::atom_dist::AtomSetDistance;
-use crate::geodesic::atom_pair::atom_pair_distance;
+use crate::geodesic::atom_pair::{atom_pair_distance_with, Outline};
 use crate::geodesic::{Bound2, Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
@@ -309,17 +309,21 @@ fn rest_check_of(
         atom_distances.push(x);
     }
     serves &= atom_distances.iter().all(far);
+    // Each active atom's outline, walked once on first use (not once per pair).
+    let outlines: Vec<std::cell::OnceCell<Option<Outline<'_>>>> =
+        atoms.iter().map(|_| std::cell::OnceCell::new()).collect();
     for ra in rest_atoms {
         if atoms.is_empty() {
             break;
         }
         let rho = AtomField::new(vertices, tri, ra.clone(), metric, Some(d_m.clone()));
+        let rho_outline = std::cell::OnceCell::new();
         // d_M² rounded up, for the certified box screen below.
         let dm2_hi = {
             let h = d_m.enclose_f64().1;
             (h * h).next_up()
         };
-        for aa in atoms {
+        for (aa, outline) in atoms.iter().zip(&outlines) {
             // Atoms in triangles whose certified boxes are farther apart than d_M: at least
             // d_M apart (`proofs/double-filters.md`, "far atom pairs").
             let (ta, tb) = (
@@ -330,7 +334,13 @@ fn rest_check_of(
                 atom_distances.push(AtomSetDistance::AtLeastBound);
                 continue;
             }
-            let Some(x) = atom_pair_distance(&rho, aa) else {
+            let (Some(or), Some(oa)) = (
+                rho_outline.get_or_init(|| Outline::of(&rho.atom)),
+                outline.get_or_init(|| Outline::of(&aa.atom)),
+            ) else {
+                return Ok(None);
+            };
+            let Some(x) = atom_pair_distance_with(&rho, or, aa, oa) else {
                 return Ok(None);
             };
             serves &= far(&x);

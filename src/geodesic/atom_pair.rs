@@ -30,8 +30,8 @@ fn k1(q: &Rational) -> SqrtSum {
     SqrtSum::from_rational(q.clone())
 }
 
-/// ∂A walked once.
-struct Outline<'a> {
+/// ∂A walked once (build it with [`Outline::of`] and reuse it over many pairs).
+pub(crate) struct Outline<'a> {
     atom: &'a Atom,
     pieces: Vec<BPiece>,
 }
@@ -134,7 +134,7 @@ fn foot(l: &K1Line, q: &RootPoint) -> Option<RootPoint> {
 }
 
 impl<'a> Outline<'a> {
-    fn of(atom: &'a Atom) -> Option<Outline<'a>> {
+    pub(crate) fn of(atom: &'a Atom) -> Option<Outline<'a>> {
         Some(Outline {
             atom,
             pieces: atom.boundary()?,
@@ -451,6 +451,17 @@ fn candidates(x: &Outline, fy: &AtomField, y: &Outline) -> Vec<RootPoint> {
 /// other. `None` if a boundary could not be walked.
 pub fn atom_pair_distance(rho: &AtomField, alpha: &AtomField) -> Option<AtomSetDistance> {
     let (or, oa) = (Outline::of(&rho.atom)?, Outline::of(&alpha.atom)?);
+    atom_pair_distance_with(rho, &or, alpha, &oa)
+}
+
+/// [`atom_pair_distance`] with both outlines given (`or` of `rho.atom`, `oa` of
+/// `alpha.atom`), for callers that compare one atom with many.
+pub(crate) fn atom_pair_distance_with(
+    rho: &AtomField,
+    or: &Outline<'_>,
+    alpha: &AtomField,
+    oa: &Outline<'_>,
+) -> Option<AtomSetDistance> {
     // Best over A_ρ's candidates under δ_α, then over A_α's break points under δ_ρ.
     let mut best: Option<(Eval, RootPoint, bool)> = None;
     let mut consider = |e: Eval, q: RootPoint, flipped: bool| {
@@ -458,8 +469,8 @@ pub fn atom_pair_distance(rho: &AtomField, alpha: &AtomField) -> Option<AtomSetD
             best = Some((e, q, flipped));
         }
     };
-    for q in candidates(&or, alpha, &oa) {
-        if let Some(e) = alpha.eval_root(&oa, 0, rho.atom.triangle, &q) {
+    for q in candidates(or, alpha, oa) {
+        if let Some(e) = alpha.eval_root(oa, 0, rho.atom.triangle, &q) {
             consider(e, q, false);
         }
     }
@@ -468,7 +479,7 @@ pub fn atom_pair_distance(rho: &AtomField, alpha: &AtomField) -> Option<AtomSetD
     // already, with δ_α(m) <= δ_ρ(e) (and comparing the same pair from both sides would be a
     // tie on `Real`, settled only by the separation bound).
     for q in oa.breaks().cloned().collect::<Vec<_>>() {
-        if let Some(e) = rho.eval_root(&or, 1, alpha.atom.triangle, &q) {
+        if let Some(e) = rho.eval_root(or, 1, alpha.atom.triangle, &q) {
             if matches!(e.key, Some((_, Tag::Circle(_), ..))) {
                 consider(e, q, true);
             }
