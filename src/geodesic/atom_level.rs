@@ -110,13 +110,7 @@ pub(crate) fn box_within_points_f64(
     if qs.is_empty() {
         return false;
     }
-    let corners = [
-        [b[0].0, b[1].0],
-        [b[0].0, b[1].1],
-        [b[0].1, b[1].0],
-        [b[0].1, b[1].1],
-    ];
-    corners.iter().all(|p| {
+    super::box_corners(b).iter().all(|p| {
         (0..qs.len()).any(|k| super::within_segment_f64(p, &qs[k], &qs[(k + 1) % qs.len()], c2_lo))
     })
 }
@@ -265,7 +259,8 @@ fn point_on_line(l: &K1Line, d: &QPoint, a: &RootPoint, b: &RootPoint) -> Option
 }
 
 /// The same point set: equal circles, or lines with proportional (n, k).
-fn same_curve(a: &Curve, b: &Curve) -> bool {
+/// The same line or circle, exactly.
+pub(crate) fn same_curve(a: &Curve, b: &Curve) -> bool {
     match (a, b) {
         (Curve::Circle(x), Curve::Circle(y)) => x.center == y.center && x.radius == y.radius,
         (Curve::Line(x), Curve::Line(y)) => {

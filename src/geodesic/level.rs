@@ -370,15 +370,8 @@ impl DistanceField {
     pub(crate) fn region_in_sublevel_f64(&self, w: &[QPoint], c2_lo: f64) -> bool {
         let mut corners: Vec<[f64; 2]> = Vec::with_capacity(4 * w.len());
         for p in w {
-            let (ex, ey) = (
-                crate::exact::rational::enclose_f64(&p[0]),
-                crate::exact::rational::enclose_f64(&p[1]),
-            );
-            for x in [ex.0, ex.1] {
-                for y in [ey.0, ey.1] {
-                    corners.push([x, y]);
-                }
-            }
+            let e = crate::exact::rational::enclose_f64;
+            corners.extend(super::box_corners(&[e(&p[0]), e(&p[1])]));
         }
         self.corners_in_sublevel_f64(&corners, c2_lo)
     }
@@ -421,12 +414,8 @@ impl DistanceField {
         let corners: Vec<[f64; 2]> = match piece {
             LevelPiece::Segment(a, b, _) => {
                 let mut v = Vec::with_capacity(8);
-                for e in [a.enclosure_f64(), b.enclosure_f64()] {
-                    for x in [e.0 .0, e.0 .1] {
-                        for y in [e.1 .0, e.1 .1] {
-                            v.push([x, y]);
-                        }
-                    }
+                for (ex, ey) in [a.enclosure_f64(), b.enclosure_f64()] {
+                    v.extend(super::box_corners(&[ex, ey]));
                 }
                 v
             }

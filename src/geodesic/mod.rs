@@ -499,15 +499,7 @@ impl DistanceField {
             || (self.metric == Metric::Euclidean && c2.lo > 0.0 && {
                 let corners: Vec<[f64; 2]> = self.triangles[t]
                     .iter()
-                    .flat_map(|&v| {
-                        let e = self.points.enc[v as usize];
-                        [
-                            [e[0].0, e[1].0],
-                            [e[0].0, e[1].1],
-                            [e[0].1, e[1].0],
-                            [e[0].1, e[1].1],
-                        ]
-                    })
+                    .flat_map(|&v| box_corners(&self.points.enc[v as usize]))
                     .collect();
                 self.corners_in_sublevel_f64(&corners, c2.lo)
             })
@@ -1050,6 +1042,17 @@ pub(crate) fn within_segment_f64(
     let q = [0, 1].map(|k| iv::add(a[k], iv::mul((t, t), iv::sub(b[k], a[k]))));
     let (ex, ey) = (iv::sub((p[0], p[0]), q[0]), iv::sub((p[1], p[1]), q[1]));
     iv::add(iv::mul(ex, ex), iv::mul(ey, ey)).1 < c2_lo
+}
+
+/// The four corners of a double box `[x, y]` (the distance to a convex set is largest over
+/// the box at one of them).
+pub(crate) fn box_corners(b: &[(f64, f64); 2]) -> [[f64; 2]; 4] {
+    [
+        [b[0].0, b[1].0],
+        [b[0].0, b[1].1],
+        [b[0].1, b[1].0],
+        [b[0].1, b[1].1],
+    ]
 }
 
 /// Fewer boundary segments than this: scanned in full.

@@ -12,6 +12,7 @@
 use super::{meet, Piece};
 use crate::exact::oneroot::iv;
 use crate::exact::{Rational, Sign, SqrtSum};
+use crate::geodesic::atom_level::same_curve;
 use crate::geodesic::level::LevelPiece;
 use crate::geodesic::DistanceField;
 use crate::geom::arc::{orient, Arc};
@@ -25,30 +26,6 @@ const MIN_PIECES: usize = 6;
 
 fn zero() -> Rational {
     Rational::from_integer(0.into())
-}
-
-/// Do the two pieces lie on one line or one circle (exactly)?
-fn same_curve(x: &LevelPiece, y: &LevelPiece) -> bool {
-    match (x, y) {
-        (LevelPiece::Segment(_, _, (n, k)), LevelPiece::Segment(_, _, (m, l))) => {
-            let cross = &n[0] * &m[1] - &n[1] * &m[0];
-            if cross != zero() {
-                return false;
-            }
-            // m = s·n: then l must be s·k.
-            let (num, den) = if n[0] != zero() {
-                (m[0].clone(), n[0].clone())
-            } else {
-                (m[1].clone(), n[1].clone())
-            };
-            den != zero() && *l == k.mul_rational(&(num / den))
-        }
-        (LevelPiece::Arc(a), LevelPiece::Arc(b)) => {
-            let (c, d) = (a.circle(), b.circle());
-            c.center == d.center && c.radius == d.radius
-        }
-        _ => false,
-    }
 }
 
 /// The points sorted along the piece (all on it): by the line's direction for a segment, from
@@ -132,13 +109,7 @@ fn sub_inside(f: &DistanceField, p: &LevelPiece, a: &RootPoint, b: &RootPoint, c
         return false;
     }
     let c2 = (m * m).next_down();
-    let corners = [
-        [y[0].0, y[1].0],
-        [y[0].0, y[1].1],
-        [y[0].1, y[1].0],
-        [y[0].1, y[1].1],
-    ];
-    f.corners_in_sublevel_f64(&corners, c2)
+    f.corners_in_sublevel_f64(&crate::geodesic::box_corners(&y), c2)
 }
 
 /// The guard's level pieces in one triangle with the parts certainly inside {δ < c} cut away.
@@ -163,7 +134,7 @@ pub(super) fn trim(f: &DistanceField, pieces: Vec<LevelPiece>, c: &SqrtSum) -> V
             if j == i || apart(i, j) {
                 continue;
             }
-            if same_curve(p, &pieces[j]) {
+            if same_curve(&ps[i].curve(), &ps[j].curve()) {
                 pts.extend(ps[j].ends().into_iter().filter(|q| ps[i].holds_on_curve(q)));
             } else {
                 pts.extend(meet(&ps[i], &ps[j]));

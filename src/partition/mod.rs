@@ -101,6 +101,14 @@ impl From<LevelPiece> for Piece {
 }
 
 impl Piece {
+    /// The line or circle the piece lies on.
+    fn curve(&self) -> Curve {
+        match self {
+            Piece::Line { line, .. } => Curve::Line(line.clone()),
+            Piece::Arc(a) => Curve::Circle(a.circle().clone()),
+        }
+    }
+
     /// Is q (on the piece's curve) on the piece?
     fn holds(&self, q: &RootPoint) -> bool {
         match self {
@@ -311,11 +319,7 @@ fn distinct_pieces(
 }
 
 fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
-    let curve = |p: &Piece| match p {
-        Piece::Line { line, .. } => Curve::Line(line.clone()),
-        Piece::Arc(a) => Curve::Circle(a.circle().clone()),
-    };
-    crate::geodesic::atom::meet(&curve(x), &curve(y))
+    crate::geodesic::atom::meet(&x.curve(), &y.curve())
         .into_iter()
         .filter(|p| x.holds_on_curve(p) && y.holds_on_curve(p))
         .collect()
@@ -639,17 +643,11 @@ impl AtomPrune {
             let g = |k: usize| (o[k].0 - b[k].1).max(b[k].0 - o[k].1).max(0.0);
             g(0) * g(0) + g(1) * g(1) < self.c2_lo
         };
-        let box_corners = [
-            [b[0].0, b[1].0],
-            [b[0].0, b[1].1],
-            [b[0].1, b[1].0],
-            [b[0].1, b[1].1],
-        ];
         self.corners.iter().enumerate().any(|(j, (qs, bx))| {
             j != k
                 && near(bx)
                 && crate::geodesic::atom_level::box_within_points_f64(qs, &b, self.c2_lo)
-        }) || f.corners_in_sublevel_f64(&box_corners, self.c2_lo)
+        }) || f.corners_in_sublevel_f64(&crate::geodesic::box_corners(&b), self.c2_lo)
     }
 }
 
