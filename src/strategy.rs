@@ -291,29 +291,38 @@ fn rest_check_of(
         SetDistance::Apart { distance, .. } => *distance >= *d_m,
         SetDistance::AtLeastBound | SetDistance::Unreachable => true,
     };
+    // The check is a decision: the first pair closer than d_M settles it (a witness), so the
+    // list below stops there rather than computing every remaining exact distance.
     let mut atom_distances = Vec::new();
-    if !rest_tris.is_empty() && !atoms.is_empty() {
+    if serves && !rest_tris.is_empty() && !atoms.is_empty() {
         let rest_field =
             DistanceField::with_vertices(vertices, tri, &rest_tris, metric, Some(d_m.clone()))?;
         for a in atoms {
             let Some(x) = a.atom.distance_from(&rest_field) else {
                 return Ok(None);
             };
+            serves &= far(&x);
             atom_distances.push(x);
+            if !serves {
+                break;
+            }
         }
     }
     for a in rest_atoms {
+        if !serves {
+            break;
+        }
         let Some(x) = a.distance_from(field) else {
             return Ok(None);
         };
+        serves &= far(&x);
         atom_distances.push(x);
     }
-    serves &= atom_distances.iter().all(far);
     // Each active atom's outline, walked once on first use (not once per pair).
     let outlines: Vec<std::cell::OnceCell<Option<Outline<'_>>>> =
         atoms.iter().map(|_| std::cell::OnceCell::new()).collect();
     for ra in rest_atoms {
-        if atoms.is_empty() {
+        if atoms.is_empty() || !serves {
             break;
         }
         let rho = AtomField::new(vertices, tri, ra.clone(), metric, Some(d_m.clone()));
@@ -345,6 +354,9 @@ fn rest_check_of(
             };
             serves &= far(&x);
             atom_distances.push(x);
+            if !serves {
+                break;
+            }
         }
     }
     Ok(Some(RestCheck {
@@ -417,9 +429,11 @@ pub struct RestCheck {
     pub rest_demand: Vec<usize>,
     /// The distance from D^ρ's triangles to D^α's triangles.
     pub distance: SetDistance,
-    /// Distances involving atoms: D^ρ's triangles to each atom of D^α, each atom of D^ρ to
-    /// D^α's triangles, then for each (rest atom, active atom) either `AtLeastBound` (at least
-    /// d_M) or a pair closer than d_M (a witness, not necessarily the closest pair).
+    /// Distances involving atoms, in this order, until the first one below d_M (which decides
+    /// `serves = false`; none when `distance` already does): D^ρ's triangles to each atom of
+    /// D^α, each atom of D^ρ to D^α's triangles, then for each (rest atom, active atom) either
+    /// `AtLeastBound` (at least d_M) or the pair's distance. A pair below d_M is a witness, not
+    /// necessarily the closest pair.
     pub atom_distances: Vec<AtomSetDistance>,
     /// `dist(D^ρ, D^α) >= d_M`.
     pub serves: bool,
