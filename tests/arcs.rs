@@ -645,14 +645,30 @@ fn nearly_coincident_points_with_different_radicands() {
     // S = (R, 0) with R = 3 + √2; E and P are where the lines y = m x meet the circle, for
     // slopes m = 1/3 and 1/3 ± 10^-20: about 5·10^-20 apart, each with its own radicand
     // (irrational, in K1). Orientation signs that small defeat the double filter, so the
-    // exact Real path decides.
+    // exact Real path decides. `line_circle` gives lines through the centre radicand-free
+    // points, so the points are written here in the general quadratic form: for the direction
+    // d = (3, 3m), A = |d|², t = √Δ / 2A with Δ = 4AR², the point t·d.
     let c = circle(0, 0, int(3) + root(2));
     let s0 = pyth(&c, 0, 1, 0);
     let tiny = Rational::new(BigInt::from(1), BigInt::from(10).pow(20));
     let crossing = |m: Rational| {
-        let LineCircle::TwoIntersects(_, x) = line_circle(&pt(0, 0), &[q(3), q(3) * m], &c) else {
+        let d = [q(3), q(3) * m];
+        let a = &d[0] * &d[0] + &d[1] * &d[1];
+        let two_a = &a * q(2);
+        let x = RootPoint {
+            ax: int(0),
+            ay: int(0),
+            bx: SqrtSum::from_rational(&d[0] / &two_a),
+            by: SqrtSum::from_rational(&d[1] / &two_a),
+            gamma: (&c.radius * &c.radius).mul_rational(&(a * q(4))),
+        };
+        // Independently: on the circle and on the line, on the side of d.
+        assert_eq!(x.side_of_circle(&c), Sign::Zero);
+        assert_eq!(x.orient(&pt(0, 0), &d), Sign::Zero);
+        let LineCircle::TwoIntersects(_, k1_form) = line_circle(&pt(0, 0), &d, &c) else {
             panic!("the line through the centre crosses")
         };
+        assert!(k1_form.gamma.is_zero() && k1_form.same_point(&x));
         x
     };
     let third = qq(1, 3);

@@ -193,6 +193,52 @@ proptest! {
         }
     }
 
+    /// A line through the centre takes the radicand-free branch (c ± R d/|d|): its points
+    /// must still lie exactly on both curves, in order along the line, and a segment must
+    /// keep exactly those with parameter in [0, 1].
+    #[test]
+    fn lines_through_the_centre_meet_without_a_radicand(
+        (x, y) in (rat(), rat()),
+        (r, s) in (1i64..15, 2i64..30),
+        (dx, dy) in (rat(), rat()),
+        (k0, k1) in (-3i64..3, -3i64..3),
+    ) {
+        prop_assume!((dx, dy) != (0, 0) && k0 != k1);
+        let c = circle(x, y, int(r) + root(s));
+        let (p, qq) = (pt(x + k0 * dx, y + k0 * dy), pt(x + k1 * dx, y + k1 * dy));
+        match line_circle(&p, &qq, &c) {
+            LineCircle::TwoIntersects(a, b) => {
+                for m in [&a, &b] {
+                    prop_assert!(on(m, &c));
+                    prop_assert_eq!(m.orient(&p, &qq), Sign::Zero);
+                    prop_assert!(m.gamma.is_zero());
+                }
+                prop_assert_eq!(vigil::geom::curve::cmp_along(&p, &qq, &a, &b), std::cmp::Ordering::Less);
+            }
+            other => prop_assert!(false, "a line through the centre: {:?}", other),
+        }
+        // |k|·|d| against R, exactly (R² = (r + √s)²).
+        let beyond = |k: i64| {
+            SqrtSum::from_rational(q(k * k * (dx * dx + dy * dy))).cmp(&(&c.radius * &c.radius))
+        };
+        use std::cmp::Ordering::{Greater, Less};
+        let got = match segment_circle(&p, &qq, &c) {
+            LineCircle::TwoIntersects(a, b) => vec![a, b],
+            LineCircle::OneIntersect(a) | LineCircle::Tangent(a) => vec![a],
+            LineCircle::NoIntersect => vec![],
+        };
+        // Independent count: the circle points are at k = ±R/|d|; each is in the segment iff
+        // lo <= k <= hi.
+        let (lo, hi) = (k0.min(k1), k0.max(k1));
+        let minus = lo < 0 && beyond(lo) != Less && (hi >= 0 || beyond(hi) != Greater);
+        let plus = hi > 0 && beyond(hi) != Less && (lo <= 0 || beyond(lo) != Greater);
+        let count = usize::from(minus) + usize::from(plus);
+        prop_assert_eq!(got.len(), count);
+        for m in &got {
+            prop_assert!(on(m, &c) && m.gamma.is_zero());
+        }
+    }
+
     #[test]
     fn mirror_images_give_mirror_answers((x1, y1, x2, y2) in (rat(), rat(), rat(), rat()), (r1, r2) in (1i64..12, 1i64..12)) {
         let c1 = circle(x1, y1, int(r1));

@@ -157,6 +157,13 @@ impl OneRoot {
         self.sign() == Sign::Zero
     }
 
+    /// Structurally identical: a sufficient, cheap test for equality.
+    pub(crate) fn same_form(&self, other: &OneRoot) -> bool {
+        self.alpha.same_form(&other.alpha)
+            && self.beta.same_form(&other.beta)
+            && self.gamma.same_form(&other.gamma)
+    }
+
     /// Exact comparison, also between different radicands (reduces to one `OneRoot` sign).
     pub fn cmp_exact(&self, other: &OneRoot) -> Ordering {
         let (a, b) = (self.filter_f64(), other.filter_f64());
@@ -167,6 +174,12 @@ impl OneRoot {
         if a.1 < b.0 {
             stats::record(Rung::OneRoot, Settled::Filter);
             return Ordering::Less;
+        }
+        // One value reached twice (a piece's end shared by the next piece, one meet found from
+        // both pieces): structurally equal forms are equal, without the symbolic expansion.
+        if self.same_form(other) {
+            stats::record(Rung::OneRoot, Settled::SymbolicZero);
+            return Ordering::Equal;
         }
         let s = sign_of_difference(self, other);
         stats::record(

@@ -799,7 +799,7 @@ impl SqrtSum {
     }
 
     /// Structurally identical (a sufficient, cheap test for equality).
-    fn same_form(&self, other: &SqrtSum) -> bool {
+    pub(crate) fn same_form(&self, other: &SqrtSum) -> bool {
         self.rational == other.rational
             && self.terms.len() == other.terms.len()
             && self.terms.iter().zip(&other.terms).all(|(a, b)| a.same(b))

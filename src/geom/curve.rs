@@ -248,13 +248,16 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
         &add(&mul(&d[0], &w[0]), &mul(&d[1], &w[1])),
         &BigInt::from(2),
     );
+    let at = |t: &Rational| [add(&p[0], &mul(t, &d[0])), add(&p[1], &mul(t, &d[1]))];
+    if sub(&mul(&d[0], &w[1]), &mul(&d[1], &w[0])).is_zero() {
+        return through_centre(&a, &b, &at, &d, c);
+    }
     let cc = k1(&add(&mul(&w[0], &w[0]), &mul(&w[1], &w[1]))) - &c.radius * &c.radius;
     // Δ = B² − 4AC ∈ K1; t = (−B ± √Δ) / (2A).
     let disc = k1(&mul(&b, &b)) - cc.mul_rational(&mul_int(&a, &BigInt::from(4)));
     let two_a = mul_int(&a, &BigInt::from(2));
     let t0 = div(&-&b, &two_a);
     let inv = two_a.recip();
-    let at = |t: &Rational| [add(&p[0], &mul(t, &d[0])), add(&p[1], &mul(t, &d[1]))];
     let point = |sign: i64| -> (OneRoot, RootPoint) {
         let beta = if sign < 0 { -&inv } else { inv.clone() };
         let t = OneRoot::new(k1(&t0), k1(&beta), disc.clone())
@@ -278,6 +281,48 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
         }
         // β < 0 first: t0 − √Δ/(2A) < t0 + √Δ/(2A) since A > 0.
         Sign::Positive => vec![point(-1), point(1)],
+    }
+}
+
+/// [`line_circle_params`] for a line through the centre: √Δ = 2R√A, so the points
+/// c ± R d/|d| are `SqrtSum` points (no radicand). Keeping them out of the `OneRoot` form
+/// matters: an arc's end on a ray from its centre is reached again by other constructions,
+/// and proving `a + b√(R²q) = a' + b'√γ'` equal by squaring costs seconds on deep radii.
+fn through_centre(
+    a: &Rational,
+    b: &Rational,
+    at: &dyn Fn(&Rational) -> [Rational; 2],
+    d: &[Rational; 2],
+    c: &Circle,
+) -> Vec<(OneRoot, RootPoint)> {
+    // The centre is at t0 = −B / 2A; the points at t0 ± R/√A.
+    let t0 = -(b / (a * Rational::from_integer(BigInt::from(2))));
+    let sign = c.radius.sign();
+    if sign == Sign::Zero {
+        return vec![(
+            OneRoot::from_rational(t0.clone()),
+            RootPoint::from_rational(&at(&t0)),
+        )];
+    }
+    let Ok(inv_len) = SqrtSum::sqrt(&a.recip()) else {
+        return Vec::new();
+    };
+    let step = &c.radius * &inv_len;
+    let [cx, cy] = at(&t0);
+    let point = |sign: i64| {
+        let s = step.mul_rational(&Rational::from_integer(BigInt::from(sign)));
+        let t = OneRoot::from_sqrt_sum(k1(&t0) + &s);
+        let pt = RootPoint::from_k1(
+            k1(&cx) + s.mul_rational(&d[0]),
+            k1(&cy) + s.mul_rational(&d[1]),
+        );
+        (t, pt)
+    };
+    // Ascending t: the − point first when R > 0 (every `Circle::new` radius).
+    if sign == Sign::Positive {
+        vec![point(-1), point(1)]
+    } else {
+        vec![point(1), point(-1)]
     }
 }
 
