@@ -137,16 +137,7 @@ fn b_t(
             let atoms: Vec<Vec<(usize, usize)>> = fields
                 .iter()
                 .enumerate()
-                .filter(|(_, f)| {
-                    // Euclidean: the threshold test alone, mostly in certified doubles.
-                    f.triangles_nearer_than(&[t], &law.d_m2).unwrap_or_else(|| {
-                        match f.distance_to_triangles(&[t]) {
-                            SetDistance::Touching(_) => true,
-                            SetDistance::Apart { distance, .. } => distance < law.d_m,
-                            SetDistance::AtLeastBound | SetDistance::Unreachable => false,
-                        }
-                    })
-                })
+                .filter(|(_, f)| piece_reaches(law, f, t))
                 .map(|(j, _)| vec![(*l, j)])
                 .collect();
             Ok(if atoms.is_empty() {
@@ -161,6 +152,19 @@ fn b_t(
         },
         _ => Ok(BT::Unknown),
     }
+}
+
+/// Does `{φ < d_M}` meet int t, for φ the field of one convex piece of `law`'s demand, i.e.
+/// is `dist(piece, t) < d_M` (the distance to int t is the distance to t)?
+fn piece_reaches(law: &GuardLaw, f: &DistanceField, t: usize) -> bool {
+    // Euclidean: the threshold test alone, mostly in certified doubles.
+    f.triangles_nearer_than(&[t], &law.d_m2).unwrap_or_else(|| {
+        match f.distance_to_triangles(&[t]) {
+            SetDistance::Touching(_) => true,
+            SetDistance::Apart { distance, .. } => distance < law.d_m,
+            SetDistance::AtLeastBound | SetDistance::Unreachable => false,
+        }
+    })
 }
 
 /// Is `{δ < d_M}` dense in triangle t? δ is a minimum over D's convex pieces and convex only
@@ -198,9 +202,21 @@ fn b_t_pair(
     if dense_on(l1, f1, tri, t) && dense_on(l2, f2, tri, t) {
         return BT::Whole;
     }
+    // A pair's sublevel sets meet in int t only if each alone does: test each piece once,
+    // then only the surviving pairs (of |f1|·|f2|, most fail on one side).
+    let reach = |l: &GuardLaw, fs: &[DistanceField]| -> Vec<bool> {
+        fs.iter().map(|f| piece_reaches(l, f, t)).collect()
+    };
+    let (r1, r2) = (reach(l1, f1), reach(l2, f2));
     let mut atoms = Vec::new();
     for (ja, (fa, pa)) in f1.iter().zip(&l1.pieces).enumerate() {
+        if !r1[ja] {
+            continue;
+        }
         for (jb, (fb, pb)) in f2.iter().zip(&l2.pieces).enumerate() {
+            if !r2[jb] {
+                continue;
+            }
             let a = Constraint {
                 field: fa,
                 piece: pa,
