@@ -27,6 +27,28 @@ fn main() {
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
     let curves = Curves::of(&s, &tri);
+    if let Some(t) = std::env::var("DUMP_REAL")
+        .ok()
+        .and_then(|t| t.parse::<usize>().ok())
+    {
+        // One line per `Real` piece of triangle t: its tag (guard, atom), kind, approximate
+        // supporting curve and certified box.
+        use vigil::geodesic::atom_level::RealLevelPiece;
+        for (tag, p) in curves.real_pieces_in(t) {
+            let curve = match p {
+                RealLevelPiece::Segment(a, b) => {
+                    format!("segment {:?} {:?}", a.to_f64_approx(), b.to_f64_approx())
+                }
+                RealLevelPiece::Arc { circle, .. } => format!(
+                    "arc centre {:?} radius {:.9}",
+                    circle.center().to_f64_approx(),
+                    circle.radius().to_f64_approx()
+                ),
+            };
+            println!("tag {tag}: {curve} box {:?}", p.bbox_f64());
+        }
+        return;
+    }
     if std::env::var_os("PIECES_ONLY").is_some() {
         // Without cells: the triangles with the most pieces (exact, real, co-owners).
         let mut rows: Vec<(usize, (usize, usize, usize))> = (0..tri.triangles().len())

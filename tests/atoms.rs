@@ -1204,3 +1204,63 @@ fn sublevel_constraints(
     }
     out
 }
+
+/// `Atom::offset_lines` holds every straight level piece (`proofs/open-set.md` §2b, the
+/// partition's exact chords stand for these pieces): in the Euclidean metric, at the law's d_M
+/// and in every triangle, both ends of each `Real` segment piece of an atom's level set lie
+/// exactly on one common offset line n·p = level.
+#[test]
+fn offset_lines_hold_the_straight_level_pieces() {
+    let on = |p: &vigil::geom::real_curve::RealPoint, n: &QPoint, level: &SqrtSum| {
+        Real::from_rational(n[0].clone())
+            .mul(&p.x)
+            .add(&Real::from_rational(n[1].clone()).mul(&p.y))
+            .sub(&Real::from_sqrt_sum(level))
+            .sign()
+            == Sign::Zero
+    };
+    let mut scenes = vec![(load("examples/fig4-type2.json"), q(1, 2))];
+    for &(f, n, d) in WITH_ATOMS.iter().take(4) {
+        scenes.push((load(&format!("../shared/corpus/agplib/{f}")), q(n, d)));
+    }
+    let (mut segments, mut lines) = (0usize, 0usize);
+    for (scene, r) in scenes {
+        let tri = scene.triangulation(Triangulator::Auto).unwrap();
+        let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+        let c = classify(&scene.polygon, &tri, &d).unwrap();
+        let s = Strategy::new(
+            &scene.polygon,
+            &tri,
+            &c,
+            &r,
+            Metric::Euclidean,
+            Type2::Exact,
+        )
+        .unwrap();
+        for g in &s.guards {
+            for a in &g.atoms {
+                let ls = a.atom.offset_lines(&g.d_m).expect("a walkable boundary");
+                lines += ls.len();
+                for t in 0..tri.triangles().len() {
+                    for p in a.level_set(t, &g.d_m).expect("a level set") {
+                        let RealLevelPiece::Segment(x, y) = &p else {
+                            continue;
+                        };
+                        segments += 1;
+                        assert!(
+                            ls.iter().any(|(n, l)| on(x, n, l) && on(y, n, l)),
+                            "a straight piece of atom {} in triangle {t} on none of its {} \
+                             offset lines",
+                            a.atom.triangle,
+                            ls.len()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        segments > 20 && lines > 5,
+        "segments {segments}, lines {lines}"
+    );
+}

@@ -555,6 +555,32 @@ impl Atom {
         Some(out)
     }
 
+    /// The supporting lines `n·p = level` (n rational, level ∈ K1) of the segments of
+    /// `∂(A ⊕ disc(c))`, exactly, once each: a straight piece of ∂A on `n·p = k` with outward
+    /// unit normal s·n/|n| (s = ±1) moves to `n·p = k + s·c·|n|`. `None` when ∂A could not be
+    /// walked.
+    pub fn offset_lines(&self, c: &SqrtSum) -> Option<Vec<(QPoint, SqrtSum)>> {
+        let mut out: Vec<(QPoint, SqrtSum)> = Vec::new();
+        for p in self.boundary()? {
+            let Curve::Line(l) = &self.curves[p.curve] else {
+                continue;
+            };
+            let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+            let norm = SqrtSum::sqrt(&n2).ok()?;
+            // The sign of `outward`'s normal.
+            let s = if inside_sign(self.owners[p.curve]) == Sign::Positive {
+                -1
+            } else {
+                1
+            };
+            let level = &l.k + &(c * &norm).mul_rational(&Rational::from_integer(s.into()));
+            if !out.iter().any(|(n, k)| *n == l.n && *k == level) {
+                out.push((l.n.clone(), level));
+            }
+        }
+        Some(out)
+    }
+
     /// The closed curve `∂(A ⊕ disc(c))` (c > 0), counter-clockwise; `None` when ∂A could not
     /// be walked.
     pub fn offset(&self, c: &SqrtSum) -> Option<Vec<RealLevelPiece>> {

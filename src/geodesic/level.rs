@@ -224,7 +224,7 @@ fn apart_f64(bx: &[(f64, f64); 2], a: &QPoint, b: &QPoint) -> bool {
 }
 
 /// The segment of the line `n·p = level` (level ∈ K1) inside the convex polygon `w`.
-fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPiece> {
+pub(crate) fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPiece> {
     let f = |p: &QPoint| SqrtSum::from_rational(&n[0] * &p[0] + &n[1] * &p[1]) - level;
     let mut pts: Vec<RootPoint> = Vec::new();
     for k in 0..w.len() {

@@ -26,7 +26,7 @@ mod real_cells;
 mod regions;
 pub mod walk;
 use crate::geodesic::atom::{Curve, K1Line};
-use crate::geodesic::atom_level::EdgeMarks;
+use crate::geodesic::atom_level::{EdgeMarks, RealLevelPiece};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::arc::Arc;
 use crate::geom::curve::{QPoint, RootPoint};
@@ -503,6 +503,23 @@ impl Curves {
         (exact, list.len() - exact, co)
     }
 
+    /// The `Real` pieces in triangle t with their tags (one per (guard, atom)), for
+    /// diagnostics (`examples/cell_census.rs`).
+    pub fn real_pieces_in(
+        &self,
+        t: usize,
+    ) -> Vec<(usize, &crate::geodesic::atom_level::RealLevelPiece)> {
+        let list = self.by_triangle.get(t).map_or(&[][..], Vec::as_slice);
+        let tags = self.tags.get(t).map_or(&[][..], Vec::as_slice);
+        list.iter()
+            .zip(tags)
+            .filter_map(|(p, &tag)| match p {
+                SExtPiece::Real(r) => Some((tag, r)),
+                SExtPiece::Exact(_) => None,
+            })
+            .collect()
+    }
+
     pub fn of(s: &Strategy, tri: &Triangulation) -> Curves {
         let nt = tri.triangles().len();
         let mut c = Curves {
@@ -538,6 +555,11 @@ impl Curves {
             let first_tag = next_tag;
             next_tag += g.atoms.len();
             let prune = AtomPrune::of(s, g);
+            let euclidean = s.metric == crate::geodesic::Metric::Euclidean;
+            // Per atom, the exact supporting lines of its offset's segments (Euclidean), on
+            // first use.
+            let lines: Vec<std::cell::OnceCell<Option<Vec<OffsetLine>>>> =
+                g.atoms.iter().map(|_| std::cell::OnceCell::new()).collect();
             for t in 0..nt {
                 let push = |c: &mut Curves, p: SExtPiece, tag: usize, marks: EdgeMarks| {
                     c.by_triangle[t].push(p);
@@ -554,6 +576,10 @@ impl Curves {
                         push(&mut c, SExtPiece::Exact(p), FIELD, [0, 0]);
                     }
                 }
+                // Euclidean: the atoms' straight level pieces as exact chords of t, one per
+                // distinct supporting line (many atoms share a constraint line, and their
+                // `Real` pieces would overlap on it; `proofs/open-set.md` §2b).
+                let mut chords: Vec<OffsetLine> = Vec::new();
                 for (k, a) in g.atoms.iter().enumerate() {
                     // Certainly empty: nothing to build (a cheap bound, no level set).
                     if a.level_set_is_empty(t, &g.d_m2) {
@@ -561,14 +587,43 @@ impl Curves {
                     }
                     match a.level_set_marked(t, &g.d_m) {
                         Some(ps) => {
+                            let mut straight = false;
                             for (p, m) in ps {
                                 if prune.as_ref().is_some_and(|pr| pr.inside(f, k, &p)) {
                                     continue;
                                 }
+                                if euclidean && matches!(p, RealLevelPiece::Segment(..)) {
+                                    straight = true;
+                                    continue;
+                                }
                                 push(&mut c, SExtPiece::Real(p), first_tag + k, m);
+                            }
+                            if !straight {
+                                continue;
+                            }
+                            match lines[k].get_or_init(|| a.atom.offset_lines(&g.d_m)) {
+                                Some(ls) => {
+                                    for l in ls {
+                                        if !chords.iter().any(|(n, v)| *n == l.0 && *v == l.1) {
+                                            chords.push(l.clone());
+                                        }
+                                    }
+                                }
+                                None => c.complete = false,
                             }
                         }
                         None => c.complete = false,
+                    }
+                }
+                if !chords.is_empty() {
+                    let verts: Vec<QPoint> = tri.triangles()[t]
+                        .iter()
+                        .map(|&v| s.points[v as usize].clone())
+                        .collect();
+                    for (n, level) in &chords {
+                        if let Some(p) = crate::geodesic::level::line_in_polygon(n, level, &verts) {
+                            push(&mut c, SExtPiece::Exact(p), FIELD, [0, 0]);
+                        }
                     }
                 }
             }
@@ -576,6 +631,9 @@ impl Curves {
         c
     }
 }
+
+/// A line `n·p = level` (n rational, level ∈ K1): an atom's offset line.
+type OffsetLine = (QPoint, SqrtSum);
 
 /// Euclidean atoms' level pieces certainly inside {δ_i < d_M} (`proofs/double-filters.md`,
 /// "atom level pieces inside the sublevel set"): δ_i is the least of the field of D's
@@ -627,16 +685,8 @@ impl AtomPrune {
         })
     }
 
-    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}?
-    fn inside(
-        &self,
-        f: &crate::geodesic::DistanceField,
-        k: usize,
-        p: &crate::geodesic::atom_level::RealLevelPiece,
-    ) -> bool {
-        let Some(b) = p.bbox_f64() else {
-            return false;
-        };
+    /// Is the box certainly inside {δ_i < d_M} by one component: an atom other than k, or D?
+    fn box_inside(&self, f: &crate::geodesic::DistanceField, k: usize, b: &Box64) -> bool {
         // A box gap at least √c2_lo (in doubles, a screen only: a pair it skips is one not
         // tried, never a wrong drop).
         let near = |o: &[(f64, f64); 2]| {
@@ -646,9 +696,82 @@ impl AtomPrune {
         self.corners.iter().enumerate().any(|(j, (qs, bx))| {
             j != k
                 && near(bx)
-                && crate::geodesic::atom_level::box_within_points_f64(qs, &b, self.c2_lo)
-        }) || f.corners_in_sublevel_f64(&crate::geodesic::box_corners(&b), self.c2_lo)
+                && crate::geodesic::atom_level::box_within_points_f64(qs, b, self.c2_lo)
+        }) || f.corners_in_sublevel_f64(&crate::geodesic::box_corners(b), self.c2_lo)
     }
+
+    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}? Its whole box by one
+    /// component, or else each of [`COVER`] boxes along its chord by some component
+    /// ([`chord_cover`]).
+    fn inside(
+        &self,
+        f: &crate::geodesic::DistanceField,
+        k: usize,
+        p: &crate::geodesic::atom_level::RealLevelPiece,
+    ) -> bool {
+        let Some(b) = p.bbox_f64() else {
+            return false;
+        };
+        if self.box_inside(f, k, &b) {
+            return true;
+        }
+        chord_cover(p).is_some_and(|boxes| boxes.iter().all(|c| self.box_inside(f, k, c)))
+    }
+}
+
+/// Boxes along a piece for [`AtomPrune::inside`].
+const COVER: usize = 16;
+
+/// [`COVER`] certified boxes whose union holds the piece (`proofs/double-filters.md`, "atom
+/// level pieces inside the sublevel set"): the chord [s, e] cut at s + (i/16)(e − s), each
+/// part's box from the ends' enclosures in outward-rounded interval arithmetic, padded by the
+/// sagitta h of a certainly minor arc (each arc point is within h of the chord), 0 for a
+/// segment. `None` for an arc not certainly minor, or an infinite enclosure.
+fn chord_cover(p: &crate::geodesic::atom_level::RealLevelPiece) -> Option<Vec<Box64>> {
+    use crate::exact::oneroot::iv;
+    use crate::geodesic::atom_level::RealLevelPiece;
+    let enc = |q: &crate::geom::real_curve::RealPoint| {
+        [q.x.enclose_cached_f64(), q.y.enclose_cached_f64()]
+    };
+    let (s, e, h) = match p {
+        RealLevelPiece::Segment(a, b) => (enc(a), enc(b), 0.0),
+        RealLevelPiece::Arc { circle, start, end } => {
+            let (s, e, c) = (enc(start), enc(end), enc(circle.center()));
+            let r = circle.radius().enclose_cached_f64();
+            let vs = [iv::sub(s[0], c[0]), iv::sub(s[1], c[1])];
+            let ve = [iv::sub(e[0], c[0]), iv::sub(e[1], c[1])];
+            let cross = iv::sub(iv::mul(vs[0], ve[1]), iv::mul(vs[1], ve[0]));
+            if !(cross.0 > 0.0 && r.0 > 0.0) {
+                return None;
+            }
+            // h = R − √(R² − w²) <= w²/R, w the half chord.
+            let (dx, dy) = (iv::sub(e[0], s[0]), iv::sub(e[1], s[1]));
+            let chord2 = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
+            (s, e, ((chord2 * 0.25) / r.0).next_up())
+        }
+    };
+    let ok = |x: &[(f64, f64); 2]| x.iter().all(|i| i.0.is_finite() && i.1.is_finite());
+    if !(ok(&s) && ok(&e) && h.is_finite()) {
+        return None;
+    }
+    let d = [iv::sub(e[0], s[0]), iv::sub(e[1], s[1])];
+    // i/16 is exact in doubles.
+    let at = |i: usize| {
+        let t = (i as f64 / COVER as f64, i as f64 / COVER as f64);
+        [
+            iv::add(s[0], iv::mul(t, d[0])),
+            iv::add(s[1], iv::mul(t, d[1])),
+        ]
+    };
+    let pad = |x: (f64, f64)| ((x.0 - h).next_down(), (x.1 + h).next_up());
+    Some(
+        (0..COVER)
+            .map(|i| {
+                let (a, b) = (at(i), at(i + 1));
+                [0, 1].map(|k| pad((a[k].0.min(b[k].0), a[k].1.max(b[k].1))))
+            })
+            .collect(),
+    )
 }
 
 /// What bounds a slab cell from below or above: τ's edge k (from vertex k to k + 1), or a
