@@ -700,78 +700,15 @@ impl AtomPrune {
         }) || f.corners_in_sublevel_f64(&crate::geodesic::box_corners(b), self.c2_lo)
     }
 
-    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}? Its whole box by one
-    /// component, or else each of [`COVER`] boxes along its chord by some component
-    /// ([`chord_cover`]).
+    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}?
     fn inside(
         &self,
         f: &crate::geodesic::DistanceField,
         k: usize,
         p: &crate::geodesic::atom_level::RealLevelPiece,
     ) -> bool {
-        let Some(b) = p.bbox_f64() else {
-            return false;
-        };
-        if self.box_inside(f, k, &b) {
-            return true;
-        }
-        chord_cover(p).is_some_and(|boxes| boxes.iter().all(|c| self.box_inside(f, k, c)))
+        p.bbox_f64().is_some_and(|b| self.box_inside(f, k, &b))
     }
-}
-
-/// Boxes along a piece for [`AtomPrune::inside`].
-const COVER: usize = 16;
-
-/// [`COVER`] certified boxes whose union holds the piece (`proofs/double-filters.md`, "atom
-/// level pieces inside the sublevel set"): the chord [s, e] cut at s + (i/16)(e − s), each
-/// part's box from the ends' enclosures in outward-rounded interval arithmetic, padded by the
-/// sagitta h of a certainly minor arc (each arc point is within h of the chord), 0 for a
-/// segment. `None` for an arc not certainly minor, or an infinite enclosure.
-fn chord_cover(p: &crate::geodesic::atom_level::RealLevelPiece) -> Option<Vec<Box64>> {
-    use crate::exact::oneroot::iv;
-    use crate::geodesic::atom_level::RealLevelPiece;
-    let enc = |q: &crate::geom::real_curve::RealPoint| {
-        [q.x.enclose_cached_f64(), q.y.enclose_cached_f64()]
-    };
-    let (s, e, h) = match p {
-        RealLevelPiece::Segment(a, b) => (enc(a), enc(b), 0.0),
-        RealLevelPiece::Arc { circle, start, end } => {
-            let (s, e, c) = (enc(start), enc(end), enc(circle.center()));
-            let r = circle.radius().enclose_cached_f64();
-            let vs = [iv::sub(s[0], c[0]), iv::sub(s[1], c[1])];
-            let ve = [iv::sub(e[0], c[0]), iv::sub(e[1], c[1])];
-            let cross = iv::sub(iv::mul(vs[0], ve[1]), iv::mul(vs[1], ve[0]));
-            if !(cross.0 > 0.0 && r.0 > 0.0) {
-                return None;
-            }
-            // h = R − √(R² − w²) <= w²/R, w the half chord.
-            let (dx, dy) = (iv::sub(e[0], s[0]), iv::sub(e[1], s[1]));
-            let chord2 = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
-            (s, e, ((chord2 * 0.25) / r.0).next_up())
-        }
-    };
-    let ok = |x: &[(f64, f64); 2]| x.iter().all(|i| i.0.is_finite() && i.1.is_finite());
-    if !(ok(&s) && ok(&e) && h.is_finite()) {
-        return None;
-    }
-    let d = [iv::sub(e[0], s[0]), iv::sub(e[1], s[1])];
-    // i/16 is exact in doubles.
-    let at = |i: usize| {
-        let t = (i as f64 / COVER as f64, i as f64 / COVER as f64);
-        [
-            iv::add(s[0], iv::mul(t, d[0])),
-            iv::add(s[1], iv::mul(t, d[1])),
-        ]
-    };
-    let pad = |x: (f64, f64)| ((x.0 - h).next_down(), (x.1 + h).next_up());
-    Some(
-        (0..COVER)
-            .map(|i| {
-                let (a, b) = (at(i), at(i + 1));
-                [0, 1].map(|k| pad((a[k].0.min(b[k].0), a[k].1.max(b[k].1))))
-            })
-            .collect(),
-    )
 }
 
 /// What bounds a slab cell from below or above: τ's edge k (from vertex k to k + 1), or a
