@@ -393,6 +393,16 @@ impl Atom {
 }
 
 /// The outward unit normal of the piece's curve at the point q of it.
+/// The sign s of a line piece's outward normal s·n/|n|: n points out of A unless the line
+/// is one of t's edges (no owner), whose normals point in.
+fn outward_sign(owner: Option<usize>) -> i64 {
+    if inside_sign(owner) == Sign::Positive {
+        -1
+    } else {
+        1
+    }
+}
+
 fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> [Real; 2] {
     match &atom.curves[ci] {
         Curve::Line(l) => {
@@ -400,12 +410,7 @@ fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> [Real; 2] {
             let inv = Real::from_sqrt_sum(
                 &SqrtSum::sqrt(&n2.recip()).unwrap_or_else(|_| SqrtSum::zero()),
             );
-            let s = if inside_sign(atom.owners[ci]) == Sign::Positive {
-                -1
-            } else {
-                1
-            };
-            let s = Real::from_integer(s);
+            let s = Real::from_integer(outward_sign(atom.owners[ci]));
             [
                 real(&l.n[0]).mul(&inv).mul(&s),
                 real(&l.n[1]).mul(&inv).mul(&s),
@@ -567,13 +572,8 @@ impl Atom {
             };
             let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
             let norm = SqrtSum::sqrt(&n2).ok()?;
-            // The sign of `outward`'s normal.
-            let s = if inside_sign(self.owners[p.curve]) == Sign::Positive {
-                -1
-            } else {
-                1
-            };
-            let level = &l.k + &(c * &norm).mul_rational(&Rational::from_integer(s.into()));
+            let s = Rational::from_integer(outward_sign(self.owners[p.curve]).into());
+            let level = &l.k + &(c * &norm).mul_rational(&s);
             if !out.iter().any(|(n, k)| *n == l.n && *k == level) {
                 out.push((l.n.clone(), level));
             }

@@ -248,9 +248,8 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
         &add(&mul(&d[0], &w[0]), &mul(&d[1], &w[1])),
         &BigInt::from(2),
     );
-    let at = |t: &Rational| [add(&p[0], &mul(t, &d[0])), add(&p[1], &mul(t, &d[1]))];
     if sub(&mul(&d[0], &w[1]), &mul(&d[1], &w[0])).is_zero() {
-        return through_centre(&a, &b, &at, &d, c);
+        return through_centre(&a, &b, &d, c);
     }
     let cc = k1(&add(&mul(&w[0], &w[0]), &mul(&w[1], &w[1]))) - &c.radius * &c.radius;
     // Δ = B² − 4AC ∈ K1; t = (−B ± √Δ) / (2A).
@@ -258,6 +257,7 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
     let two_a = mul_int(&a, &BigInt::from(2));
     let t0 = div(&-&b, &two_a);
     let inv = two_a.recip();
+    let at = |t: &Rational| [add(&p[0], &mul(t, &d[0])), add(&p[1], &mul(t, &d[1]))];
     let point = |sign: i64| -> (OneRoot, RootPoint) {
         let beta = if sign < 0 { -&inv } else { inv.clone() };
         let t = OneRoot::new(k1(&t0), k1(&beta), disc.clone())
@@ -291,30 +291,28 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
 fn through_centre(
     a: &Rational,
     b: &Rational,
-    at: &dyn Fn(&Rational) -> [Rational; 2],
     d: &[Rational; 2],
     c: &Circle,
 ) -> Vec<(OneRoot, RootPoint)> {
-    // The centre is at t0 = −B / 2A; the points at t0 ± R/√A.
+    // The centre is the line's point at t0 = −B / 2A; the meets are at t0 ± R/√A.
     let t0 = -(b / (a * Rational::from_integer(BigInt::from(2))));
     let sign = c.radius.sign();
     if sign == Sign::Zero {
         return vec![(
-            OneRoot::from_rational(t0.clone()),
-            RootPoint::from_rational(&at(&t0)),
+            OneRoot::from_rational(t0),
+            RootPoint::from_rational(&c.center),
         )];
     }
     let Ok(inv_len) = SqrtSum::sqrt(&a.recip()) else {
         return Vec::new();
     };
     let step = &c.radius * &inv_len;
-    let [cx, cy] = at(&t0);
     let point = |sign: i64| {
         let s = step.mul_rational(&Rational::from_integer(BigInt::from(sign)));
         let t = OneRoot::from_sqrt_sum(k1(&t0) + &s);
         let pt = RootPoint::from_k1(
-            k1(&cx) + s.mul_rational(&d[0]),
-            k1(&cy) + s.mul_rational(&d[1]),
+            k1(&c.center[0]) + s.mul_rational(&d[0]),
+            k1(&c.center[1]) + s.mul_rational(&d[1]),
         );
         (t, pt)
     };

@@ -505,10 +505,7 @@ impl Curves {
 
     /// The `Real` pieces in triangle t with their tags (one per (guard, atom)), for
     /// diagnostics (`examples/cell_census.rs`).
-    pub fn real_pieces_in(
-        &self,
-        t: usize,
-    ) -> Vec<(usize, &crate::geodesic::atom_level::RealLevelPiece)> {
+    pub fn real_pieces_in(&self, t: usize) -> Vec<(usize, &RealLevelPiece)> {
         let list = self.by_triangle.get(t).map_or(&[][..], Vec::as_slice);
         let tags = self.tags.get(t).map_or(&[][..], Vec::as_slice);
         list.iter()
@@ -685,8 +682,11 @@ impl AtomPrune {
         })
     }
 
-    /// Is the box certainly inside {δ_i < d_M} by one component: an atom other than k, or D?
-    fn box_inside(&self, f: &crate::geodesic::DistanceField, k: usize, b: &Box64) -> bool {
+    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}?
+    fn inside(&self, f: &crate::geodesic::DistanceField, k: usize, p: &RealLevelPiece) -> bool {
+        let Some(b) = p.bbox_f64() else {
+            return false;
+        };
         // A box gap at least √c2_lo (in doubles, a screen only: a pair it skips is one not
         // tried, never a wrong drop).
         let near = |o: &[(f64, f64); 2]| {
@@ -696,18 +696,8 @@ impl AtomPrune {
         self.corners.iter().enumerate().any(|(j, (qs, bx))| {
             j != k
                 && near(bx)
-                && crate::geodesic::atom_level::box_within_points_f64(qs, b, self.c2_lo)
-        }) || f.corners_in_sublevel_f64(&crate::geodesic::box_corners(b), self.c2_lo)
-    }
-
-    /// Is the piece of atom k's level set certainly inside {δ_i < d_M}?
-    fn inside(
-        &self,
-        f: &crate::geodesic::DistanceField,
-        k: usize,
-        p: &crate::geodesic::atom_level::RealLevelPiece,
-    ) -> bool {
-        p.bbox_f64().is_some_and(|b| self.box_inside(f, k, &b))
+                && crate::geodesic::atom_level::box_within_points_f64(qs, &b, self.c2_lo)
+        }) || f.corners_in_sublevel_f64(&crate::geodesic::box_corners(&b), self.c2_lo)
     }
 }
 
