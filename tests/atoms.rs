@@ -326,6 +326,11 @@ fn atom_side_agrees_with_the_exact_nearest_distance() {
                     levels.push(from_f64_exact(lo).unwrap()); // dist² itself
                 }
                 levels.extend([q(1, 1_000_000), q(1_000_000_000, 1)]);
+                // Levels a factor away from dist², where the double filters (corners, chords,
+                // ∂A's piece boxes) decide rather than the exact path.
+                if let Some(x) = from_f64_exact(lo) {
+                    levels.extend([&x * q(1, 4), &x * q(9, 10), &x * q(11, 10), &x * q(4, 1)]);
+                }
                 for c2 in levels.into_iter().filter(|c| *c > q(0, 1)) {
                     let want = if dist2.is_zero() {
                         AtomSide::Inside

@@ -115,6 +115,20 @@ pub struct Atom {
     /// Candidate points independent of the query: t's vertices and the pairwise meeting
     /// points of the curves that lie in A.
     pub(super) corners: Vec<RootPoint>,
+    /// ∂A's pieces in certified double boxes, built on first use by [`Atom::side`]'s filters.
+    pieces_f64: std::cell::OnceCell<Option<PiecesF64>>,
+}
+
+/// A certified double box `[x, y]`.
+type Box64 = [(f64, f64); 2];
+
+/// ∂A in doubles (`proofs/double-filters.md`, "`Atom::side`"): per boundary piece, its curve,
+/// the enclosures of its two ends (corners of A, so points of A) and a box holding the piece;
+/// and the box of them all, which holds A.
+#[derive(Clone, Debug)]
+struct PiecesF64 {
+    pieces: Vec<(usize, [Box64; 2], Box64)>,
+    hull: Box64,
 }
 
 /// Does the ray (rational origin and direction) put q on its right (Negative), left or on it?
@@ -361,6 +375,73 @@ fn outside_f64(t: &[QPoint; 3], q: [(f64, f64); 2]) -> bool {
     })
 }
 
+/// A certified lower bound of the squared distance between two double boxes (0 if they may
+/// meet; each axis gap rounded down).
+fn box_gap2_lower(a: &Box64, b: &Box64) -> f64 {
+    let gap = |k: usize| {
+        let g = (a[k].0 - b[k].1).max(b[k].0 - a[k].1);
+        if g > 0.0 {
+            g.next_down().max(0.0)
+        } else {
+            0.0
+        }
+    };
+    let (gx, gy) = (gap(0), gap(1));
+    let d2 = ((gx * gx).next_down() + (gy * gy).next_down()).next_down();
+    if d2.is_finite() {
+        d2.max(0.0)
+    } else {
+        0.0
+    }
+}
+
+impl PiecesF64 {
+    /// ∂A's pieces ([`Atom::boundary`]) boxed; `None` when ∂A cannot be walked or a box is not
+    /// finite (the filters are then skipped).
+    fn of(atom: &Atom) -> Option<PiecesF64> {
+        use super::atom_level::RealLevelPiece;
+        use crate::geom::real_curve::{RealCircle, RealPoint};
+        let enc = |q: &RootPoint| -> Box64 {
+            let (x, y) = q.enclosure_f64();
+            [x, y]
+        };
+        let hull = |a: Box64, b: Box64| [0, 1].map(|k| (a[k].0.min(b[k].0), a[k].1.max(b[k].1)));
+        let mut pieces = Vec::new();
+        for p in atom.boundary()? {
+            let ends = [enc(&p.from), enc(&p.to)];
+            let bx = match &atom.curves[p.curve] {
+                Curve::Line(_) => hull(ends[0], ends[1]),
+                Curve::Circle(c) => {
+                    let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
+                    let r = c.radius.filter_f64();
+                    if p.full {
+                        [cx, cy].map(|m| (iv::sub(m, r).0, iv::add(m, r).1))
+                    } else {
+                        let centre =
+                            RealPoint::from_rationals(c.center[0].clone(), c.center[1].clone());
+                        let arc = RealLevelPiece::Arc {
+                            circle: RealCircle::new(centre, Real::from_sqrt_sum(&c.radius)).ok()?,
+                            start: RealPoint::from(&p.from),
+                            end: RealPoint::from(&p.to),
+                        };
+                        arc.bbox_f64()?
+                    }
+                }
+            };
+            if ![bx, ends[0], ends[1]].iter().all(|b| {
+                b.iter()
+                    .all(|(l, h)| l.is_finite() && h.is_finite() && l <= h)
+            }) {
+                return None;
+            }
+            pieces.push((p.curve, ends, bx));
+        }
+        let first = pieces.first()?.2;
+        let hull = pieces.iter().fold(first, |h, p| hull(h, p.2));
+        Some(PiecesF64 { pieces, hull })
+    }
+}
+
 impl Local {
     fn of(field: &DistanceField, t: usize, c: &SqrtSum) -> Local {
         let inside = field.in_source.get(t).copied().unwrap_or(false);
@@ -547,6 +628,7 @@ impl Atom {
             curves,
             owners,
             corners: Vec::new(),
+            pieces_f64: std::cell::OnceCell::new(),
         };
         let corners = candidates
             .into_iter()
@@ -615,10 +697,36 @@ impl Atom {
     /// settled by certified double bounds where they can (`proofs/double-filters.md`,
     /// "`Atom::side`"), else exactly. `None` where `nearest` is.
     pub fn side(&self, p: &QPoint, c2: &super::Bound2) -> Option<AtomSide> {
-        if self.contains(&RootPoint::from_rational(p)) {
+        let (px, py) = (enclose_f64(&p[0]), enclose_f64(&p[1]));
+        let pb: Box64 = [px, py];
+        let boxed = self.pieces_f64.get_or_init(|| PiecesF64::of(self)).as_ref();
+        // p's box apart from a box holding A: p is outside A, no exact membership test.
+        let outside = boxed.is_some_and(|b| box_gap2_lower(&pb, &b.hull) > 0.0);
+        if !outside && self.contains(&RootPoint::from_rational(p)) {
             return Some(AtomSide::Inside);
         }
-        let (px, py) = (enclose_f64(&p[0]), enclose_f64(&p[1]));
+        if let Some(b) = boxed {
+            // p is outside A. A chord between the ends of a boundary piece lies in the convex
+            // A: certainly within c of p (at every corner of p's box) gives dist(p, A) < c.
+            let corners = super::box_corners(&pb);
+            let near = b.pieces.iter().any(|(_, [e0, e1], _)| {
+                corners
+                    .iter()
+                    .all(|q| super::within_segment_f64(q, e0, e1, c2.lo))
+            });
+            if near {
+                return Some(AtomSide::Below);
+            }
+            // ∂A is the union of the pieces: each piece certainly farther than c (by its box,
+            // or by its whole supporting curve) gives dist(p, A) > c.
+            let far = b.pieces.iter().all(|(ci, _, bx)| {
+                box_gap2_lower(&pb, bx) > c2.hi
+                    || curve_dist2_lower(&self.curves[*ci], px, py) > c2.hi
+            });
+            if far {
+                return Some(AtomSide::NotBelow);
+            }
+        }
         let corner_bounds: Vec<(f64, f64)> = self
             .corners
             .iter()
