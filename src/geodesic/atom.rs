@@ -117,6 +117,9 @@ pub struct Atom {
     pub(super) corners: Vec<RootPoint>,
     /// ∂A's pieces in certified double boxes, built on first use by [`Atom::side`]'s filters.
     pieces_f64: std::cell::OnceCell<Option<PiecesF64>>,
+    /// ∂A walked once ([`Atom::boundary`]): the offsets, their lines, pairs and the filters
+    /// all start from it.
+    pub(super) walked: std::cell::OnceCell<Option<Vec<super::atom_level::BPiece>>>,
 }
 
 /// A certified double box `[x, y]`.
@@ -629,6 +632,7 @@ impl Atom {
             owners,
             corners: Vec::new(),
             pieces_f64: std::cell::OnceCell::new(),
+            walked: std::cell::OnceCell::new(),
         };
         let corners = candidates
             .into_iter()

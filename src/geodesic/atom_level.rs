@@ -284,7 +284,12 @@ impl Atom {
 
     /// ∂A as pieces in counter-clockwise order, each starting where the previous one ends;
     /// `None` if a test point could not be placed (a gap too small for doubles to locate).
+    /// Walked once per atom.
     pub(super) fn boundary(&self) -> Option<Vec<BPiece>> {
+        self.walked.get_or_init(|| self.walk_boundary()).clone()
+    }
+
+    fn walk_boundary(&self) -> Option<Vec<BPiece>> {
         let mut breaks: Vec<RootPoint> = Vec::new();
         for q in &self.corners {
             let on = (0..self.curves.len())
