@@ -355,7 +355,9 @@ fn rest_check_of(
                 tri.triangles()[ra.triangle],
                 tri.triangles()[aa.atom.triangle],
             );
-            if dm2_hi.is_finite() && vertices.triangles_apart_f64(ta, tb, dm2_hi) {
+            if dm2_hi.is_finite()
+                && (vertices.triangles_apart_f64(ta, tb, dm2_hi) || ra.apart_f64(&aa.atom, dm2_hi))
+            {
                 atom_distances.push(AtomSetDistance::AtLeastBound);
                 continue;
             }

@@ -1269,3 +1269,65 @@ fn offset_lines_hold_the_straight_level_pieces() {
         "segments {segments}, lines {lines}"
     );
 }
+
+/// `Atom::apart_f64` (the box screen of the two-sided check, `proofs/double-filters.md`):
+/// whenever it says A and B are farther apart than √c2, every rational point p of B sampled
+/// inside B has dist(p, A)² > c2, exactly; at c2 = dist(p, A)² (rounded up) it never says so.
+#[test]
+fn apart_atoms_are_farther_than_the_level() {
+    use vigil::exact::rational::from_f64_exact;
+    let mut rng = Rng(0xa9a7);
+    let mut said = [0usize; 2]; // apart at a quarter of dist², refused at dist²
+    for (_, _, atoms) in corpus_atoms() {
+        for (i, a) in atoms.iter().enumerate().take(40) {
+            for b in atoms.iter().skip(i + 1).take(40) {
+                let vs: Vec<[f64; 2]> = b.atom.vertices().iter().map(f64_of).collect();
+                if vs.is_empty() {
+                    continue;
+                }
+                let n = vs.len() as f64;
+                let m = [
+                    vs.iter().map(|v| v[0]).sum::<f64>() / n,
+                    vs.iter().map(|v| v[1]).sum::<f64>() / n,
+                ];
+                // The centroid of B's corners, points towards each corner and random convex
+                // combinations of them (rounded, so kept only when exactly in B).
+                let mut samples: Vec<[f64; 2]> = vec![m];
+                samples.extend(
+                    vs.iter()
+                        .map(|v| [0.9 * v[0] + 0.1 * m[0], 0.9 * v[1] + 0.1 * m[1]]),
+                );
+                for _ in 0..16 {
+                    let w: Vec<f64> = vs.iter().map(|_| rng.below(1000) as f64 + 1.0).collect();
+                    let sum: f64 = w.iter().sum();
+                    samples
+                        .push([0, 1].map(|k| {
+                            vs.iter().zip(&w).map(|(v, wi)| v[k] * wi).sum::<f64>() / sum
+                        }));
+                }
+                for s in samples {
+                    let p: QPoint = [rat(s[0]), rat(s[1])];
+                    if !b.atom.contains(&RootPoint::from_rational(&p)) {
+                        continue;
+                    }
+                    let (dist2, _) = a.atom.nearest(&p).unwrap();
+                    let (lo, hi) = dist2.enclose_f64();
+                    let at = hi.next_up();
+                    assert!(
+                        !a.atom.apart_f64(&b.atom, at) && !b.atom.apart_f64(&a.atom, at),
+                        "apart at c² = {at} although a point of B is at dist² {dist2:?} from A"
+                    );
+                    said[1] += 1;
+                    let quarter = (lo / 4.0).next_down();
+                    if a.atom.apart_f64(&b.atom, quarter) {
+                        let c2 = from_f64_exact(quarter).unwrap();
+                        assert_eq!(dist2.cmp_rational(&c2), std::cmp::Ordering::Greater);
+                        said[0] += 1;
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("apart screens [apart, refused]: {said:?}");
+    assert!(said.iter().all(|&k| k > 20), "{said:?}");
+}

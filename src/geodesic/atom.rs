@@ -807,6 +807,22 @@ impl Atom {
         idx.into_iter().map(|i| out[i].clone()).collect()
     }
 
+    /// Are A and B certainly farther apart than √c2_hi, by the boxes holding them (∂A's
+    /// pieces' boxes, `proofs/double-filters.md`)? Then so they are geodesically (a path is
+    /// at least as long as the segment). `false` when unsure or when ∂A cannot be boxed.
+    pub fn apart_f64(&self, other: &Atom, c2_hi: f64) -> bool {
+        let hull = |a: &Atom| {
+            a.pieces_f64
+                .get_or_init(|| PiecesF64::of(a))
+                .as_ref()
+                .map(|b| b.hull)
+        };
+        match (hull(self), hull(other)) {
+            (Some(a), Some(b)) => box_gap2_lower(&a, &b) > c2_hi,
+            _ => false,
+        }
+    }
+
     /// How many sublevel constraints cut it.
     pub fn constraint_count(&self) -> usize {
         self.constraints.len()
