@@ -225,7 +225,11 @@ fn apart_f64(bx: &[(f64, f64); 2], a: &QPoint, b: &QPoint) -> bool {
 
 /// The segment of the line `n·p = level` (level ∈ K1) inside the convex polygon `w`.
 pub(crate) fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Option<LevelPiece> {
-    let f = |p: &QPoint| SqrtSum::from_rational(&n[0] * &p[0] + &n[1] * &p[1]) - level;
+    // n·p through `exact::rational` (Lehmer's gcd; num-rational's binary gcd showed in
+    // profiles of large Euclidean scenes, where every offset line is clipped here).
+    use crate::exact::rational::{add, mul, sub};
+    let dot = |p: &QPoint| add(&mul(&n[0], &p[0]), &mul(&n[1], &p[1]));
+    let f = |p: &QPoint| SqrtSum::from_rational(dot(p)) - level;
     let mut pts: Vec<RootPoint> = Vec::new();
     for k in 0..w.len() {
         let (a, b) = (&w[k], &w[(k + 1) % w.len()]);
@@ -236,10 +240,10 @@ pub(crate) fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Opti
         }
         if sa != Sign::Zero && sb != Sign::Zero && sa != sb {
             // t = f(a) / (f(a) − f(b)), and f(a) − f(b) = n·(a − b) is rational.
-            let den = &n[0] * (&a[0] - &b[0]) + &n[1] * (&a[1] - &b[1]);
+            let den = sub(&dot(a), &dot(b));
             let t = fa.div_rational(&den).ok()?;
-            let x = SqrtSum::from_rational(a[0].clone()) + t.mul_rational(&(&b[0] - &a[0]));
-            let y = SqrtSum::from_rational(a[1].clone()) + t.mul_rational(&(&b[1] - &a[1]));
+            let x = SqrtSum::from_rational(a[0].clone()) + t.mul_rational(&sub(&b[0], &a[0]));
+            let y = SqrtSum::from_rational(a[1].clone()) + t.mul_rational(&sub(&b[1], &a[1]));
             pts.push(RootPoint::from_k1(x, y));
         }
     }
