@@ -880,6 +880,7 @@ fn type_two_rest_check_with_atoms_on_both_sides() {
     let scene = load("examples/fig4-type2.json");
     let lower = Real::from_sqrt_sum(&SqrtSum::sqrt(&q(250_000_000_000, 932_989)).unwrap());
     let s5 = SqrtSum::sqrt(&q(499_978, 1)).unwrap();
+    let mut exact_pairs = [0usize; 2]; // screened, computed exactly
     for r in [q(3, 10), q(7, 20), q(2, 5), q(1, 2), q(1, 1), q(2, 1)] {
         let (s, _) = strategy(&scene, &r, Metric::Geodesic);
         let g = &s.guards[1];
@@ -887,6 +888,7 @@ fn type_two_rest_check_with_atoms_on_both_sides() {
         let check = g.rest_check.as_ref().expect("decided");
         let mut close = false;
         let mut pair = None;
+        let mut screened = false;
         for a in &check.atom_distances {
             match a {
                 AtomSetDistance::Apart { distance, .. } => {
@@ -898,6 +900,8 @@ fn type_two_rest_check_with_atoms_on_both_sides() {
                     pair = Some(distance.clone());
                 }
                 AtomSetDistance::Touching(_) => panic!("r = {r}: the atoms touch"),
+                // A pair screened by certified boxes (`Atom::apart_f64`): at least d_M.
+                AtomSetDistance::AtLeastBound => screened = true,
                 _ => {}
             }
         }
@@ -909,20 +913,35 @@ fn type_two_rest_check_with_atoms_on_both_sides() {
         if g.atoms.is_empty() {
             continue;
         }
-        // The last distance is atom to atom.
-        let pair = pair.expect("an atom-to-atom distance");
+        // The rest atom mirrors the active one through the origin: the pair's distance is
+        // twice the active atom's distance from the origin.
         let origin = match g.atoms[0].distance(&[q(0, 1), q(0, 1)]).unwrap() {
             AtomDistance::Outside(v) => v,
             other => panic!("{other:?}"),
         };
-        assert!(pair == origin.add(&origin), "r = {r}: {pair} vs 2·{origin}");
+        let twice = origin.add(&origin);
         if r <= q(2, 5) {
             let by_hand = SqrtSum::from_integer(1732) - s5.mul_rational(&(&r * q(4, 1)));
             assert!(
-                pair == Real::from_sqrt_sum(&by_hand),
-                "r = {r}: {pair} vs {by_hand}"
+                twice == Real::from_sqrt_sum(&by_hand),
+                "r = {r}: 2·{origin} vs {by_hand}"
             );
             assert_eq!(check.serves, r <= q(7, 20), "r = {r}");
         }
+        // The last distance is atom to atom: exact, or screened as at least d_M.
+        match pair {
+            Some(pair) => {
+                assert!(pair == twice, "r = {r}: {pair} vs 2·{origin}");
+                exact_pairs[1] += 1;
+            }
+            None => {
+                assert!(screened, "r = {r}: no atom-to-atom distance");
+                assert!(twice >= d_m, "r = {r}: screened, but 2·{origin} < d_M");
+                exact_pairs[0] += 1;
+            }
+        }
     }
+    // Both paths ran: the box screen, and the exact pair distance checked by hand.
+    eprintln!("atom pairs [screened, exact]: {exact_pairs:?}");
+    assert!(exact_pairs.iter().all(|&k| k > 0), "{exact_pairs:?}");
 }
