@@ -1285,6 +1285,20 @@ impl AtomField {
                 if gap > c2.hi || (!strict && gap >= c2.hi) {
                     return true;
                 }
+                // A's own box (∂A's pieces', `proofs/double-filters.md`) is often far smaller
+                // than its triangle's: a gap above c² puts all of τ farther than c from A.
+                let hull = self
+                    .atom
+                    .pieces_f64
+                    .get_or_init(|| PiecesF64::of(&self.atom))
+                    .as_ref()
+                    .map(|b| b.hull);
+                if let Some(h) = hull {
+                    let t64: Box64 = [(tb.lo[0], tb.hi[0]), (tb.lo[1], tb.hi[1])];
+                    if box_gap2_lower(&t64, &h) > c2.hi {
+                        return true;
+                    }
+                }
                 (0..3).all(|i| {
                     (0..3).all(|j| {
                         let d2 = seg_seg_dist2(here[i], here[(i + 1) % 3], &a[j], &a[(j + 1) % 3]);
