@@ -130,8 +130,8 @@ type Box64 = [(f64, f64); 2];
 /// and the box of them all, which holds A.
 #[derive(Clone, Debug)]
 struct PiecesF64 {
-    pieces: Vec<(usize, [Box64; 2], Box64)>,
-    hull: Box64,
+    pieces: Vec<(usize, [Box64; 2], super::Box2)>,
+    hull: super::Box2,
 }
 
 /// Does the ray (rational origin and direction) put q on its right (Negative), left or on it?
@@ -378,26 +378,6 @@ fn outside_f64(t: &[QPoint; 3], q: [(f64, f64); 2]) -> bool {
     })
 }
 
-/// A certified lower bound of the squared distance between two double boxes (0 if they may
-/// meet; each axis gap rounded down).
-fn box_gap2_lower(a: &Box64, b: &Box64) -> f64 {
-    let gap = |k: usize| {
-        let g = (a[k].0 - b[k].1).max(b[k].0 - a[k].1);
-        if g > 0.0 {
-            g.next_down().max(0.0)
-        } else {
-            0.0
-        }
-    };
-    let (gx, gy) = (gap(0), gap(1));
-    let d2 = ((gx * gx).next_down() + (gy * gy).next_down()).next_down();
-    if d2.is_finite() {
-        d2.max(0.0)
-    } else {
-        0.0
-    }
-}
-
 impl PiecesF64 {
     /// ∂A's pieces ([`Atom::boundary`]) boxed; `None` when ∂A cannot be walked or a box is not
     /// finite (the filters are then skipped).
@@ -437,10 +417,10 @@ impl PiecesF64 {
             }) {
                 return None;
             }
-            pieces.push((p.curve, ends, bx));
+            pieces.push((p.curve, ends, super::Box2::from_intervals(bx)));
         }
         let first = pieces.first()?.2;
-        let hull = pieces.iter().fold(first, |h, p| hull(h, p.2));
+        let hull = pieces.iter().fold(first, |h, p| h.union(&p.2));
         Some(PiecesF64 { pieces, hull })
     }
 }
@@ -702,17 +682,17 @@ impl Atom {
     /// "`Atom::side`"), else exactly. `None` where `nearest` is.
     pub fn side(&self, p: &QPoint, c2: &super::Bound2) -> Option<AtomSide> {
         let (px, py) = (enclose_f64(&p[0]), enclose_f64(&p[1]));
-        let pb: Box64 = [px, py];
-        let boxed = self.pieces_f64.get_or_init(|| PiecesF64::of(self)).as_ref();
+        let pb = super::Box2::from_intervals([px, py]);
+        let boxed = self.pieces_f64();
         // p's box apart from a box holding A: p is outside A, no exact membership test.
-        let outside = boxed.is_some_and(|b| box_gap2_lower(&pb, &b.hull) > 0.0);
+        let outside = boxed.is_some_and(|b| pb.gap2_lower(&b.hull) > 0.0);
         if !outside && self.contains(&RootPoint::from_rational(p)) {
             return Some(AtomSide::Inside);
         }
         if let Some(b) = boxed {
             // p is outside A. A chord between the ends of a boundary piece lies in the convex
             // A: certainly within c of p (at every corner of p's box) gives dist(p, A) < c.
-            let corners = super::box_corners(&pb);
+            let corners = super::box_corners(&[px, py]);
             let near = b.pieces.iter().any(|(_, [e0, e1], _)| {
                 corners
                     .iter()
@@ -724,8 +704,7 @@ impl Atom {
             // ∂A is the union of the pieces: each piece certainly farther than c (by its box,
             // or by its whole supporting curve) gives dist(p, A) > c.
             let far = b.pieces.iter().all(|(ci, _, bx)| {
-                box_gap2_lower(&pb, bx) > c2.hi
-                    || curve_dist2_lower(&self.curves[*ci], px, py) > c2.hi
+                pb.gap2_lower(bx) > c2.hi || curve_dist2_lower(&self.curves[*ci], px, py) > c2.hi
             });
             if far {
                 return Some(AtomSide::NotBelow);
@@ -811,16 +790,15 @@ impl Atom {
     /// pieces' boxes, `proofs/double-filters.md`)? Then so they are geodesically (a path is
     /// at least as long as the segment). `false` when unsure or when ∂A cannot be boxed.
     pub fn apart_f64(&self, other: &Atom, c2_hi: f64) -> bool {
-        let hull = |a: &Atom| {
-            a.pieces_f64
-                .get_or_init(|| PiecesF64::of(a))
-                .as_ref()
-                .map(|b| b.hull)
-        };
-        match (hull(self), hull(other)) {
-            (Some(a), Some(b)) => box_gap2_lower(&a, &b) > c2_hi,
+        match (self.pieces_f64(), other.pieces_f64()) {
+            (Some(a), Some(b)) => a.hull.gap2_lower(&b.hull) > c2_hi,
             _ => false,
         }
+    }
+
+    /// ∂A's pieces boxed in doubles, built on first use.
+    fn pieces_f64(&self) -> Option<&PiecesF64> {
+        self.pieces_f64.get_or_init(|| PiecesF64::of(self)).as_ref()
     }
 
     /// How many sublevel constraints cut it.
@@ -1287,17 +1265,12 @@ impl AtomField {
                 }
                 // A's own box (∂A's pieces', `proofs/double-filters.md`) is often far smaller
                 // than its triangle's: a gap above c² puts all of τ farther than c from A.
-                let hull = self
+                if self
                     .atom
-                    .pieces_f64
-                    .get_or_init(|| PiecesF64::of(&self.atom))
-                    .as_ref()
-                    .map(|b| b.hull);
-                if let Some(h) = hull {
-                    let t64: Box64 = [(tb.lo[0], tb.hi[0]), (tb.lo[1], tb.hi[1])];
-                    if box_gap2_lower(&t64, &h) > c2.hi {
-                        return true;
-                    }
+                    .pieces_f64()
+                    .is_some_and(|b| tb.gap2_lower(&b.hull) > c2.hi)
+                {
+                    return true;
                 }
                 (0..3).all(|i| {
                     (0..3).all(|j| {

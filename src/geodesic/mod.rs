@@ -1147,6 +1147,14 @@ impl Box2 {
         b
     }
 
+    /// The box `[x, y]` of two certified intervals.
+    fn from_intervals(b: [(f64, f64); 2]) -> Box2 {
+        Box2 {
+            lo: [b[0].0, b[1].0],
+            hi: [b[0].1, b[1].1],
+        }
+    }
+
     /// The smallest box holding both.
     fn union(&self, o: &Box2) -> Box2 {
         Box2 {
