@@ -419,8 +419,8 @@ pub fn around(x: &SqrtSum, w: &Rational) -> Option<(Rational, Rational)> {
         return Some((r, hi));
     }
     let (lo_f, hi_f) = x.enclose_f64();
-    let mut a = Rational::from_float(lo_f)?;
-    let mut b = Rational::from_float(hi_f)?;
+    let mut a = crate::exact::rational::from_f64_exact(lo_f)?;
+    let mut b = crate::exact::rational::from_f64_exact(hi_f)?;
     let mut guard = 0;
     while &b - &a > &a * &quarter / q(2) {
         let m = (&a + &b) / q(2);
@@ -529,9 +529,10 @@ impl Search<'_> {
         }
         if hi > &(lo * q(2)) {
             let g = (to_f64_approx(lo) * to_f64_approx(hi)).sqrt();
-            if let (Some(a), Some(b)) =
-                (Rational::from_float(g * 0.9), Rational::from_float(g * 1.1))
-            {
+            if let (Some(a), Some(b)) = (
+                crate::exact::rational::from_f64_exact(g * 0.9),
+                crate::exact::rational::from_f64_exact(g * 1.1),
+            ) {
                 if &a > lo && &b < hi && a < b {
                     return simple(a, b);
                 }

@@ -278,7 +278,7 @@ fn first_loss(
                 continue;
             }
             // A second rational point of the stretch, between its start and its sample.
-            let nearer = crate::exact::Rational::from_float(
+            let nearer = crate::exact::rational::from_f64_exact(
                 st.lo.to_f64_approx() * 0.5 + crate::exact::rational::to_f64_approx(&st.u) * 0.5,
             )
             .filter(|v| st.lo < Real::from_rational(v.clone()) && *v < st.u);

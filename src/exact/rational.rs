@@ -415,22 +415,59 @@ pub(crate) fn mul_int(a: &Rational, k: &BigInt) -> Rational {
 
 /// `a + b` for normalised rationals, with the fast gcd.
 pub(crate) fn add(a: &Rational, b: &Rational) -> Rational {
-    if a.is_zero() {
-        return b.clone();
-    }
-    if b.is_zero() {
-        return a.clone();
-    }
-    let (an, ad, bn, bd) = (a.numer(), a.denom(), b.numer(), b.denom());
-    if ad == bd {
-        return reduced(an + bn, ad.clone());
-    }
-    reduced(an * bd + bn * ad, ad * bd)
+    add_signed(a, b, false)
 }
 
 /// `a − b` for normalised rationals, with the fast gcd.
 pub(crate) fn sub(a: &Rational, b: &Rational) -> Rational {
-    add(a, &-b)
+    add_signed(a, b, true)
+}
+
+/// `a + b`, or `a − b` when `negate`, without cloning `b` to negate it.
+fn add_signed(a: &Rational, b: &Rational, negate: bool) -> Rational {
+    if b.is_zero() {
+        return a.clone();
+    }
+    if a.is_zero() {
+        return if negate { -b } else { b.clone() };
+    }
+    let (an, ad, bd) = (a.numer(), a.denom(), b.denom());
+    let negated;
+    let bn = if negate {
+        negated = -b.numer();
+        &negated
+    } else {
+        b.numer()
+    };
+    if ad == bd {
+        return reduced(an + bn, ad.clone());
+    }
+    if ad.is_one() {
+        return Rational::new_raw(an * bd + bn, bd.clone());
+    }
+    if bd.is_one() {
+        return Rational::new_raw(an + bn * ad, ad.clone());
+    }
+    // Henrici (Knuth, TAOCP 2, 4.5.1): with d1 = gcd(ad, bd), t = an·(bd/d1) + bn·(ad/d1),
+    // d2 = gcd(t, d1), the sum is (t/d2) / ((ad/d1)·(bd/d2)) in lowest terms. A prime p
+    // dividing ad/d1 divides neither an (a is reduced) nor bd/d1, so not t; likewise for
+    // bd/d1; and a common prime of t and d1 is removed by d2. Both gcds run on operands
+    // about the size of one denominator, not on the product that `reduced` would see.
+    let d1 = gcd(ad, bd);
+    if d1.is_one() {
+        return Rational::new_raw(an * bd + bn * ad, ad * bd);
+    }
+    let (ad1, bd1) = (ad / &d1, bd / &d1);
+    let t = an * &bd1 + bn * &ad1;
+    if t.is_zero() {
+        return Rational::zero();
+    }
+    let d2 = gcd(&t, &d1);
+    if d2.is_one() {
+        Rational::new_raw(t, ad1 * bd)
+    } else {
+        Rational::new_raw(t / &d2, ad1 * (bd / &d2))
+    }
 }
 
 /// `a / b` (b ≠ 0) for normalised rationals, with the fast gcd (`recip` needs none).
@@ -908,6 +945,46 @@ mod tests {
             "", "-", "1/0", "1/", "/2", "1_000", "1/-2", "1.5", "a", "1/2/3", "--1",
         ] {
             assert_eq!(parse_rational(bad), None, "{bad:?}");
+        }
+    }
+
+    /// Henrici's addition against num-rational on denominators built from shared small primes
+    /// and large cofactors, where both of its gcds are non-trivial (d1 > 1, and d2 > 1 when
+    /// t shares a factor with d1), and on sums that cancel to zero or to an integer.
+    #[test]
+    fn henrici_addition_matches_num_rational() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let big: BigInt = BigInt::from(10).pow(25u32) + 13;
+        let part = |next: &mut dyn FnMut() -> u64| {
+            let mut d = BigInt::one();
+            for p in [2u32, 3, 5, 7] {
+                d *= BigInt::from(p).pow((next() % 4) as u32);
+            }
+            if next().is_multiple_of(2) {
+                d *= &big;
+            }
+            let n = BigInt::from(next() % 1000) - 500;
+            let n = if next().is_multiple_of(3) {
+                n * &big
+            } else {
+                n
+            };
+            Rational::new(n, d)
+        };
+        for _ in 0..3000 {
+            let a = part(&mut next);
+            let b = part(&mut next);
+            let s = add(&a, &b);
+            assert_eq!(s, &a + &b, "{a} + {b}");
+            assert!(s.denom().is_positive() && s.numer().gcd(s.denom()).is_one());
+            assert!(add(&a, &-&a).is_zero());
+            assert_eq!(sub(&a, &b), &a - &b);
         }
     }
 

@@ -19,10 +19,10 @@
 //! weights `g = dist(x, A)`, square roots of `OneRoot`s: values and comparisons are on the
 //! `Real` rung, where signs are exact.
 
-use super::funnel::{dist2, Ray, SiteKind};
+use super::funnel::{dist2, dot, Ray, SiteKind};
 use super::{closest_on_segment, DistanceField, Vertices};
 use crate::exact::oneroot::iv;
-use crate::exact::rational::enclose_f64;
+use crate::exact::rational::{self as rat, enclose_f64};
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 use crate::geom::curve::{circle_circle, segment_segment, Circle, CircleCircle, QPoint, RootPoint};
 use crate::geom::triangulation::NONE;
@@ -254,13 +254,12 @@ fn line_line(a: &K1Line, b: &K1Line) -> Option<RootPoint> {
 
 /// The K1 line against a circle: 0, 1 or 2 points.
 fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
-    let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+    let n2 = dot(&l.n, &l.n);
     if n2 == zero() {
         return Vec::new();
     }
     // Foot f = c + λ n with λ = (k − n·c)/|n|²; points f ± s n⊥ with s² = (ρ² − λ²|n|²)/|n|².
-    let lambda =
-        (&l.k - &k1(&(&l.n[0] * &c.center[0] + &l.n[1] * &c.center[1]))).mul_rational(&n2.recip());
+    let lambda = (&l.k - &k1(&dot(&l.n, &c.center))).mul_rational(&n2.recip());
     let fx = k1(&c.center[0]) + lambda.mul_rational(&l.n[0]);
     let fy = k1(&c.center[1]) + lambda.mul_rational(&l.n[1]);
     let s2 = (&c.radius * &c.radius).mul_rational(&n2.recip()) - &lambda * &lambda;
@@ -272,8 +271,8 @@ fn line_circle(l: &K1Line, c: &Circle) -> Vec<RootPoint> {
             .map(|s: i64| RootPoint {
                 ax: fx.clone(),
                 ay: fy.clone(),
-                bx: k1(&(-&l.n[1] * Rational::from_integer(s.into()))),
-                by: k1(&(&l.n[0] * Rational::from_integer(s.into()))),
+                bx: k1(&if s > 0 { -&l.n[1] } else { l.n[1].clone() }),
+                by: k1(&if s > 0 { l.n[0].clone() } else { -&l.n[0] }),
                 gamma: s2.clone(),
             })
             .collect(),
@@ -298,12 +297,11 @@ pub(crate) fn meet(a: &Curve, b: &Curve) -> Vec<RootPoint> {
 fn project(curve: &Curve, p: &QPoint) -> Option<RootPoint> {
     match curve {
         Curve::Line(l) => {
-            let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
+            let n2 = dot(&l.n, &l.n);
             if n2 == zero() {
                 return None;
             }
-            let lambda =
-                (k1(&(&l.n[0] * &p[0] + &l.n[1] * &p[1])) - &l.k).mul_rational(&n2.recip());
+            let lambda = (k1(&dot(&l.n, p)) - &l.k).mul_rational(&n2.recip());
             Some(RootPoint::from_k1(
                 k1(&p[0]) - lambda.mul_rational(&l.n[0]),
                 k1(&p[1]) - lambda.mul_rational(&l.n[1]),
@@ -317,8 +315,8 @@ fn project(curve: &Curve, p: &QPoint) -> Option<RootPoint> {
             // c + ρ (p − c)/|p − c|, and 1/|p − c| = √d2 / d2.
             let s = (&c.radius * &SqrtSum::sqrt(&d2).ok()?).mul_rational(&d2.recip());
             Some(RootPoint::from_k1(
-                k1(&c.center[0]) + s.mul_rational(&(&p[0] - &c.center[0])),
-                k1(&c.center[1]) + s.mul_rational(&(&p[1] - &c.center[1])),
+                k1(&c.center[0]) + s.mul_rational(&rat::sub(&p[0], &c.center[0])),
+                k1(&c.center[1]) + s.mul_rational(&rat::sub(&p[1], &c.center[1])),
             ))
         }
     }
@@ -888,7 +886,7 @@ pub struct AtomField {
     pub atom: Atom,
     pub(super) metric: super::Metric,
     pub(super) points: Arc<Vertices>,
-    pub(super) triangles: Vec<[u32; 3]>,
+    pub(super) triangles: Arc<super::TriangleIndex>,
     pub(super) segments: Vec<AtomSegment>,
     pub(super) bound: Option<SqrtSum>,
     pub(super) cut: Vec<bool>,
@@ -953,7 +951,7 @@ impl AtomField {
             atom,
             metric,
             points: Arc::clone(points),
-            triangles: tri.triangles().to_vec(),
+            triangles: points.triangle_index(tri.triangles()),
             segments: Vec::new(),
             bound: if metric == super::Metric::Geodesic {
                 bound
@@ -1154,7 +1152,7 @@ impl AtomField {
     }
 
     fn locate(&self, p: &QPoint) -> Option<usize> {
-        self.points.locate(&self.triangles, p)
+        self.triangles.locate(&self.points, p)
     }
 
     fn in_t(&self, p: &QPoint) -> bool {

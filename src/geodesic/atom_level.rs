@@ -216,7 +216,7 @@ fn point_on_arc(
         let u: [Rational; 2] = if (th.abs() - std::f64::consts::PI).abs() < 1e-9 {
             [Rational::from_integer((-1).into()), zero()]
         } else {
-            let s = Rational::from_float((th / 2.0).tan())?;
+            let s = crate::exact::rational::from_f64_exact((th / 2.0).tan())?;
             let one = Rational::from_integer(1.into());
             let den = &one + &s * &s;
             [(&one - &s * &s) / &den, (&s + &s) / &den]
@@ -242,7 +242,7 @@ fn point_on_line(l: &K1Line, d: &QPoint, a: &RootPoint, b: &RootPoint) -> Option
     let (fa, fb) = (sa.to_f64_approx(), sb.to_f64_approx());
     let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
     for frac in [0.5, 0.25, 0.75, 0.1, 0.9] {
-        let s = Rational::from_float(fa + (fb - fa) * frac)?;
+        let s = crate::exact::rational::from_f64_exact(fa + (fb - fa) * frac)?;
         if sa.cmp_rational(&s) != std::cmp::Ordering::Less
             || sb.cmp_rational(&s) != std::cmp::Ordering::Greater
         {

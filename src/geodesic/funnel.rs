@@ -10,6 +10,7 @@
 //! at a rational point is a `SqrtSum` (K1).
 
 use crate::exact::predicates::orient2d_rational;
+use crate::exact::rational as rat;
 use crate::exact::{Rational, Sign, SqrtSum};
 use crate::geom::curve::QPoint;
 
@@ -155,12 +156,14 @@ impl Funnel {
     }
 }
 
+// Through `exact::rational` (cross-cancelling products, Henrici sums, Lehmer gcd): these
+// run under every exact distance, and num-rational's binary gcd dominated them.
 pub(crate) fn dot(a: &QPoint, b: &QPoint) -> Rational {
-    &a[0] * &b[0] + &a[1] * &b[1]
+    rat::add(&rat::mul(&a[0], &b[0]), &rat::mul(&a[1], &b[1]))
 }
 
 pub(crate) fn sub(a: &QPoint, b: &QPoint) -> QPoint {
-    [&a[0] - &b[0], &a[1] - &b[1]]
+    [rat::sub(&a[0], &b[0]), rat::sub(&a[1], &b[1])]
 }
 
 pub(crate) fn dist2(a: &QPoint, b: &QPoint) -> Rational {

@@ -12,6 +12,7 @@
 use super::funnel::{Funnel, Ray, SiteKind};
 use super::DistanceField;
 use crate::exact::predicates::orient2d_rational;
+use crate::exact::rational as rat;
 use crate::exact::{Rational, Sign, SqrtSum};
 use crate::geom::arc::Arc;
 use crate::geom::curve::{segment_circle, Circle, LineCircle, QPoint, RootPoint};
@@ -290,13 +291,13 @@ impl DistanceField {
                     continue;
                 }
                 let (a, b) = (&self.points[u], &self.points[v]);
-                let d = [&b[0] - &a[0], &b[1] - &a[1]];
-                let n = [-d[1].clone(), d[0].clone()];
-                let n2 = &n[0] * &n[0] + &n[1] * &n[1];
+                let d = [rat::sub(&b[0], &a[0]), rat::sub(&b[1], &a[1])];
+                let n = [-&d[1], d[0].clone()];
+                let n2 = rat::add(&rat::mul(&n[0], &n[0]), &rat::mul(&n[1], &n[1]));
                 if n2 == zero() {
                     continue;
                 }
-                let k = &n[0] * &a[0] + &n[1] * &a[1];
+                let k = rat::add(&rat::mul(&n[0], &a[0]), &rat::mul(&n[1], &a[1]));
                 let ray = |o: &QPoint| Ray {
                     origin: o.clone(),
                     dir: n.clone(),
@@ -308,12 +309,9 @@ impl DistanceField {
                     &ray(b),
                     Sign::Positive,
                 );
-                let line = |sign: i64| SiteKind::Line {
-                    n: [
-                        &n[0] * Rational::from_integer(sign.into()),
-                        &n[1] * Rational::from_integer(sign.into()),
-                    ],
-                    k: &k * Rational::from_integer(sign.into()),
+                let line = |flip: bool| SiteKind::Line {
+                    n: if flip { [-&n[0], -&n[1]] } else { n.clone() },
+                    k: if flip { -&k } else { k.clone() },
                     inv_n2: n2.recip(),
                 };
                 let point = |vertex: usize, p: &QPoint| SiteKind::Point {
@@ -322,8 +320,8 @@ impl DistanceField {
                     g: SqrtSum::zero(),
                 };
                 let parts = [
-                    (slab.clone(), line(1)),
-                    (slab, line(-1)),
+                    (slab.clone(), line(false)),
+                    (slab, line(true)),
                     (clip(&tri, &ray(a), Sign::Positive), point(u, a)),
                     (clip(&tri, &ray(b), Sign::Negative), point(v, b)),
                 ];

@@ -37,6 +37,72 @@ pub struct Vertices {
     enc: Vec<[(f64, f64); 2]>,
     /// The nearest doubles, for filters with their own margins (`segment_distance_bounds`).
     approx: Vec<[f64; 2]>,
+    /// The point-location index of the first triangle list handed to a field (P's
+    /// triangulation: every field of a scene shares it).
+    index: std::sync::OnceLock<Arc<TriangleIndex>>,
+}
+
+/// A triangle list with a uniform grid over the triangles' certified boxes, for point
+/// location: a triangle holding p has p in its box, so it is among the grid's candidates
+/// for p's enclosure, and the candidates come in index order. Derefs to the list.
+#[derive(Debug)]
+pub(crate) struct TriangleIndex {
+    list: Vec<[u32; 3]>,
+    /// `None` when the boxes are not finite (then every triangle is a candidate).
+    grid: Option<SegmentGrid>,
+}
+
+impl std::ops::Deref for TriangleIndex {
+    type Target = [[u32; 3]];
+    fn deref(&self) -> &[[u32; 3]] {
+        &self.list
+    }
+}
+
+impl TriangleIndex {
+    fn new(points: &Vertices, list: &[[u32; 3]]) -> TriangleIndex {
+        let boxes: Vec<Box2> = list.iter().map(|&t| points.triangle_box(t)).collect();
+        let grid = boxes
+            .iter()
+            .copied()
+            .reduce(|a, b| a.union(&b))
+            .and_then(|hull| SegmentGrid::new(&boxes, &hull, 0.0));
+        TriangleIndex {
+            list: list.to_vec(),
+            grid,
+        }
+    }
+
+    /// The triangles whose box may hold a point of the enclosure `pe`, ascending.
+    fn candidates(&self, pe: &[(f64, f64); 2]) -> Vec<u32> {
+        match &self.grid {
+            Some(g) => g.candidates(&Box2::from_intervals(*pe)),
+            None => (0..self.list.len() as u32).collect(),
+        }
+    }
+
+    /// The first closed triangle of the list holding p, or `None` outside P.
+    pub(crate) fn locate(&self, points: &Vertices, p: &QPoint) -> Option<usize> {
+        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        self.candidates(&pe)
+            .into_iter()
+            .map(|t| t as usize)
+            .find(|&t| points.in_triangle(self.list[t], p, &pe))
+    }
+
+    /// Does a closed triangle t with `keep(t)` hold p?
+    pub(crate) fn any_holding(
+        &self,
+        points: &Vertices,
+        p: &QPoint,
+        keep: impl Fn(usize) -> bool,
+    ) -> bool {
+        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        self.candidates(&pe)
+            .into_iter()
+            .map(|t| t as usize)
+            .any(|t| keep(t) && points.in_triangle(self.list[t], p, &pe))
+    }
 }
 
 impl Vertices {
@@ -50,7 +116,25 @@ impl Vertices {
             .iter()
             .map(|p| [to_f64_approx(&p[0]), to_f64_approx(&p[1])])
             .collect();
-        Arc::new(Vertices { pts, enc, approx })
+        Arc::new(Vertices {
+            pts,
+            enc,
+            approx,
+            index: std::sync::OnceLock::new(),
+        })
+    }
+
+    /// The point-location index of `list`: the shared one when `list` is the list it was
+    /// built for (checked, once per field), else a new one.
+    pub(crate) fn triangle_index(&self, list: &[[u32; 3]]) -> Arc<TriangleIndex> {
+        let shared = self
+            .index
+            .get_or_init(|| Arc::new(TriangleIndex::new(self, list)));
+        if shared.list == list {
+            Arc::clone(shared)
+        } else {
+            Arc::new(TriangleIndex::new(self, list))
+        }
     }
 
     /// The number of polygon vertices.
@@ -104,12 +188,6 @@ impl Vertices {
         orient2d_rational(a, b, p) == Sign::Positive
             && orient2d_rational(b, c, p) == Sign::Positive
             && orient2d_rational(c, a, p) == Sign::Positive
-    }
-
-    /// The first closed triangle of the list holding p, or `None` outside P.
-    pub(crate) fn locate(&self, triangles: &[[u32; 3]], p: &QPoint) -> Option<usize> {
-        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
-        triangles.iter().position(|t| self.in_triangle(*t, p, &pe))
     }
 }
 
@@ -189,7 +267,7 @@ struct SegmentField {
 pub struct DistanceField {
     metric: Metric,
     points: Arc<Vertices>,
-    triangles: Vec<[u32; 3]>,
+    triangles: Arc<TriangleIndex>,
     in_source: Vec<bool>,
     /// Geodesic: one per boundary diagonal of D.
     segments: Vec<SegmentField>,
@@ -301,7 +379,7 @@ impl DistanceField {
         let mut field = DistanceField {
             metric,
             points: Arc::clone(points),
-            triangles: tri.triangles().to_vec(),
+            triangles: points.triangle_index(tri.triangles()),
             in_source,
             segments: Vec::new(),
             boundary: Vec::new(),
@@ -418,16 +496,13 @@ impl DistanceField {
 
     /// A closed triangle holding p (the first in canonical order), or `None` outside P.
     pub fn locate(&self, p: &QPoint) -> Option<usize> {
-        self.points.locate(&self.triangles, p)
+        self.triangles.locate(&self.points, p)
     }
 
     /// Is p in D (closed)?
     fn in_d(&self, p: &QPoint) -> bool {
-        let pe = [enclose_f64(&p[0]), enclose_f64(&p[1])];
         self.triangles
-            .iter()
-            .enumerate()
-            .any(|(t, tv)| self.in_source[t] && self.points.in_triangle(*tv, p, &pe))
+            .any_holding(&self.points, p, |t| self.in_source[t])
     }
 
     /// δ(p) exactly, for a rational point p of P (`None` when p is outside P).
@@ -1399,5 +1474,71 @@ mod bounds_tests {
                 point_segment_dist2(&a, &b, &c)
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod index_tests {
+    use super::*;
+    use crate::gen;
+    use crate::geom::triangulate::{triangulate, Triangulator};
+    use crate::limits::Limits;
+
+    /// Point location through the grid agrees with the linear scan it replaced (the first
+    /// closed triangle in list order), at vertices, edge points, centroids, random points in
+    /// and around P, on the shared list and on a reordered one (which gets its own index).
+    #[test]
+    fn grid_location_agrees_with_the_linear_scan() {
+        let mut rng = gen::Rng(0x10ca7e);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let mut located = 0;
+        for round in 0..12 {
+            let v = match round % 3 {
+                0 => gen::star(20 + 7 * round, 60, &mut rng),
+                1 => gen::comb(4 + round),
+                _ => gen::space_partition(30 + 5 * round, 50, &mut rng),
+            };
+            let poly = Polygon::new(&gen::int_nums(&v), &Limits::default()).unwrap();
+            let tri = triangulate(&poly, Triangulator::Auto).unwrap();
+            let points = Vertices::of(&poly);
+            let shared = points.triangle_index(tri.triangles());
+            assert!(Arc::ptr_eq(
+                &shared,
+                &points.triangle_index(tri.triangles())
+            ));
+            let mut reordered = tri.triangles().to_vec();
+            reordered.reverse();
+            let own = points.triangle_index(&reordered);
+            assert!(!Arc::ptr_eq(&shared, &own));
+            let mut queries: Vec<QPoint> = Vec::new();
+            for t in tri.triangles() {
+                let [a, b, c] = t.map(|i| points[i as usize].clone());
+                let mid =
+                    |x: &QPoint, y: &QPoint| [(&x[0] + &y[0]) / q(2, 1), (&x[1] + &y[1]) / q(2, 1)];
+                queries.push(mid(&a, &b));
+                queries.push([
+                    (&a[0] + &b[0] + &c[0]) / q(3, 1),
+                    (&a[1] + &b[1] + &c[1]) / q(3, 1),
+                ]);
+                queries.push(a);
+            }
+            for _ in 0..300 {
+                queries.push([q(rng.range(-900, 900), 7), q(rng.range(-900, 900), 7)]);
+            }
+            for list in [&shared, &own] {
+                for p in &queries {
+                    let scan = list.iter().position(|t| points.contains(*t, p));
+                    assert_eq!(list.locate(&points, p), scan, "{p:?}");
+                    let odd = |t: usize| t % 2 == 1;
+                    let scan_odd = list
+                        .iter()
+                        .enumerate()
+                        .any(|(t, tv)| odd(t) && points.contains(*tv, p));
+                    assert_eq!(list.any_holding(&points, p, odd), scan_odd);
+                    located += usize::from(scan.is_some());
+                }
+            }
+        }
+        assert!(located > 3000, "{located}");
     }
 }

@@ -11,6 +11,7 @@
 //! `OneRoot`, whose signs are exact without a separation bound. Arcs ([`super::arc`]), whose
 //! endpoint tests mix points with different radicands, fall back to the `Real` rung.
 
+use crate::exact::rational as rat;
 use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
 use num_bigint::BigInt;
 use num_traits::Zero;
@@ -295,7 +296,7 @@ fn through_centre(
     c: &Circle,
 ) -> Vec<(OneRoot, RootPoint)> {
     // The centre is the line's point at t0 = −B / 2A; the meets are at t0 ± R/√A.
-    let t0 = -(b / (a * Rational::from_integer(BigInt::from(2))));
+    let t0 = -rat::div(b, &rat::mul_int(a, &BigInt::from(2)));
     let sign = c.radius.sign();
     if sign == Sign::Zero {
         return vec![(
@@ -465,8 +466,8 @@ impl Circle {
 
 /// Two circles.
 pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
-    let d = [&c2.center[0] - &c1.center[0], &c2.center[1] - &c1.center[1]];
-    let l = &d[0] * &d[0] + &d[1] * &d[1];
+    let d = sub(&c2.center, &c1.center);
+    let l = dot(&d, &d);
     let (r1, r2) = (&c1.radius * &c1.radius, &c2.radius * &c2.radius);
     if l.is_zero() {
         return if c1.radius == c2.radius {
@@ -486,8 +487,8 @@ pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
     let point = |sign: i64| RootPoint {
         ax: base_x.clone(),
         ay: base_y.clone(),
-        bx: k1(&(&perp[0] * Rational::from_integer(BigInt::from(sign)))),
-        by: k1(&(&perp[1] * Rational::from_integer(BigInt::from(sign)))),
+        bx: k1(&if sign > 0 { perp[0].clone() } else { -&perp[0] }),
+        by: k1(&if sign > 0 { perp[1].clone() } else { -&perp[1] }),
         gamma: t2.clone(),
     };
     match t2.sign() {
@@ -506,8 +507,8 @@ pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
 
 /// The circle's points on the vertical line x = c: y-values, ascending.
 pub fn vertical_crossings(circle: &Circle, c: &Rational) -> Vec<OneRoot> {
-    let dx = c - &circle.center[0];
-    let h = &circle.radius * &circle.radius - k1(&(&dx * &dx));
+    let dx = rat::sub(c, &circle.center[0]);
+    let h = &circle.radius * &circle.radius - k1(&rat::mul(&dx, &dx));
     let cy = k1(&circle.center[1]);
     match h.sign() {
         Sign::Negative => Vec::new(),
@@ -565,21 +566,25 @@ pub enum SegmentSegment {
     Overlapping(QPoint, QPoint),
 }
 
+// Through `exact::rational` (cross-cancelling products, Henrici sums, Lehmer gcd).
 fn cross(u: &QPoint, v: &QPoint) -> Rational {
-    &u[0] * &v[1] - &u[1] * &v[0]
+    rat::sub(&rat::mul(&u[0], &v[1]), &rat::mul(&u[1], &v[0]))
 }
 
 fn dot(u: &QPoint, v: &QPoint) -> Rational {
-    &u[0] * &v[0] + &u[1] * &v[1]
+    rat::add(&rat::mul(&u[0], &v[0]), &rat::mul(&u[1], &v[1]))
 }
 
 fn sub(a: &QPoint, b: &QPoint) -> QPoint {
-    [&a[0] - &b[0], &a[1] - &b[1]]
+    [rat::sub(&a[0], &b[0]), rat::sub(&a[1], &b[1])]
 }
 
 /// `p + t·d`.
 fn at(p: &QPoint, d: &QPoint, t: &Rational) -> QPoint {
-    [&p[0] + t * &d[0], &p[1] + t * &d[1]]
+    [
+        rat::add(&p[0], &rat::mul(t, &d[0])),
+        rat::add(&p[1], &rat::mul(t, &d[1])),
+    ]
 }
 
 /// The closed segments [p, q] and [r, s] (either may have length zero), exactly.

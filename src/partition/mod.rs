@@ -18,6 +18,7 @@
 //! Regions, adjacency and the automaton: `regions`, `automaton`; the law along a segment:
 //! `walk`.
 
+use crate::exact::rational as rat;
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
 
 pub mod automaton;
@@ -162,15 +163,15 @@ impl Piece {
                 if !(inside(&ax, &bx) || inside(&bx, &ax)) {
                     return Vec::new();
                 }
-                let y = (&line.k - &k1(&(&line.n[0] * xs)))
+                let y = (&line.k - &k1(&rat::mul(&line.n[0], xs)))
                     .div_rational(&line.n[1])
                     .unwrap_or_else(|_| SqrtSum::zero());
                 vec![(OneRoot::from_sqrt_sum(y), 0)]
             }
             Piece::Arc(arc) => {
                 let c = arc.circle();
-                let dx = xs - &c.center[0];
-                let g = &c.radius * &c.radius - k1(&(&dx * &dx));
+                let dx = rat::sub(xs, &c.center[0]);
+                let g = &c.radius * &c.radius - k1(&rat::mul(&dx, &dx));
                 if g.sign() != Sign::Positive {
                     return Vec::new();
                 }
@@ -343,13 +344,13 @@ fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
         return between_by_halving(lo, hi);
     }
     let (l, h) = (
-        Rational::from_float(a + (b - a) / 3.0)?,
-        Rational::from_float(b - (b - a) / 3.0)?,
+        crate::exact::rational::from_f64_exact(a + (b - a) / 3.0)?,
+        crate::exact::rational::from_f64_exact(b - (b - a) / 3.0)?,
     );
     let m = if l < h {
         simplest_between(&l, &h)
     } else {
-        Rational::from_float(a + (b - a) / 2.0)?
+        crate::exact::rational::from_f64_exact(a + (b - a) / 2.0)?
     };
     (lo.cmp_rational(&m) == Ordering::Less && hi.cmp_rational(&m) == Ordering::Greater).then_some(m)
 }
@@ -358,10 +359,10 @@ fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
 /// than doubles resolve, as just above a threshold ratio): halve a rational interval holding
 /// both, deciding each midpoint's side exactly, until one falls between them.
 fn between_by_halving(lo: &Num, hi: &Num) -> Option<Rational> {
-    let mut a = Rational::from_float(lo.enclose_f64().0)?;
-    let mut b = Rational::from_float(hi.enclose_f64().1)?;
+    let mut a = crate::exact::rational::from_f64_exact(lo.enclose_f64().0)?;
+    let mut b = crate::exact::rational::from_f64_exact(hi.enclose_f64().1)?;
     for _ in 0..MAX_HALVINGS {
-        let m = (&a + &b) / Rational::from_integer(2.into());
+        let m = rat::mul(&rat::add(&a, &b), &Rational::new_raw(1.into(), 2.into()));
         match (lo.cmp_rational(&m), hi.cmp_rational(&m)) {
             (Ordering::Less, Ordering::Greater) => return Some(m),
             (Ordering::Less, _) => b = m, // lo < hi <= m
@@ -792,9 +793,13 @@ fn passes_exact(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootPo
         Bound::Edge(k) => {
             let (p, q) = (&verts[k], &verts[(k + 1) % 3]);
             // (q − p) × (e − p) = 0, linear in e.
-            let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
-            e.linear(&(&dx * &p[1] - &dy * &p[0]), &dy, &(-dx.clone()))
-                .is_zero()
+            let (dx, dy) = (rat::sub(&q[0], &p[0]), rat::sub(&q[1], &p[1]));
+            e.linear(
+                &rat::sub(&rat::mul(&dx, &p[1]), &rat::mul(&dy, &p[0])),
+                &dy,
+                &(-&dx),
+            )
+            .is_zero()
         }
         Bound::Piece(_, branch) => match piece {
             Some(Piece::Line { line, .. }) => e
@@ -923,7 +928,7 @@ impl TriangleCells {
             Bound::Edge(k) => {
                 let (p, q) = (&self.verts[k], &self.verts[(k + 1) % 3]);
                 // Never vertical: a vertical edge bounds no slab from below or above.
-                let slope = (&q[1] - &p[1]) / (&q[0] - &p[0]);
+                let slope = rat::div(&rat::sub(&q[1], &p[1]), &rat::sub(&q[0], &p[0]));
                 Real::from_rational(p[1].clone()).add(
                     &xr.sub(&Real::from_rational(p[0].clone()))
                         .mul(&Real::from_rational(slope)),
@@ -987,7 +992,8 @@ fn edges_at(verts: &[QPoint; 3], x: &Rational) -> Option<((Rational, usize), (Ra
         let (a, b) = (&verts[k], &verts[(k + 1) % 3]);
         let (l, h) = if a[0] <= b[0] { (a, b) } else { (b, a) };
         if l[0] < *x && *x < h[0] {
-            edge_y.push((&l[1] + (x - &l[0]) * (&h[1] - &l[1]) / (&h[0] - &l[0]), k));
+            let slope = rat::div(&rat::sub(&h[1], &l[1]), &rat::sub(&h[0], &l[0]));
+            edge_y.push((rat::add(&l[1], &rat::mul(&rat::sub(x, &l[0]), &slope)), k));
         }
     }
     Some((edge_y.iter().min().cloned()?, edge_y.iter().max().cloned()?))
@@ -1318,7 +1324,11 @@ mod tests {
                     n < &h * &dd
                 })
                 .unwrap();
-            assert_eq!(*m.denom(), best.into(), "({l}, {h}) -> {m}");
+            assert_eq!(
+                *m.denom(),
+                num_bigint::BigInt::from(best),
+                "({l}, {h}) -> {m}"
+            );
         }
     }
 }
