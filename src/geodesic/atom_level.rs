@@ -667,6 +667,37 @@ impl Half {
         }
     }
 
+    /// The side of every point of the circle, when the certified enclosures (cached on the
+    /// nodes, no refinement) decide it: the value at c + r·e, |e| = 1, is
+    /// ±(cross(d, c − p) + r·cross(d, e)) with |cross(d, e)| <= |d|, so its sign is the sign of
+    /// ±cross(d, c − p) wherever |cross(d, c − p)| > r·|d|. `None` when unsure.
+    fn circle_side_f64(&self, circle: &RealCircle) -> Option<Sign> {
+        use crate::exact::oneroot::iv;
+        let e = |r: &Real| r.enclose_cached_f64();
+        let d = self.line.direction();
+        let (dx, dy) = (e(&d[0]), e(&d[1]));
+        let (c, p) = (circle.center(), self.line.p());
+        let (wx, wy) = (iv::sub(e(&c.x), e(&p.x)), iv::sub(e(&c.y), e(&p.y)));
+        let v = iv::sub(iv::mul(dx, wy), iv::mul(dy, wx));
+        let v = if self.keep == Sign::Negative {
+            (-v.1, -v.0)
+        } else {
+            v
+        };
+        let len = iv::sqrt(iv::add(iv::mul(dx, dx), iv::mul(dy, dy)));
+        let reach = iv::mul(e(circle.radius()), len).1;
+        if !reach.is_finite() {
+            return None;
+        }
+        if v.0 > reach {
+            Some(Sign::Positive)
+        } else if v.1 < -reach {
+            Some(Sign::Negative)
+        } else {
+            None
+        }
+    }
+
     fn value(&self, x: &RealPoint) -> Real {
         let d = self.line.direction();
         let w = x.minus(self.line.p());
@@ -848,6 +879,20 @@ fn clip_arc(
         arcs = vec![(e.clone(), w.clone(), true), (w, e, true)];
     }
     for (k, h) in hs.iter().enumerate() {
+        if arcs.is_empty() {
+            break;
+        }
+        // The whole circle certainly on one side of h's line: nothing is cut, and each arc's
+        // midpoint has the circle's side, so the arcs all stay or all go (the exact steps
+        // below would find no meet and decide the same; `proofs/double-filters.md`).
+        match h.circle_side_f64(&circle) {
+            Some(Sign::Positive) => continue,
+            Some(_) => {
+                arcs.clear();
+                break;
+            }
+            None => {}
+        }
         let mut next = Vec::new();
         // A line through the centre cuts the circle at antipodal points: known, not tested.
         // Structurally: a rational line through the centre, a ray from it, or a ray from x
@@ -1247,5 +1292,78 @@ pub fn polyline_f64(p: &RealLevelPiece, steps: usize) -> Vec<[f64; 2]> {
                 steps,
             )
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gen::Rng;
+
+    /// `Half::circle_side_f64` claims a side only when the whole circle is strictly on it:
+    /// exactly, s·value(c) > 0 and value(c)² > r²·|d|² (the extreme values on the circle
+    /// are value(c) ± r·|d|), and the value at sampled points of the circle has that sign.
+    /// Lines at distance r·(1 ± 1/1000) from the centre stress the margin; the filter must
+    /// still decide most far lines.
+    #[test]
+    fn circle_side_filter_claims_only_whole_circles() {
+        let mut rng = Rng(0xc1c1e);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let (mut claimed, mut far) = (0, 0);
+        for round in 0..3000 {
+            let c = RealPoint::from_rationals(q(rng.range(-50, 50), 3), q(rng.range(-50, 50), 7));
+            // A radius on the Real rung: √k for a non-square k.
+            let k = q(rng.range(2, 400), rng.range(1, 5));
+            let r = Real::from_rational(k.clone()).sqrt().unwrap();
+            let circle = RealCircle::new(c.clone(), r.clone()).unwrap();
+            // A line with normal direction (a, b) at distance ≈ t·√k from the centre.
+            let (a, b) = (rng.range(-9, 9), rng.range(-9, 9));
+            if a == 0 && b == 0 {
+                continue;
+            }
+            let t = match round % 3 {
+                0 => q(rng.range(0, 3000), 1000),
+                1 => q(1000 + rng.range(-1, 1), 1000),
+                _ => q(rng.range(1, 5), 1),
+            };
+            let len = Real::from_rational(q(a * a + b * b, 1)).sqrt().unwrap();
+            let step = Real::from_rational(t).mul(&r).div(&len).unwrap();
+            let foot = c.offset(&step, &[Real::from_integer(a), Real::from_integer(b)]);
+            let along = [Real::from_integer(-b), Real::from_integer(a)];
+            let p = foot.offset(&Real::from_integer(rng.range(-3, 3)), &along);
+            let qpt = p.offset(&Real::one(), &along);
+            let keep = if rng.range(0, 1) == 0 {
+                Sign::Positive
+            } else {
+                Sign::Negative
+            };
+            let h = Half {
+                line: RealLine::new(p, qpt).unwrap(),
+                keep,
+                rational: None,
+                ray: None,
+                canon: None,
+            };
+            let vc = h.value(&c);
+            let d = h.line.direction();
+            let d2 = d[0].mul(&d[0]).add(&d[1].mul(&d[1]));
+            let apart = vc.mul(&vc).sub(&r.mul(&r).mul(&d2)).sign() == Sign::Positive;
+            far += usize::from(apart);
+            let Some(s) = h.circle_side_f64(&circle) else {
+                continue;
+            };
+            claimed += 1;
+            assert!(
+                apart,
+                "round {round}: claimed {s:?} for a circle meeting the line"
+            );
+            assert_eq!(vc.sign(), s, "round {round}");
+            for (ex, ey) in [(1, 0), (0, 1), (-1, 0), (0, -1)] {
+                let x = c.offset(&r, &[Real::from_integer(ex), Real::from_integer(ey)]);
+                assert_eq!(h.value(&x).sign(), s, "round {round}");
+            }
+        }
+        assert!(claimed * 10 >= far * 9, "{claimed} of {far}");
+        assert!(far > 1000, "{far}");
     }
 }
