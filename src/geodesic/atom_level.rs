@@ -672,12 +672,56 @@ impl Half {
     /// ±(cross(d, c − p) + r·cross(d, e)) with |cross(d, e)| <= |d|, so its sign is the sign of
     /// ±cross(d, c − p) wherever |cross(d, c − p)| > r·|d|. `None` when unsure.
     fn circle_side_f64(&self, circle: &RealCircle) -> Option<Sign> {
+        let e = |r: &Real| r.enclose_cached_f64();
+        let c = circle.center();
+        self.side_within_f64((e(&c.x), e(&c.y)), e(circle.radius()))
+    }
+
+    /// The side of every point of the ccw arc from a to b, when the certified cached
+    /// enclosures decide it and the arc spans at most π (`half`, or cross(a − c, b − c)
+    /// certainly > 0). Such an arc lies in the disc with diameter ab: each of its points sees
+    /// ab at an inscribed angle π − φ/2 >= π/2. So the value there differs from the value at
+    /// M = (a + b)/2 by at most |ab|/2 · |d|. `None` when unsure.
+    fn arc_side_f64(
+        &self,
+        circle: &RealCircle,
+        a: &RealPoint,
+        b: &RealPoint,
+        half: bool,
+    ) -> Option<Sign> {
+        use crate::exact::oneroot::iv;
+        let e = |r: &Real| r.enclose_cached_f64();
+        let (ax, ay, bx, by) = (e(&a.x), e(&a.y), e(&b.x), e(&b.y));
+        if !half {
+            let c = circle.center();
+            let (cx, cy) = (e(&c.x), e(&c.y));
+            let turn = iv::sub(
+                iv::mul(iv::sub(ax, cx), iv::sub(by, cy)),
+                iv::mul(iv::sub(ay, cy), iv::sub(bx, cx)),
+            );
+            if turn.0.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                return None;
+            }
+        }
+        let mid = |u, w| iv::mul(iv::add(u, w), (0.5, 0.5));
+        let (mx, my) = (mid(ax, bx), mid(ay, by));
+        let (hx, hy) = (iv::sub(bx, ax), iv::sub(by, ay));
+        let half_chord = iv::mul(
+            iv::sqrt(iv::add(iv::mul(hx, hx), iv::mul(hy, hy))),
+            (0.5, 0.5),
+        );
+        self.side_within_f64((mx, my), half_chord)
+    }
+
+    /// The side of every point within distance `reach` of the enclosed point m, when the
+    /// certified enclosures decide it: |v(x) − v(m)| <= |x − m|·|d|.
+    fn side_within_f64(&self, m: ((f64, f64), (f64, f64)), reach: (f64, f64)) -> Option<Sign> {
         use crate::exact::oneroot::iv;
         let e = |r: &Real| r.enclose_cached_f64();
         let d = self.line.direction();
         let (dx, dy) = (e(&d[0]), e(&d[1]));
-        let (c, p) = (circle.center(), self.line.p());
-        let (wx, wy) = (iv::sub(e(&c.x), e(&p.x)), iv::sub(e(&c.y), e(&p.y)));
+        let p = self.line.p();
+        let (wx, wy) = (iv::sub(m.0, e(&p.x)), iv::sub(m.1, e(&p.y)));
         let v = iv::sub(iv::mul(dx, wy), iv::mul(dy, wx));
         let v = if self.keep == Sign::Negative {
             (-v.1, -v.0)
@@ -685,7 +729,7 @@ impl Half {
             v
         };
         let len = iv::sqrt(iv::add(iv::mul(dx, dx), iv::mul(dy, dy)));
-        let reach = iv::mul(e(circle.radius()), len).1;
+        let reach = iv::mul(reach, len).1;
         if !reach.is_finite() {
             return None;
         }
@@ -709,8 +753,19 @@ impl Half {
         }
     }
 
+    /// The sign of the value at x when the certified cached enclosures decide it.
+    fn value_sign_f64(&self, x: &RealPoint) -> Option<Sign> {
+        let e = |r: &Real| r.enclose_cached_f64();
+        self.side_within_f64((e(&x.x), e(&x.y)), (0.0, 0.0))
+    }
+
     /// Is the point structurally on this (the k-th of `hs`) line?
     fn known_on(&self, k: usize, pt: &Pt, hs: &[Half]) -> bool {
+        // Certainly off the line (value ≠ 0): not on it, whatever the provenance says
+        // (a structural claim is only made for points on the line).
+        if self.value_sign_f64(&pt.p).is_some() {
+            return false;
+        }
         // The ray's shared crossing lies on its line by construction.
         if self
             .canon
@@ -748,6 +803,9 @@ impl Half {
     }
 
     fn side(&self, k: usize, pt: &Pt, hs: &[Half]) -> Sign {
+        if let Some(s) = self.value_sign_f64(&pt.p) {
+            return s;
+        }
         if self.known_on(k, pt, hs) {
             Sign::Zero
         } else {
@@ -913,6 +971,16 @@ fn clip_arc(
                     || centre_root.same_point(&behind)
             });
         for (a, b, half) in arcs {
+            // The arc certainly on one side of the line: uncut, it stays or goes whole (the
+            // exact steps would decide the same; `proofs/double-filters.md`).
+            match h.arc_side_f64(&circle, &a.p, &b.p, half) {
+                Some(Sign::Positive) => {
+                    next.push((a, b, half));
+                    continue;
+                }
+                Some(_) => continue,
+                None => {}
+            }
             let (a_on, b_on) = (h.known_on(k, &a, hs), h.known_on(k, &b, hs));
             let mut cuts: Vec<RealPoint> = match (a_on, b_on) {
                 (true, true) => Vec::new(),
@@ -1365,5 +1433,158 @@ mod tests {
         }
         assert!(claimed * 10 >= far * 9, "{claimed} of {far}");
         assert!(far > 1000, "{far}");
+    }
+
+    /// `Half::value_sign_f64` (which lets `side` and `known_on` skip the structural tests)
+    /// agrees with the exact sign whenever it claims one, never claims one for points on
+    /// the line (value exactly 0, here built as p + t·d on the `Real` rung), and decides
+    /// nearly all points off it.
+    #[test]
+    fn value_sign_filter_agrees_with_the_exact_sign() {
+        let mut rng = Rng(0x51de);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let (mut claimed, mut off) = (0, 0);
+        for round in 0..3000 {
+            let root = |k: i64| Real::from_rational(q(k, 1)).sqrt().unwrap();
+            let p = RealPoint::new(
+                Real::from_rational(q(rng.range(-50, 50), 3)).add(&root(rng.range(2, 30))),
+                Real::from_rational(q(rng.range(-50, 50), 7)),
+            );
+            let d = [root(rng.range(2, 50)), Real::from_integer(rng.range(-9, 9))];
+            let h = Half {
+                line: RealLine::new(p.clone(), p.offset(&Real::one(), &d)).unwrap(),
+                keep: if round % 2 == 0 {
+                    Sign::Positive
+                } else {
+                    Sign::Negative
+                },
+                rational: None,
+                ray: None,
+                canon: None,
+            };
+            let on = p.offset(&Real::from_rational(q(rng.range(-20, 20), 7)), &d);
+            assert_eq!(h.value_sign_f64(&on), None, "round {round}");
+            // Off the line by a tiny or a large normal step.
+            let eps = q(1, [1, 1000, 1_000_000_000][round % 3]);
+            let x = on.offset(&Real::from_rational(eps), &[d[1].neg(), d[0].clone()]);
+            let exact = h.value(&x).sign();
+            off += usize::from(exact != Sign::Zero);
+            if let Some(s) = h.value_sign_f64(&x) {
+                claimed += 1;
+                assert_eq!(s, exact, "round {round}");
+            }
+        }
+        assert!(claimed * 10 >= off * 9, "{claimed} of {off}");
+    }
+
+    /// `Half::arc_side_f64` claims a side only for arcs wholly on it. Arcs of span < π and
+    /// half circles on circles with `Real` radii, against lines near them: each claim is
+    /// checked exactly on the claim's own bound (v(M)² > |ab|²/4 · |d|², the sign of v(M)),
+    /// and at the ends and at interior points of the arc (directions (1 − s)·u + s·v
+    /// normalised, u = a − c and v = b − c).
+    #[test]
+    fn arc_side_filter_claims_only_whole_arcs() {
+        let mut rng = Rng(0xa7c5);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        // A rational unit vector from t: ((1 − t²), 2t) / (1 + t²).
+        let unit = |t: Rational| {
+            let one = Rational::from_integer(1.into());
+            let den = &one + &t * &t;
+            [
+                Real::from_rational((&one - &t * &t) / &den),
+                Real::from_rational(q(2, 1) * &t / &den),
+            ]
+        };
+        let (mut claimed, mut tried) = (0, 0);
+        for round in 0..2000 {
+            let c = RealPoint::from_rationals(q(rng.range(-50, 50), 3), q(rng.range(-50, 50), 7));
+            let r = Real::from_rational(q(rng.range(2, 400), rng.range(1, 5)))
+                .sqrt()
+                .unwrap();
+            let circle = RealCircle::new(c.clone(), r.clone()).unwrap();
+            let half = round % 5 == 0;
+            let ta = q(rng.range(-40, 40), 10);
+            let u = unit(ta.clone());
+            // b: a small turn ccw from a (span < π), or a's antipode.
+            let v = if half {
+                [u[0].neg(), u[1].neg()]
+            } else {
+                let w = unit(q(rng.range(1, 9), 20));
+                [
+                    u[0].mul(&w[0]).sub(&u[1].mul(&w[1])),
+                    u[0].mul(&w[1]).add(&u[1].mul(&w[0])),
+                ]
+            };
+            let a = c.offset(&r, &u);
+            let b = c.offset(&r, &v);
+            // A line through a point near the arc, in a random direction.
+            let near = c.offset(
+                &r.mul(&Real::from_rational(q(rng.range(80, 130), 100))),
+                &[u[0].add(&v[0]), u[1].add(&v[1])],
+            );
+            let dir = [
+                Real::from_integer(rng.range(-9, 9)),
+                Real::from_integer(rng.range(1, 9)),
+            ];
+            let h = Half {
+                line: RealLine::new(near.clone(), near.offset(&Real::one(), &dir)).unwrap(),
+                keep: if rng.range(0, 1) == 0 {
+                    Sign::Positive
+                } else {
+                    Sign::Negative
+                },
+                rational: None,
+                ray: None,
+                canon: None,
+            };
+            tried += 1;
+            let Some(s) = h.arc_side_f64(&circle, &a, &b, half) else {
+                continue;
+            };
+            claimed += 1;
+            let m = RealPoint::new(
+                a.x.add(&b.x).div(&Real::from_integer(2)).unwrap(),
+                a.y.add(&b.y).div(&Real::from_integer(2)).unwrap(),
+            );
+            let vm = h.value(&m);
+            let d = h.line.direction();
+            let d2 = d[0].mul(&d[0]).add(&d[1].mul(&d[1]));
+            let ab = b.minus(&a);
+            let ab2 = ab[0].mul(&ab[0]).add(&ab[1].mul(&ab[1]));
+            let bound = ab2.mul(&d2).div(&Real::from_integer(4)).unwrap();
+            assert_eq!(
+                vm.mul(&vm).sub(&bound).sign(),
+                Sign::Positive,
+                "round {round}"
+            );
+            assert_eq!(vm.sign(), s, "round {round}");
+            let dirs = if half {
+                // Interior of the ccw half from a: a turned by +90°.
+                vec![[u[1].neg(), u[0].clone()]]
+            } else {
+                (1..4)
+                    .map(|k| {
+                        let s = Real::from_rational(q(k, 4));
+                        let t = Real::one().sub(&s);
+                        [
+                            t.mul(&u[0]).add(&s.mul(&v[0])),
+                            t.mul(&u[1]).add(&s.mul(&v[1])),
+                        ]
+                    })
+                    .collect()
+            };
+            assert_eq!(h.value(&a).sign(), s, "round {round}");
+            assert_eq!(h.value(&b).sign(), s, "round {round}");
+            for w in dirs {
+                let len = w[0].mul(&w[0]).add(&w[1].mul(&w[1])).sqrt().unwrap();
+                let x = c.offset(&r.div(&len).unwrap(), &w);
+                assert_eq!(h.value(&x).sign(), s, "round {round}");
+            }
+        }
+        assert!(claimed * 5 >= tried, "{claimed} of {tried}");
+        assert!(
+            claimed * 5 <= tried * 4,
+            "{claimed} of {tried}: no line near enough"
+        );
     }
 }
