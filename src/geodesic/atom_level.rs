@@ -1368,6 +1368,17 @@ mod tests {
     use super::*;
     use crate::gen::Rng;
 
+    /// The half-plane left of p → q (`left`) or right of it, with no structural data.
+    fn plain_half(p: RealPoint, q: RealPoint, left: bool) -> Half {
+        Half {
+            line: RealLine::new(p, q).unwrap(),
+            keep: if left { Sign::Positive } else { Sign::Negative },
+            rational: None,
+            ray: None,
+            canon: None,
+        }
+    }
+
     /// `Half::circle_side_f64` claims a side only when the whole circle is strictly on it:
     /// exactly, s·value(c) > 0 and value(c)² > r²·|d|² (the extreme values on the circle
     /// are value(c) ± r·|d|), and the value at sampled points of the circle has that sign.
@@ -1400,18 +1411,7 @@ mod tests {
             let along = [Real::from_integer(-b), Real::from_integer(a)];
             let p = foot.offset(&Real::from_integer(rng.range(-3, 3)), &along);
             let qpt = p.offset(&Real::one(), &along);
-            let keep = if rng.range(0, 1) == 0 {
-                Sign::Positive
-            } else {
-                Sign::Negative
-            };
-            let h = Half {
-                line: RealLine::new(p, qpt).unwrap(),
-                keep,
-                rational: None,
-                ray: None,
-                canon: None,
-            };
+            let h = plain_half(p, qpt, rng.range(0, 1) == 0);
             let vc = h.value(&c);
             let d = h.line.direction();
             let d2 = d[0].mul(&d[0]).add(&d[1].mul(&d[1]));
@@ -1451,17 +1451,7 @@ mod tests {
                 Real::from_rational(q(rng.range(-50, 50), 7)),
             );
             let d = [root(rng.range(2, 50)), Real::from_integer(rng.range(-9, 9))];
-            let h = Half {
-                line: RealLine::new(p.clone(), p.offset(&Real::one(), &d)).unwrap(),
-                keep: if round % 2 == 0 {
-                    Sign::Positive
-                } else {
-                    Sign::Negative
-                },
-                rational: None,
-                ray: None,
-                canon: None,
-            };
+            let h = plain_half(p.clone(), p.offset(&Real::one(), &d), round % 2 == 0);
             let on = p.offset(&Real::from_rational(q(rng.range(-20, 20), 7)), &d);
             assert_eq!(h.value_sign_f64(&on), None, "round {round}");
             // Off the line by a tiny or a large normal step.
@@ -1526,17 +1516,11 @@ mod tests {
                 Real::from_integer(rng.range(-9, 9)),
                 Real::from_integer(rng.range(1, 9)),
             ];
-            let h = Half {
-                line: RealLine::new(near.clone(), near.offset(&Real::one(), &dir)).unwrap(),
-                keep: if rng.range(0, 1) == 0 {
-                    Sign::Positive
-                } else {
-                    Sign::Negative
-                },
-                rational: None,
-                ray: None,
-                canon: None,
-            };
+            let h = plain_half(
+                near.clone(),
+                near.offset(&Real::one(), &dir),
+                rng.range(0, 1) == 0,
+            );
             tried += 1;
             let Some(s) = h.arc_side_f64(&circle, &a, &b, half) else {
                 continue;
