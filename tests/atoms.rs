@@ -877,7 +877,6 @@ fn distance_from_a_set_of_triangles_to_an_atom() {
 /// distance zero from itself.
 #[test]
 fn distances_between_two_atoms() {
-    use vigil::geodesic::atom::AtomConstraint;
     use vigil::geodesic::atom_dist::AtomSetDistance;
     use vigil::geodesic::atom_pair::atom_pair_distance;
 
@@ -887,54 +886,9 @@ fn distances_between_two_atoms() {
         let pts: Vec<QPoint> = (0..scene.polygon.n())
             .map(|v| scene.polygon.point(v))
             .collect();
-        let size_of = |t: usize| {
-            let t = tri.triangles()[t];
-            enclose_f64(&(&pts[t[0] as usize][0] - &pts[t[1] as usize][0]))
-                .1
-                .abs()
-                .max(
-                    enclose_f64(&(&pts[t[0] as usize][1] - &pts[t[1] as usize][1]))
-                        .1
-                        .abs(),
-                )
-                .max(1e-300)
-        };
-        // The guards' atoms and atoms made here around one triangle h: t (h or a neighbour)
-        // cut by one or two sublevel sets {δ_τ <= δ_τ(centroid) + ε} of triangles τ two to
-        // four steps away, so that pairs share a triangle (and overlap), share an edge, or
-        // lie apart.
+        let size_of = |t: usize| triangle_size(&tri, &pts, t);
         let vertices = Vertices::of(&scene.polygon);
-        let mut made: Vec<vigil::geodesic::atom::Atom> =
-            atoms.iter().map(|f| f.atom.clone()).collect();
-        let nt = tri.triangles().len();
-        let h = rng.below(nt);
-        let mut around = vec![h];
-        around.extend(
-            tri.neighbors(h)
-                .into_iter()
-                .filter(|&n| n != vigil::geom::triangulation::NONE)
-                .map(|n| n as usize),
-        );
-        for _ in 0..6 {
-            let t = around[rng.below(around.len())];
-            let far = dual_ring(&tri, t, 2..=4);
-            if far.is_empty() {
-                continue;
-            }
-            let tv = tri.triangles()[t];
-            let m = centroid(&pts, tv);
-            let eps = rat(size_of(t) / 8.0);
-            let fields =
-                sublevel_constraints(&vertices, &tri, &far, &m, &eps, Metric::Geodesic, &mut rng);
-            if fields.is_empty() {
-                continue;
-            }
-            let cons: Vec<AtomConstraint> = fields
-                .iter()
-                .map(|(_, field, c)| AtomConstraint { field, c })
-                .collect();
-            made.push(vigil::geodesic::atom::Atom::new(&vertices, &tri, t, &cons));
-        }
+        let made = atoms_around(&vertices, &tri, &pts, &atoms, &mut rng);
         // Unbounded fields in both metrics (the guards' own fields stop at their d_M).
         let atoms: Vec<AtomField> = [Metric::Geodesic, Metric::Euclidean]
             .into_iter()
@@ -1330,4 +1284,134 @@ fn apart_atoms_are_farther_than_the_level() {
     }
     eprintln!("apart screens [apart, refused]: {said:?}");
     assert!(said.iter().all(|&k| k > 20), "{said:?}");
+}
+
+/// The separating-axis screen of `Atom::apart_f64` against the exact distance between two
+/// atoms (`atom_pair_distance`, Euclidean lower than geodesic, so a bound for both): it never
+/// claims a pair apart at a level c² at or above their exact distance², and it fires below
+/// it often, also where the atoms' union boxes overlap (the axes, not the boxes, decide).
+#[test]
+fn separating_axes_never_claim_a_pair_closer_than_the_level() {
+    use vigil::exact::rational::from_f64_exact;
+    use vigil::geodesic::atom_dist::AtomSetDistance;
+    let mut rng = Rng(0x5a7);
+    let mut said = [0usize; 3]; // fired below dist², fired though the boxes overlap, pairs
+    for (scene, tri, atoms) in corpus_atoms() {
+        let pts: Vec<QPoint> = (0..scene.polygon.n())
+            .map(|v| scene.polygon.point(v))
+            .collect();
+        // Unbounded Euclidean fields: every pair of disjoint atoms gets its exact distance.
+        let vertices = Vertices::of(&scene.polygon);
+        let atoms: Vec<AtomField> = (0..2)
+            .flat_map(|_| atoms_around(&vertices, &tri, &pts, &atoms, &mut rng))
+            .map(|a| AtomField::new(&vertices, &tri, a, Metric::Euclidean, None))
+            .collect();
+        for (i, a) in atoms.iter().enumerate() {
+            for b in atoms.iter().skip(i + 1) {
+                let Some(AtomSetDistance::Apart { distance, .. }) =
+                    vigil::geodesic::atom_pair::atom_pair_distance(a, b)
+                else {
+                    continue;
+                };
+                let dist2 = distance.mul(&distance);
+                let (lo, hi) = dist2.enclose_f64();
+                said[2] += 1;
+                for f in [0.25, 0.6, 0.9, 0.99, 1.0] {
+                    // f = 1: just above the exact distance², where it must not fire.
+                    let c2 = if f == 1.0 {
+                        hi.next_up()
+                    } else {
+                        (f * lo).next_down()
+                    };
+                    let fired = [(a, b), (b, a)].map(|(x, y)| x.atom.apart_f64(&y.atom, c2));
+                    if fired == [false, false] {
+                        continue;
+                    }
+                    let level = Real::from_rational(from_f64_exact(c2).unwrap());
+                    assert!(
+                        dist2 > level,
+                        "apart at c² = {c2} although the atoms are {:e} apart (squared)",
+                        lo
+                    );
+                    said[0] += 1;
+                    if f == 0.6 && !boxes_apart(a, b, c2) {
+                        said[1] += 1;
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("separating axes [fired, beyond the boxes, pairs]: {said:?}");
+    assert!(said[2] > 50 && said[0] > 50 && said[1] > 10, "{said:?}");
+}
+
+/// Are the boxes of the two atoms' corners more than √c2 apart? Each atom's union box (the
+/// first screen of `Atom::apart_f64`) holds its corners' box, so when these are not apart
+/// neither are the union boxes, and a pair found apart was found so by the axes. For counting.
+fn boxes_apart(a: &AtomField, b: &AtomField, c2: f64) -> bool {
+    let bx = |f: &AtomField| {
+        let vs: Vec<[f64; 2]> = f.atom.vertices().iter().map(f64_of).collect();
+        let lo = [0, 1].map(|k| vs.iter().map(|v| v[k]).fold(f64::INFINITY, f64::min));
+        let hi = [0, 1].map(|k| vs.iter().map(|v| v[k]).fold(f64::NEG_INFINITY, f64::max));
+        (lo, hi)
+    };
+    let ((al, ah), (bl, bh)) = (bx(a), bx(b));
+    let g = |k: usize| (bl[k] - ah[k]).max(al[k] - bh[k]).max(0.0);
+    g(0) * g(0) + g(1) * g(1) > c2
+}
+
+/// The guards' atoms and atoms made around one random triangle h: t (h or a neighbour) cut
+/// by one or two geodesic sublevel sets {δ_τ <= δ_τ(centroid) + ε} of triangles τ two to
+/// four steps away, so that pairs share a triangle (and overlap), share an edge, or lie apart.
+fn atoms_around(
+    vertices: &std::sync::Arc<Vertices>,
+    tri: &Triangulation,
+    pts: &[QPoint],
+    atoms: &[AtomField],
+    rng: &mut Rng,
+) -> Vec<vigil::geodesic::atom::Atom> {
+    use vigil::geodesic::atom::AtomConstraint;
+    let size_of = |t: usize| triangle_size(tri, pts, t);
+    let mut made: Vec<vigil::geodesic::atom::Atom> = atoms.iter().map(|f| f.atom.clone()).collect();
+    let nt = tri.triangles().len();
+    let h = rng.below(nt);
+    let mut around = vec![h];
+    around.extend(
+        tri.neighbors(h)
+            .into_iter()
+            .filter(|&n| n != vigil::geom::triangulation::NONE)
+            .map(|n| n as usize),
+    );
+    for _ in 0..6 {
+        let t = around[rng.below(around.len())];
+        let far = dual_ring(tri, t, 2..=4);
+        if far.is_empty() {
+            continue;
+        }
+        let tv = tri.triangles()[t];
+        let m = centroid(pts, tv);
+        let eps = rat(size_of(t) / 8.0);
+        let fields = sublevel_constraints(vertices, tri, &far, &m, &eps, Metric::Geodesic, rng);
+        if fields.is_empty() {
+            continue;
+        }
+        let cons: Vec<AtomConstraint> = fields
+            .iter()
+            .map(|(_, field, c)| AtomConstraint { field, c })
+            .collect();
+        made.push(vigil::geodesic::atom::Atom::new(vertices, tri, t, &cons));
+    }
+    made
+}
+
+/// A scale of triangle t: the larger coordinate extent of its first edge (upper bounds), at
+/// least 1e-300.
+fn triangle_size(tri: &Triangulation, pts: &[QPoint], t: usize) -> f64 {
+    let t = tri.triangles()[t];
+    let extent = |k: usize| {
+        enclose_f64(&(&pts[t[0] as usize][k] - &pts[t[1] as usize][k]))
+            .1
+            .abs()
+    };
+    extent(0).max(extent(1)).max(1e-300)
 }

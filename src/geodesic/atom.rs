@@ -188,6 +188,42 @@ fn sq_lower((lo, hi): (f64, f64)) -> f64 {
     }
 }
 
+/// A certified lower bound of dist(p, σ)² for a segment piece σ of a line `curve` with end
+/// enclosures `ends`, when the foot of p on the line certainly falls outside σ: then the
+/// nearest point of σ is an end (the distance along a line is convex, least at the foot), so
+/// the lesser of the two ends' box bounds. 0 otherwise (arcs, or the foot maybe within σ).
+/// Positions along the line are `d·q` for d = (−n₁, n₀), in `iv` (`proofs/double-filters.md`,
+/// "`Atom::side`").
+fn segment_end_dist2_lower(
+    curve: &Curve,
+    ends: &[Box64; 2],
+    px: (f64, f64),
+    py: (f64, f64),
+) -> f64 {
+    let Curve::Line(l) = curve else {
+        return 0.0;
+    };
+    let (n0, n1) = (enclose_f64(&l.n[0]), enclose_f64(&l.n[1]));
+    let along = |x: (f64, f64), y: (f64, f64)| iv::sub(iv::mul(n0, y), iv::mul(n1, x));
+    let s = along(px, py);
+    let [e0, e1] = ends.map(|e| along(e[0], e[1]));
+    let before = s.1 < e0.0.min(e1.0);
+    let after = s.0 > e0.1.max(e1.1);
+    if !(before || after) {
+        return 0.0;
+    }
+    let pb = super::Box2::from_intervals([px, py]);
+    let lower = ends
+        .iter()
+        .map(|e| pb.gap2_lower(&super::Box2::from_intervals(*e)))
+        .fold(f64::INFINITY, f64::min);
+    if lower.is_finite() {
+        lower
+    } else {
+        0.0
+    }
+}
+
 /// A certified lower bound of dist(p, curve)² from double enclosures of p (`px`, `py`):
 /// `(n·p − k)² / |n|²` for a line, `(|p − c| − R)²` (when positive) for a circle. Every
 /// step is rounded outwards (`oneroot::iv`), and an unbounded or NaN step gives 0.
@@ -377,6 +413,29 @@ fn outside_f64(t: &[QPoint; 3], q: [(f64, f64); 2]) -> bool {
 }
 
 impl PiecesF64 {
+    /// An upper bound of `sup u·x` over the atom (module docs of [`Atom::apart_f64`]): the
+    /// largest `u·x` over the segments' end boxes and the other pieces' boxes, rounded up.
+    /// ∞ when a term is not finite.
+    fn support_f64(&self, curves: &[Curve], u: [f64; 2]) -> f64 {
+        let up = |b: &Box64| {
+            let v = iv::add(iv::mul((u[0], u[0]), b[0]), iv::mul((u[1], u[1]), b[1])).1;
+            if v.is_finite() {
+                v
+            } else {
+                f64::INFINITY
+            }
+        };
+        self.pieces
+            .iter()
+            .map(|(ci, ends, bx)| match curves.get(*ci) {
+                // A segment: u·x is largest at an end.
+                Some(Curve::Line(_)) => up(&ends[0]).max(up(&ends[1])),
+                // An arc (or a full circle) lies in its box.
+                _ => up(&[(bx.lo[0], bx.hi[0]), (bx.lo[1], bx.hi[1])]),
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
     /// ∂A's pieces ([`Atom::boundary`]) boxed; `None` when ∂A cannot be walked or a box is not
     /// finite (the filters are then skipped).
     fn of(atom: &Atom) -> Option<PiecesF64> {
@@ -701,8 +760,11 @@ impl Atom {
             }
             // ∂A is the union of the pieces: each piece certainly farther than c (by its box,
             // or by its whole supporting curve) gives dist(p, A) > c.
-            let far = b.pieces.iter().all(|(ci, _, bx)| {
-                pb.gap2_lower(bx) > c2.hi || curve_dist2_lower(&self.curves[*ci], px, py) > c2.hi
+            let far = b.pieces.iter().all(|(ci, ends, bx)| {
+                let curve = &self.curves[*ci];
+                pb.gap2_lower(bx) > c2.hi
+                    || curve_dist2_lower(curve, px, py) > c2.hi
+                    || segment_end_dist2_lower(curve, ends, px, py) > c2.hi
             });
             if far {
                 return Some(AtomSide::NotBelow);
@@ -787,11 +849,81 @@ impl Atom {
     /// Are A and B certainly farther apart than √c2_hi, by the boxes holding them (∂A's
     /// pieces' boxes, `proofs/double-filters.md`)? Then so they are geodesically (a path is
     /// at least as long as the segment). `false` when unsure or when ∂A cannot be boxed.
+    ///
+    /// After the union boxes, separating axes: for a direction u, `sup u·A` is at most the
+    /// largest `u·x` over the boxes of A's pieces' ends (segments) and the pieces' boxes
+    /// (arcs), and `inf u·B` at least the least, so a positive gap between them, over |u|,
+    /// bounds dist(A, B) below. The directions tried are the normals of both atoms' straight
+    /// pieces and the line between the boxes' centres (any u is sound; these are the ones
+    /// the nearest pair of two convex polygons has).
     pub fn apart_f64(&self, other: &Atom, c2_hi: f64) -> bool {
-        match (self.pieces_f64(), other.pieces_f64()) {
-            (Some(a), Some(b)) => a.hull.gap2_lower(&b.hull) > c2_hi,
-            _ => false,
+        let (Some(a), Some(b)) = (self.pieces_f64(), other.pieces_f64()) else {
+            return false;
+        };
+        if a.hull.gap2_lower(&b.hull) > c2_hi {
+            return true;
         }
+        let centre = |h: &super::Box2| [0, 1].map(|k| (h.lo[k] + h.hi[k]) / 2.0);
+        let (ca, cb) = (centre(&a.hull), centre(&b.hull));
+        let mut dirs = vec![[cb[0] - ca[0], cb[1] - ca[1]]];
+        // The nearest pair of piece ends (midpoints of their boxes), and from each arc's
+        // centre to the other atom's nearest end: the directions of the nearest pair when it
+        // is corner to corner or on an arc.
+        let mid = |e: &Box64| [0, 1].map(|k| (e[k].0 + e[k].1) / 2.0);
+        let ends = |p: &PiecesF64| -> Vec<[f64; 2]> {
+            p.pieces.iter().map(|(_, e, _)| mid(&e[0])).collect()
+        };
+        let (ea, eb) = (ends(a), ends(b));
+        let d2 = |p: &[f64; 2], q: &[f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        let nearest = |q: &[f64; 2], set: &[[f64; 2]]| {
+            set.iter()
+                .copied()
+                .min_by(|x, y| d2(x, q).total_cmp(&d2(y, q)))
+        };
+        if let Some((p, q)) = ea
+            .iter()
+            .filter_map(|p| nearest(p, &eb).map(|q| (*p, q)))
+            .min_by(|x, y| d2(&x.0, &x.1).total_cmp(&d2(&y.0, &y.1)))
+        {
+            dirs.push([q[0] - p[0], q[1] - p[1]]);
+        }
+        for (atom, pieces, others, sign) in [(self, a, &eb, 1.0), (other, b, &ea, -1.0)] {
+            for (ci, ..) in &pieces.pieces {
+                if let Curve::Circle(c) = &atom.curves[*ci] {
+                    let w = [
+                        rat::to_f64_approx(&c.center[0]),
+                        rat::to_f64_approx(&c.center[1]),
+                    ];
+                    if let Some(q) = nearest(&w, others) {
+                        dirs.push([sign * (q[0] - w[0]), sign * (q[1] - w[1])]);
+                    }
+                }
+            }
+        }
+        for (atom, pieces) in [(self, a), (other, b)] {
+            for (ci, ends, _) in &pieces.pieces {
+                if let Curve::Line(_) = atom.curves[*ci] {
+                    let mid = |e: &Box64| [0, 1].map(|k| (e[k].0 + e[k].1) / 2.0);
+                    let (p, q) = (mid(&ends[0]), mid(&ends[1]));
+                    dirs.push([p[1] - q[1], q[0] - p[0]]);
+                }
+            }
+        }
+        dirs.iter().any(|u| {
+            let sa = a.support_f64(&self.curves, *u);
+            let sb = b.support_f64(&other.curves, [-u[0], -u[1]]);
+            // gap = inf u·B − sup u·A >= −sb − sa, rounded down.
+            let gap = (-(sb + sa)).next_down();
+            let (ux, uy) = (
+                iv::mul((u[0], u[0]), (u[0], u[0])),
+                iv::mul((u[1], u[1]), (u[1], u[1])),
+            );
+            let u2 = iv::add(ux, uy).1;
+            if !(gap > 0.0 && gap.is_finite() && u2 > 0.0 && u2.is_finite()) {
+                return false;
+            }
+            iv::mul((gap, gap), (gap, gap)).0 > iv::mul((c2_hi, c2_hi), (u2, u2)).1
+        })
     }
 
     /// ∂A's pieces boxed in doubles, built on first use.
@@ -1270,9 +1402,24 @@ impl AtomField {
                 {
                     return true;
                 }
+                // The nine edge pairs, each by certified double bounds first (the screen of
+                // `DistanceField::beyond_on`), exactly only where they straddle c².
+                let f = |q: &QPoint| [rat::to_f64_approx(&q[0]), rat::to_f64_approx(&q[1])];
+                let hf = tv.map(|v| self.points.approx[v as usize]);
+                let af = a.each_ref().map(f);
                 (0..3).all(|i| {
                     (0..3).all(|j| {
-                        let d2 = seg_seg_dist2(here[i], here[(i + 1) % 3], &a[j], &a[(j + 1) % 3]);
+                        let (u, v) = (i, (i + 1) % 3);
+                        let (w, z) = (j, (j + 1) % 3);
+                        let (lo, hi) =
+                            super::segment_distance_bounds_f64(hf[u], hf[v], af[w], af[z]);
+                        if lo > c2.hi {
+                            return true;
+                        }
+                        if hi < c2.lo {
+                            return false;
+                        }
+                        let d2 = seg_seg_dist2(here[u], here[v], &a[w], &a[z]);
                         if strict {
                             d2 > c2.value
                         } else {

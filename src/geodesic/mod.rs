@@ -1329,7 +1329,12 @@ fn point_segment_bounds_f64(p: [f64; 2], u: [f64; 2], v: [f64; 2]) -> (f64, f64)
 }
 
 /// [`segment_distance_bounds`] from the nearest doubles of the four points.
-fn segment_distance_bounds_f64(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> (f64, f64) {
+pub(super) fn segment_distance_bounds_f64(
+    a: [f64; 2],
+    b: [f64; 2],
+    c: [f64; 2],
+    d: [f64; 2],
+) -> (f64, f64) {
     let m = [a, b, c, d]
         .iter()
         .flat_map(|p| [p[0].abs(), p[1].abs()])
