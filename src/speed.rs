@@ -49,7 +49,7 @@ pub struct Decision {
     pub ratio: Rational,
     pub tracked: bool,
     pub millis: f64,
-    /// Why this ratio was asked (`infinity`, `zero`, `candidate`, `bisection`).
+    /// Why this ratio was asked (`infinity`, `zero`, `candidate`, `bisection`, `root guess`).
     pub why: &'static str,
 }
 
@@ -519,6 +519,21 @@ impl Search<'_> {
         self.decisions.len() >= self.opts.max_decisions
     }
 
+    /// A simple rational s with √s inside a narrow bracket (lo, hi) not yet guessed: the
+    /// simplest rational strictly between lo² and hi², once the bracket is within 1/1000 of
+    /// lo and s's denominator at most 10⁴ (then s is the simplest by a wide margin: an
+    /// interval of relative width 10⁻³ holds few rationals of smaller height). Three guesses
+    /// at most, so a search whose r_max is no such root spends at most six extra decisions.
+    fn square_guess(&self, guessed: &[Rational]) -> Option<Rational> {
+        let (lo, hi) = (&self.lo, &self.hi);
+        if guessed.len() >= 3 || lo.is_zero() || self.witness.is_none() || (hi - lo) * q(1000) > *lo
+        {
+            return None;
+        }
+        let s = crate::partition::simplest_between(&(lo * lo), &(hi * hi));
+        (*s.denom() <= 10_000.into() && !guessed.contains(&s)).then_some(s)
+    }
+
     /// The next bisection point in (lo, hi): a simple rational, geometric when the bracket
     /// spans more than a factor 2, an eighth of hi while nothing is proven.
     fn midpoint(&self) -> Rational {
@@ -676,7 +691,25 @@ pub fn rmax(
             search.decide(&b, "candidate")?;
         }
     }
+    // Bisection, trying on the way the simplest square root the bracket holds: r_max is often
+    // √s for a simple rational s (a distance over a length on a grid, a type-2 threshold),
+    // which bisection alone only approaches linearly. Each guess is two ordinary decisions
+    // inside the bracket, so a wrong guess still narrows it.
+    let mut guessed: Vec<Rational> = Vec::new();
     while !search.done() && !search.out_of_budget() {
+        if let Some(s) = search.square_guess(&guessed) {
+            guessed.push(s.clone());
+            if let Some((a, b)) = SqrtSum::sqrt(&s)
+                .ok()
+                .and_then(|x| around(&x, &opts.width))
+                .filter(|(a, b)| *a > search.lo && *b < search.hi)
+            {
+                if search.decide(&a, "root guess")? && !search.out_of_budget() {
+                    search.decide(&b, "root guess")?;
+                }
+                continue;
+            }
+        }
         let m = search.midpoint();
         search.decide(&m, "bisection")?;
     }

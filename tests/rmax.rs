@@ -152,6 +152,24 @@ fn an_irrational_threshold_is_bracketed_tightly() {
     assert!(r.decisions.len() <= 4, "{} decisions", r.decisions.len());
 }
 
+/// An orthogonal 20-gon whose r_max is √(4/13), a threshold no closed-form candidate names:
+/// once bisection has it within 1/1000, the simplest rational between lo² and hi² is 4/13,
+/// and two decisions around its root close a 10⁻¹² bracket (bisection alone: 45 decisions).
+/// The bracket is re-checked at both ends, and holds the root exactly.
+#[test]
+fn a_square_root_threshold_is_guessed() {
+    let scene = load("tests/fixtures/rmax/random-20-18.pol");
+    let w = q(1, 1_000_000_000_000);
+    let (tri, c, r) = run(&scene, w.clone());
+    let (lo, hi) = check_bracket(&scene, &tri, &c, &r, &w);
+    let root = SqrtSum::sqrt(&q(4, 13)).unwrap();
+    assert_ne!(root.cmp_rational(&lo), Ordering::Less, "lo = {lo}");
+    assert_eq!(root.cmp_rational(&hi), Ordering::Less, "hi = {hi}");
+    let guesses = r.decisions.iter().filter(|d| d.why == "root guess").count();
+    assert_eq!(guesses, 2, "{:?}", r.decisions);
+    assert!(r.decisions.len() <= 20, "{} decisions", r.decisions.len());
+}
+
 /// A square with one diagonal guard: both triangles have the guard as an edge, so every
 /// position is covered whatever the guard does: r_max = +∞, by the verdict at r_inf.
 #[test]
