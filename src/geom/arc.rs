@@ -248,6 +248,25 @@ impl Arc {
         (orient(s, e, p) == Sign::Negative).then_some(Place::Interior)
     }
 
+    /// Is a point known to lie on the circle, inside the certified box `p` (`[x, y]`),
+    /// certainly off the arc? [`Arc::place_on_circle`]'s test in outward-rounded doubles
+    /// (`oneroot::iv`) from the ends' enclosures: the orientation of (S, E, p) certainly
+    /// positive, on the left of the ccw chord (then p is no end either, where it is 0).
+    /// `false` when unsure or for a full circle.
+    pub fn certainly_off_f64(&self, p: [(f64, f64); 2]) -> bool {
+        use crate::exact::oneroot::iv;
+        if self.full {
+            return false;
+        }
+        let (s, e) = self.ccw_ends();
+        let (s, e) = (s.enclosure_f64(), e.enclosure_f64());
+        let cross = iv::sub(
+            iv::mul(iv::sub(e.0, s.0), iv::sub(p[1], s.1)),
+            iv::mul(iv::sub(e.1, s.1), iv::sub(p[0], s.0)),
+        );
+        cross.0 > 0.0 && cross.1.is_finite()
+    }
+
     /// Where any point is on the arc (`None` when it is not on the arc), decided exactly.
     pub fn place(&self, p: &RootPoint) -> Option<Place> {
         match p.side_of_circle(&self.circle) {

@@ -468,6 +468,20 @@ impl Circle {
 pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
     let d = sub(&c2.center, &c1.center);
     let l = dot(&d, &d);
+    if !l.is_zero() {
+        if circles_apart_f64(c1, c2, &l) {
+            return CircleCircle::NoIntersect;
+        }
+        // t² within doubles of 0: try the exact tangency relations first.
+        let near_tangent =
+            meet_parameters_f64(c1, c2, &l).is_some_and(|(_, t2)| t2.0 <= 0.0 && t2.1 >= 0.0);
+        if let Some(p) = near_tangent
+            .then(|| structural_tangency(c1, c2, &d, &l))
+            .flatten()
+        {
+            return CircleCircle::Tangent(p);
+        }
+    }
     let (r1, r2) = (&c1.radius * &c1.radius, &c2.radius * &c2.radius);
     if l.is_zero() {
         return if c1.radius == c2.radius {
@@ -503,6 +517,116 @@ pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
         // +t: to the left of c1 → c2 (d⊥ is d turned counter-clockwise).
         Sign::Positive => CircleCircle::TwoIntersects(point(1), point(-1)),
     }
+}
+
+/// Do two circles with distinct centres certainly not meet: |c₂ − c₁| certainly above
+/// R₁ + R₂ (apart) or certainly below |R₁ − R₂| (one inside the other)? `l` is |c₂ − c₁|²,
+/// exact; the radii's filter enclosures are certified, the arithmetic is outward-rounded
+/// (`oneroot::iv`), and a bound that is not finite claims nothing
+/// (`proofs/double-filters.md`, "Circles that cannot meet"). Before the exact test, whose
+/// products of radius `SqrtSum`s dominate geodesic scenes with many arcs per triangle.
+fn circles_apart_f64(c1: &Circle, c2: &Circle, l: &Rational) -> bool {
+    use crate::exact::oneroot::iv;
+    let (a, b) = (c1.radius.filter_f64(), c2.radius.filter_f64());
+    let l = rat::enclose_f64(l);
+    let ok = |x: (f64, f64)| x.0.is_finite() && x.1.is_finite() && x.0 <= x.1;
+    if !(ok(a) && ok(b) && ok(l)) {
+        return false;
+    }
+    let sum = iv::add(a, b);
+    let diff = iv::sub(a, b);
+    // Bounds of x² over an interval x: above by the interval product, below by the end
+    // nearer 0 (0 when x holds 0).
+    let sq_hi = |x: (f64, f64)| iv::mul(x, x).1;
+    let sq_lo = |x: (f64, f64)| {
+        if x.0 > 0.0 {
+            iv::mul((x.0, x.0), (x.0, x.0)).0
+        } else if x.1 < 0.0 {
+            iv::mul((x.1, x.1), (x.1, x.1)).0
+        } else {
+            0.0
+        }
+    };
+    l.0 > sq_hi(sum) || l.1 < sq_lo(diff)
+}
+
+/// Enclosures of [`circle_circle`]'s s = (L + R₁² − R₂²)/(2L) and t² = R₁²/L − s² (L = `l` =
+/// |c₂ − c₁|² > 0), outward-rounded from the radii's filter enclosures; `None` for L = 0 or a
+/// bound that is not finite.
+fn meet_parameters_f64(c1: &Circle, c2: &Circle, l: &Rational) -> Option<((f64, f64), (f64, f64))> {
+    use crate::exact::oneroot::iv;
+    let lf = rat::enclose_f64(l);
+    let (a, b) = (c1.radius.filter_f64(), c2.radius.filter_f64());
+    if lf.0.partial_cmp(&0.0) != Some(Ordering::Greater) {
+        return None;
+    }
+    let inv = |x: (f64, f64)| ((1.0 / x.1).next_down(), (1.0 / x.0).next_up());
+    let (a2, b2) = (iv::mul(a, a), iv::mul(b, b));
+    let s = iv::mul(iv::sub(iv::add(lf, a2), b2), inv(iv::add(lf, lf)));
+    let t2 = iv::sub(iv::mul(a2, inv(lf)), iv::mul(s, s));
+    [s, t2]
+        .iter()
+        .all(|x| x.0.is_finite() && x.1.is_finite() && x.0 <= x.1)
+        .then_some((s, t2))
+}
+
+/// The tangency point of two circles whose radii and centre distance satisfy R₁ + R₂ = |d|,
+/// R₁ − R₂ = |d| or R₂ − R₁ = |d| *as `SqrtSum`s* (a folded sum is zero iff it has no terms,
+/// so each test is exact): c₁ + R₁ d/|d| for the first two, c₁ − R₁ d/|d| for the third.
+/// Level circles of one funnel, centred at consecutive sites with radii that differ by the
+/// sites' distance, touch this way by construction; the general formula would square
+/// many-term radii to find t² = 0. `None` when no relation holds (then t² ≠ 0 or the forms
+/// differ, and the general test decides).
+fn structural_tangency(c1: &Circle, c2: &Circle, d: &QPoint, l: &Rational) -> Option<RootPoint> {
+    let dist = SqrtSum::sqrt(l).ok()?;
+    let (r1, r2) = (&c1.radius, &c2.radius);
+    let toward = if (&(r1 + r2) - &dist).is_zero() || (&(r1 - r2) - &dist).is_zero() {
+        1
+    } else if (&(r2 - r1) - &dist).is_zero() {
+        -1
+    } else {
+        return None;
+    };
+    // s = ±R₁/|d| = ±R₁ |d| / L.
+    let s = (r1 * &dist).div_rational(l).ok()?;
+    let s = if toward > 0 { s } else { -&s };
+    Some(RootPoint {
+        ax: k1(&c1.center[0]) + s.mul_rational(&d[0]),
+        ay: k1(&c1.center[1]) + s.mul_rational(&d[1]),
+        bx: SqrtSum::zero(),
+        by: SqrtSum::zero(),
+        gamma: SqrtSum::zero(),
+    })
+}
+
+/// Certified double boxes `[x, y]` holding the two meeting points of circles that certainly
+/// cross (t² > 0 in [`circle_circle`]'s c₁ + s d ± t d⊥), in the order of its
+/// `TwoIntersects`; `None` when unsure (centres equal, t² not certainly positive, or a bound
+/// not finite). Outward-rounded (`oneroot::iv`) from the radii's filter enclosures
+/// (`proofs/double-filters.md`, "Circles that cannot meet").
+pub fn circle_meets_f64(c1: &Circle, c2: &Circle) -> Option<[[(f64, f64); 2]; 2]> {
+    use crate::exact::oneroot::iv;
+    let d = sub(&c2.center, &c1.center);
+    let l = dot(&d, &d);
+    let e = |x: &Rational| rat::enclose_f64(x);
+    let (dx, dy) = (e(&d[0]), e(&d[1]));
+    let (s, t2) = meet_parameters_f64(c1, c2, &l)?;
+    if t2.0.partial_cmp(&0.0) != Some(Ordering::Greater) {
+        return None;
+    }
+    let t = iv::sqrt(t2);
+    let (cx, cy) = (e(&c1.center[0]), e(&c1.center[1]));
+    let (bx, by) = (iv::add(cx, iv::mul(s, dx)), iv::add(cy, iv::mul(s, dy)));
+    let (ox, oy) = (iv::mul(t, dy), iv::mul(t, dx));
+    // +t: (base_x − t d_y, base_y + t d_x); −t: the other.
+    let pts = [
+        [iv::sub(bx, ox), iv::add(by, oy)],
+        [iv::add(bx, ox), iv::sub(by, oy)],
+    ];
+    pts.iter()
+        .flatten()
+        .all(|x| x.0.is_finite() && x.1.is_finite() && x.0 <= x.1)
+        .then_some(pts)
 }
 
 /// The circle's points on the vertical line x = c: y-values, ascending.
@@ -653,5 +777,195 @@ pub fn segment_segment(p: &QPoint, q: &QPoint, r: &QPoint, s: &QPoint) -> Segmen
                 Ordering::Less => SegmentSegment::Overlapping(at(p, &d1, &lo), at(p, &d1, &hi)),
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gen::Rng;
+
+    fn q(n: i64, d: i64) -> Rational {
+        Rational::new(n.into(), d.into())
+    }
+
+    /// `circles_apart_f64` claims only what the exact test says, |d| > R₁ + R₂ or |d| <
+    /// |R₁ − R₂| by exact `SqrtSum` signs, on circles drawn apart, nested, crossing, and
+    /// within 10⁻⁶ … 10⁻¹⁴ (relative) of external and internal tangency, with radii of one
+    /// and two square roots; and it claims many of them.
+    #[test]
+    fn apart_circles_agree_with_the_exact_test() {
+        let mut rng = Rng(0xc1c1e);
+        let mut said = [0usize; 3]; // claimed apart, claimed nested, exact misses
+        for k in 0..4000 {
+            let c1 = [
+                q(rng.below(2001) as i64 - 1000, 7),
+                q(rng.below(2001) as i64 - 1000, 9),
+            ];
+            let c2 = [
+                q(rng.below(2001) as i64 - 1000, 11),
+                q(rng.below(2001) as i64 - 1000, 3),
+            ];
+            let d = sub(&c2, &c1);
+            let l = dot(&d, &d);
+            if l.is_zero() {
+                continue;
+            }
+            let dist = SqrtSum::sqrt(&l).unwrap();
+            let r1 = SqrtSum::sqrt(&q(rng.below(5000) as i64 + 1, 13)).unwrap();
+            // R₂ around the tangencies: |d| − R₁ (external) or |d| + R₁ (internal), nudged.
+            let eps = q(1, 10i64.pow(6 + (k % 9) as u32));
+            let nudge = k64(&eps) * &dist;
+            let r2 = match k % 5 {
+                0 => &(&dist - &r1) + &nudge,
+                1 => &(&dist - &r1) - &nudge,
+                2 => &(&dist + &r1) + &nudge,
+                3 => &(&dist + &r1) - &nudge,
+                _ => SqrtSum::sqrt(&q(rng.below(90_000) as i64 + 1, 17)).unwrap(),
+            };
+            if r2.sign() != Sign::Positive {
+                continue;
+            }
+            let (a, b) = (
+                Circle {
+                    center: c1.clone(),
+                    radius: r1.clone(),
+                },
+                Circle {
+                    center: c2.clone(),
+                    radius: r2.clone(),
+                },
+            );
+            let sum = &r1 + &r2;
+            let diff = &r1 - &r2;
+            let outside = (k64(&l) - &(&sum * &sum)).sign() == Sign::Positive;
+            let nested = (k64(&l) - &(&diff * &diff)).sign() == Sign::Negative;
+            if outside || nested {
+                said[2] += 1;
+            }
+            if circles_apart_f64(&a, &b, &l) {
+                assert!(outside || nested, "claimed apart: {a:?} {b:?}");
+                said[if outside { 0 } else { 1 }] += 1;
+            }
+        }
+        assert!(said[0] > 100 && said[1] > 100, "{said:?}");
+    }
+
+    /// A point of a certified box `[x, y]`, decided exactly.
+    fn in_box(p: &RootPoint, b: &[(f64, f64); 2]) -> bool {
+        let r = |x: f64| crate::exact::rational::from_f64_exact(x).unwrap();
+        [p.x(), p.y()].iter().zip(b).all(|(c, (lo, hi))| {
+            c.cmp_rational(&r(*lo)) != Ordering::Less
+                && c.cmp_rational(&r(*hi)) != Ordering::Greater
+        })
+    }
+
+    fn random_circle(rng: &mut Rng) -> Circle {
+        let c = [
+            q(rng.below(401) as i64 - 200, 7),
+            q(rng.below(401) as i64 - 200, 9),
+        ];
+        let r = SqrtSum::sqrt(&q(rng.below(20_000) as i64 + 50, 3)).unwrap()
+            + &SqrtSum::sqrt(&q(rng.below(300) as i64 + 1, 5)).unwrap();
+        Circle {
+            center: c,
+            radius: r,
+        }
+    }
+
+    /// `circle_meets_f64`'s boxes hold the exact `TwoIntersects` points, in order, and it is
+    /// `None` whenever the circles do not cross; `Arc::certainly_off_f64` claims a meeting
+    /// point off an arc (between two other meeting points of the same circle, or ending at
+    /// the point itself, both ways round) only when `place_on_circle` finds it off, exactly.
+    #[test]
+    fn meet_boxes_and_arc_sides_agree_with_the_exact_meets() {
+        use crate::geom::arc::Arc;
+        use crate::geom::polygon::Orientation;
+        let mut rng = Rng(0x3ee7);
+        let mut said = [0usize; 3]; // boxed pairs, off claims, on exactly
+        for _ in 0..600 {
+            let (a, b) = (random_circle(&mut rng), random_circle(&mut rng));
+            let boxes = circle_meets_f64(&a, &b);
+            let CircleCircle::TwoIntersects(p, r) = circle_circle(&a, &b) else {
+                assert!(boxes.is_none());
+                continue;
+            };
+            let Some(boxes) = boxes else { continue };
+            assert!(
+                in_box(&p, &boxes[0]) && in_box(&r, &boxes[1]),
+                "{a:?} {b:?}"
+            );
+            said[0] += 1;
+            // Other points of a: its meets with a third circle, as arc ends.
+            let c = random_circle(&mut rng);
+            let CircleCircle::TwoIntersects(s, e) = circle_circle(&a, &c) else {
+                continue;
+            };
+            // Arcs through the third circle's meets, and arcs ending at a tested point
+            // itself (where the orientation is 0 and only exactness says "on").
+            let ends = [(&s, &e), (&p, &e), (&s, &r)];
+            for ((s, e), orientation) in ends
+                .iter()
+                .flat_map(|x| [(*x, Orientation::Ccw), (*x, Orientation::Cw)])
+            {
+                let arc = Arc::on_circle(a.clone(), (*s).clone(), (*e).clone(), orientation);
+                for (pt, bx) in [(&p, &boxes[0]), (&r, &boxes[1])] {
+                    let on = arc.place_on_circle(pt).is_some();
+                    if arc.certainly_off_f64(*bx) {
+                        assert!(!on, "claimed off, but on: {pt:?} on {arc:?}");
+                        said[1] += 1;
+                    } else if on {
+                        said[2] += 1;
+                    }
+                }
+            }
+        }
+        assert!(said.iter().all(|&k| k > 50), "{said:?}");
+    }
+
+    /// Circles built tangent, externally and internally both ways, with radii of two square
+    /// roots: `circle_circle` answers `Tangent` at a point exactly on both circles (by the
+    /// structural relations, before any squaring).
+    #[test]
+    fn built_tangencies_are_found_structurally() {
+        let mut rng = Rng(0x7a9);
+        let mut found = 0;
+        for k in 0..300 {
+            let a = random_circle(&mut rng);
+            let c2 = [
+                q(rng.below(401) as i64 - 200, 11),
+                q(rng.below(401) as i64 - 200, 13),
+            ];
+            let d = sub(&c2, &a.center);
+            let l = dot(&d, &d);
+            if l.is_zero() {
+                continue;
+            }
+            let dist = SqrtSum::sqrt(&l).unwrap();
+            let r2 = match k % 3 {
+                0 => &dist - &a.radius,
+                1 => &a.radius - &dist,
+                _ => &a.radius + &dist,
+            };
+            if r2.sign() != Sign::Positive {
+                continue;
+            }
+            let b = Circle {
+                center: c2,
+                radius: r2,
+            };
+            let CircleCircle::Tangent(p) = circle_circle(&a, &b) else {
+                panic!("not tangent: {a:?} {b:?}");
+            };
+            assert_eq!(p.side_of_circle(&a), Sign::Zero);
+            assert_eq!(p.side_of_circle(&b), Sign::Zero);
+            assert!(structural_tangency(&a, &b, &d, &l).is_some());
+            found += 1;
+        }
+        assert!(found > 150, "{found}");
+    }
+
+    fn k64(x: &Rational) -> SqrtSum {
+        SqrtSum::from_rational(x.clone())
     }
 }

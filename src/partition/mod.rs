@@ -319,6 +319,31 @@ fn distinct_pieces(
     (out, owners)
 }
 
+/// The meets of two pieces with certified boxes `bx`, `by` ([`Piece::bbox_f64`]). Two arcs
+/// whose circles certainly cross have no meet on both pieces when each meeting point's
+/// certified box misses one piece's box or is certainly off one arc
+/// (`Arc::certainly_off_f64`): answered without the exact construction
+/// (`proofs/double-filters.md`, "Circles that cannot meet").
+fn meet_boxed(x: &Piece, bx: &[(f64, f64); 2], y: &Piece, by: &[(f64, f64); 2]) -> Vec<RootPoint> {
+    if let (Piece::Arc(a), Piece::Arc(b)) = (x, y) {
+        let overlaps = |p: &[(f64, f64); 2], q: &[(f64, f64); 2]| {
+            (0..2).all(|k| p[k].0 <= q[k].1 && q[k].0 <= p[k].1)
+        };
+        if let Some(pts) = crate::geom::curve::circle_meets_f64(a.circle(), b.circle()) {
+            let on_both = |p: &[(f64, f64); 2]| {
+                overlaps(p, bx)
+                    && overlaps(p, by)
+                    && !a.certainly_off_f64(*p)
+                    && !b.certainly_off_f64(*p)
+            };
+            if !pts.iter().any(on_both) {
+                return Vec::new();
+            }
+        }
+    }
+    meet(x, y)
+}
+
 fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
     crate::geodesic::atom::meet(&x.curve(), &y.curve())
         .into_iter()
@@ -1162,7 +1187,7 @@ pub(crate) fn triangle_cells(
             if apart(&boxes[i][0], &boxes[j][0]) || apart(&boxes[i][1], &boxes[j][1]) {
                 continue;
             }
-            crit.extend(meet(p, q));
+            crit.extend(meet_boxed(p, &boxes[i], q, &boxes[j]));
         }
     }
     let (lo, hi) = verts
