@@ -1200,6 +1200,24 @@ fn offset_lines_hold_the_straight_level_pieces() {
             for a in &g.atoms {
                 let ls = a.atom.offset_lines(&g.d_m).expect("a walkable boundary");
                 lines += ls.len();
+                // One straight piece per run along one line: ∂A's breaks where it runs
+                // straight on split nothing (`Atom::merge_collinear`).
+                let offset = a.atom.offset(&g.d_m).expect("a walkable boundary");
+                for k in 0..offset.len() {
+                    let (RealLevelPiece::Segment(x, y), RealLevelPiece::Segment(_, z)) =
+                        (&offset[k], &offset[(k + 1) % offset.len()])
+                    else {
+                        continue;
+                    };
+                    if offset.len() > 1 {
+                        assert!(
+                            !ls.iter()
+                                .any(|(n, l)| on(x, n, l) && on(y, n, l) && on(z, n, l)),
+                            "atom {}: two consecutive straight offset pieces on one line",
+                            a.atom.triangle
+                        );
+                    }
+                }
                 for t in 0..tri.triangles().len() {
                     for p in a.level_set(t, &g.d_m).expect("a level set") {
                         let RealLevelPiece::Segment(x, y) = &p else {

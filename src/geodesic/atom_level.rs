@@ -43,60 +43,74 @@ impl RealLevelPiece {
     /// circle (centre ± radius) that are not certainly off it. `None` when an enclosure is
     /// infinite.
     pub fn bbox_f64(&self) -> Option<[(f64, f64); 2]> {
-        use crate::exact::oneroot::iv;
         let enc = |p: &RealPoint| [p.x.enclose_cached_f64(), p.y.enclose_cached_f64()];
         let hull = |a: [(f64, f64); 2], b: [(f64, f64); 2]| {
             [0, 1].map(|k| (a[k].0.min(b[k].0), a[k].1.max(b[k].1)))
         };
         let b = match self {
             RealLevelPiece::Segment(a, b) => hull(enc(a), enc(b)),
-            RealLevelPiece::Arc { circle, start, end } => {
-                let (s, e, c) = (enc(start), enc(end), enc(circle.center()));
-                let r = circle.radius().enclose_cached_f64();
-                let vs = [iv::sub(s[0], c[0]), iv::sub(s[1], c[1])];
-                let ve = [iv::sub(e[0], c[0]), iv::sub(e[1], c[1])];
-                let pos = |x: (f64, f64)| x.0 > 0.0;
-                let neg = |x: (f64, f64)| x.1 < 0.0;
-                let arc_cross = iv::sub(iv::mul(vs[0], ve[1]), iv::mul(vs[1], ve[0]));
-                let mut out = hull(s, e);
-                // The extreme in unit direction u (an axis, sign sg): cross(v, u) and
-                // cross(u, v) in terms of v's coordinates.
-                for (axis, sg) in [(0usize, 1.0f64), (1, 1.0), (0, -1.0), (1, -1.0)] {
-                    let cross_vu = |v: &[(f64, f64); 2]| -> (f64, f64) {
-                        // u = sg·e_axis: cross(v, e_x) = −v_y, cross(v, e_y) = v_x.
-                        let w = if axis == 0 { (-v[1].1, -v[1].0) } else { v[0] };
-                        if sg > 0.0 {
-                            w
-                        } else {
-                            (-w.1, -w.0)
-                        }
-                    };
-                    let neg_iv = |x: (f64, f64)| (-x.1, -x.0);
-                    // E strictly inside the complementary ccw arc from e to s (a minor arc):
-                    // certainly off.
-                    let off_minor_complement =
-                        neg(arc_cross) && pos(cross_vu(&ve)) && pos(neg_iv(cross_vu(&vs)));
-                    // The arc itself minor and E certainly outside its angle.
-                    let off_minor_arc =
-                        pos(arc_cross) && (neg(cross_vu(&vs)) || neg(neg_iv(cross_vu(&ve))));
-                    if off_minor_complement || off_minor_arc {
-                        continue;
-                    }
-                    let mut pt = c;
-                    pt[axis] = if sg > 0.0 {
-                        iv::add(c[axis], r)
-                    } else {
-                        iv::sub(c[axis], r)
-                    };
-                    out = hull(out, pt);
-                }
-                out
-            }
+            RealLevelPiece::Arc { circle, start, end } => return arc_box_f64(circle, start, end),
         };
         b.iter()
             .all(|(l, h)| l.is_finite() && h.is_finite() && l <= h)
             .then_some(b)
     }
+}
+
+/// A certified double box holding the ccw arc of `circle` from `start` to `end`: the box of
+/// its ends and of those axis-extreme points of the circle (centre ± radius) that are not
+/// certainly off it. `None` when an enclosure is infinite.
+fn arc_box_f64(circle: &RealCircle, start: &RealPoint, end: &RealPoint) -> Option<[(f64, f64); 2]> {
+    use crate::exact::oneroot::iv;
+    let enc = |p: &RealPoint| [p.x.enclose_cached_f64(), p.y.enclose_cached_f64()];
+    let hull = |a: [(f64, f64); 2], b: [(f64, f64); 2]| {
+        [0, 1].map(|k| (a[k].0.min(b[k].0), a[k].1.max(b[k].1)))
+    };
+    let b = {
+        let (s, e, c) = (enc(start), enc(end), enc(circle.center()));
+        let r = circle.radius().enclose_cached_f64();
+        let vs = [iv::sub(s[0], c[0]), iv::sub(s[1], c[1])];
+        let ve = [iv::sub(e[0], c[0]), iv::sub(e[1], c[1])];
+        let pos = |x: (f64, f64)| x.0 > 0.0;
+        let neg = |x: (f64, f64)| x.1 < 0.0;
+        let arc_cross = iv::sub(iv::mul(vs[0], ve[1]), iv::mul(vs[1], ve[0]));
+        let mut out = hull(s, e);
+        // The extreme in unit direction u (an axis, sign sg): cross(v, u) and
+        // cross(u, v) in terms of v's coordinates.
+        for (axis, sg) in [(0usize, 1.0f64), (1, 1.0), (0, -1.0), (1, -1.0)] {
+            let cross_vu = |v: &[(f64, f64); 2]| -> (f64, f64) {
+                // u = sg·e_axis: cross(v, e_x) = −v_y, cross(v, e_y) = v_x.
+                let w = if axis == 0 { (-v[1].1, -v[1].0) } else { v[0] };
+                if sg > 0.0 {
+                    w
+                } else {
+                    (-w.1, -w.0)
+                }
+            };
+            let neg_iv = |x: (f64, f64)| (-x.1, -x.0);
+            // E strictly inside the complementary ccw arc from e to s (a minor arc):
+            // certainly off.
+            let off_minor_complement =
+                neg(arc_cross) && pos(cross_vu(&ve)) && pos(neg_iv(cross_vu(&vs)));
+            // The arc itself minor and E certainly outside its angle.
+            let off_minor_arc =
+                pos(arc_cross) && (neg(cross_vu(&vs)) || neg(neg_iv(cross_vu(&ve))));
+            if off_minor_complement || off_minor_arc {
+                continue;
+            }
+            let mut pt = c;
+            pt[axis] = if sg > 0.0 {
+                iv::add(c[axis], r)
+            } else {
+                iv::sub(c[axis], r)
+            };
+            out = hull(out, pt);
+        }
+        out
+    };
+    b.iter()
+        .all(|(l, h)| l.is_finite() && h.is_finite() && l <= h)
+        .then_some(b)
 }
 
 /// Is every point of the box certainly within √c2_lo of the convex set holding the points
@@ -389,11 +403,33 @@ impl Atom {
             let i = left.iter().position(|p| p.from.same_point(&end))?;
             chain.push(left.swap_remove(i));
         }
-        chain
-            .first()?
-            .from
-            .same_point(&chain.last()?.to)
-            .then_some(chain)
+        if !chain.first()?.from.same_point(&chain.last()?.to) {
+            return None;
+        }
+        Some(self.merge_collinear(chain))
+    }
+
+    /// Consecutive pieces along one line are one piece: a break of ∂A where the boundary
+    /// runs straight on (a corner of A elsewhere on that line) splits nothing. Two atoms
+    /// with one offset line then give the same segment, not two differently split ones
+    /// whose meets with a third curve are equal points in different forms (zeros the tower
+    /// would have to prove).
+    fn merge_collinear(&self, chain: Vec<BPiece>) -> Vec<BPiece> {
+        let line = |p: &BPiece| matches!(self.curves[p.curve], Curve::Line(_));
+        let mut out: Vec<BPiece> = Vec::with_capacity(chain.len());
+        for p in chain {
+            match out.last_mut() {
+                Some(last) if last.curve == p.curve && line(&p) => last.to = p.to,
+                _ => out.push(p),
+            }
+        }
+        // The cycle's seam: the last piece may continue the first.
+        if out.len() > 2 && out[0].curve == out[out.len() - 1].curve && line(&out[0]) {
+            if let Some(last) = out.pop() {
+                out[0].from = last.from;
+            }
+        }
+        out
     }
 }
 
@@ -478,6 +514,25 @@ pub(super) enum OPiece {
         end: Pt,
         full: bool,
     },
+}
+
+impl OPiece {
+    /// A certified double box holding the piece (a full circle: its whole box).
+    fn box_f64(&self) -> Option<[(f64, f64); 2]> {
+        match self {
+            OPiece::Segment(a, b) => RealLevelPiece::Segment(a.p.clone(), b.p.clone()).bbox_f64(),
+            OPiece::Arc {
+                circle, start, end, ..
+            } => arc_box_f64(circle, &start.p, &end.p),
+        }
+    }
+
+    /// Is the piece certainly outside the box `t` (so it has no point in a triangle inside
+    /// `t`, and clipping it there gives nothing)?
+    fn apart_from_f64(&self, t: &[(f64, f64); 2]) -> bool {
+        self.box_f64()
+            .is_some_and(|b| (0..2).any(|k| b[k].1 < t[k].0 || b[k].0 > t[k].1))
+    }
 }
 
 impl Atom {
@@ -713,6 +768,17 @@ impl Half {
         self.side_within_f64((mx, my), half_chord)
     }
 
+    /// The side of every point of the box `b` when the certified enclosures decide it: the
+    /// box lies within half its diagonal of its centre.
+    fn box_side_f64(&self, b: &[(f64, f64); 2]) -> Option<Sign> {
+        use crate::exact::oneroot::iv;
+        let mid = |(l, h): (f64, f64)| iv::mul(iv::add((l, l), (h, h)), (0.5, 0.5));
+        let half = |(l, h): (f64, f64)| iv::mul(iv::sub((h, h), (l, l)), (0.5, 0.5));
+        let (hx, hy) = (half(b[0]), half(b[1]));
+        let reach = iv::sqrt(iv::add(iv::mul(hx, hx), iv::mul(hy, hy)));
+        self.side_within_f64((mid(b[0]), mid(b[1])), reach)
+    }
+
     /// The side of every point within distance `reach` of the enclosed point m, when the
     /// certified enclosures decide it: |v(x) − v(m)| <= |x − m|·|d|.
     fn side_within_f64(&self, m: ((f64, f64), (f64, f64)), reach: (f64, f64)) -> Option<Sign> {
@@ -921,6 +987,7 @@ fn clip_arc(
     full: bool,
     hs: &[Half],
 ) -> Vec<(RealLevelPiece, EdgeMarks)> {
+    let (start_p, end_p) = (start.p.clone(), end.p.clone());
     let mut arcs = vec![(start, end, false)];
     if full {
         // A full circle: two half circles.
@@ -936,14 +1003,20 @@ fn clip_arc(
         };
         arcs = vec![(e.clone(), w.clone(), true), (w, e, true)];
     }
+    // Every later sub-arc lies in the whole arc's box.
+    let whole = arc_box_f64(&circle, &start_p, &end_p);
     for (k, h) in hs.iter().enumerate() {
         if arcs.is_empty() {
             break;
         }
-        // The whole circle certainly on one side of h's line: nothing is cut, and each arc's
-        // midpoint has the circle's side, so the arcs all stay or all go (the exact steps
-        // below would find no meet and decide the same; `proofs/double-filters.md`).
-        match h.circle_side_f64(&circle) {
+        // The whole circle (or the whole arc's box) certainly on one side of h's line:
+        // nothing is cut, and each arc's midpoint has that side, so the arcs all stay or all
+        // go (the exact steps below would find no meet and decide the same;
+        // `proofs/double-filters.md`).
+        let side = h
+            .circle_side_f64(&circle)
+            .or_else(|| whole.as_ref().and_then(|b| h.box_side_f64(b)));
+        match side {
             Some(Sign::Positive) => continue,
             Some(_) => {
                 arcs.clear();
@@ -1237,9 +1310,24 @@ impl AtomField {
         for k in 0..3 {
             tri_half.push(rational_half(&pts[k], &pts[(k + 1) % 3])?);
         }
+        // τ's certified box: a piece certainly outside it is not clipped at all (the exact
+        // clip would return nothing; most of ∂(A ⊕ disc(c)) is far from any one τ).
+        let tbox = [0, 1].map(|k| {
+            pts.iter()
+                .map(|p| crate::exact::rational::enclose_f64(&p[k]))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (a, b)| {
+                    (l.min(a), h.max(b))
+                })
+        });
+        let near = |p: &&OPiece| !p.apart_from_f64(&tbox);
         if tau == self.atom.triangle || self.metric == super::Metric::Euclidean {
             let o = self.offset_pieces(c)?;
-            return Some(o.iter().flat_map(|p| clip(p, &tri_half)).collect());
+            return Some(
+                o.iter()
+                    .filter(near)
+                    .flat_map(|p| clip(p, &tri_half))
+                    .collect(),
+            );
         }
         let mut out = Vec::new();
         for seg in &self.segments {
@@ -1307,7 +1395,7 @@ impl AtomField {
                         let Some(o) = &offset else {
                             return None;
                         };
-                        for p in o.iter() {
+                        for p in o.iter().filter(near) {
                             out.extend(clip(p, &hs));
                         }
                     }
@@ -1377,6 +1465,16 @@ mod tests {
             ray: None,
             canon: None,
         }
+    }
+
+    /// The rational unit vector ((1 − t²), 2t) / (1 + t²).
+    fn unit(t: Rational) -> [Real; 2] {
+        let one = Rational::from_integer(1.into());
+        let den = &one + &t * &t;
+        [
+            Real::from_rational((&one - &t * &t) / &den),
+            Real::from_rational(Rational::from_integer(2.into()) * &t / &den),
+        ]
     }
 
     /// `Half::circle_side_f64` claims a side only when the whole circle is strictly on it:
@@ -1476,15 +1574,6 @@ mod tests {
     fn arc_side_filter_claims_only_whole_arcs() {
         let mut rng = Rng(0xa7c5);
         let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
-        // A rational unit vector from t: ((1 − t²), 2t) / (1 + t²).
-        let unit = |t: Rational| {
-            let one = Rational::from_integer(1.into());
-            let den = &one + &t * &t;
-            [
-                Real::from_rational((&one - &t * &t) / &den),
-                Real::from_rational(q(2, 1) * &t / &den),
-            ]
-        };
         let (mut claimed, mut tried) = (0, 0);
         for round in 0..2000 {
             let c = RealPoint::from_rationals(q(rng.range(-50, 50), 3), q(rng.range(-50, 50), 7));
@@ -1570,5 +1659,127 @@ mod tests {
             claimed * 5 <= tried * 4,
             "{claimed} of {tried}: no line near enough"
         );
+    }
+
+    /// The two screens of `level_set_marked` and `clip_arc` against the exact clip. A piece
+    /// whose box `OPiece::apart_from_f64` puts apart from τ's box clips to nothing; when
+    /// `Half::box_side_f64` gives an arc's box a side of a clipping line, both ends have
+    /// that exact sign, no exact meet of the line and the circle lies inside the arc, and
+    /// neither do sampled interior points of the arc have the other sign. Triangles are
+    /// drawn near the arcs (from on the circle to two radii off) so that both screens are
+    /// tried at their margins; each must also decide a fair share.
+    #[test]
+    fn far_pieces_and_arc_boxes_claim_nothing_the_exact_clip_denies() {
+        let mut rng = Rng(0xb0c5);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let (mut apart, mut sided, mut tried) = (0, 0, 0);
+        for round in 0..500 {
+            let c0 = [q(rng.range(-50, 50), 3), q(rng.range(-50, 50), 7)];
+            let c = RealPoint::from_rationals(c0[0].clone(), c0[1].clone());
+            let r = Real::from_rational(q(rng.range(2, 400), rng.range(1, 5)))
+                .sqrt()
+                .unwrap();
+            let circle = RealCircle::new(c.clone(), r.clone()).unwrap();
+            let full = round % 7 == 0;
+            let (u, v) = (
+                unit(q(rng.range(-40, 40), 10)),
+                unit(q(rng.range(-40, 40), 10)),
+            );
+            let a = c.offset(&r, &u);
+            let b = if full { a.clone() } else { c.offset(&r, &v) };
+            if !full && a.same_point(&b) {
+                continue;
+            }
+            let pt = |p: &RealPoint| Pt {
+                p: p.clone(),
+                prov: Prov::None,
+            };
+            let arc = OPiece::Arc {
+                circle: circle.clone(),
+                centre: RootPoint::from_rational(&c0),
+                start: pt(&a),
+                end: pt(&b),
+                full,
+            };
+            let seg = OPiece::Segment(pt(&a), pt(&c.offset(&r, &v)));
+            // A triangle near the circle: around c + t·r·w, t in [0, 2], of size 1/4 to 8.
+            let w = unit(q(rng.range(-40, 40), 10));
+            let t = q(rng.range(0, 200), 100);
+            let (wx, wy) = (w[0].to_f64_approx(), w[1].to_f64_approx());
+            let rf = r.to_f64_approx() * crate::exact::rational::to_f64_approx(&t);
+            let (ox, oy) = (
+                crate::exact::rational::to_f64_approx(&c0[0]) + rf * wx,
+                crate::exact::rational::to_f64_approx(&c0[1]) + rf * wy,
+            );
+            let size = rng.range(1, 32);
+            let mut pts: Vec<QPoint> = (0..3)
+                .map(|_| {
+                    [
+                        q((ox * 4.0) as i64 + rng.range(-size, size), 4),
+                        q((oy * 4.0) as i64 + rng.range(-size, size), 4),
+                    ]
+                })
+                .collect();
+            match crate::exact::predicates::orient2d_rational(&pts[0], &pts[1], &pts[2]) {
+                Sign::Zero => continue,
+                Sign::Negative => pts.swap(1, 2),
+                Sign::Positive => {}
+            }
+            let hs: Vec<Half> = (0..3)
+                .map(|k| rational_half(&pts[k], &pts[(k + 1) % 3]).unwrap())
+                .collect();
+            let tbox = [0, 1].map(|k| {
+                pts.iter()
+                    .map(|p| crate::exact::rational::enclose_f64(&p[k]))
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (x, y)| {
+                        (l.min(x), h.max(y))
+                    })
+            });
+            for piece in [&arc, &seg] {
+                tried += 1;
+                if piece.apart_from_f64(&tbox) {
+                    apart += 1;
+                    assert!(clip(piece, &hs).is_empty(), "round {round}: a near piece");
+                }
+            }
+            // The arc's box against each edge line.
+            let Some(bx) = arc_box_f64(&circle, &a, &b) else {
+                continue;
+            };
+            let mut samples = vec![a.clone()];
+            if full {
+                for (ex, ey) in [(1, 0), (0, 1), (-1, 0), (0, -1)] {
+                    samples.push(c.offset(&r, &[Real::from_integer(ex), Real::from_integer(ey)]));
+                }
+            } else {
+                samples.push(b.clone());
+                let m = real_mid_arc(&circle, &a, &b, false).unwrap();
+                samples.push(real_mid_arc(&circle, &a, &m, false).unwrap());
+                samples.push(real_mid_arc(&circle, &m, &b, false).unwrap());
+                samples.push(m);
+            }
+            for h in &hs {
+                let Some(s) = h.box_side_f64(&bx) else {
+                    continue;
+                };
+                sided += 1;
+                for x in &samples {
+                    assert_eq!(h.value(x).sign(), s, "round {round}: a point off the side");
+                }
+                let meets = match line_circle(&h.line, &circle) {
+                    RealLineCircle::TwoIntersects(x, y) => vec![x, y],
+                    RealLineCircle::Tangent(x) | RealLineCircle::OneIntersect(x) => vec![x],
+                    RealLineCircle::NoIntersect => vec![],
+                };
+                for x in meets {
+                    assert!(
+                        !full && !real_ccw_between(&c, &a, &x, &b, false),
+                        "round {round}: the line meets the arc"
+                    );
+                }
+            }
+        }
+        assert!(apart * 5 >= tried, "{apart} apart of {tried}");
+        assert!(sided > 300, "{sided} sided");
     }
 }

@@ -364,7 +364,18 @@ const MAX_HALVINGS: usize = 512;
 
 /// [`between`] for `Num`s.
 fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
-    let (a, b) = (lo.enclose_f64().1, hi.enclose_f64().0);
+    between_enclosed(lo, hi, lo.enclose_f64(), hi.enclose_f64())
+}
+
+/// [`between_nums`] given the tight enclosures (`Num::enclose_f64`) of lo and hi, for
+/// callers that reuse each enclosure in two gaps (a sorted run of values).
+fn between_enclosed(
+    lo: &Num,
+    hi: &Num,
+    lo_enc: (f64, f64),
+    hi_enc: (f64, f64),
+) -> Option<Rational> {
+    let (a, b) = (lo_enc.1, hi_enc.0);
     if a.partial_cmp(&b) != Some(Ordering::Less) {
         return between_by_halving(lo, hi);
     }

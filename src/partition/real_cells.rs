@@ -11,8 +11,8 @@
 //! within 1e-9 of the curve, and exactly then.
 
 use super::{
-    between_nums, group_crossings, Bound, Cell, Curves, Height, Num, PartitionError, Piece, Slab,
-    TriangleCells,
+    between_enclosed, group_crossings, Bound, Cell, Curves, Height, Num, PartitionError, Piece,
+    Slab, TriangleCells,
 };
 use crate::exact::{OneRoot, Rational, Real, Sign};
 use crate::geodesic::atom_level::{EdgeMarks, RealLevelPiece};
@@ -287,11 +287,6 @@ pub(crate) struct RealGeometry {
     events: Vec<Vec<Event>>,
 }
 
-fn near(res: f64, scale: f64) -> bool {
-    // NaN counts as near: then the exact test decides.
-    res.abs().partial_cmp(&(1e-9 * (1.0 + scale))) != Some(Ordering::Greater)
-}
-
 impl RealGeometry {
     /// Does bound b pass through e (exactly)? Known provenance first; otherwise an exact
     /// test, run only when doubles put e close to b.
@@ -351,41 +346,71 @@ impl RealGeometry {
                 }
             }
         }
-        let (px, py) = p.to_f64_approx();
+        // Certainly off b (its defining value certainly non-zero at p, by outward-rounded
+        // intervals over the nodes' cached enclosures, then over tight ones): not through e.
+        // Otherwise the exact test decides.
+        if self.certainly_off_f64(verts, b, p, false) || self.certainly_off_f64(verts, b, p, true) {
+            return false;
+        }
         match b {
             Bound::Edge(k) => {
                 let (a, c) = (&verts[k], &verts[(k + 1) % 3]);
-                let f = crate::exact::rational::to_f64_approx;
-                let (ax, ay, cx, cy) = (f(&a[0]), f(&a[1]), f(&c[0]), f(&c[1]));
-                let res = (cx - ax) * (py - ay) - (cy - ay) * (px - ax);
-                let scale = (cx - ax).abs().max((cy - ay).abs())
-                    * (px.abs() + py.abs() + ax.abs() + ay.abs());
-                near(res, scale)
-                    && orient(
-                        &RealPoint::from_rationals(a[0].clone(), a[1].clone()),
-                        &RealPoint::from_rationals(c[0].clone(), c[1].clone()),
-                        p,
-                    ) == Sign::Zero
+                orient(
+                    &RealPoint::from_rationals(a[0].clone(), a[1].clone()),
+                    &RealPoint::from_rationals(c[0].clone(), c[1].clone()),
+                    p,
+                ) == Sign::Zero
             }
             Bound::Piece(i, branch) => match self.pieces.get(i) {
-                Some(RPiece::Seg(s)) => {
-                    let ((ax, ay), (cx, cy)) = (s.p().to_f64_approx(), s.q().to_f64_approx());
-                    let res = (cx - ax) * (py - ay) - (cy - ay) * (px - ax);
-                    let scale = (cx - ax).abs().max((cy - ay).abs())
-                        * (px.abs() + py.abs() + ax.abs() + ay.abs());
-                    near(res, scale) && s.line().side(p) == Sign::Zero
-                }
+                Some(RPiece::Seg(s)) => s.line().side(p) == Sign::Zero,
                 Some(RPiece::Arc { circle, .. }) => {
-                    let (cx, cy) = circle.center().to_f64_approx();
-                    let r = circle.radius().to_f64_approx();
-                    let res = ((px - cx).hypot(py - cy)) - r;
-                    near(res, r + cx.abs() + cy.abs())
-                        && circle.side(p) == Sign::Zero
-                        && branch_ok(circle, branch)
+                    circle.side(p) == Sign::Zero && branch_ok(circle, branch)
                 }
                 None => false,
             },
         }
+    }
+
+    /// Is p certainly off b's curve (edge line, segment line or circle): the curve's value
+    /// at p certainly non-zero by outward-rounded intervals over the cached enclosures, or
+    /// (`tight`) over enclosures refined to two ulps? `proofs/double-filters.md`.
+    fn certainly_off_f64(&self, verts: &[QPoint; 3], b: Bound, p: &RealPoint, tight: bool) -> bool {
+        use crate::exact::oneroot::iv;
+        let e = |r: &Real| {
+            if tight {
+                r.enclose_f64()
+            } else {
+                r.enclose_cached_f64()
+            }
+        };
+        let ep = |q: &RealPoint| (e(&q.x), e(&q.y));
+        let cross = |a: ((f64, f64), (f64, f64)), c: ((f64, f64), (f64, f64))| {
+            let (px, py) = ep(p);
+            iv::sub(
+                iv::mul(iv::sub(c.0, a.0), iv::sub(py, a.1)),
+                iv::mul(iv::sub(c.1, a.1), iv::sub(px, a.0)),
+            )
+        };
+        let v = match b {
+            Bound::Edge(k) => {
+                let f = crate::exact::rational::enclose_f64;
+                let (a, c) = (&verts[k], &verts[(k + 1) % 3]);
+                cross((f(&a[0]), f(&a[1])), (f(&c[0]), f(&c[1])))
+            }
+            Bound::Piece(i, _) => match self.pieces.get(i) {
+                Some(RPiece::Seg(s)) => cross(ep(s.p()), ep(s.q())),
+                Some(RPiece::Arc { circle, .. }) => {
+                    let ((px, py), (cx, cy)) = (ep(p), ep(circle.center()));
+                    let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
+                    iv::sub(
+                        iv::add(iv::mul(dx, dx), iv::mul(dy, dy)),
+                        e(circle.radius_squared()),
+                    )
+                }
+                None => return false,
+            },
+        };
+        v.0 > 0.0 || v.1 < 0.0
     }
 
     pub(super) fn height_at(&self, verts: &[QPoint; 3], b: Bound, line: usize, x: &Num) -> Height {
@@ -651,8 +676,11 @@ pub(super) fn triangle_cells(
     let mut cells: Vec<Cell> = Vec::new();
     let mut slabs = Vec::new();
     let mut modes = super::Modes::new(s, curves, t, tv);
-    for w in xs.windows(2) {
-        let x = between_nums(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
+    // Each value bounds two gaps: enclosed once.
+    let x_encs: Vec<(f64, f64)> = xs.iter().map(Num::enclose_f64).collect();
+    for (iw, w) in xs.windows(2).enumerate() {
+        let x = between_enclosed(&w[0], &w[1], x_encs[iw], x_encs[iw + 1])
+            .ok_or(PartitionError::TooThin { triangle: t })?;
         let Some(((ylo, klo), (yhi, khi))) = super::edges_at(&verts, &x) else {
             continue;
         };
@@ -695,9 +723,10 @@ pub(super) fn triangle_cells(
             bounds: ys.iter().map(|(_, b, _)| *b).collect(),
             first: cells.len(),
         });
+        let y_encs: Vec<(f64, f64)> = ys.iter().map(|(y, _, _)| y.enclose_f64()).collect();
         for (k, v) in ys.windows(2).enumerate() {
-            let y =
-                between_nums(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
+            let y = between_enclosed(&v[0].0, &v[1].0, y_encs[k], y_encs[k + 1])
+                .ok_or(PartitionError::TooThin { triangle: t })?;
             let sample = [x.clone(), y];
             // Up the slab from the cell below, across the pieces at height v[0].
             let (mode, covered) = match (k, cells.last()) {
@@ -784,5 +813,94 @@ pub(super) fn on_level_piece(p: &RealLevelPiece, q: &QPoint) -> bool {
     match p {
         RealLevelPiece::Segment(a, b) => orient(a, b, &rq) == Sign::Zero,
         RealLevelPiece::Arc { circle, .. } => circle.side(&rq) == Sign::Zero,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gen::Rng;
+
+    /// `RealGeometry::certainly_off_f64` (which lets `passes` skip the exact incidence
+    /// test) never calls a point on a bound's curve off it, and calls off only points the
+    /// exact test puts off: points p + t·(q − p) on a segment's line and c + r·u on a
+    /// circle (u a rational unit vector), and the same moved by 1, 10⁻³ or 10⁻⁹ along the
+    /// normal. It must decide most of the points off the curves.
+    #[test]
+    fn certainly_off_claims_only_points_off_the_curve() {
+        let mut rng = Rng(0x0ff5);
+        let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
+        let root = |k: i64| Real::from_rational(q(k, 1)).sqrt().unwrap();
+        let verts = [[q(0, 1), q(0, 1)], [q(7, 1), q(1, 3)], [q(2, 1), q(5, 1)]];
+        let (mut claimed, mut off) = (0, 0);
+        for round in 0..1500 {
+            let p = RealPoint::new(
+                Real::from_rational(q(rng.range(-50, 50), 3)).add(&root(rng.range(2, 30))),
+                Real::from_rational(q(rng.range(-50, 50), 7)),
+            );
+            let d = [root(rng.range(2, 50)), Real::from_integer(rng.range(-9, 9))];
+            let seg = RealSegment::new(p.clone(), p.offset(&Real::one(), &d)).unwrap();
+            let c = RealPoint::new(
+                root(rng.range(2, 90)),
+                Real::from_rational(q(rng.range(-9, 9), 5)),
+            );
+            let r = root(rng.range(2, 400));
+            let circle = RealCircle::new(c.clone(), r.clone()).unwrap();
+            let geo = RealGeometry {
+                pieces: vec![
+                    RPiece::Seg(seg),
+                    RPiece::Arc {
+                        circle,
+                        start: c.offset(&r, &[Real::one(), Real::zero()]),
+                        end: c.offset(&r, &[Real::one(), Real::zero()]),
+                        full: true,
+                    },
+                ],
+                exact: vec![None, None],
+                events: Vec::new(),
+            };
+            let t = Real::from_rational(q(rng.range(-20, 20), 7));
+            let tt = q(rng.range(-30, 30), 10);
+            let one = Rational::from_integer(1.into());
+            let den = &one + &tt * &tt;
+            let u = [
+                Real::from_rational((&one - &tt * &tt) / &den),
+                Real::from_rational(q(2, 1) * &tt / &den),
+            ];
+            let on = [p.offset(&t, &d), c.offset(&r, &u)];
+            let normals = [[d[1].neg(), d[0].clone()], u.clone()];
+            let eps = Real::from_rational(q(1, [1, 1000, 1_000_000_000][round % 3]));
+            for i in 0..2 {
+                let b = Bound::Piece(i, 0);
+                let exact_on = |x: &RealPoint| match &geo.pieces[i] {
+                    RPiece::Seg(s) => s.line().side(x) == Sign::Zero,
+                    RPiece::Arc { circle, .. } => circle.side(x) == Sign::Zero,
+                };
+                assert!(exact_on(&on[i]), "round {round}");
+                for tight in [false, true] {
+                    assert!(
+                        !geo.certainly_off_f64(&verts, b, &on[i], tight),
+                        "round {round}: a point on piece {i} called off"
+                    );
+                }
+                let x = on[i].offset(&eps, &normals[i]);
+                let exact_off = !exact_on(&x);
+                off += usize::from(exact_off);
+                if geo.certainly_off_f64(&verts, b, &x, false)
+                    || geo.certainly_off_f64(&verts, b, &x, true)
+                {
+                    claimed += 1;
+                    assert!(exact_off, "round {round}: piece {i}");
+                }
+            }
+            // τ's edges: the vertices and their midpoints are on them.
+            for k in 0..3 {
+                let (a, e) = (&verts[k], &verts[(k + 1) % 3]);
+                let m =
+                    RealPoint::from_rationals((&a[0] + &e[0]) / q(2, 1), (&a[1] + &e[1]) / q(2, 1));
+                assert!(!geo.certainly_off_f64(&verts, Bound::Edge(k), &m, true));
+            }
+        }
+        assert!(claimed * 10 >= off * 9, "{claimed} of {off}");
     }
 }
