@@ -283,7 +283,7 @@ fn rational_sign(q: &Rational) -> Sign {
 impl Real {
     fn node(kind: Kind) -> Real {
         let (enc, sqrt_free, sqrt_sum_form, lead_minus) = match &kind {
-            Kind::Leaf(q) => (rational::enclose_f64(q), true, true, q.is_negative()),
+            Kind::Leaf(q) => (rational::enclose_f64_fast(q), true, true, q.is_negative()),
             Kind::Neg(a) => {
                 let (lo, hi) = a.0.enc;
                 ((-hi, -lo), a.0.sqrt_free, a.0.sqrt_sum_form, true)
@@ -1690,6 +1690,31 @@ mod tests {
 
     fn settled_by(x: &Real) -> Settled {
         x.decide_uncapped().1
+    }
+
+    /// A leaf's cached enclosure (the filters' fast conversion, `proofs/double-filters.md`)
+    /// holds its value, also for operands of hundreds of bits whose quotient needs rounding,
+    /// and `Real::enclose_f64` still gives a leaf the exact two-ulp rounding.
+    #[test]
+    fn leaf_enclosures_hold_their_values() {
+        let mut rng = crate::gen::Rng(0x1eaf);
+        let mut next = || rng.next_u64() >> 11;
+        for round in 0..2000 {
+            let big = |k: u64, next: &mut dyn FnMut() -> u64| {
+                (0..k).fold(BigInt::from(1 + next() % 1000), |acc, _| {
+                    acc * BigInt::from(1u64 << 40) + BigInt::from(next())
+                })
+            };
+            let (kn, kd) = (next() % 8, next() % 8);
+            let n = big(kn, &mut next) * if round % 2 == 0 { 1 } else { -1 };
+            let d = big(kd, &mut next);
+            let v = Rational::new(n, d);
+            let x = Real::from_rational(v.clone());
+            let (lo, hi) = x.enclose_cached_f64();
+            let exact = |f: f64| rational::from_f64_exact(f).unwrap();
+            assert!(exact(lo) <= v && v <= exact(hi), "round {round}: {lo} {hi}");
+            assert_eq!(x.enclose_f64(), rational::enclose_f64(&v), "round {round}");
+        }
     }
 
     #[test]
