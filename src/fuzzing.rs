@@ -140,8 +140,17 @@ pub fn law(data: &[u8]) {
                         a,
                     )) => (a.start().clone(), a.end().clone()),
                     crate::strategy::SExtPiece::Exact(
-                        crate::geodesic::level::LevelPiece::Segment(a, b, _),
-                    ) => (a.clone(), b.clone()),
+                        crate::geodesic::level::LevelPiece::Segment(a, b, (n, k)),
+                    ) => {
+                        // Both ends exactly on the level line n·p = k.
+                        for e in [a, b] {
+                            let zero = crate::exact::Rational::from_integer(0.into());
+                            let v = e.linear(&zero, &n[0], &n[1]);
+                            let d = v.checked_sub(&crate::exact::OneRoot::from_sqrt_sum(k.clone()));
+                            assert!(d.is_some_and(|d| d.is_zero()), "segment end off its line");
+                        }
+                        (a.clone(), b.clone())
+                    }
                     // Atom pieces: checked by the tests against the field (Real data).
                     crate::strategy::SExtPiece::Real(_) => continue,
                 };

@@ -23,7 +23,9 @@ use crate::geom::Orientation;
 #[allow(clippy::large_enum_variant)] // built once per region, matched at once
 pub enum LevelPiece {
     /// A segment of a line site's level line `n·p = k` (n rational, k in K1): endpoints in
-    /// K1, then (n, k).
+    /// K1, then (n, k). Both ends lie exactly on the line (every constructor computes them on
+    /// it); `partition` relies on that for the critical points it records as built from a
+    /// piece.
     Segment(RootPoint, RootPoint, (QPoint, SqrtSum)),
     /// An arc of a point site's level circle, counter-clockwise.
     Arc(Arc),

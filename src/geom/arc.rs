@@ -363,25 +363,50 @@ fn shared_radicand(coords: &[&OneRoot]) -> bool {
     true
 }
 
+/// [`shared_radicand`] of the points' coordinates, read off the points (no `OneRoot` built):
+/// a point contributes its γ when some coordinate keeps a root part and γ is irrational.
+fn points_share_radicand(points: &[&RootPoint]) -> bool {
+    let mut shared: Option<&SqrtSum> = None;
+    for p in points {
+        let vanishes = p.gamma.is_zero() || (p.bx.is_zero() && p.by.is_zero());
+        if vanishes || p.gamma.is_rational() {
+            continue;
+        }
+        match shared {
+            None => shared = Some(&p.gamma),
+            Some(g) if *g == p.gamma => {}
+            Some(_) => return false,
+        }
+    }
+    true
+}
+
 /// The exact sign of (b − a) × (c − a).
 ///
 /// First a double-interval filter on the coordinates' cheap enclosures (no exact arithmetic
 /// at all), recorded as a filter decision of the rung that would otherwise decide; then the
 /// exact determinant in `OneRoot` when the coordinates share a radicand, else in `Real`.
 pub fn orient(a: &RootPoint, b: &RootPoint, c: &RootPoint) -> Sign {
-    let (ax, ay, bx, by, cx, cy) = (a.x(), a.y(), b.x(), b.y(), c.x(), c.y());
-    let one_root = shared_radicand(&[&ax, &ay, &bx, &by, &cx, &cy]);
-    let rung = if one_root { Rung::OneRoot } else { Rung::Real };
-    let e = |v: &OneRoot| v.filter_f64();
-    let (exx, exy) = (e(&ax), e(&ay));
+    // The filter on the points' own enclosures (the same intervals as their `OneRoot`
+    // coordinates' `filter_f64`), before building those coordinates: cloning every part
+    // cost more than the test where the filter settles it.
+    let ((exx, exy), (ebx, eby), (ecx, ecy)) =
+        (a.enclosure_f64(), b.enclosure_f64(), c.enclosure_f64());
     let det = iv::sub(
-        iv::mul(iv::sub(e(&bx), exx), iv::sub(e(&cy), exy)),
-        iv::mul(iv::sub(e(&by), exy), iv::sub(e(&cx), exx)),
+        iv::mul(iv::sub(ebx, exx), iv::sub(ecy, exy)),
+        iv::mul(iv::sub(eby, exy), iv::sub(ecx, exx)),
     );
     if let Some(s) = iv::sign(det) {
+        let rung = if points_share_radicand(&[a, b, c]) {
+            Rung::OneRoot
+        } else {
+            Rung::Real
+        };
         stats::record(rung, Settled::Filter);
         return s;
     }
+    let (ax, ay, bx, by, cx, cy) = (a.x(), a.y(), b.x(), b.y(), c.x(), c.y());
+    let one_root = shared_radicand(&[&ax, &ay, &bx, &by, &cx, &cy]);
     let [ax, ay, bx, by, cx, cy] = [ax, ay, bx, by, cx, cy].map(lowered);
     let same_radicand = || -> Option<OneRoot> {
         let (ux, uy) = (bx.checked_sub(&ax)?, by.checked_sub(&ay)?);

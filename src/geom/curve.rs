@@ -181,7 +181,20 @@ impl RootPoint {
 
     /// Exact equality of two points (possibly different radicands).
     pub fn same_point(&self, o: &RootPoint) -> bool {
+        // Certified enclosures apart in x or y: distinct points, without building the four
+        // `OneRoot` coordinates (clones of every part), which cost more than the test.
+        if self.certainly_apart_f64(o) {
+            return false;
+        }
         self.x() == o.x() && self.y() == o.y()
+    }
+
+    /// Do the two points' certified enclosures ([`RootPoint::enclosure_f64`]) miss each other
+    /// in x or in y? Then the points differ. `false` when unsure (NaN bounds compare false).
+    pub(crate) fn certainly_apart_f64(&self, o: &RootPoint) -> bool {
+        let ((sx, sy), (ox, oy)) = (self.enclosure_f64(), o.enclosure_f64());
+        let apart = |a: (f64, f64), b: (f64, f64)| a.1 < b.0 || b.1 < a.0;
+        apart(sx, ox) || apart(sy, oy)
     }
 }
 
@@ -963,6 +976,83 @@ mod tests {
             found += 1;
         }
         assert!(found > 150, "{found}");
+    }
+
+    /// `RootPoint::same_point`'s enclosure screen: a point and the same point written with
+    /// another radicand (b·2, γ/4) are equal and never screened apart, nor are two copies of
+    /// a rational point (whose enclosures are single doubles); the point moved by 10⁻³ …
+    /// 10⁻¹⁵ is screened apart only when the exact test says distinct, and most moves of
+    /// 10⁻⁹ or more are. `arc::orient`, which now filters on the points' enclosures, agrees
+    /// with the sign of (b − a) × (c − a) in `Real`s, and is 0 on collinear triples.
+    #[test]
+    fn point_screens_agree_with_the_exact_tests() {
+        use crate::exact::Real;
+        let mut rng = Rng(0x5a3e);
+        let (mut apart, mut wide) = (0, 0);
+        let quarter = q(1, 4);
+        for k in 0..400 {
+            let (a, b) = (random_circle(&mut rng), random_circle(&mut rng));
+            let CircleCircle::TwoIntersects(p, r) = circle_circle(&a, &b) else {
+                continue;
+            };
+            let twice = |x: &SqrtSum| x.mul_rational(&q(2, 1));
+            let same = RootPoint {
+                ax: p.ax.clone(),
+                ay: p.ay.clone(),
+                bx: twice(&p.bx),
+                by: twice(&p.by),
+                gamma: p.gamma.mul_rational(&quarter),
+            };
+            assert!(
+                !p.certainly_apart_f64(&same) && p.same_point(&same),
+                "{p:?}"
+            );
+            let v = [q(rng.range(-99, 99), 8), q(rng.range(-99, 99), 16)];
+            let (u, w) = (RootPoint::from_rational(&v), RootPoint::from_rational(&v));
+            assert!(!u.certainly_apart_f64(&w) && u.same_point(&w));
+            let exp = 3 + (k % 13) as u32;
+            let eps = q(1, 10i64.pow(exp));
+            let moved = RootPoint {
+                ax: &p.ax + &k64(&eps),
+                ..p.clone()
+            };
+            let distinct = !(p.x() == moved.x() && p.y() == moved.y());
+            assert!(distinct);
+            if p.certainly_apart_f64(&moved) {
+                apart += 1;
+            } else if exp <= 9 {
+                wide += 1;
+            }
+            // Orientation against `Real` arithmetic, and on a collinear triple.
+            let real = |x: &OneRoot| Real::from_one_root(x);
+            let exact = |a: &RootPoint, b: &RootPoint, c: &RootPoint| {
+                let (ax, ay) = (real(&a.x()), real(&a.y()));
+                let (ux, uy) = (real(&b.x()).sub(&ax), real(&b.y()).sub(&ay));
+                let (vx, vy) = (real(&c.x()).sub(&ax), real(&c.y()).sub(&ay));
+                ux.mul(&vy).sub(&uy.mul(&vx)).sign()
+            };
+            let o = RootPoint::from_rational(&v);
+            assert_eq!(crate::geom::arc::orient(&p, &r, &o), exact(&p, &r, &o));
+            assert_eq!(
+                crate::geom::arc::orient(&p, &moved, &r),
+                exact(&p, &moved, &r)
+            );
+            let t = q(rng.range(-9, 9), 7);
+            let on_line = RootPoint {
+                ax: &p.ax + &(&r.ax - &p.ax).mul_rational(&t),
+                ay: &p.ay + &(&r.ay - &p.ay).mul_rational(&t),
+                bx: &p.bx + &(&r.bx - &p.bx).mul_rational(&t),
+                by: &p.by + &(&r.by - &p.by).mul_rational(&t),
+                gamma: p.gamma.clone(),
+            };
+            if p.gamma == r.gamma {
+                assert_eq!(crate::geom::arc::orient(&p, &r, &on_line), Sign::Zero);
+            }
+        }
+        assert!(
+            apart > 150 && wide < apart / 10,
+            "apart {apart}, unscreened {wide}"
+        );
     }
 
     fn k64(x: &Rational) -> SqrtSum {

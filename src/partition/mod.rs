@@ -30,7 +30,7 @@ use crate::geodesic::atom::{Curve, K1Line};
 use crate::geodesic::atom_level::{EdgeMarks, RealLevelPiece};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::arc::Arc;
-use crate::geom::curve::{QPoint, RootPoint};
+use crate::geom::curve::{Circle, QPoint, RootPoint};
 use crate::geom::Triangulation;
 use crate::strategy::{SExtPiece, State, Strategy};
 pub use regions::{partition, partition_with, partition_with_outlines, Partition, Region};
@@ -844,15 +844,20 @@ fn passes_exact(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootPo
                 .is_some_and(|d| d.is_zero()),
             Some(Piece::Arc(arc)) => {
                 let c = arc.circle();
-                e.side_of_circle(c) == Sign::Zero
-                    && match e.y().cmp_rational(&c.center[1]) {
-                        Ordering::Greater => branch > 0,
-                        Ordering::Less => branch < 0,
-                        Ordering::Equal => true,
-                    }
+                e.side_of_circle(c) == Sign::Zero && on_branch(e, c, branch)
             }
             None => false,
         },
+    }
+}
+
+/// Is e, a point of the circle c, on its upper (`branch` > 0) or lower half (both at the
+/// centre's height)?
+fn on_branch(e: &RootPoint, c: &Circle, branch: i8) -> bool {
+    match e.y().cmp_rational(&c.center[1]) {
+        Ordering::Greater => branch > 0,
+        Ordering::Less => branch < 0,
+        Ordering::Equal => true,
     }
 }
 
@@ -885,12 +890,16 @@ fn certainly_off(verts: &[QPoint; 3], piece: Option<&Piece>, b: Bound, e: &RootP
     v.0 > 0.0 || v.1 < 0.0
 }
 
+/// A critical point and the pieces it lies on by construction.
+type Event = (RootPoint, Vec<usize>);
+
 /// A triangle's cells with the slab structure that says which touch which.
 pub(crate) struct TriangleCells {
     pub(crate) verts: [QPoint; 3],
     pieces: Vec<Piece>,
-    /// Per critical line (slab j lies between lines j and j + 1), the critical points on it.
-    events: Vec<Vec<RootPoint>>,
+    /// Per critical line (slab j lies between lines j and j + 1), the critical points on it,
+    /// each with the pieces it lies on by construction (their ends, extreme points, meets).
+    events: Vec<Vec<Event>>,
     /// The same on the `Real` rung, for a triangle where an atom's level set runs: then
     /// `pieces` and `events` are empty, the curves are here, and each critical point carries
     /// the pieces it is known to lie on (with the arc branch when known).
@@ -900,12 +909,21 @@ pub(crate) struct TriangleCells {
 }
 
 impl TriangleCells {
-    /// Does bound b (as a curve; for an arc, its branch) pass through the point e?
-    fn passes(&self, b: Bound, e: &RootPoint) -> bool {
+    /// Does bound b (as a curve; for an arc, its branch) pass through the point e, which
+    /// lies on the pieces `on` by construction? For those only the arc's branch is tested.
+    fn passes(&self, b: Bound, e: &RootPoint, on: &[usize]) -> bool {
         let piece = match b {
             Bound::Piece(i, _) => self.pieces.get(i),
             Bound::Edge(_) => None,
         };
+        if let (Bound::Piece(i, branch), Some(p)) = (b, piece) {
+            if on.contains(&i) {
+                return match p {
+                    Piece::Line { .. } => true,
+                    Piece::Arc(arc) => on_branch(e, arc.circle(), branch),
+                };
+            }
+        }
         passes_exact(&self.verts, piece, b, e)
     }
 
@@ -921,9 +939,9 @@ impl TriangleCells {
         if let Some(e) = self
             .events
             .get(line)
-            .and_then(|ev| ev.iter().find(|e| self.passes(b, e)))
+            .and_then(|ev| ev.iter().find(|(e, on)| self.passes(b, e, on)))
         {
-            return Height::Event(Num::One(e.y()));
+            return Height::Event(Num::One(e.0.y()));
         }
         Height::Generic(self.height(b, x))
     }
@@ -1186,19 +1204,28 @@ pub(crate) fn triangle_cells(
         return real_cells::triangle_cells(s, curves, t, tv, verts, (pieces, owners), real_pieces);
     }
     // Critical points (their x-values are the critical values): τ's vertices, the pieces'
-    // ends, arcs' extreme points, pairwise meets.
-    let mut crit: Vec<RootPoint> = verts.iter().map(RootPoint::from_rational).collect();
+    // ends, arcs' extreme points, pairwise meets; each with the pieces it lies on by
+    // construction (a piece's ends lie on its curve, `LevelPiece`), which `height_at` then
+    // need not prove incident.
+    let mut crit: Vec<Event> = verts
+        .iter()
+        .map(|v| (RootPoint::from_rational(v), Vec::new()))
+        .collect();
     let boxes: Vec<[(f64, f64); 2]> = pieces.iter().map(Piece::bbox_f64).collect();
     let apart = |a: &(f64, f64), b: &(f64, f64)| a.1 < b.0 || b.1 < a.0;
     for (i, p) in pieces.iter().enumerate() {
-        crit.extend(p.ends());
-        crit.extend(p.extremes());
+        crit.extend(p.ends().into_iter().map(|e| (e, vec![i])));
+        crit.extend(p.extremes().into_iter().map(|e| (e, vec![i])));
         for (j, q) in pieces.iter().enumerate().skip(i + 1) {
             // Disjoint certified boxes: no meet to look for.
             if apart(&boxes[i][0], &boxes[j][0]) || apart(&boxes[i][1], &boxes[j][1]) {
                 continue;
             }
-            crit.extend(meet_boxed(p, &boxes[i], q, &boxes[j]));
+            crit.extend(
+                meet_boxed(p, &boxes[i], q, &boxes[j])
+                    .into_iter()
+                    .map(|e| (e, vec![i, j])),
+            );
         }
     }
     let (lo, hi) = verts
@@ -1208,16 +1235,16 @@ pub(crate) fn triangle_cells(
             (l.min(x), h.max(x))
         });
     let (lo, hi) = (lo.clone(), hi.clone());
-    let mut crit: Vec<(OneRoot, RootPoint)> = crit
+    let mut crit: Vec<(OneRoot, Event)> = crit
         .into_iter()
-        .map(|p| (p.x(), p))
+        .map(|p| (p.0.x(), p))
         .filter(|(x, _)| {
             x.cmp_rational(&lo) != Ordering::Less && x.cmp_rational(&hi) != Ordering::Greater
         })
         .collect();
     crit.sort_by(|a, b| a.0.cmp_exact(&b.0));
     // Group by x: the critical lines, each with the critical points on it.
-    let mut lines: Vec<(OneRoot, Vec<RootPoint>)> = Vec::new();
+    let mut lines: Vec<(OneRoot, Vec<Event>)> = Vec::new();
     for (x, p) in crit {
         match lines.last_mut() {
             Some((lx, ps)) if lx.cmp_exact(&x) == Ordering::Equal => ps.push(p),
@@ -1335,6 +1362,58 @@ mod tests {
 
     fn q(n: i64, d: i64) -> Rational {
         Rational::new(n.into(), d.into())
+    }
+
+    /// The pieces a critical point records as built from (its ends, extreme points and
+    /// meets) are ones the exact incidence test puts it on, on both branches alike, so
+    /// `height_at`'s shortcut picks the same bounds as the test. Over generated polygons,
+    /// both metrics, r = 2 and 1/2; it must see many recorded incidences.
+    #[test]
+    fn recorded_incidences_agree_with_the_exact_test() {
+        use crate::geodesic::Metric;
+        use crate::geom::triangulate::{triangulate, Triangulator};
+        use crate::geom::Polygon;
+        use crate::limits::Limits;
+        use crate::strategy::Type2;
+        let mut rng = crate::gen::Rng(0x1ec0);
+        let mut recorded = 0;
+        for round in 0..8 {
+            let v = match round % 2 {
+                0 => crate::gen::star(14 + 3 * round, 50, &mut rng),
+                _ => crate::gen::space_partition(20 + 4 * round, 40, &mut rng),
+            };
+            let poly = Polygon::new(&crate::gen::int_nums(&v), &Limits::default()).unwrap();
+            let tri = triangulate(&poly, Triangulator::Auto).unwrap();
+            let d = crate::deploy::minimum(&poly, &tri).unwrap();
+            let c = crate::classify::classify(&poly, &tri, &d).unwrap();
+            let metric = [Metric::Geodesic, Metric::Euclidean][round / 2 % 2];
+            let r = if round < 4 { q(2, 1) } else { q(1, 2) };
+            let Ok(s) = Strategy::new(&poly, &tri, &c, &r, metric, Type2::Exact) else {
+                continue;
+            };
+            let curves = Curves::of(&s, &tri);
+            for t in 0..tri.triangles().len() {
+                let tc = triangle_cells(&s, &tri, &curves, t).unwrap();
+                for line in &tc.events {
+                    for (e, on) in line {
+                        for &i in on {
+                            recorded += 1;
+                            let piece = tc.pieces.get(i);
+                            assert!(piece.is_some(), "round {round}: piece {i} recorded");
+                            for branch in [1i8, -1] {
+                                let b = Bound::Piece(i, branch);
+                                assert_eq!(
+                                    tc.passes(b, e, on),
+                                    passes_exact(&tc.verts, piece, b, e),
+                                    "round {round}, triangle {t}, piece {i}, branch {branch}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(recorded > 200, "only {recorded} recorded incidences");
     }
 
     /// Against brute force: the smallest denominator with a numerator strictly inside.
