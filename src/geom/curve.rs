@@ -271,17 +271,18 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
     let two_a = mul_int(&a, &BigInt::from(2));
     let t0 = div(&-&b, &two_a);
     let inv = two_a.recip();
-    let at = |t: &Rational| [add(&p[0], &mul(t, &d[0])), add(&p[1], &mul(t, &d[1]))];
+    // The foot p + t0·d and the root step d/(2A) are shared by both points (the step negated).
+    let foot = [add(&p[0], &mul(&t0, &d[0])), add(&p[1], &mul(&t0, &d[1]))];
+    let step = [mul(&inv, &d[0]), mul(&inv, &d[1])];
     let point = |sign: i64| -> (OneRoot, RootPoint) {
-        let beta = if sign < 0 { -&inv } else { inv.clone() };
-        let t = OneRoot::new(k1(&t0), k1(&beta), disc.clone())
+        let signed = |x: &Rational| if sign < 0 { -x } else { x.clone() };
+        let t = OneRoot::new(k1(&t0), k1(&signed(&inv)), disc.clone())
             .unwrap_or_else(|_| OneRoot::from_rational(t0.clone()));
-        let [ax, ay] = at(&t0);
         let pt = RootPoint {
-            ax: k1(&ax),
-            ay: k1(&ay),
-            bx: k1(&mul(&beta, &d[0])),
-            by: k1(&mul(&beta, &d[1])),
+            ax: k1(&foot[0]),
+            ay: k1(&foot[1]),
+            bx: k1(&signed(&step[0])),
+            by: k1(&signed(&step[1])),
             gamma: disc.clone(),
         };
         (t, pt)
@@ -290,7 +291,7 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
         Sign::Negative => Vec::new(),
         Sign::Zero => {
             let t = OneRoot::from_rational(t0.clone());
-            let pt = RootPoint::from_rational(&at(&t0));
+            let pt = RootPoint::from_rational(&foot);
             vec![(t, pt)]
         }
         // β < 0 first: t0 − √Δ/(2A) < t0 + √Δ/(2A) since A > 0.

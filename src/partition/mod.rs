@@ -351,27 +351,47 @@ fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
         .collect()
 }
 
-/// A rational strictly between lo < hi, well inside: the simplest rational (smallest
-/// denominator) in the middle third of the gap between their certified enclosures, checked
-/// exactly. Simple samples keep every later computation on small numbers.
-fn between(lo: &OneRoot, hi: &OneRoot) -> Option<Rational> {
-    between_nums(&Num::One(lo.clone()), &Num::One(hi.clone()))
-}
-
 /// Halvings spent looking for a rational between two values doubles do not separate: down
 /// to 2^-512 of their enclosure, then `TooThin`.
 const MAX_HALVINGS: usize = 512;
 
-/// [`between`] for `Num`s.
+/// A rational strictly between lo < hi, well inside: the simplest rational (smallest
+/// denominator) in the middle third of the gap between their certified enclosures, checked
+/// exactly. Simple samples keep every later computation on small numbers.
 fn between_nums(lo: &Num, hi: &Num) -> Option<Rational> {
     between_enclosed(lo, hi, lo.enclose_f64(), hi.enclose_f64())
 }
 
-/// [`between_nums`] given the tight enclosures (`Num::enclose_f64`) of lo and hi, for
-/// callers that reuse each enclosure in two gaps (a sorted run of values).
-fn between_enclosed(
-    lo: &Num,
-    hi: &Num,
+/// A value a rational is placed against exactly, with a tight certified enclosure: what
+/// [`between_enclosed`] needs of `Num`s and of `OneRoot`s.
+trait Placed {
+    fn cmp_rational(&self, q: &Rational) -> Ordering;
+    fn enclose_f64(&self) -> (f64, f64);
+}
+
+impl Placed for Num {
+    fn cmp_rational(&self, q: &Rational) -> Ordering {
+        Num::cmp_rational(self, q)
+    }
+    fn enclose_f64(&self) -> (f64, f64) {
+        Num::enclose_f64(self)
+    }
+}
+
+impl Placed for OneRoot {
+    fn cmp_rational(&self, q: &Rational) -> Ordering {
+        OneRoot::cmp_rational(self, q)
+    }
+    fn enclose_f64(&self) -> (f64, f64) {
+        OneRoot::enclose_f64(self)
+    }
+}
+
+/// [`between_nums`] given the tight enclosures (`enclose_f64`) of lo and hi, for callers
+/// that reuse each enclosure in two gaps (a sorted run of values).
+fn between_enclosed<T: Placed>(
+    lo: &T,
+    hi: &T,
     lo_enc: (f64, f64),
     hi_enc: (f64, f64),
 ) -> Option<Rational> {
@@ -394,7 +414,7 @@ fn between_enclosed(
 /// A rational strictly between lo < hi when their double enclosures overlap (a cell thinner
 /// than doubles resolve, as just above a threshold ratio): halve a rational interval holding
 /// both, deciding each midpoint's side exactly, until one falls between them.
-fn between_by_halving(lo: &Num, hi: &Num) -> Option<Rational> {
+fn between_by_halving<T: Placed>(lo: &T, hi: &T) -> Option<Rational> {
     let mut a = crate::exact::rational::from_f64_exact(lo.enclose_f64().0)?;
     let mut b = crate::exact::rational::from_f64_exact(hi.enclose_f64().1)?;
     for _ in 0..MAX_HALVINGS {
@@ -1252,11 +1272,14 @@ pub(crate) fn triangle_cells(
         }
     }
     let xs: Vec<OneRoot> = lines.iter().map(|(x, _)| x.clone()).collect();
+    // Each critical value bounds two gaps: enclosed once.
+    let x_encs: Vec<(f64, f64)> = xs.iter().map(OneRoot::enclose_f64).collect();
     let mut out: Vec<Cell> = Vec::new();
     let mut slabs = Vec::new();
     let mut modes = Modes::new(s, curves, t, tv);
-    for w in xs.windows(2) {
-        let x = between(&w[0], &w[1]).ok_or(PartitionError::TooThin { triangle: t })?;
+    for (iw, w) in xs.windows(2).enumerate() {
+        let x = between_enclosed(&w[0], &w[1], x_encs[iw], x_encs[iw + 1])
+            .ok_or(PartitionError::TooThin { triangle: t })?;
         let Some(((ylo, klo), (yhi, khi))) = edges_at(&verts, &x) else {
             continue;
         };
@@ -1288,8 +1311,10 @@ pub(crate) fn triangle_cells(
             bounds: ys.iter().map(|(_, b, _)| *b).collect(),
             first: out.len(),
         });
+        let y_encs: Vec<(f64, f64)> = ys.iter().map(|(y, _, _)| y.enclose_f64()).collect();
         for (k, v) in ys.windows(2).enumerate() {
-            let y = between(&v[0].0, &v[1].0).ok_or(PartitionError::TooThin { triangle: t })?;
+            let y = between_enclosed(&v[0].0, &v[1].0, y_encs[k], y_encs[k + 1])
+                .ok_or(PartitionError::TooThin { triangle: t })?;
             let sample = [x.clone(), y];
             // Up the slab from the cell below, across the pieces at height v[0].
             let (mode, covered) = match (k, out.last()) {
