@@ -248,6 +248,18 @@ impl Arc {
         (orient(s, e, p) == Sign::Negative).then_some(Place::Interior)
     }
 
+    /// [`Arc::place_on_circle`] for a point known to lie on the circle and to be neither
+    /// end (a crossing of a vertical line strictly between the ends' x): is it on the arc?
+    /// The orientation alone decides, and is never 0 there (on the circle, the chord's line
+    /// holds only the ends).
+    pub(crate) fn holds_off_ends(&self, p: &RootPoint) -> bool {
+        if self.full {
+            return true;
+        }
+        let (s, e) = self.ccw_ends();
+        orient(s, e, p) == Sign::Negative
+    }
+
     /// Is a point known to lie on the circle, inside the certified box `p` (`[x, y]`),
     /// certainly off the arc? [`Arc::place_on_circle`]'s test in outward-rounded doubles
     /// (`oneroot::iv`) from the ends' enclosures: the orientation of (S, E, p) certainly

@@ -890,7 +890,8 @@ mod tests {
     /// `circle_meets_f64`'s boxes hold the exact `TwoIntersects` points, in order, and it is
     /// `None` whenever the circles do not cross; `Arc::certainly_off_f64` claims a meeting
     /// point off an arc (between two other meeting points of the same circle, or ending at
-    /// the point itself, both ways round) only when `place_on_circle` finds it off, exactly.
+    /// the point itself, both ways round) only when `place_on_circle` finds it off, exactly;
+    /// and `Arc::holds_off_ends` agrees with `place_on_circle` on points that are no end.
     #[test]
     fn meet_boxes_and_arc_sides_agree_with_the_exact_meets() {
         use crate::geom::arc::Arc;
@@ -925,6 +926,9 @@ mod tests {
                 let arc = Arc::on_circle(a.clone(), (*s).clone(), (*e).clone(), orientation);
                 for (pt, bx) in [(&p, &boxes[0]), (&r, &boxes[1])] {
                     let on = arc.place_on_circle(pt).is_some();
+                    if !pt.same_point(s) && !pt.same_point(e) {
+                        assert_eq!(arc.holds_off_ends(pt), on, "{pt:?} on {arc:?}");
+                    }
                     if arc.certainly_off_f64(*bx) {
                         assert!(!on, "claimed off, but on: {pt:?} on {arc:?}");
                         said[1] += 1;

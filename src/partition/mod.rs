@@ -186,7 +186,7 @@ impl Piece {
                             gamma: g.clone(),
                         };
                         // Never at an end: the ends' x are critical, xs lies between.
-                        arc.place_on_circle(&p).is_some().then(|| (p.y(), s))
+                        arc.holds_off_ends(&p).then(|| (p.y(), s))
                     })
                     .collect()
             }
