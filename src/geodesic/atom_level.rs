@@ -1073,7 +1073,16 @@ fn clip_arc(
                     cuts.clear();
                 }
             } else {
-                cuts.retain(|x| real_ccw_between(circle.center(), &a.p, x, &b.p, half));
+                // A cut whose certified box misses the arc's box is no point of the arc
+                // (`proofs/double-filters.md`); the others are placed exactly.
+                let arc_box = arc_box_f64(&circle, &a.p, &b.p);
+                let apart = |x: &RealPoint| {
+                    let xb = [x.x.enclose_cached_f64(), x.y.enclose_cached_f64()];
+                    arc_box.is_some_and(|bx| (0..2).any(|k| xb[k].1 < bx[k].0 || bx[k].1 < xb[k].0))
+                };
+                cuts.retain(|x| {
+                    !apart(x) && real_ccw_between(circle.center(), &a.p, x, &b.p, half)
+                });
             }
             if cuts.len() == 2 {
                 let first = if through_centre {
@@ -1672,7 +1681,7 @@ mod tests {
     fn far_pieces_and_arc_boxes_claim_nothing_the_exact_clip_denies() {
         let mut rng = Rng(0xb0c5);
         let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
-        let (mut apart, mut sided, mut tried) = (0, 0, 0);
+        let (mut apart, mut sided, mut tried, mut cut_apart) = (0, 0, 0, 0);
         for round in 0..500 {
             let c0 = [q(rng.range(-50, 50), 3), q(rng.range(-50, 50), 7)];
             let c = RealPoint::from_rationals(c0[0].clone(), c0[1].clone());
@@ -1759,6 +1768,20 @@ mod tests {
                 samples.push(m);
             }
             for h in &hs {
+                // clip_arc's cut screen: a crossing whose box misses the arc's box is not
+                // strictly inside the arc.
+                if let RealLineCircle::TwoIntersects(x, y) = line_circle(&h.line, &circle) {
+                    for x in [x, y] {
+                        let xb = [x.x.enclose_cached_f64(), x.y.enclose_cached_f64()];
+                        if (0..2).any(|k| xb[k].1 < bx[k].0 || bx[k].1 < xb[k].0) {
+                            cut_apart += 1;
+                            assert!(
+                                !full && !real_ccw_between(&c, &a, &x, &b, false),
+                                "round {round}: a cut on the arc screened out"
+                            );
+                        }
+                    }
+                }
                 let Some(s) = h.box_side_f64(&bx) else {
                     continue;
                 };
@@ -1781,5 +1804,6 @@ mod tests {
         }
         assert!(apart * 5 >= tried, "{apart} apart of {tried}");
         assert!(sided > 300, "{sided} sided");
+        assert!(cut_apart > 100, "{cut_apart} cuts screened");
     }
 }

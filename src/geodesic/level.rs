@@ -232,12 +232,20 @@ pub(crate) fn line_in_polygon(n: &QPoint, level: &SqrtSum, w: &[QPoint]) -> Opti
     // profiles of large Euclidean scenes, where every offset line is clipped here).
     use crate::exact::rational::{add, mul, sub};
     let dot = |p: &QPoint| add(&mul(&n[0], &p[0]), &mul(&n[1], &p[1]));
-    let f = |p: &QPoint| SqrtSum::from_rational(dot(p)) - level;
+    // f(v) = n·v − level and its sign, once per vertex (each is the end of two edges).
+    let fs: Vec<(SqrtSum, Sign)> = w
+        .iter()
+        .map(|p| {
+            let f = SqrtSum::from_rational(dot(p)) - level;
+            let sign = f.sign();
+            (f, sign)
+        })
+        .collect();
     let mut pts: Vec<RootPoint> = Vec::new();
     for k in 0..w.len() {
         let (a, b) = (&w[k], &w[(k + 1) % w.len()]);
-        let (fa, fb) = (f(a), f(b));
-        let (sa, sb) = (fa.sign(), fb.sign());
+        let ((fa, sa), (_, sb)) = (&fs[k], &fs[(k + 1) % w.len()]);
+        let (sa, sb) = (*sa, *sb);
         if sa == Sign::Zero {
             pts.push(RootPoint::from_rational(a));
         }
