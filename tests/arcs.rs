@@ -697,16 +697,18 @@ fn nearly_coincident_points_with_different_radicands() {
 
 #[test]
 fn near_degenerate_configurations_with_one_radicand() {
-    // The vertical line x = 5 − 10^-40 nearly touches the circle of radius 5: its crossings
-    // (c, ±√h), h ≈ 10^-39, share the radicand h and are about 6·10^-20 apart, so the filter
-    // cannot separate them and the OneRoot exact path decides.
-    let c = circle(0, 0, int(5));
+    // The vertical line x = 5 − 10^-40 nearly touches the circle of radius 5 about (0, 7):
+    // its crossings (x, 7 ± √h), h ≈ 10^-39, share the radicand h and are about 6·10^-20
+    // apart, far below a double's resolution at 7, so no filter can separate them and the
+    // OneRoot exact path decides. (About y = 0 the two points' own enclosures, ±3·10^-20 to
+    // a double's relative precision, would tell them apart at once.)
+    let c = circle(0, 7, int(5));
     let delta = Rational::new(BigInt::from(1), BigInt::from(10).pow(40));
     let x = q(5) - &delta;
     let h = SqrtSum::from_rational(q(25) - &x * &x);
     let at = |s: i64| RootPoint {
         ax: SqrtSum::from_rational(x.clone()),
-        ay: int(0),
+        ay: int(7),
         bx: int(0),
         by: int(s),
         gamma: h.clone(),
@@ -716,11 +718,11 @@ fn near_degenerate_configurations_with_one_radicand() {
     reset_real_fallbacks();
     let tiny = arc(&c, down.clone(), up.clone(), Ccw); // through (5, 0)
     let big = arc(&c, up.clone(), down.clone(), Ccw); // through (−5, 0)
-    assert!(tiny.contains(&rp(5, 0)) && !big.contains(&rp(5, 0)));
-    assert!(!tiny.contains(&rp(-5, 0)) && big.contains(&rp(-5, 0)));
-    assert!(!tiny.contains(&rp(3, 4)) && big.contains(&rp(3, 4)));
-    assert_eq!(cmp_along_arc(&tiny, &rp(5, 0), &up), Ordering::Less);
-    assert_eq!(cmp_along_arc(&big, &rp(-5, 0), &down), Ordering::Less);
+    assert!(tiny.contains(&rp(5, 7)) && !big.contains(&rp(5, 7)));
+    assert!(!tiny.contains(&rp(-5, 7)) && big.contains(&rp(-5, 7)));
+    assert!(!tiny.contains(&rp(3, 11)) && big.contains(&rp(3, 11)));
+    assert_eq!(cmp_along_arc(&tiny, &rp(5, 7), &up), Ordering::Less);
+    assert_eq!(cmp_along_arc(&big, &rp(-5, 7), &down), Ordering::Less);
     assert_eq!(vertical_crossings(&tiny, &x).len(), 2);
     assert_eq!(vertical_crossings(&big, &x).len(), 2);
     assert_eq!(vertical_crossings(&tiny, &q(5)).len(), 1);
@@ -741,6 +743,7 @@ fn near_degenerate_configurations_with_one_radicand() {
     let eps = Rational::new(BigInt::from(1), BigInt::from(10).pow(30));
     let near = Circle::new([q(10) - &eps, q(0)], int(5)).unwrap();
     let far = Circle::new([q(10) + &eps, q(0)], int(5)).unwrap();
+    let c = circle(0, 0, int(5));
     let upper_right = arc(&c, rp(5, 0), rp(0, 5), Ccw);
     let lower_right = arc(&c, rp(5, 0), rp(0, -5), Cw);
     assert!(matches!(
