@@ -1,5 +1,6 @@
 // mimalloc: the exact kernels allocate and free millions of small big integers (a tenth of a
 // large verdict's time went to glibc's malloc and free); a faster allocator changes no result.
+#[cfg(feature = "mimalloc")]
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
