@@ -224,6 +224,46 @@ fn segment_end_dist2_lower(
     }
 }
 
+/// A certified upper bound of dist(p, A)² from an arc piece of ∂A on `curve` with end
+/// enclosures `ends` (∂A runs counter-clockwise, so the piece is the ccw arc about its centre
+/// from `ends[0]` to `ends[1]`, the part of the circle right of that chord): the foot
+/// q = c + R (p − c)/|p − c| of p on the circle, when its box is certainly right of the
+/// chord, is a point of A at distance | |p − c| − R | from p. ∞ for a segment, a full
+/// circle (its ends coincide) or when unsure (`proofs/double-filters.md`, "`Atom::side`").
+fn arc_foot_dist2_upper(curve: &Curve, ends: &[Box64; 2], px: (f64, f64), py: (f64, f64)) -> f64 {
+    let Curve::Circle(c) = curve else {
+        return f64::INFINITY;
+    };
+    let Some(q) = project_f64(curve, px, py) else {
+        return f64::INFINITY;
+    };
+    let [e0, e1] = ends;
+    let cross = iv::sub(
+        iv::mul(iv::sub(e1[0], e0[0]), iv::sub(q[1], e0[1])),
+        iv::mul(iv::sub(e1[1], e0[1]), iv::sub(q[0], e0[0])),
+    );
+    if !(cross.1 < 0.0 && cross.0.is_finite()) {
+        return f64::INFINITY;
+    }
+    let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
+    let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
+    let d2 = (
+        (sq_lower(dx) + sq_lower(dy)).next_down().max(0.0),
+        iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1,
+    );
+    let gap = iv::sub(iv::sqrt(d2), c.radius.filter_f64());
+    if !(gap.0.is_finite() && gap.1.is_finite()) {
+        return f64::INFINITY;
+    }
+    let m = gap.0.abs().max(gap.1.abs());
+    let up = (m * m).next_up();
+    if up.is_finite() {
+        up
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// A certified lower bound of dist(p, curve)² from double enclosures of p (`px`, `py`):
 /// `(n·p − k)² / |n|²` for a line, `(|p − c| − R)²` (when positive) for a circle. Every
 /// step is rounded outwards (`oneroot::iv`), and an unbounded or NaN step gives 0.
@@ -755,6 +795,11 @@ impl Atom {
                     .iter()
                     .all(|q| super::within_segment_f64(q, e0, e1, c2.lo))
             });
+            // Or the foot of p on an arc piece, certainly on that piece, certainly within c.
+            let near = near
+                || b.pieces.iter().any(|(ci, ends, _)| {
+                    arc_foot_dist2_upper(&self.curves[*ci], ends, px, py) < c2.lo
+                });
             if near {
                 return Some(AtomSide::Below);
             }
