@@ -245,13 +245,7 @@ fn arc_foot_dist2_upper(curve: &Curve, ends: &[Box64; 2], px: (f64, f64), py: (f
     if !(cross.1 < 0.0 && cross.0.is_finite()) {
         return f64::INFINITY;
     }
-    let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
-    let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
-    let d2 = (
-        (sq_lower(dx) + sq_lower(dy)).next_down().max(0.0),
-        iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1,
-    );
-    let gap = iv::sub(iv::sqrt(d2), c.radius.filter_f64());
+    let gap = iv::sub(centre_dist_f64(c, px, py), c.radius.filter_f64());
     if !(gap.0.is_finite() && gap.1.is_finite()) {
         return f64::INFINITY;
     }
@@ -262,6 +256,19 @@ fn arc_foot_dist2_upper(curve: &Curve, ends: &[Box64; 2], px: (f64, f64), py: (f
     } else {
         f64::INFINITY
     }
+}
+
+/// An enclosure of |p − c| for the centre c of `circle` and p in the box (`px`, `py`): the
+/// square root of |p − c|²'s bounds (the lower one by `sq_lower`, never below 0), outwards.
+fn centre_dist_f64(circle: &Circle, px: (f64, f64), py: (f64, f64)) -> (f64, f64) {
+    let (cx, cy) = (
+        enclose_f64(&circle.center[0]),
+        enclose_f64(&circle.center[1]),
+    );
+    let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
+    let d2 = (sq_lower(dx) + sq_lower(dy)).next_down().max(0.0);
+    let d2_hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
+    iv::sqrt((d2, d2_hi))
 }
 
 /// A certified lower bound of dist(p, curve)² from double enclosures of p (`px`, `py`):
@@ -279,11 +286,7 @@ fn curve_dist2_lower(c: &Curve, px: (f64, f64), py: (f64, f64)) -> f64 {
             (sq_lower(v) / n2).next_down()
         }
         Curve::Circle(c) => {
-            let (cx, cy) = (enclose_f64(&c.center[0]), enclose_f64(&c.center[1]));
-            let (dx, dy) = (iv::sub(px, cx), iv::sub(py, cy));
-            let d2 = (sq_lower(dx) + sq_lower(dy)).next_down();
-            let d2_hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
-            let d = iv::sqrt((d2.max(0.0), d2_hi));
+            let d = centre_dist_f64(c, px, py);
             let r = c.radius.filter_f64();
             // |p − c| − R ≥ d.lo − R.hi, and R − |p − c| ≥ R.lo − d.hi.
             let gap = iv::sub(d, r).0.max(iv::sub(r, d).0);
