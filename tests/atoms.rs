@@ -216,6 +216,34 @@ fn d2(p: &QPoint, r: &QPoint) -> OneRoot {
 /// of A is closer to p, exactly. A is convex, so a local minimum of |p − ·| over A is the
 /// global one: a missed candidate would show as a closer point next to the true projection.
 #[test]
+fn atom_corners_agree_with_the_plain_construction() {
+    // Both metrics: Euclidean atoms carry strip levels and far boundary segments, where most
+    // curves miss the atom's triangle.
+    let mut atoms = [0, 0];
+    for (m, metric) in [Metric::Geodesic, Metric::Euclidean]
+        .into_iter()
+        .enumerate()
+    {
+        for &(f, n, d) in WITH_ATOMS {
+            let scene = load(&format!("../shared/corpus/agplib/{f}"));
+            let tri = scene.triangulation(Triangulator::Auto).unwrap();
+            let dep = vigil::cli::deployment(&scene, &tri, None).unwrap();
+            let c = classify(&scene.polygon, &tri, &dep).unwrap();
+            let s = Strategy::new(&scene.polygon, &tri, &c, &q(n, d), metric, Type2::Exact);
+            for g in &s.unwrap().guards {
+                for a in &g.atoms {
+                    a.atom
+                        .check_corners()
+                        .unwrap_or_else(|e| panic!("{f} {metric:?}: {e}"));
+                    atoms[m] += 1;
+                }
+            }
+        }
+    }
+    assert!(atoms[0] > 10 && atoms[1] > 10, "only {atoms:?} atoms");
+}
+
+#[test]
 fn nearest_points_of_atoms_are_exactly_optimal() {
     let mut rng = Rng(0xa70);
     let mut checked = [0usize; 2]; // outside A, inside A

@@ -24,6 +24,7 @@ use super::{closest_on_segment, DistanceField, Vertices};
 use crate::exact::oneroot::iv;
 use crate::exact::rational::{self as rat, enclose_f64};
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
+use crate::geom::bounds::sq_lower;
 use crate::geom::curve::{circle_circle, segment_segment, Circle, CircleCircle, QPoint, RootPoint};
 use crate::geom::triangulation::NONE;
 use crate::geom::Triangulation;
@@ -52,14 +53,20 @@ pub(crate) enum Curve {
     Circle(Circle),
 }
 
-/// A site of a constraint's field inside t.
+/// A site's closed sublevel set `{value <= c}` (the constraint's level), built once per
+/// constraint: every containment test of [`Local::side`] reads it.
 #[derive(Clone, Debug)]
-pub(super) enum LSite {
-    /// A site of a geodesic funnel.
-    Site(SiteKind),
-    /// Euclidean: the distance `|n·q − k|/|n|` to the line of a boundary segment of the
-    /// source, on both sides (t may straddle that line; its slab is cut out by the rays).
-    Strip { n: QPoint, k: Rational },
+pub(super) enum Level {
+    /// Nowhere: a point site whose weight exceeds c, or a degenerate line site.
+    Empty,
+    /// The closed disc about a point site, radius `c − g` (0: the site alone, no curve).
+    Disc(Circle),
+    /// A line site's half-plane `n·q <= k`.
+    Below(K1Line),
+    /// Euclidean: the strip `|n·q − k|/|n| <= c` about the line of a boundary segment of the
+    /// source, on both sides (t may straddle that line; its slab is cut out by the rays), as
+    /// two half-planes.
+    Strip(Box<[K1Line; 2]>),
 }
 
 /// One sublevel constraint `φ_k <= c_k` restricted to t: the entry funnels of φ_k's segment
@@ -68,20 +75,21 @@ pub(super) enum LSite {
 /// minimum over them of the distance to the segment), as (rays, sites in funnel order).
 #[derive(Clone, Debug)]
 pub(super) struct Local {
-    c: SqrtSum,
     /// t lies in φ_k's source (the constraint holds on all of t).
     inside: bool,
-    funnels: Vec<(Vec<Ray>, Vec<LSite>)>,
+    funnels: Vec<(Vec<Ray>, Vec<Level>)>,
 }
 
-impl LSite {
+impl Level {
     /// The strip's two level lines at c, each with the constraint's inside on its negative
     /// side: `n·q <= k + c|n|` and `−n·q <= −k + c|n|`.
-    fn strip_lines(n: &QPoint, k: &Rational, c: &SqrtSum) -> Option<[K1Line; 2]> {
+    fn strip(n: &QPoint, k: &Rational, c: &SqrtSum) -> Level {
         let n2 = &n[0] * &n[0] + &n[1] * &n[1];
-        let norm = SqrtSum::sqrt(&n2).ok()?;
+        let Ok(norm) = SqrtSum::sqrt(&n2) else {
+            return Level::Empty;
+        };
         let off = c * &norm;
-        Some([
+        Level::Strip(Box::new([
             K1Line {
                 n: n.clone(),
                 k: k1(k) + &off,
@@ -90,7 +98,52 @@ impl LSite {
                 n: [-&n[0], -&n[1]],
                 k: k1(&-k) + &off,
             },
-        ])
+        ]))
+    }
+
+    /// A funnel site's sublevel set at c.
+    fn of_site(kind: &SiteKind, c: &SqrtSum) -> Level {
+        match kind {
+            SiteKind::Point { c: centre, g, .. } => {
+                let rho = c - g;
+                if rho.sign() == Sign::Negative {
+                    Level::Empty
+                } else {
+                    Level::Disc(Circle {
+                        center: centre.clone(),
+                        radius: rho,
+                    })
+                }
+            }
+            SiteKind::Line { n, .. } => kind
+                .line_level(c)
+                .map_or(Level::Empty, |k| Level::Below(K1Line { n: n.clone(), k })),
+        }
+    }
+
+    /// The sign of `value(q) − c` (the side of the set's boundary q is on).
+    fn side(&self, q: &RootPoint) -> Sign {
+        match self {
+            Level::Empty => Sign::Positive,
+            Level::Disc(circle) => q.side_of_circle(circle),
+            Level::Below(l) => line_value(l, q).sign(),
+            Level::Strip(lines) => line_value(&lines[0], q)
+                .sign()
+                .max(line_value(&lines[1], q).sign()),
+        }
+    }
+
+    /// The set's boundary curves.
+    fn curves(&self) -> Vec<Curve> {
+        match self {
+            Level::Empty => Vec::new(),
+            Level::Disc(circle) => Circle::new(circle.center.clone(), circle.radius.clone())
+                .map(Curve::Circle)
+                .into_iter()
+                .collect(),
+            Level::Below(l) => vec![Curve::Line(l.clone())],
+            Level::Strip(lines) => lines.iter().cloned().map(Curve::Line).collect(),
+        }
     }
 }
 
@@ -137,8 +190,7 @@ struct PiecesF64 {
 /// Does the ray (rational origin and direction) put q on its right (Negative), left or on it?
 /// The `behind` rule of [`Ray`] applies to points on the line behind the origin.
 pub(super) fn ray_side(r: &Ray, q: &RootPoint) -> Sign {
-    let tip = [&r.origin[0] + &r.dir[0], &r.origin[1] + &r.dir[1]];
-    match q.orient(&r.origin, &tip) {
+    match q.orient_dir(&r.origin, &r.dir) {
         Sign::Zero => {
             let k0 = -(&r.origin[0] * &r.dir[0] + &r.origin[1] * &r.dir[1]);
             if q.linear(&k0, &r.dir[0], &r.dir[1]).sign() == Sign::Negative {
@@ -170,22 +222,6 @@ fn corner_dist2_f64(q: &RootPoint, px: (f64, f64), py: (f64, f64)) -> (f64, f64)
     let (dx, dy) = (iv::sub(x, px), iv::sub(y, py));
     let hi = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
     ((sq_lower(dx) + sq_lower(dy)).next_down(), hi)
-}
-
-/// A certified lower bound of x² for x in the interval (0 when it holds 0 or is not finite).
-fn sq_lower((lo, hi): (f64, f64)) -> f64 {
-    let m = if lo > 0.0 {
-        lo
-    } else if hi < 0.0 {
-        -hi
-    } else {
-        return 0.0;
-    };
-    if m.is_finite() {
-        (m * m).next_down().max(0.0)
-    } else {
-        0.0
-    }
 }
 
 /// A certified lower bound of dist(p, σ)² for a segment piece σ of a line `curve` with end
@@ -437,6 +473,47 @@ fn project_f64(curve: &Curve, px: (f64, f64), py: (f64, f64)) -> Option<[(f64, f
         .then_some(q)
 }
 
+/// Does the curve certainly miss the closed box `[x, y]` (certified doubles, outward
+/// rounding)? A line misses it when `n·p − k` has one strict sign over the box (the interval
+/// extension over the box encloses the range); a circle when the box is certainly farther
+/// than the radius from every point of the centre's enclosure, or certainly inside the open
+/// disc (its farthest point nearer than the radius).
+fn misses_box_f64(curve: &Curve, bx: [(f64, f64); 2]) -> bool {
+    match curve {
+        Curve::Line(l) => {
+            let v = iv::sub(
+                iv::add(
+                    iv::mul(enclose_f64(&l.n[0]), bx[0]),
+                    iv::mul(enclose_f64(&l.n[1]), bx[1]),
+                ),
+                l.k.filter_f64(),
+            );
+            v.0 > 0.0 || v.1 < 0.0
+        }
+        Curve::Circle(c) => {
+            let r = c.radius.filter_f64();
+            let centre = [enclose_f64(&c.center[0]), enclose_f64(&c.center[1])];
+            let (mut near2, mut far2) = ((0.0, 0.0), (0.0, 0.0));
+            for k in 0..2 {
+                // Over the box and the centre's enclosure, |p_k − c_k| lies in [gap, reach].
+                let d = iv::sub(bx[k], centre[k]);
+                let gap = if d.0 > 0.0 {
+                    d.0
+                } else if d.1 < 0.0 {
+                    -d.1
+                } else {
+                    0.0
+                };
+                let reach = d.1.max(-d.0);
+                near2 = iv::add(near2, iv::mul((gap, gap), (gap, gap)));
+                far2 = iv::add(far2, iv::mul((reach, reach), (reach, reach)));
+            }
+            let r2 = iv::mul(r, r);
+            (r.1.is_finite() && near2.0 > r2.1) || (far2.1.is_finite() && far2.1 < r2.0)
+        }
+    }
+}
+
 /// Is every point of the box `q` strictly outside the counter-clockwise triangle t? Some edge
 /// has the whole box on its right: cross(b − a, q − a) < 0 in certified doubles.
 fn outside_f64(t: &[QPoint; 3], q: [(f64, f64); 2]) -> bool {
@@ -555,16 +632,18 @@ impl Local {
                     dir: n.clone(),
                     behind: Sign::Negative,
                 };
-                let point = |vertex: usize, c: QPoint| {
-                    LSite::Site(SiteKind::Point {
+                let point = |vertex: usize, centre: QPoint| {
+                    let site = SiteKind::Point {
                         vertex,
-                        c,
+                        c: centre,
                         g: SqrtSum::zero(),
-                    })
+                    };
+                    Level::of_site(&site, c)
                 };
+                let strip = Level::strip(&n, &k, c);
                 funnels.push((
                     vec![ray(&a), ray(&b)],
-                    vec![point(u, a), LSite::Strip { n, k }, point(v, b)],
+                    vec![point(u, a), strip, point(v, b)],
                 ));
             }
         } else if !inside {
@@ -575,49 +654,35 @@ impl Local {
                 let kinds = f
                     .sites
                     .iter()
-                    .map(|&s| LSite::Site(seg.arena[s as usize].kind.clone()))
+                    .map(|&s| Level::of_site(&seg.arena[s as usize].kind, c))
                     .collect();
                 funnels.push((f.rays.clone(), kinds));
             }
         }
-        Local {
-            c: c.clone(),
-            inside,
-            funnels,
-        }
+        Local { inside, funnels }
     }
 
     /// The sign of φ_k(q) − c_k, for a point q of t.
     pub(super) fn side(&self, q: &RootPoint) -> Sign {
+        self.side_on(q, |_, _| false)
+    }
+
+    /// [`Local::side`] for a point q known to lie on the one boundary curve of the sublevel
+    /// set of site s in funnel f whenever `on(f, s)`: that site's sign is then 0 without a
+    /// test.
+    fn side_on(&self, q: &RootPoint, on: impl Fn(usize, usize) -> bool) -> Sign {
         if self.inside {
             return Sign::Negative;
         }
         let mut best = Sign::Positive; // unreached: φ_k = ∞
-        for (rays, kinds) in &self.funnels {
+        for (f, (rays, levels)) in self.funnels.iter().enumerate() {
             let i = rays.partition_point(|r| ray_side(r, q) == Sign::Negative);
-            let s = match &kinds[i.min(kinds.len() - 1)] {
-                LSite::Strip { n, k } => LSite::strip_lines(n, k, &self.c)
-                    .map_or(Sign::Positive, |[a, b]| {
-                        line_value(&a, q).sign().max(line_value(&b, q).sign())
-                    }),
-                LSite::Site(SiteKind::Point { c, g, .. }) => {
-                    let rho = &self.c - g;
-                    if rho.sign() == Sign::Negative {
-                        Sign::Positive
-                    } else {
-                        q.side_of_circle(&Circle {
-                            center: c.clone(),
-                            radius: rho,
-                        })
-                    }
-                }
-                LSite::Site(kind @ SiteKind::Line { n, .. }) => {
-                    kind.line_level(&self.c).map_or(Sign::Positive, |k| {
-                        line_value(&K1Line { n: n.clone(), k }, q).sign()
-                    })
-                }
-            };
-            best = best.min(s);
+            let s = i.min(levels.len() - 1);
+            best = best.min(if on(f, s) {
+                Sign::Zero
+            } else {
+                levels[s].side(q)
+            });
         }
         best
     }
@@ -627,34 +692,21 @@ impl Local {
         self.side(q) != Sign::Positive
     }
 
-    /// Per funnel: the supporting curves of the constraint's level set in t, and the rays'
-    /// lines.
-    fn curves(&self) -> Vec<(Vec<Curve>, Vec<Curve>)> {
+    /// Per funnel: the supporting curves of the constraint's level set in t, each with its
+    /// site's index when it is that site's only boundary curve (a disc or a half-plane, not
+    /// a strip), and the rays' lines.
+    #[allow(clippy::type_complexity)]
+    fn curves(&self) -> Vec<(Vec<(Curve, Option<usize>)>, Vec<Curve>)> {
         let mut per_funnel = Vec::new();
-        for (rays, kinds) in &self.funnels {
-            let mut own = Vec::new();
-            for kind in kinds {
-                match kind {
-                    LSite::Strip { n, k } => {
-                        own.extend(
-                            LSite::strip_lines(n, k, &self.c)
-                                .into_iter()
-                                .flatten()
-                                .map(Curve::Line),
-                        );
-                    }
-                    LSite::Site(SiteKind::Point { c, g, .. }) => {
-                        if let Some(circle) = Circle::new(c.clone(), &self.c - g) {
-                            own.push(Curve::Circle(circle));
-                        }
-                    }
-                    LSite::Site(kind @ SiteKind::Line { n, .. }) => {
-                        if let Some(k) = kind.line_level(&self.c) {
-                            own.push(Curve::Line(K1Line { n: n.clone(), k }));
-                        }
-                    }
-                }
-            }
+        for (rays, levels) in &self.funnels {
+            let own = levels
+                .iter()
+                .enumerate()
+                .flat_map(|(s, level)| {
+                    let single = matches!(level, Level::Disc(_) | Level::Below(_)).then_some(s);
+                    level.curves().into_iter().map(move |c| (c, single))
+                })
+                .collect();
             let ray_lines = rays
                 .iter()
                 .map(|r| Curve::Line(line_through(&r.origin, &r.dir)))
@@ -685,22 +737,52 @@ impl Atom {
             .map(Curve::Line)
             .collect();
         let mut owners: Vec<Option<usize>> = vec![None; 3];
-        let mut candidates: Vec<RootPoint> = pts.iter().map(RootPoint::from_rational).collect();
+        // Each candidate with the curves it was built on (indices into `curves`; `NO_CURVE`
+        // for a ray's line): its sign there is 0 by construction, so `contains_on` skips
+        // those tests. Vertex i lies on edges i and i + 2.
+        const NO_CURVE: usize = usize::MAX;
+        let mut candidates: Vec<(RootPoint, [usize; 2])> = pts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (RootPoint::from_rational(p), [i, (i + 2) % 3]))
+            .collect();
+        // Per curve, (constraint, funnel, site) when it is that site's only level curve.
+        let mut site_of: Vec<Option<(usize, usize, usize)>> = vec![None; 3];
+        // A corner is a point of t: a curve that certainly misses t's box meets nothing there
+        // (most level curves of far sites do), so its meets are not built.
+        let t_box = [0, 1].map(|k| {
+            pts.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                    let (a, b) = enclose_f64(&p[k]);
+                    (l.min(a), h.max(b))
+                })
+        });
+        let mut live = vec![true; 3];
         for (k, local) in constraints.iter().enumerate() {
             // Where a site's level curve passes into the next region (a tangent junction).
-            for (own, rays) in local.curves() {
-                curves.extend(own.iter().cloned());
-                owners.extend(own.iter().map(|_| Some(k)));
-                for a in &own {
-                    for r in &rays {
-                        candidates.extend(meet(a, r));
+            for (f, (own, rays)) in local.curves().into_iter().enumerate() {
+                for (a, s) in own {
+                    let (index, is_live) = (curves.len(), !misses_box_f64(&a, t_box));
+                    if is_live {
+                        for r in rays.iter().filter(|r| !misses_box_f64(r, t_box)) {
+                            candidates
+                                .extend(meet(&a, r).into_iter().map(|q| (q, [index, NO_CURVE])));
+                        }
                     }
+                    curves.push(a);
+                    owners.push(Some(k));
+                    live.push(is_live);
+                    site_of.push(s.map(|s| (k, f, s)));
                 }
             }
         }
-        for i in 0..curves.len() {
-            for j in i + 1..curves.len() {
-                candidates.extend(meet(&curves[i], &curves[j]));
+        for i in (0..curves.len()).filter(|&i| live[i]) {
+            for j in (i + 1..curves.len()).filter(|&j| live[j]) {
+                candidates.extend(
+                    meet(&curves[i], &curves[j])
+                        .into_iter()
+                        .map(|q| (q, [i, j])),
+                );
             }
         }
         let mut atom = Atom {
@@ -714,18 +796,91 @@ impl Atom {
             pieces_f64: std::cell::OnceCell::new(),
             walked: std::cell::OnceCell::new(),
         };
+        // A candidate whose enclosure is certainly outside t is not in A; the rest are
+        // decided exactly.
         let corners = candidates
             .into_iter()
-            .filter(|q| atom.contains(q))
+            .filter(|(q, on)| {
+                let (x, y) = q.enclosure_f64();
+                !outside_f64(&atom.t, [x, y]) && atom.contains_on(q, on, &site_of)
+            })
+            .map(|(q, _)| q)
             .collect();
         atom.corners = corners;
         atom
+    }
+
+    /// Sanity check (in the manner of spade's): the corners are exactly those of the plain
+    /// construction, every candidate meet built and kept by the full exact
+    /// [`Atom::contains`], in the same order. `Atom::new`'s shortcuts (curves missing t's
+    /// box, candidates certainly outside t, signs zero by construction) must not change them.
+    #[doc(hidden)]
+    pub fn check_corners(&self) -> Result<(), String> {
+        let mut candidates: Vec<RootPoint> = self.t.iter().map(RootPoint::from_rational).collect();
+        for local in &self.constraints {
+            for (own, rays) in local.curves() {
+                for (a, _) in &own {
+                    for r in &rays {
+                        candidates.extend(meet(a, r));
+                    }
+                }
+            }
+        }
+        for i in 0..self.curves.len() {
+            for j in i + 1..self.curves.len() {
+                candidates.extend(meet(&self.curves[i], &self.curves[j]));
+            }
+        }
+        let plain: Vec<RootPoint> = candidates
+            .into_iter()
+            .filter(|q| self.contains(q))
+            .collect();
+        if plain.len() != self.corners.len() {
+            return Err(format!(
+                "atom in triangle {}: {} corners, the plain construction has {}",
+                self.triangle,
+                self.corners.len(),
+                plain.len()
+            ));
+        }
+        match plain
+            .iter()
+            .zip(&self.corners)
+            .position(|(a, b)| !a.same_point(b))
+        {
+            Some(i) => Err(format!(
+                "atom in triangle {}: corner {i} differs from the plain construction's",
+                self.triangle
+            )),
+            None => Ok(()),
+        }
     }
 
     /// q ∈ A (closed).
     pub fn contains(&self, q: &RootPoint) -> bool {
         (0..3).all(|i| q.orient(&self.t[i], &self.t[(i + 1) % 3]) != Sign::Negative)
             && self.constraints.iter().all(|k| k.contains(q))
+    }
+
+    /// [`Atom::contains`] for a point built on the curves `on` (indices into `curves`; t's
+    /// edges are 0, 1, 2), whose sign on each of them is 0 by construction: an edge's
+    /// orientation and the sign of a site whose only level curve it is (`site_of`:
+    /// constraint, funnel, site) are not tested.
+    fn contains_on(
+        &self,
+        q: &RootPoint,
+        on: &[usize; 2],
+        site_of: &[Option<(usize, usize, usize)>],
+    ) -> bool {
+        (0..3).all(|i| {
+            on.contains(&i) || q.orient(&self.t[i], &self.t[(i + 1) % 3]) != Sign::Negative
+        }) && self.constraints.iter().enumerate().all(|(k, local)| {
+            let built_on = |f: usize, s: usize| {
+                on.iter()
+                    .any(|&c| site_of.get(c).copied().flatten() == Some((k, f, s)))
+            };
+            local.side_on(q, built_on) != Sign::Positive
+        })
     }
 
     /// `dist(p, A)²` (Euclidean) and the nearest point of A; `None` only if A has no
@@ -1452,15 +1607,15 @@ impl AtomField {
                 }
                 // The nine edge pairs, each by certified double bounds first (the screen of
                 // `DistanceField::beyond_on`), exactly only where they straddle c².
-                let f = |q: &QPoint| [rat::to_f64_approx(&q[0]), rat::to_f64_approx(&q[1])];
-                let hf = tv.map(|v| self.points.approx[v as usize]);
+                let f = |q: &QPoint| [enclose_f64(&q[0]), enclose_f64(&q[1])];
+                let hf = tv.map(|v| self.points.enc[v as usize]);
                 let af = a.each_ref().map(f);
                 (0..3).all(|i| {
                     (0..3).all(|j| {
                         let (u, v) = (i, (i + 1) % 3);
                         let (w, z) = (j, (j + 1) % 3);
                         let (lo, hi) =
-                            super::segment_distance_bounds_f64(hf[u], hf[v], af[w], af[z]);
+                            crate::geom::bounds::segment_segment(hf[u], hf[v], af[w], af[z]);
                         if lo > c2.hi {
                             return true;
                         }

@@ -705,11 +705,10 @@ impl Half {
         let Some((q, o, dir)) = &self.canon else {
             return x;
         };
-        // Doubles only screen: equal values have doubles within a few ulps.
-        let ((xx, xy), (qx, qy)) = (x.to_f64_approx(), q.to_f64_approx());
-        let scale = 1.0 + qx.abs() + qy.abs();
-        let close = (xx - qx).abs() <= 1e-6 * scale && (xy - qy).abs() <= 1e-6 * scale;
-        if !close {
+        // Certified enclosures apart on an axis: different points, so no snap. Otherwise
+        // the exact test below decides (equal points always get here: their enclosures
+        // overlap).
+        if x.certainly_apart_f64(q) {
             return x;
         }
         let d = RealPoint::from(dir);

@@ -22,8 +22,9 @@ pub mod pair;
 pub mod path;
 
 use crate::exact::predicates::orient2d_rational;
-use crate::exact::rational::{enclose_f64, to_f64_approx};
+use crate::exact::rational::enclose_f64;
 use crate::exact::{Rational, Sign, SqrtSum};
+use crate::geom::bounds;
 use crate::geom::curve::QPoint;
 use crate::geom::triangulation::NONE;
 use crate::geom::{Polygon, Triangulation};
@@ -35,8 +36,6 @@ use std::sync::Arc;
 pub struct Vertices {
     pts: Vec<QPoint>,
     enc: Vec<[(f64, f64); 2]>,
-    /// The nearest doubles, for filters with their own margins (`segment_distance_bounds`).
-    approx: Vec<[f64; 2]>,
     /// The point-location index of the first triangle list handed to a field (P's
     /// triangulation: every field of a scene shares it).
     index: std::sync::OnceLock<Arc<TriangleIndex>>,
@@ -112,14 +111,9 @@ impl Vertices {
             .iter()
             .map(|p| [enclose_f64(&p[0]), enclose_f64(&p[1])])
             .collect();
-        let approx = pts
-            .iter()
-            .map(|p| [to_f64_approx(&p[0]), to_f64_approx(&p[1])])
-            .collect();
         Arc::new(Vertices {
             pts,
             enc,
-            approx,
             index: std::sync::OnceLock::new(),
         })
     }
@@ -597,7 +591,7 @@ impl DistanceField {
                     return true;
                 }
                 let tv = self.triangles[t].map(|v| v as usize);
-                let f = &self.points.approx;
+                let f = &self.points.enc;
                 self.boundary
                     .iter()
                     .zip(&self.boundary_box)
@@ -605,7 +599,7 @@ impl DistanceField {
                         far(here.gap2_lower(b))
                             || (0..3).all(|k| {
                                 let (a, b) = (tv[k], tv[(k + 1) % 3]);
-                                let (lo, hi) = segment_distance_bounds_f64(f[a], f[b], f[u], f[v]);
+                                let (lo, hi) = bounds::segment_segment(f[a], f[b], f[u], f[v]);
                                 far(lo)
                                     || (hi >= c2.lo && {
                                         let (d2, _) = segment_distance_exact(
@@ -633,18 +627,15 @@ impl DistanceField {
         if self.metric != Metric::Euclidean || self.boundary.is_empty() {
             return None;
         }
-        let pf = [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
-        let f = &self.points.approx;
+        let pf = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        let f = &self.points.enc;
         let mut undecided = Vec::new();
         // Only segments whose box meets a box around the disc of radius c at p can be within
         // c; the others exceed c and never answer `true` (the grid finds a superset).
         let near: Option<Vec<u32>> = self.grid_for(c2).map(|g| {
-            let r = c2.hi.sqrt() * (1.0 + 1e-12);
-            let margin = 1e-12 * (pf[0].abs().max(pf[1].abs()) + r) + f64::MIN_POSITIVE;
-            let q = Box2 {
-                lo: [pf[0] - r - margin, pf[1] - r - margin],
-                hi: [pf[0] + r + margin, pf[1] + r + margin],
-            };
+            // p's enclosure widened by an upper bound of c, rounded outwards.
+            let r = crate::exact::oneroot::iv::sqrt((c2.hi, c2.hi)).1;
+            let q = Box2::from_intervals(pf.map(|x| crate::exact::oneroot::iv::add(x, (-r, r))));
             g.candidates(&q)
         });
         let all = 0..self.boundary.len();
@@ -654,7 +645,7 @@ impl DistanceField {
         };
         for i in order {
             let [a, b] = self.boundary[i];
-            let (lo, hi) = point_segment_bounds_f64(pf, f[a], f[b]);
+            let (lo, hi) = bounds::point_segment(pf, f[a], f[b]);
             if hi < c2.lo {
                 return Some(true);
             }
@@ -856,11 +847,11 @@ impl DistanceField {
         let Ok(edges) = self.edges_of(set) else {
             return Some(true); // a triangle of the set lies in D: Touching
         };
-        let f = &self.points.approx;
+        let f = &self.points.enc;
         let mut undecided = Vec::new();
         for (_, a, b) in edges {
             for (i, &[u, v]) in self.boundary.iter().enumerate() {
-                let (lo, hi) = segment_distance_bounds_f64(f[a], f[b], f[u], f[v]);
+                let (lo, hi) = bounds::segment_segment(f[a], f[b], f[u], f[v]);
                 if hi < c2.lo {
                     return Some(true);
                 }
@@ -893,11 +884,11 @@ impl DistanceField {
         };
         let mut pairs: Vec<(&QPoint, &QPoint, usize, f64, f64)> = Vec::new();
         let mut least_upper = f64::INFINITY;
-        let f = &self.points.approx;
+        let f = &self.points.enc;
         for (_, a, b) in edges {
             {
                 for (i, &[u, v]) in self.boundary.iter().enumerate() {
-                    let (lo, hi) = segment_distance_bounds_f64(f[a], f[b], f[u], f[v]);
+                    let (lo, hi) = bounds::segment_segment(f[a], f[b], f[u], f[v]);
                     least_upper = least_upper.min(hi);
                     pairs.push((&self.points[a], &self.points[b], i, lo, hi));
                 }
@@ -933,12 +924,12 @@ impl DistanceField {
     /// nearest nor tied with it; the others are computed exactly, likely nearest first,
     /// skipping those certified farther than the best so far.
     fn euclidean_nearest(&self, p: &QPoint) -> Option<(Rational, [usize; 2])> {
-        let pf = [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
-        let f = &self.points.approx;
+        let pf = [enclose_f64(&p[0]), enclose_f64(&p[1])];
+        let f = &self.points.enc;
         let bounds: Vec<(f64, f64)> = self
             .boundary
             .iter()
-            .map(|&[a, b]| point_segment_bounds_f64(pf, f[a], f[b]))
+            .map(|&[a, b]| bounds::point_segment(pf, f[a], f[b]))
             .collect();
         let least_upper = bounds.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
         let mut order: Vec<usize> = (0..bounds.len())
@@ -1239,16 +1230,17 @@ impl Box2 {
     }
 
     /// A lower bound of the squared distance between any point of `self` and any of `o`:
-    /// the gaps are exact differences of enclosures rounded down by a relative 1e-12, far
-    /// more than the few roundings made.
+    /// per axis the gap between the boxes, each difference, square and sum rounded down
+    /// (`next_down` after the correctly rounded operation). 0 when not finite.
     fn gap2_lower(&self, o: &Box2) -> f64 {
-        let mut g2 = 0.0;
+        let mut g2 = 0.0f64;
         for k in 0..2 {
-            let g = (o.lo[k] - self.hi[k]).max(self.lo[k] - o.hi[k]).max(0.0);
-            let g = g * (1.0 - 1e-12);
-            g2 += g * g;
+            let g = (o.lo[k] - self.hi[k])
+                .next_down()
+                .max((self.lo[k] - o.hi[k]).next_down())
+                .max(0.0);
+            g2 = (g2 + (g * g).next_down()).next_down().max(0.0);
         }
-        let g2 = g2 * (1.0 - 1e-12);
         if g2.is_finite() {
             g2
         } else {
@@ -1286,111 +1278,20 @@ fn segment_distance_exact(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (Ra
     }
 }
 
-/// Certified double bounds (lo, hi) of the squared distance between two rational segments.
-/// Doubles carry every rounding within a relative 1e-15 of the coordinates' magnitude M; the
-/// margins below are a million times wider (1e-9·M on distances, 1e-9·M² on orientations),
-/// and any configuration near a touching or crossing gets lo = 0.
-#[cfg(test)]
-fn segment_distance_bounds(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (f64, f64) {
-    let f = |p: &QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
-    segment_distance_bounds_f64(f(a), f(b), f(c), f(d))
-}
-
-/// Certified double bounds (lo, hi) of the squared distance from the point p to the segment
-/// [u, v], from the points' nearest doubles, with the margins of [`segment_distance_bounds`]
-/// (1e-9·M on the distance, M the largest coordinate magnitude).
-fn point_segment_bounds_f64(p: [f64; 2], u: [f64; 2], v: [f64; 2]) -> (f64, f64) {
-    let m = [p, u, v]
-        .iter()
-        .flat_map(|q| [q[0].abs(), q[1].abs()])
-        .fold(0.0f64, f64::max);
-    let unknown = (0.0, f64::INFINITY);
-    if !m.is_finite() || m > 1e150 || (m < 1e-150 && m > 0.0) {
-        return unknown;
-    }
-    let tol_d = 1e-9 * m;
-    let e = [v[0] - u[0], v[1] - u[1]];
-    let w = [p[0] - u[0], p[1] - u[1]];
-    let ee = e[0] * e[0] + e[1] * e[1];
-    let t = if ee > 0.0 {
-        ((w[0] * e[0] + w[1] * e[1]) / ee).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let near = ((w[0] - t * e[0]).powi(2) + (w[1] - t * e[1]).powi(2)).sqrt();
-    if !near.is_finite() {
-        return unknown;
-    }
-    let lo = (near - tol_d).max(0.0);
-    (
-        lo * lo * (1.0 - 1e-12),
-        (near + tol_d).powi(2) * (1.0 + 1e-12),
-    )
-}
-
-/// [`segment_distance_bounds`] from the nearest doubles of the four points.
-pub(super) fn segment_distance_bounds_f64(
-    a: [f64; 2],
-    b: [f64; 2],
-    c: [f64; 2],
-    d: [f64; 2],
-) -> (f64, f64) {
-    let m = [a, b, c, d]
-        .iter()
-        .flat_map(|p| [p[0].abs(), p[1].abs()])
-        .fold(0.0f64, f64::max);
-    let unknown = (0.0, f64::INFINITY);
-    if !m.is_finite() || m > 1e150 || (m < 1e-150 && m > 0.0) {
-        return unknown;
-    }
-    let tol_d = 1e-9 * m;
-    let tol_o = 1e-9 * m * m;
-    let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-        (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
-    };
-    let point_seg = |p: [f64; 2], u: [f64; 2], v: [f64; 2]| {
-        let e = [v[0] - u[0], v[1] - u[1]];
-        let w = [p[0] - u[0], p[1] - u[1]];
-        let ee = e[0] * e[0] + e[1] * e[1];
-        let t = if ee > 0.0 {
-            ((w[0] * e[0] + w[1] * e[1]) / ee).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        ((w[0] - t * e[0]).powi(2) + (w[1] - t * e[1]).powi(2)).sqrt()
-    };
-    let near = [
-        point_seg(a, c, d),
-        point_seg(b, c, d),
-        point_seg(c, a, b),
-        point_seg(d, a, b),
-    ]
-    .into_iter()
-    .fold(f64::INFINITY, f64::min);
-    let o = [
-        orient(a, b, c),
-        orient(a, b, d),
-        orient(c, d, a),
-        orient(c, d, b),
-    ];
-    if !near.is_finite() || o.iter().any(|x| !x.is_finite()) {
-        return unknown;
-    }
-    let hi = (near + tol_d).powi(2);
-    if o.iter().any(|x| x.abs() <= tol_o) {
-        return (0.0, hi);
-    }
-    if (o[0] > 0.0) != (o[1] > 0.0) && (o[2] > 0.0) != (o[3] > 0.0) {
-        return (0.0, tol_d * tol_d); // they cross
-    }
-    let lo = (near - tol_d).max(0.0);
-    (lo * lo * (1.0 - 1e-12), hi * (1.0 + 1e-12))
-}
-
 #[cfg(test)]
 mod bounds_tests {
     use super::*;
-    use crate::exact::rational::to_f64_approx;
+    use crate::geom::bounds::Box64;
+
+    fn boxed(p: &QPoint) -> Box64 {
+        [enclose_f64(&p[0]), enclose_f64(&p[1])]
+    }
+
+    /// lo <= exact <= hi, compared exactly.
+    fn holds(lo: f64, hi: f64, exact: &Rational) -> bool {
+        Rational::from_float(lo).is_some_and(|l| l <= *exact)
+            && (hi == f64::INFINITY || Rational::from_float(hi).is_some_and(|h| *exact <= h))
+    }
 
     /// The double bounds enclose the exact squared segment distance, on random segments at
     /// several scales, including touching, crossing, collinear and shared-endpoint pairs.
@@ -1415,15 +1316,73 @@ mod bounds_tests {
                 continue;
             }
             let (exact, _) = segment_distance_exact(&a, &b, &c, &d);
-            let (lo, hi) = segment_distance_bounds(&a, &b, &c, &d);
-            let e = to_f64_approx(&exact);
-            assert!(
-                lo <= e * (1.0 + 1e-15) && e <= hi * (1.0 + 1e-15),
-                "{lo} {e} {hi}"
-            );
+            let (lo, hi) = bounds::segment_segment(boxed(&a), boxed(&b), boxed(&c), boxed(&d));
+            assert!(holds(lo, hi, &exact), "{lo} {exact} {hi}");
             seen[usize::from(exact == Rational::from_integer(0.into()))] += 1;
         }
         assert!(seen[0] > 1000 && seen[1] > 500, "{seen:?}");
+    }
+
+    /// The bounds hold the exact value (compared exactly: lo and hi are doubles, so
+    /// rationals) on adversarial inputs: 60-bit coordinates at scales from 1e-140 to 1e140,
+    /// points on a segment and a relative 1e-13 off it (inside the 1e-9 margin the former
+    /// filter had), segments touching, crossing and collinear.
+    #[test]
+    fn bounds_hold_the_exact_value_at_every_scale() {
+        let mut rng = crate::gen::Rng(0xb0d5);
+        let big = |rng: &mut crate::gen::Rng| {
+            let n = rng.range(-(1 << 30), 1 << 30) * (1 << 29) + rng.range(0, 1 << 29);
+            Rational::new(n.into(), (rng.range(1, 1 << 30)).into())
+        };
+        let (mut inside, mut near, mut decided) = (0, 0, 0);
+        for round in 0..6000 {
+            let exp = [-175, -140, -40, 0, 7, 40, 140][round % 7];
+            let scale = Rational::from_float(10f64.powi(exp)).unwrap();
+            let mut p = || [&big(&mut rng) * &scale, &big(&mut rng) * &scale];
+            let (a, b, c, d) = (p(), p(), p(), p());
+            let x = match round % 4 {
+                0 => closest_on_segment(&a, &b, &c),
+                1 => {
+                    // A relative 1e-13 off the segment, along the normal.
+                    let f = closest_on_segment(&a, &b, &c);
+                    let eps = Rational::new(1.into(), 10_000_000_000_000i64.into());
+                    [
+                        &f[0] - &(&(&c[1] - &b[1]) * &eps),
+                        &f[1] + &(&(&c[0] - &b[0]) * &eps),
+                    ]
+                }
+                _ => a.clone(),
+            };
+            let check = |lo: f64, hi: f64, exact: &Rational| {
+                let lo_q = Rational::from_float(lo).unwrap();
+                assert!(lo_q <= *exact, "lo {lo} > {exact}");
+                if hi.is_finite() {
+                    assert!(
+                        *exact <= Rational::from_float(hi).unwrap(),
+                        "hi {hi} < {exact}"
+                    );
+                }
+            };
+            let exact = point_segment_dist2(&x, &b, &c);
+            let (lo, hi) = bounds::point_segment(boxed(&x), boxed(&b), boxed(&c));
+            check(lo, hi, &exact);
+            inside += usize::from(round % 4 == 0);
+            near += usize::from(round % 4 == 1 && lo > 0.0);
+            // Segment pairs: [x, d] touches [b, c] at x in round 0 mod 4.
+            let (exact, _) = segment_distance_exact(&x, &d, &b, &c);
+            let (lo, hi) = bounds::segment_segment(boxed(&x), boxed(&d), boxed(&b), boxed(&c));
+            check(lo, hi, &exact);
+            decided += usize::from(lo > 0.0 || hi < f64::INFINITY);
+            let (exact, _) = segment_distance_exact(&a, &b, &c, &d);
+            let (lo, hi) = bounds::segment_segment(boxed(&a), boxed(&b), boxed(&c), boxed(&d));
+            check(lo, hi, &exact);
+        }
+        // Not vacuous: points a relative 1e-13 off are usually separated by doubles, and
+        // most pairs get finite bounds.
+        assert!(
+            inside > 1000 && near > 500 && decided > 5000,
+            "{inside} {near} {decided}"
+        );
     }
 
     /// The point-segment double bounds enclose the exact squared distance (the filter of
@@ -1432,7 +1391,6 @@ mod bounds_tests {
     fn point_segment_bounds_enclose_the_exact_value() {
         let mut rng = crate::gen::Rng(0x5ea);
         let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
-        let f = |p: &QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
         let mut zero = 0;
         for round in 0..4000 {
             let scale = [1i64, 1000, 1_000_000_000][round % 3];
@@ -1447,12 +1405,8 @@ mod bounds_tests {
                 a = closest_on_segment(&a, &b, &c); // on the segment
             }
             let exact = point_segment_dist2(&a, &b, &c);
-            let (lo, hi) = point_segment_bounds_f64(f(&a), f(&b), f(&c));
-            let e = to_f64_approx(&exact);
-            assert!(
-                lo <= e * (1.0 + 1e-15) && e <= hi * (1.0 + 1e-15),
-                "{lo} {e} {hi}"
-            );
+            let (lo, hi) = bounds::point_segment(boxed(&a), boxed(&b), boxed(&c));
+            assert!(holds(lo, hi, &exact), "{lo} {exact} {hi}");
             zero += usize::from(exact == Rational::from_integer(0.into()));
         }
         assert!(zero > 300, "{zero}");

@@ -90,10 +90,35 @@ impl RootPoint {
         if let Some(s) = self.orient_f64(p, q) {
             return s;
         }
-        // (q − p) × (self − p) = dx (y − py) − dy (x − px).
-        let (dx, dy) = (&q[0] - &p[0], &q[1] - &p[1]);
-        let k0 = &dy * &p[0] - &dx * &p[1];
-        self.linear(&k0, &-dy, &dx).sign()
+        self.orient_exact(p, &[&q[0] - &p[0], &q[1] - &p[1]])
+    }
+
+    /// Orientation of self against the line through p with direction d: the sign of
+    /// `d × (self − p)`, Positive on the left. `orient(p, p + d)` without forming p + d.
+    pub fn orient_dir(&self, p: &QPoint, d: &QPoint) -> Sign {
+        use crate::exact::oneroot::iv;
+        let e = crate::exact::rational::enclose_f64;
+        let (x, y) = self.enclosure_f64();
+        let v = iv::sub(
+            iv::mul(e(&d[0]), iv::sub(y, e(&p[1]))),
+            iv::mul(e(&d[1]), iv::sub(x, e(&p[0]))),
+        );
+        if v.0.is_finite() && v.1.is_finite() {
+            if v.0 > 0.0 {
+                return Sign::Positive;
+            }
+            if v.1 < 0.0 {
+                return Sign::Negative;
+            }
+        }
+        self.orient_exact(p, d)
+    }
+
+    /// `d × (self − p) = dx (y − py) − dy (x − px)`, exactly.
+    fn orient_exact(&self, p: &QPoint, d: &QPoint) -> Sign {
+        let (dx, dy) = (&d[0], &d[1]);
+        let k0 = dy * &p[0] - dx * &p[1];
+        self.linear(&k0, &-dy, dx).sign()
     }
 
     /// Certified double enclosures of the coordinates (the parts' filter enclosures, outward
@@ -392,85 +417,43 @@ pub fn segment_circle(p: &QPoint, q: &QPoint, c: &Circle) -> LineCircle {
     }
 }
 
-/// Doubles for a circle test, with the margin that makes them certain: the coordinates,
-/// the centre and the radius's filter bounds, and a tolerance 10^-9 · m for m the largest
-/// magnitude involved. Rounding each input to a double moves it by at most 2^-53 · m and the
-/// handful of operations below adds a few such errors, so a distance computed in doubles is
-/// within about 10^-15 · m of the true one; the margin is a million times that. `None` when a
-/// magnitude leaves [10^-150, 10^150] (no filter then).
-struct CircleF64 {
-    c: [f64; 2],
-    r: (f64, f64),
-    tol: f64,
-}
-
-impl CircleF64 {
-    fn of(c: &Circle, pts: &[&QPoint]) -> Option<(CircleF64, Vec<[f64; 2]>)> {
-        use crate::exact::rational::to_f64_approx as f;
-        let cc = [f(&c.center[0]), f(&c.center[1])];
-        let r = c.radius.filter_f64();
-        let ps: Vec<[f64; 2]> = pts.iter().map(|p| [f(&p[0]), f(&p[1])]).collect();
-        let m = ps
-            .iter()
-            .chain(std::iter::once(&cc))
-            .flat_map(|p| [p[0].abs(), p[1].abs()])
-            .fold(r.1.abs().max(r.0.abs()), f64::max);
-        if !(1e-150..=1e150).contains(&m)
-            || r.0.partial_cmp(&r.1) == Some(Ordering::Greater)
-            || r.0.is_nan()
-            || r.1.is_nan()
-        {
-            return None;
-        }
-        Some((
-            CircleF64 {
-                c: cc,
-                r,
-                tol: 1e-9 * m,
-            },
-            ps,
-        ))
-    }
-
-    fn dist(&self, p: [f64; 2]) -> f64 {
-        (p[0] - self.c[0]).hypot(p[1] - self.c[1])
-    }
+/// The circle's centre enclosure and certified bounds of R² (`None` when not finite).
+fn circle_f64(c: &Circle) -> Option<(super::bounds::Box64, (f64, f64))> {
+    use crate::exact::oneroot::iv;
+    let e = crate::exact::rational::enclose_f64;
+    let r = c.radius.filter_f64();
+    let r2 = iv::mul(r, r);
+    (r2.0.is_finite() && r2.1.is_finite()).then(|| ([e(&c.center[0]), e(&c.center[1])], r2))
 }
 
 /// Certainly no common point of the segment [p, q] and the circle: the segment lies
-/// outside the disc (its distance to the centre exceeds the radius) or inside it (both ends
-/// nearer than the radius), with the margin of `CircleF64`. `false` means "not certain".
+/// outside the disc (a certified lower bound of its squared distance to the centre above
+/// R², `geom::bounds`) or inside the open disc (both ends certainly nearer than R: the disc
+/// is convex). `false` means "not certain".
 fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
-    let Some((f, ps)) = CircleF64::of(c, &[p, q]) else {
+    use super::bounds::{point_point, point_segment};
+    let Some((centre, r2)) = circle_f64(c) else {
         return false;
     };
-    let (a, b) = (ps[0], ps[1]);
-    let e = [b[0] - a[0], b[1] - a[1]];
-    let w = [f.c[0] - a[0], f.c[1] - a[1]];
-    let ee = e[0] * e[0] + e[1] * e[1];
-    let t = if ee > 0.0 {
-        ((w[0] * e[0] + w[1] * e[1]) / ee).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let near = f.dist([a[0] + t * e[0], a[1] + t * e[1]]);
-    let far = f.dist(a).max(f.dist(b));
-    if !near.is_finite() || !far.is_finite() {
-        return false;
-    }
-    near > f.r.1 + f.tol || far < f.r.0 - f.tol
+    let e = crate::exact::rational::enclose_f64;
+    let (p, q) = ([e(&p[0]), e(&p[1])], [e(&q[0]), e(&q[1])]);
+    point_segment(centre, p, q).0 > r2.1
+        || (point_point(p, centre).1 < r2.0 && point_point(q, centre).1 < r2.0)
 }
 
 impl Circle {
-    /// The side of a rational point: the sign of |p − c| − R (negative inside). A double
-    /// filter (`CircleF64`) first, the exact `OneRoot` test when it cannot tell.
+    /// The side of a rational point: the sign of |p − c| − R (negative inside). Certified
+    /// double bounds of |p − c|² against R² first, the exact `OneRoot` test when they
+    /// overlap.
     pub fn side_of(&self, p: &QPoint) -> Sign {
-        if let Some((f, ps)) = CircleF64::of(self, &[p]) {
-            let d = f.dist(ps[0]);
-            if d.is_finite() && d > f.r.1 + f.tol {
+        if let Some((centre, r2)) = circle_f64(self) {
+            let e = crate::exact::rational::enclose_f64;
+            let pb = [e(&p[0]), e(&p[1])];
+            let (lo, hi) = super::bounds::point_point(pb, centre);
+            if lo > r2.1 {
                 return Sign::Positive;
             }
-            if d.is_finite() && d < f.r.0 - f.tol {
+            if hi < r2.0 {
                 return Sign::Negative;
             }
         }

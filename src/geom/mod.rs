@@ -2,6 +2,7 @@
 //! sweep, and the triangulation with its dual tree and fans.
 
 pub mod arc;
+pub(crate) mod bounds;
 pub mod coords;
 pub mod curve;
 pub mod polygon;

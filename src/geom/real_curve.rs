@@ -129,6 +129,19 @@ impl RealPoint {
         self.x.cmp(&o.x).then_with(|| self.y.cmp(&o.y))
     }
 
+    /// Certainly different points: the certified enclosures of x or of y are disjoint (the
+    /// cached ones first, then the two-ulp ones of [`Real::enclose_f64`]). `false` decides
+    /// nothing.
+    pub fn certainly_apart_f64(&self, o: &RealPoint) -> bool {
+        let disjoint = |x: (f64, f64), y: (f64, f64)| x.1 < y.0 || y.1 < x.0;
+        let cached = |a: &Real, b: &Real| disjoint(a.enclose_cached_f64(), b.enclose_cached_f64());
+        let tight = |a: &Real, b: &Real| disjoint(a.enclose_f64(), b.enclose_f64());
+        cached(&self.x, &o.x)
+            || cached(&self.y, &o.y)
+            || tight(&self.x, &o.x)
+            || tight(&self.y, &o.y)
+    }
+
     /// Doubles close to the coordinates (for drawing only).
     pub fn to_f64_approx(&self) -> (f64, f64) {
         (self.x.to_f64_approx(), self.y.to_f64_approx())

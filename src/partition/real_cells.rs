@@ -7,8 +7,8 @@
 //! Zero tests at the separation bound are the slow case. They are kept to coincidences the
 //! construction cannot name: each critical point records the pieces it was built from, so a
 //! bound's height on a critical line through its own point is read off that point
-//! (`proofs/regions.md` §2); other coincidences are tested only when doubles put the point
-//! within 1e-9 of the curve, and exactly then.
+//! (`proofs/regions.md` §2); other coincidences are tested exactly, only where certified
+//! enclosures do not put the point off the curve (`RealGeometry::certainly_off_f64`).
 
 use super::{
     between_enclosed, group_crossings, Bound, Cell, Curves, Height, Num, PartitionError, Piece,
@@ -110,29 +110,29 @@ impl RPiece {
         }
     }
 
-    /// Do the two pieces lie on nearly the same curve with nearly the same ends, in doubles
-    /// (a screen for coincident pieces, never a decision about the geometry)?
-    fn nearly_same(&self, o: &RPiece) -> bool {
-        let close = |a: (f64, f64), b: (f64, f64)| {
-            let scale = 1.0 + a.0.abs() + a.1.abs();
-            (a.0 - b.0).abs() <= 1e-9 * scale && (a.1 - b.1).abs() <= 1e-9 * scale
+    /// Could the two pieces be the same (same curve, same ends)? `false` when certified
+    /// enclosures tell them apart: an end (either way round for a segment) or, for arcs, a
+    /// centre or radius with disjoint enclosures. A screen before [`RPiece::same_as`]; it
+    /// never answers "same".
+    fn maybe_same(&self, o: &RPiece) -> bool {
+        let apart = |a: &Real, b: &Real| {
+            let disjoint = |x: (f64, f64), y: (f64, f64)| x.1 < y.0 || y.1 < x.0;
+            disjoint(a.enclose_cached_f64(), b.enclose_cached_f64())
+                || disjoint(a.enclose_f64(), b.enclose_f64())
         };
-        let ends_close = |a: &[RealPoint], b: &[RealPoint]| {
-            let (a, b): (Vec<_>, Vec<_>) = (
-                a.iter().map(RealPoint::to_f64_approx).collect(),
-                b.iter().map(RealPoint::to_f64_approx).collect(),
-            );
+        let ends_may_match = |a: &[RealPoint], b: &[RealPoint]| {
             a.len() == b.len()
-                && (a.iter().zip(&b).all(|(x, y)| close(*x, *y))
-                    || a.iter().zip(b.iter().rev()).all(|(x, y)| close(*x, *y)))
+                && (a.iter().zip(b).all(|(x, y)| !x.certainly_apart_f64(y))
+                    || a.iter()
+                        .zip(b.iter().rev())
+                        .all(|(x, y)| !x.certainly_apart_f64(y)))
         };
         match (self, o) {
-            (RPiece::Seg(_), RPiece::Seg(_)) => ends_close(&self.ends(), &o.ends()),
+            (RPiece::Seg(_), RPiece::Seg(_)) => ends_may_match(&self.ends(), &o.ends()),
             (RPiece::Arc { circle: c1, .. }, RPiece::Arc { circle: c2, .. }) => {
-                let (r1, r2) = (c1.radius().to_f64_approx(), c2.radius().to_f64_approx());
-                close(c1.center().to_f64_approx(), c2.center().to_f64_approx())
-                    && (r1 - r2).abs() <= 1e-9 * (1.0 + r1.abs())
-                    && ends_close(&self.ends(), &o.ends())
+                !c1.center().certainly_apart_f64(c2.center())
+                    && !apart(c1.radius(), c2.radius())
+                    && ends_may_match(&self.ends(), &o.ends())
             }
             _ => false,
         }
@@ -531,7 +531,7 @@ pub(super) fn triangle_cells(
             if keep[i]
                 && keep[j]
                 && (lifted[i].is_none() || lifted[j].is_none())
-                && pieces[i].nearly_same(&pieces[j])
+                && pieces[i].maybe_same(&pieces[j])
                 && pieces[i].same_as(&pieces[j])
             {
                 keep[j] = false;
