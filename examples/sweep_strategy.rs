@@ -62,7 +62,7 @@ fn main() {
                     .filter(|a| a.atom.constraint_count() >= 2)
                     .count();
                 two_total += two;
-                for c in s.guards.iter().filter_map(|g| g.rest_check.as_ref()) {
+                for c in s.guards.iter().filter_map(|g| g.rest_check.checked()) {
                     checks += 1;
                     atom_checks += c.atom_distances.len();
                 }

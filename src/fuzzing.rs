@@ -211,6 +211,9 @@ pub fn certify(data: &[u8]) {
             }
         }
         Err(VerdictError::Internal(m)) => panic!("internal: {m}"),
+        Err(VerdictError::Partition(e @ crate::partition::PartitionError::NoState { .. })) => {
+            panic!("{e}")
+        }
         Err(VerdictError::Partition(_)) => {}
     }
 }

@@ -394,7 +394,9 @@ pub fn r_prime(s: &Strategy) -> Vec<(usize, SqrtSum)> {
         if g.gtype != 1 {
             continue;
         }
-        let Some(rc) = &g.rest_check else { continue };
+        let Some(rc) = g.rest_check.checked() else {
+            continue; // type 1 has no atoms: its check is always made
+        };
         let d = match &rc.distance {
             SetDistance::Apart { distance, .. } => distance.clone(),
             SetDistance::Touching(_) => SqrtSum::zero(),

@@ -433,11 +433,34 @@ pub struct GuardLaw {
     piece_fields: std::sync::OnceLock<Option<Vec<DistanceField>>>,
     /// For a two-sided guard: whether it also serves its rest demand D_i^ρ, i.e.
     /// `dist(D^ρ, D^α) >= d_M` (SPEC §6, `proofs/law.md` §3), with the closest pair.
-    pub rest_check: Option<RestCheck>,
+    pub rest_check: RestStatus,
     field: Option<DistanceField>,
     /// The atoms of a type-2 guard's sets B_t that are proper parts of their triangles
     /// (`--type2 exact`), each with its own field; δ_i^α is the minimum of `field` and these.
     pub atoms: Vec<AtomField>,
+}
+
+/// Whether a guard's two-sided check was made. "Not computed" is its own answer, reported
+/// as such and never read as a pass (issue 19 §4).
+#[derive(Clone, Debug)]
+pub enum RestStatus {
+    /// One-sided, or the rest endpoint has no demand: nothing to check.
+    NoDemand,
+    /// The check, made.
+    Checked(Box<RestCheck>),
+    /// The rest endpoint's demand could not be built (the reason says which part), so the
+    /// check was not made.
+    NotComputed(String),
+}
+
+impl RestStatus {
+    /// The check when it was made.
+    pub fn checked(&self) -> Option<&RestCheck> {
+        match self {
+            RestStatus::Checked(c) => Some(c),
+            _ => None,
+        }
+    }
 }
 
 /// The two-sided check of one guard.
@@ -645,7 +668,13 @@ impl Strategy {
             let d_m =
                 SqrtSum::scaled_sqrt(ratio.clone(), &length2).unwrap_or_else(|_| SqrtSum::zero());
             let (demand, pieces, field, rest_check, atoms) = match g.active {
-                None => (Vec::new(), Vec::new(), None, None, Vec::new()),
+                None => (
+                    Vec::new(),
+                    Vec::new(),
+                    None,
+                    RestStatus::NoDemand,
+                    Vec::new(),
+                ),
                 Some(alpha) => {
                     let j = usize::from(g.segment[1] == alpha);
                     let mut demand = g.p_r[j].clone();
@@ -714,11 +743,11 @@ impl Strategy {
                     let rest_regular: &[crate::classify::RegularDemand] =
                         if g.gtype == 2 { &g.regular[k] } else { &[] };
                     let rest_check = if g.p_r[k].is_empty() && rest_regular.is_empty() {
-                        None
+                        RestStatus::NoDemand
                     } else {
                         let mut rest_tris = g.p_r[k].clone();
                         let mut rest_atoms: Vec<Atom> = Vec::new();
-                        let mut buildable = true;
+                        let mut unbuilt: Option<String> = None;
                         for rd in rest_regular {
                             match b_t(&laws, tri, rd, &vertices, metric)? {
                                 BT::Empty => {}
@@ -736,16 +765,27 @@ impl Strategy {
                                         metric,
                                     ) {
                                         Some(built) => rest_atoms.extend(built),
-                                        None => buildable = false,
+                                        None => {
+                                            unbuilt.get_or_insert(format!(
+                                                "the atoms of B_t in triangle {} could not be built",
+                                                rd.triangle
+                                            ));
+                                        }
                                     }
                                 }
-                                BT::Unknown => buildable = false,
+                                BT::Unknown => {
+                                    unbuilt.get_or_insert(format!(
+                                        "B_t in triangle {} is not determined (a co-coverer's law is not known)",
+                                        rd.triangle
+                                    ));
+                                }
                             }
                         }
                         rest_tris.sort_unstable();
                         rest_tris.dedup();
-                        if buildable {
-                            rest_check_of(
+                        match unbuilt {
+                            Some(why) => RestStatus::NotComputed(why),
+                            None => rest_check_of(
                                 &vertices,
                                 tri,
                                 metric,
@@ -755,8 +795,14 @@ impl Strategy {
                                 rest_tris,
                                 &rest_atoms,
                             )?
-                        } else {
-                            None
+                            .map_or_else(
+                                || {
+                                    RestStatus::NotComputed(
+                                        "an atom's boundary could not be walked".to_string(),
+                                    )
+                                },
+                                |c| RestStatus::Checked(Box::new(c)),
+                            ),
                         }
                     };
                     (demand, pieces, Some(field), rest_check, atoms)

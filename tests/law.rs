@@ -354,7 +354,7 @@ fn two_sided_guard_serves_its_rest_demand_iff_far_enough() {
     for metric in [Metric::Geodesic, Metric::Euclidean] {
         for (r, serves) in [(q(1, 2), false), (q(49, 100), true), (q(1, 10), true)] {
             let (s, _) = strategy(&scene, &r, metric);
-            let check = s.guards[0].rest_check.as_ref().expect("two-sided");
+            let check = s.guards[0].rest_check.checked().expect("two-sided");
             assert_eq!(check.serves, serves, "r = {r}, {metric:?}");
             assert_eq!(check.serves, want >= s.guards[0].d_m);
             if let SetDistance::Apart { distance, from, to } = &check.distance {
@@ -771,7 +771,7 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
     assert_eq!((g.gtype, g.rest, g.active), (1, 0, Some(1)));
     for r in [q(1, 100), q(1, 2), q(3, 1)] {
         let s = Strategy::new(&poly, &tri, &c, &r, Metric::Geodesic, Type2::Exact).unwrap();
-        let check = s.guards[0].rest_check.as_ref().expect("two-sided");
+        let check = s.guards[0].rest_check.checked().expect("two-sided");
         assert!(!check.serves, "r = {r}");
         assert_eq!(check.distance, SetDistance::Touching(q2(5, 4)));
         // δ to D^α = triangle (b, y, c): x = (-2, 9) and a = (0, 0) are nearest to c.
@@ -885,7 +885,7 @@ fn type_two_rest_check_with_atoms_on_both_sides() {
         let (s, _) = strategy(&scene, &r, Metric::Geodesic);
         let g = &s.guards[1];
         let d_m = Real::from_sqrt_sum(&g.d_m);
-        let check = g.rest_check.as_ref().expect("decided");
+        let check = g.rest_check.checked().expect("decided");
         let mut close = false;
         let mut pair = None;
         let mut screened = false;

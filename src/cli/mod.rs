@@ -591,6 +591,9 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         Ok(v) => {
                             crate::render::render_verdict(&scene.polygon, &tri, &c, &opts, &s, &v)
                         }
+                        Err(crate::verdict::VerdictError::Partition(
+                            e @ crate::partition::PartitionError::NoState { .. },
+                        )) => return Err(Error::Internal(e.to_string())),
                         Err(crate::verdict::VerdictError::Partition(e)) => {
                             eprintln!("note: regions not drawn: {e}");
                             crate::render::render_law(&scene.polygon, &tri, &c, &opts, &s)
@@ -1200,15 +1203,21 @@ fn curves_report(
         if !sext.complete {
             text += "  s_ext around an atom could not be built (reported, not guessed)\n";
         }
-        if let Some(rc) = &g.rest_check {
-            text += &format!(
-                "  two-sided: {} its rest demand\n",
-                if rc.serves {
-                    "serves"
-                } else {
-                    "does not serve"
-                }
-            );
+        match &g.rest_check {
+            crate::strategy::RestStatus::NoDemand => {}
+            crate::strategy::RestStatus::Checked(rc) => {
+                text += &format!(
+                    "  two-sided: {} its rest demand\n",
+                    if rc.serves {
+                        "serves"
+                    } else {
+                        "does not serve"
+                    }
+                );
+            }
+            crate::strategy::RestStatus::NotComputed(why) => {
+                text += &format!("  two-sided: rest check not computed ({why})\n");
+            }
         }
         guards.push(json!({
             "segment": g.segment,
@@ -1227,7 +1236,7 @@ fn curves_report(
                 })).collect::<Vec<_>>(),
                 "vertices": a.atom.vertices().iter().map(|p| root_point_json(p, digits)).collect::<Vec<_>>(),
             })).collect::<Vec<_>>(),
-            "rest_demand": g.rest_check.as_ref().map(|rc| rest_check_json(rc, digits)),
+            "rest_demand": rest_status_json(&g.rest_check, digits),
         }));
     }
     if json {
@@ -1283,6 +1292,7 @@ fn verdict_error(e: crate::verdict::VerdictError) -> Error {
             | P::Incomplete
             | P::NearlyCoincident { .. }),
         ) => Error::Unsupported(p.to_string()),
+        V::Partition(p @ P::NoState { .. }) => Error::Internal(p.to_string()),
         V::Internal(m) => Error::Internal(m),
     }
 }
@@ -1315,6 +1325,18 @@ fn strategy_error(e: crate::strategy::StrategyError) -> Error {
 }
 
 /// `{"triangles", "serves", "distance", "closest_pair"}` of a two-sided guard's check.
+/// `null` without a rest demand; the check (`"computed": true`) or `{"computed": false,
+/// "reason"}` when it could not be made.
+fn rest_status_json(r: &crate::strategy::RestStatus, digits: usize) -> serde_json::Value {
+    match r {
+        crate::strategy::RestStatus::NoDemand => serde_json::Value::Null,
+        crate::strategy::RestStatus::Checked(c) => rest_check_json(c, digits),
+        crate::strategy::RestStatus::NotComputed(why) => {
+            json!({"computed": false, "reason": why})
+        }
+    }
+}
+
 fn rest_check_json(c: &crate::strategy::RestCheck, digits: usize) -> serde_json::Value {
     use crate::exact::rational::format_rational;
     use crate::geodesic::SetDistance;
@@ -1349,7 +1371,7 @@ fn rest_check_json(c: &crate::strategy::RestCheck, digits: usize) -> serde_json:
             AtomSetDistance::Unreachable => json!({"distance": "unreachable", "pair": null}),
         })
         .collect();
-    json!({"triangles": c.rest_demand, "serves": c.serves, "distance": distance, "closest_pair": pair, "atoms": atoms})
+    json!({"computed": true, "triangles": c.rest_demand, "serves": c.serves, "distance": distance, "closest_pair": pair, "atoms": atoms})
 }
 
 fn law_report(
@@ -1384,7 +1406,7 @@ fn law_report(
                     "a": {"exact": pl.a.to_string(), "decimal": pl.a.to_decimal(digits)},
                     "delta": pl.delta.as_ref().map(|d| json!({"exact": d.to_string(), "decimal": d.to_decimal(digits)})),
                     "d_m": {"exact": g.d_m.to_string(), "decimal": g.d_m.to_decimal(digits)},
-                    "rest_demand": g.rest_check.as_ref().map(|c| rest_check_json(c, digits)),
+                    "rest_demand": rest_status_json(&g.rest_check, digits),
                 })
             })
             .collect();
@@ -1718,4 +1740,21 @@ fn triangulate_report(scene: &Scene, tri: &Triangulation, json: bool) -> String 
     }
     s.push('\n');
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::strategy::RestStatus;
+
+    /// A two-sided check that was not made is reported as such: not `null` (no rest demand)
+    /// and without a `serves` field a reader could take for a pass.
+    #[test]
+    fn a_rest_check_not_made_is_not_a_pass() {
+        let why = "B_t in triangle 3 is not determined".to_string();
+        let v = super::rest_status_json(&RestStatus::NotComputed(why.clone()), 6);
+        assert_eq!(v["computed"], false);
+        assert_eq!(v["reason"], why.as_str());
+        assert!(v.get("serves").is_none());
+        assert!(super::rest_status_json(&RestStatus::NoDemand, 6).is_null());
+    }
 }

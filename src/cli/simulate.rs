@@ -184,7 +184,7 @@ pub(super) fn adversary(
                 })?;
             let rest = law
                 .rest_check
-                .as_ref()
+                .checked()
                 .and_then(|r| r.rest_demand.first().copied())
                 .or_else(|| tri.fan(law.rest).first().map(|&t| t as usize))
                 .ok_or_else(no_path)?;

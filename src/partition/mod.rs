@@ -66,6 +66,11 @@ pub enum PartitionError {
     /// decided exactly (`exact::tower`, `proofs/tower-sign.md`).
     #[error("triangle {triangle}: two curve pieces with deep `Real` data nearly coincide (in doubles); deciding them exactly is beyond this version's budget")]
     NearlyCoincident { triangle: usize },
+    /// The law gave no state for a guard at a cell's sample (a bug: the sample is strictly
+    /// inside its triangle, where every guard's state is defined). Formerly read as
+    /// "moving", a silent default.
+    #[error("guard {guard}'s state at a sample inside triangle {triangle} could not be determined (a bug)")]
+    NoState { triangle: usize, guard: usize },
 }
 
 /// A piece of a deciding curve inside τ.
@@ -1097,50 +1102,59 @@ impl<'a> Modes<'a> {
     }
 
     /// Guard i's state at a sample strictly inside t (no locating scan).
-    fn state(&self, i: usize, sample: &QPoint) -> State {
-        self.s.state_in(i, sample, self.t).unwrap_or(State::Moving)
+    fn state(&self, i: usize, sample: &QPoint) -> Result<State, PartitionError> {
+        self.s
+            .state_in(i, sample, self.t)
+            .ok_or(PartitionError::NoState {
+                triangle: self.t,
+                guard: i,
+            })
     }
 
     /// The mode and coverage at the first cell of a slab.
-    fn fresh(&mut self, sample: &QPoint) -> (Vec<State>, bool) {
+    fn fresh(&mut self, sample: &QPoint) -> Result<(Vec<State>, bool), PartitionError> {
         let mode: Vec<State> = match &self.fixed {
             // A guard whose state on t is known without a point (static, t in D, the field
             // far from t) is not evaluated at all.
             None => (0..self.s.guards.len())
-                .map(|i| {
-                    self.s
-                        .fixed_state(i, self.t)
-                        .unwrap_or_else(|| self.state(i, sample))
+                .map(|i| match self.s.fixed_state(i, self.t) {
+                    Some(state) => Ok(state),
+                    None => self.state(i, sample),
                 })
-                .collect(),
+                .collect::<Result<_, _>>()?,
             Some(first) => (0..self.s.guards.len())
                 .map(|i| {
                     if self.varying.binary_search(&i).is_ok() {
                         self.state(i, sample)
                     } else {
-                        first[i]
+                        Ok(first[i])
                     }
                 })
-                .collect(),
+                .collect::<Result<_, _>>()?,
         };
         if self.fixed.is_none() {
             self.fixed = Some(mode.clone());
         }
         let covered = self.s.triangle_covered(self.tv, &mode);
-        (mode, covered)
+        Ok((mode, covered))
     }
 
     /// The mode and coverage at the next cell up a slab from a cell of mode `below`, across
     /// pieces owned by the guards `crossed`.
-    fn across(&self, below: &[State], crossed: &[usize], sample: &QPoint) -> (Vec<State>, bool) {
+    fn across(
+        &self,
+        below: &[State],
+        crossed: &[usize],
+        sample: &QPoint,
+    ) -> Result<(Vec<State>, bool), PartitionError> {
         let mut mode = below.to_vec();
         for &i in crossed {
             if let Some(m) = mode.get_mut(i) {
-                *m = self.state(i, sample);
+                *m = self.state(i, sample)?;
             }
         }
         let covered = self.s.triangle_covered(self.tv, &mode);
-        (mode, covered)
+        Ok((mode, covered))
     }
 }
 
@@ -1318,8 +1332,8 @@ pub(crate) fn triangle_cells(
             let sample = [x.clone(), y];
             // Up the slab from the cell below, across the pieces at height v[0].
             let (mode, covered) = match (k, out.last()) {
-                (1.., Some(below)) => modes.across(&below.mode, &v[0].2, &sample),
-                _ => modes.fresh(&sample),
+                (1.., Some(below)) => modes.across(&below.mode, &v[0].2, &sample)?,
+                _ => modes.fresh(&sample)?,
             };
             out.push(Cell {
                 triangle: t,

@@ -730,8 +730,8 @@ pub(super) fn triangle_cells(
             let sample = [x.clone(), y];
             // Up the slab from the cell below, across the pieces at height v[0].
             let (mode, covered) = match (k, cells.last()) {
-                (1.., Some(below)) => modes.across(&below.mode, &v[0].2, &sample),
-                _ => modes.fresh(&sample),
+                (1.., Some(below)) => modes.across(&below.mode, &v[0].2, &sample)?,
+                _ => modes.fresh(&sample)?,
             };
             cells.push(Cell {
                 triangle: t,
