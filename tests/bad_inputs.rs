@@ -190,3 +190,58 @@ fn spade_refuses_non_double_coordinates() {
     let (code, _, err) = vigil(&["triangulate", p.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
 }
+
+/// Issue 19 §6a: every command that reads a scene validates all of it (polygon, given
+/// triangulation, guards) as `validate` does, with the same exit status and message; `plan`
+/// used to ignore the scene's guards and answer "tracked … optimal".
+#[test]
+fn a_scene_is_validated_whole_by_every_command() {
+    let out_html =
+        std::env::temp_dir().join(format!("vigil-bad-report-{}.html", std::process::id()));
+    let out_html = out_html.to_str().unwrap().to_string();
+    for (name, body, msg) in [
+        (
+            "scene_guard_0_0",
+            scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[0,0]]"#)),
+            "guard 0 (0-0): joins a vertex to itself",
+        ),
+        (
+            "scene_guard_not_diagonal",
+            scene(&format!(
+                r#""polygon": {SQUARE_PTS}, "triangulation": [[0,2]], "guards": [[1,3]]"#
+            )),
+            "guard 0 (1-3): is not an edge of the triangulation",
+        ),
+    ] {
+        let path = scratch(name, "json", body.as_bytes());
+        let f = path.to_str().unwrap();
+        let (code, _, expected) = vigil(&["validate", f]);
+        assert_eq!(code, 2, "{name}: validate: {expected}");
+        assert!(expected.contains(msg), "{name}: {expected}");
+        let commands: Vec<Vec<&str>> = vec![
+            vec!["triangulate", f],
+            vec!["deploy", f],
+            vec!["deploy", f, "--guards", "0-1,2-3"],
+            vec!["classify", f],
+            vec!["render", f],
+            vec!["curves", f, "--ratio", "1/2"],
+            vec!["law", f, "--ratio", "1/2", "--at", "1,1"],
+            vec!["certify", f],
+            vec!["rmax", f],
+            vec!["simulate", f, "--adversary", "random:1"],
+            vec!["report", f, "-o", &out_html],
+            vec!["plan", f],
+            vec!["plan", f, "--ratio", "1/4", "--json"],
+            vec!["plan", f, "--maximize-rmax"],
+            vec!["convert", f],
+        ];
+        for args in commands {
+            let (code, _, err) = vigil(&args);
+            assert_eq!(code, 2, "{name}: {args:?}: {err}");
+            assert_eq!(
+                err, expected,
+                "{name}: {args:?}: the same message as validate"
+            );
+        }
+    }
+}

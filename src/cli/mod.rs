@@ -405,9 +405,7 @@ fn law_at(
     ),
     Error,
 > {
-    let (_, scene) = load(input, limits)?;
-    let tri = scene.triangulation(triangulator)?;
-    scene.check_guards(&tri)?;
+    let Loaded { scene, tri, .. } = load(input, triangulator, limits)?;
     let r = match (ratio, &scene.ratio) {
         (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
         _ => scene_ratio(&scene, ratio, limits)?,
@@ -436,8 +434,19 @@ fn first_centroid(scene: &Scene, tri: &Triangulation) -> Result<crate::geom::cur
     Ok([c(0), c(1)])
 }
 
-/// Load and validate the scene named by `input`.
-pub fn load(input: &Input, limits: &Limits) -> Result<(RawScene, Scene), Error> {
+/// A scene read and validated whole: the polygon, the ratio and the intruder start
+/// ([`Scene::from_raw`]), the triangulation (the scene's own, checked, else computed by the
+/// given triangulator) and the scene's guards against it ([`Scene::check_guards`]).
+pub struct Loaded {
+    pub raw: RawScene,
+    pub scene: Scene,
+    pub tri: Triangulation,
+}
+
+/// Read the scene named by `input` and validate all of it, as `vigil validate` does: every
+/// command that reads a scene goes through here, so none answers on a scene `validate`
+/// refuses, and all refuse it with the same message.
+pub fn load(input: &Input, triangulator: Triangulator, limits: &Limits) -> Result<Loaded, Error> {
     let raw = match &input.file {
         Some(path) => io::read_file(path, input.format, limits)?,
         None => io::parse(
@@ -447,7 +456,10 @@ pub fn load(input: &Input, limits: &Limits) -> Result<(RawScene, Scene), Error> 
         )?,
     };
     let scene = Scene::from_raw(&raw, limits)?;
-    Ok((raw, scene))
+    let tri = scene.triangulation(triangulator)?;
+    // A scene is refused whole: its guards must be edges of this triangulation.
+    scene.check_guards(&tri)?;
+    Ok(Loaded { raw, scene, tri })
 }
 
 /// Run the command line; returns the process exit status.
@@ -513,9 +525,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             w(out, validate_report(&scene, &tri, *json))?;
         }
         Command::Triangulate {
@@ -523,10 +533,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            // A scene is refused whole: its guards must be edges of this triangulation.
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             w(out, triangulate_report(&scene, &tri, *json))?;
         }
         Command::Deploy {
@@ -536,9 +543,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             w(out, deploy_report(&scene, &tri, &d, *json))?;
         }
@@ -548,9 +553,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             w(out, classify_report(&tri, &c, *json))?;
@@ -564,9 +567,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             law,
             triangulator,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             let opts = crate::render::RenderOptions {
@@ -617,9 +618,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 },
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let r = scene_ratio(&scene, ratio.as_deref(), &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
@@ -641,9 +640,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 },
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let r = scene_ratio(&scene, ratio.as_deref(), &limits)?;
             let p = parse_point_arg("--at", at, &limits)?;
             if scene.polygon.locate(&p) == crate::exact::predicates::Containment::Outside {
@@ -720,9 +717,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             max_decisions,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let width = parse_rational_arg("--width", width, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
@@ -915,8 +910,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             if *maximize_rmax {
                 let opts = crate::plan_rmax::MaxRmaxOptions {
                     guards: *guards,
@@ -1069,11 +1063,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             w(out, exact_report(&report, *json))?;
         }
         Command::Convert { input, output } => {
-            let (raw, scene) = load(input, &limits)?;
-            if scene.diagonals.is_some() || scene.guards.is_some() {
-                let tri = scene.triangulation(Triangulator::Auto)?;
-                scene.check_guards(&tri)?;
-            }
+            let Loaded { raw, .. } = load(input, Triangulator::Auto, &limits)?;
             let text = io::write_scene(&raw);
             match output {
                 Some(p) if p.as_os_str() != "-" => std::fs::write(p, text)
