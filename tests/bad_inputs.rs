@@ -245,3 +245,102 @@ fn a_scene_is_validated_whole_by_every_command() {
         }
     }
 }
+
+/// Issue 19 §6b: a malformed `--adversary` is exit status 2 naming the bad part (it used to
+/// fall back to defaults: `random:1:abc` walked 8 steps); too many steps or round trips is
+/// the fixed limit (exit 3), no longer silently capped.
+#[test]
+fn malformed_adversary_arguments_are_refused() {
+    for (adv, code, msg) in [
+        ("random:1:abc", 2, "--adversary random:1:abc: step count 'abc' is not a positive integer"),
+        ("random:1:0", 2, "--adversary random:1:0: step count '0' is not a positive integer"),
+        ("random:1:-3", 2, "step count '-3' is not a positive integer"),
+        ("random:1:", 2, "--adversary random:1:: step count '' is not a positive integer"),
+        ("random:1:2:3", 2, "--adversary random:1:2:3: unexpected ':3' (expected random:SEED[:STEPS])"),
+        ("random::5", 2, "--adversary random::5: seed '' is not a non-negative integer"),
+        ("random:x", 2, "--adversary random:x: seed 'x' is not a non-negative integer"),
+        ("random", 2, "--adversary random: expected random:SEED[:STEPS]"),
+        ("random:1:5000", 3, "the step count of --adversary random:1:5000 is 5000, more than the limit 1000"),
+        ("oscillate:x", 2, "--adversary oscillate:x: guard 'x' is not a guard index"),
+        ("oscillate:0:y", 2, "--adversary oscillate:0:y: round-trip count 'y' is not a positive integer"),
+        ("oscillate:0:0", 2, "round-trip count '0' is not a positive integer"),
+        ("oscillate:0:1:2", 2, "unexpected ':2' (expected oscillate:GUARD[:K])"),
+        ("oscillate:0:2000", 3, "the round-trip count of --adversary oscillate:0:2000 is 2000, more than the limit 1000"),
+        ("oscillate:9", 2, "--adversary oscillate:9: no guard 9"),
+        ("shortest", 2, "--adversary shortest: expected shortest:X,Y"),
+        ("shortest:3", 2, "--adversary shortest:3: '3' is not X,Y"),
+        ("shortest:a,2", 2, "--adversary shortest:a,2: X 'a' is not a number"),
+        ("shortest:1,2,3", 2, "--adversary shortest:1,2,3: Y '2,3'"),
+        ("walk:1", 2, "--adversary walk:1: expected shortest:X,Y"),
+    ] {
+        let (got, out, err) = vigil(&["simulate", "--ratio", "1/2", "--adversary", adv]);
+        assert_eq!(got, code, "{adv}: {out}{err}");
+        assert!(err.contains(msg), "{adv}: expected {msg:?}, got {err:?}");
+    }
+    // `report` checks its adversary before the verdict: at r = 1 the built-in example escapes
+    // and the adversary is never walked, but a malformed one is still refused.
+    let out = std::env::temp_dir().join(format!("vigil-bad-adv-{}.html", std::process::id()));
+    let (code, _, err) = vigil(&[
+        "report",
+        "--ratio",
+        "1",
+        "--no-rmax",
+        "--adversary",
+        "random:1:abc",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("step count 'abc'"), "{err}");
+}
+
+/// Issue 19 §6b: a malformed `--path` file names the bad part.
+#[test]
+fn malformed_path_files_are_refused() {
+    for (name, content, msg) in [
+        (
+            "no_path_key",
+            r#"{"points": [["1","1"],["2","2"]]}"#,
+            "missing \"path\"",
+        ),
+        (
+            "unknown_key",
+            r#"{"path": [["1","1"],["2","2"]], "ratio": "1"}"#,
+            "unknown key \"ratio\"",
+        ),
+        (
+            "not_a_list",
+            r#"{"path": "1,1"}"#,
+            "path: expected a list of [x, y] points",
+        ),
+        (
+            "bad_point",
+            r#"{"path": [["1","1"],["2"]]}"#,
+            "path[1]: a path point must be [x, y]",
+        ),
+        (
+            "bad_number",
+            r#"[["1","1"],["2","abc"]]"#,
+            "path[1][1]: 'abc' is not a number",
+        ),
+        (
+            "null_number",
+            r#"[["1","1"],[null,"2"]]"#,
+            "path[1][0]: a coordinate must be a number",
+        ),
+        (
+            "scalar",
+            r#"7"#,
+            "expected {\"path\": [[x, y], ...]} or a list of points",
+        ),
+    ] {
+        let p = scratch(&format!("path_{name}"), "json", content.as_bytes());
+        let (code, out, err) =
+            vigil(&["simulate", "--ratio", "1/2", "--path", p.to_str().unwrap()]);
+        assert_eq!(code, 2, "{name}: {out}{err}");
+        assert!(
+            err.contains("--path") && err.contains(msg),
+            "{name}: expected {msg:?}, got {err:?}"
+        );
+    }
+}

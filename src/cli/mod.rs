@@ -269,9 +269,10 @@ pub enum Command {
         /// The intruder's polyline: a JSON file `{"path": [[x, y], ...]}` (or a bare list).
         #[arg(long, conflicts_with_all = ["adversary", "replay"])]
         path: Option<PathBuf>,
-        /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS) |
-        /// oscillate:GUARD (or oscillate:GUARD:K),
-        /// starting at the scene's intruder (else the centroid of the first triangle).
+        /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS, default 8
+        /// steps) | oscillate:GUARD (or oscillate:GUARD:K, default 3 round trips); at most
+        /// 1000 steps or round trips; starting at the scene's intruder (else the centroid of
+        /// the first triangle).
         #[arg(long, conflicts_with = "replay", allow_hyphen_values = true)]
         adversary: Option<String>,
         /// Replay the counterexample of `vigil certify --json` (saved to this file): the
@@ -750,6 +751,11 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 },
             json,
         } => {
+            // The intruder's argument is checked before the (costly) law is built.
+            let adversary = adversary
+                .as_deref()
+                .map(|a| simulate::Adversary::parse(a, &limits).map(|p| (a, p)))
+                .transpose()?;
             let (scene, tri, _, strategy) = law_at(
                 input,
                 ratio.as_deref(),
@@ -759,19 +765,19 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 &limits,
             )?;
             let mut certified = None;
-            let points = match (path, adversary, replay) {
+            let points = match (path, adversary.as_ref(), replay) {
                 (Some(p), _, _) => simulate::read_path(p, &limits)?,
                 (_, _, Some(p)) => {
                     let (pts, times) = simulate::read_replay(p, &limits)?;
                     certified = Some(times);
                     pts
                 }
-                (_, Some(name), _) => {
+                (_, Some((name, adv)), _) => {
                     let start = match &scene.intruder {
                         Some(q) => q.clone(),
                         None => first_centroid(&scene, &tri)?,
                     };
-                    simulate::adversary(name, &strategy, &tri, &start, &limits)?
+                    simulate::adversary(adv, name, &strategy, &tri, &start)?
                 }
                 _ => {
                     return Err(Error::Parse(crate::error::ParseError::new(
@@ -806,6 +812,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
+            // Checked even when the verdict escapes and the counterexample is animated instead.
+            let adv = simulate::Adversary::parse(adversary, &limits)?;
             let (scene, tri, c, strategy) = law_at(
                 input,
                 ratio.as_deref(),
@@ -835,7 +843,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         None => first_centroid(&scene, &tri)?,
                     };
                     (
-                        simulate::adversary(adversary, &strategy, &tri, &start, &limits)?,
+                        simulate::adversary(&adv, adversary, &strategy, &tri, &start)?,
                         format!("adversary {adversary}"),
                     )
                 }

@@ -15,39 +15,107 @@ fn bad(m: impl Into<String>) -> Error {
     Error::Parse(ParseError::new(m.into()))
 }
 
-fn number(v: &serde_json::Value, limits: &Limits) -> Result<Rational, Error> {
+fn bad_at(location: &str, m: impl Into<String>) -> Error {
+    Error::Parse(ParseError::at(location, m))
+}
+
+/// One coordinate, a JSON string or number read exactly; `at` names it (`path[3][1]`).
+fn number(v: &serde_json::Value, at: &str, limits: &Limits) -> Result<Rational, Error> {
     let text = match v {
         serde_json::Value::String(s) => s.clone(),
         serde_json::Value::Number(n) => n.to_string(),
-        other => return Err(bad(format!("a coordinate must be a number, got {other}"))),
+        other => {
+            return Err(bad_at(
+                at,
+                format!("a coordinate must be a number, got {other}"),
+            ))
+        }
     };
     crate::io::number::parse_num(&text, limits)
         .map(|n| n.to_rational())
         .map_err(|e| match e {
             crate::io::number::NumberError::Limit(l) => Error::Limit(l),
-            crate::io::number::NumberError::Bad(m) => bad(format!("coordinate {text}: {m}")),
+            crate::io::number::NumberError::Bad(m) => bad_at(at, m),
         })
 }
 
-fn points(v: &serde_json::Value, limits: &Limits) -> Result<Vec<QPoint>, Error> {
-    let list = v
-        .as_array()
-        .ok_or_else(|| bad("a path is a list of [x, y] points"))?;
+/// A list of `[x, y]` points; `at` names the list (`--path FILE: path`), and each error
+/// the point and coordinate (`…path[2][0]`).
+fn points(v: &serde_json::Value, at: &str, limits: &Limits) -> Result<Vec<QPoint>, Error> {
+    let list = v.as_array().ok_or_else(|| {
+        bad_at(
+            at,
+            format!("expected a list of [x, y] points, got {}", short(v)),
+        )
+    })?;
     list.iter()
-        .map(|p| match p.as_array().map(Vec::as_slice) {
-            Some([x, y]) => Ok([number(x, limits)?, number(y, limits)?]),
-            _ => Err(bad(format!("a path point must be [x, y], got {p}"))),
+        .enumerate()
+        .map(|(i, p)| match p.as_array().map(Vec::as_slice) {
+            Some([x, y]) => Ok([
+                number(x, &format!("{at}[{i}][0]"), limits)?,
+                number(y, &format!("{at}[{i}][1]"), limits)?,
+            ]),
+            _ => Err(bad_at(
+                &format!("{at}[{i}]"),
+                format!("a path point must be [x, y], got {}", short(p)),
+            )),
         })
         .collect()
 }
 
-/// A path file: `{"path": [[x, y], ...]}` or a bare list of points.
+/// A JSON value for a message, cut to 60 characters.
+fn short(v: &serde_json::Value) -> String {
+    let t = v.to_string();
+    if t.chars().count() > 60 {
+        format!("{}...", t.chars().take(57).collect::<String>())
+    } else {
+        t
+    }
+}
+
+/// Read a JSON argument file within `--max-bytes`; `flag` (`--path FILE`) prefixes errors.
+fn read_json(
+    path: &std::path::Path,
+    flag: &str,
+    limits: &Limits,
+) -> Result<serde_json::Value, Error> {
+    if let Ok(meta) = std::fs::metadata(path) {
+        limits.check_bytes(meta.len())?;
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Io(format!("{flag}: {e}")))?;
+    serde_json::from_str(&text).map_err(|e| bad(format!("{flag}: not JSON: {e}")))
+}
+
+/// A path file: `{"path": [[x, y], ...]}` (free-form keys name, description, comment, x-*
+/// allowed, as in a scene) or a bare list of points.
 pub(super) fn read_path(path: &std::path::Path, limits: &Limits) -> Result<Vec<QPoint>, Error> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| bad(format!("{}: not JSON: {e}", path.display())))?;
-    points(v.get("path").unwrap_or(&v), limits)
+    let flag = format!("--path {}", path.display());
+    let v = read_json(path, &flag, limits)?;
+    let list = match &v {
+        serde_json::Value::Object(o) => {
+            let list = o
+                .get("path")
+                .ok_or_else(|| bad(format!("{flag}: missing \"path\"")))?;
+            for k in o.keys() {
+                let free =
+                    k.starts_with("x-") || matches!(k.as_str(), "name" | "description" | "comment");
+                if k != "path" && !free {
+                    return Err(bad(format!(
+                        "{flag}: unknown key \"{k}\" (expected \"path\"; free-form keys: name, description, comment, x-*)"
+                    )));
+                }
+            }
+            list
+        }
+        serde_json::Value::Array(_) => &v,
+        other => {
+            return Err(bad(format!(
+                "{flag}: expected {{\"path\": [[x, y], ...]}} or a list of points, got {}",
+                short(other)
+            )))
+        }
+    };
+    points(list, &format!("{flag}: path"), limits)
 }
 
 /// What a replay checks: the certified first loss and arrival at p* (exact texts; empty when
@@ -73,6 +141,7 @@ pub(super) fn read_replay(
     let pts = points(
         ce.get("path")
             .ok_or_else(|| bad("the counterexample has no path"))?,
+        "counterexample.path",
         limits,
     )?;
     let text = |key: &str| -> String {
@@ -113,41 +182,150 @@ fn through(s: &Strategy, tri: &Triangulation, way: &[QPoint]) -> Option<Vec<QPoi
     Some(out)
 }
 
-/// The adversaries: `shortest:X,Y` (geodesic from the start to X,Y), `random:SEED[:STEPS]`
-/// (a seeded walk through random points of random triangles, joined by geodesics),
-/// `oscillate:G[:K]` (K round trips between a triangle of guard G's rest demand — or its rest
-/// fan — and a triangle of its active demand).
+/// Most steps of `random:SEED:STEPS` and round trips of `oscillate:GUARD:K`.
+pub(super) const MAX_ADVERSARY_STEPS: usize = 1000;
+
+/// A generated intruder, parsed from `--adversary` (syntax only: the guard of `oscillate`
+/// is checked against the deployment when the path is built).
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum Adversary {
+    /// The geodesic from the start to X,Y.
+    Shortest(QPoint),
+    /// A seeded walk through `steps` random points of random triangles.
+    Random { seed: u64, steps: usize },
+    /// `trips` round trips between guard `guard`'s rest and active demand.
+    Oscillate { guard: usize, trips: usize },
+}
+
+impl Adversary {
+    /// `shortest:X,Y` | `random:SEED[:STEPS]` (8 steps by default) | `oscillate:GUARD[:K]`
+    /// (3 round trips by default). Every malformed part is an input error naming it; more
+    /// than [`MAX_ADVERSARY_STEPS`] steps or round trips is a limit.
+    pub(super) fn parse(name: &str, limits: &Limits) -> Result<Adversary, Error> {
+        let err = |m: String| bad(format!("--adversary {name}: {m}"));
+        let (kind, arg) = match name.split_once(':') {
+            Some((k, a)) => (k, Some(a)),
+            None => (name, None),
+        };
+        // A positive count of at most MAX_ADVERSARY_STEPS; `what` names it.
+        let count = |text: &str, what: &str| -> Result<usize, Error> {
+            let digits = !text.is_empty() && text.bytes().all(|b| b.is_ascii_digit());
+            match text.parse::<usize>() {
+                Ok(k) if digits && k > 0 && k <= MAX_ADVERSARY_STEPS => Ok(k),
+                Ok(k) if digits && k > MAX_ADVERSARY_STEPS => Err(too_many(name, what, text)),
+                Err(_) if digits && text.bytes().any(|b| b != b'0') => {
+                    Err(too_many(name, what, text))
+                }
+                _ => Err(err(format!("{what} '{text}' is not a positive integer"))),
+            }
+        };
+        let extra = |parts: &[&str], form: &str| -> Result<(), Error> {
+            match parts {
+                [] => Ok(()),
+                rest => Err(err(format!(
+                    "unexpected ':{}' (expected {form})",
+                    rest.join(":")
+                ))),
+            }
+        };
+        match (kind, arg) {
+            ("shortest", None) => Err(err("expected shortest:X,Y".into())),
+            ("shortest", Some(xy)) => {
+                let (x, y) = xy.split_once(',').ok_or_else(|| {
+                    err(format!(
+                        "'{xy}' is not X,Y (two exact numbers separated by a comma)"
+                    ))
+                })?;
+                let coord = |axis: &str, t: &str| -> Result<Rational, Error> {
+                    crate::io::number::parse_num(t, limits)
+                        .map(|n| n.to_rational())
+                        .map_err(|e| match e {
+                            crate::io::number::NumberError::Limit(l) => Error::Limit(l),
+                            crate::io::number::NumberError::Bad(_) if t.trim().is_empty() => {
+                                err(format!("{axis} is empty"))
+                            }
+                            crate::io::number::NumberError::Bad(m) => err(format!("{axis} {m}")),
+                        })
+                };
+                Ok(Adversary::Shortest([coord("X", x)?, coord("Y", y)?]))
+            }
+            ("random", None) => Err(err("expected random:SEED[:STEPS]".into())),
+            ("random", Some(a)) => {
+                let parts: Vec<&str> = a.split(':').collect();
+                let seed_text = parts[0];
+                let seed: u64 = seed_text
+                    .parse()
+                    .ok()
+                    .filter(|_| seed_text.bytes().all(|b| b.is_ascii_digit()))
+                    .ok_or_else(|| {
+                        err(format!(
+                            "seed '{seed_text}' is not a non-negative integer (below 2^64)"
+                        ))
+                    })?;
+                let steps = match parts.get(1) {
+                    None => 8,
+                    Some(t) => count(t, "step count")?,
+                };
+                extra(parts.get(2..).unwrap_or_default(), "random:SEED[:STEPS]")?;
+                Ok(Adversary::Random { seed, steps })
+            }
+            ("oscillate", None) => Err(err("expected oscillate:GUARD[:K]".into())),
+            ("oscillate", Some(a)) => {
+                let parts: Vec<&str> = a.split(':').collect();
+                let g_text = parts[0];
+                let guard: usize = g_text
+                    .parse()
+                    .ok()
+                    .filter(|_| g_text.bytes().all(|b| b.is_ascii_digit()))
+                    .ok_or_else(|| {
+                        err(format!(
+                            "guard '{g_text}' is not a guard index (a non-negative integer)"
+                        ))
+                    })?;
+                let trips = match parts.get(1) {
+                    None => 3,
+                    Some(t) => count(t, "round-trip count")?,
+                };
+                extra(parts.get(2..).unwrap_or_default(), "oscillate:GUARD[:K]")?;
+                Ok(Adversary::Oscillate { guard, trips })
+            }
+            _ => Err(err(
+                "expected shortest:X,Y, random:SEED[:STEPS] or oscillate:GUARD[:K]".into(),
+            )),
+        }
+    }
+}
+
+fn too_many(name: &str, what: &str, text: &str) -> Error {
+    Error::Limit(crate::error::LimitExceeded {
+        what: format!("the {what} of --adversary {name}"),
+        value: text.to_string(),
+        limit: MAX_ADVERSARY_STEPS.to_string(),
+        flag: "a fixed limit",
+    })
+}
+
+/// The adversary's path from `start` (`name` is its `--adversary` text, for messages):
+/// `shortest` (geodesic from the start to X,Y), `random` (a seeded walk through random points
+/// of random triangles, joined by geodesics), `oscillate` (K round trips between a triangle
+/// of guard G's rest demand — or its rest fan — and a triangle of its active demand).
 pub(super) fn adversary(
+    adv: &Adversary,
     name: &str,
     s: &Strategy,
     tri: &Triangulation,
     start: &QPoint,
-    limits: &Limits,
 ) -> Result<Vec<QPoint>, Error> {
-    let (kind, arg) = name.split_once(':').unwrap_or((name, ""));
-    let args: Vec<&str> = arg.split(':').filter(|a| !a.is_empty()).collect();
     let no_path = || bad(format!("--adversary {name}: no path inside the polygon"));
-    match kind {
-        "shortest" => {
-            let (x, y) = arg
-                .split_once(',')
-                .ok_or_else(|| bad("--adversary shortest:X,Y"))?;
-            let to = [
-                number(&json!(x.trim()), limits)?,
-                number(&json!(y.trim()), limits)?,
-            ];
-            through(s, tri, &[start.clone(), to]).ok_or_else(no_path)
+    match adv {
+        Adversary::Shortest(to) => {
+            through(s, tri, &[start.clone(), to.clone()]).ok_or_else(no_path)
         }
-        "random" => {
-            let seed: u64 = args
-                .first()
-                .and_then(|a| a.parse().ok())
-                .ok_or_else(|| bad("--adversary random:SEED[:STEPS]"))?;
-            let steps: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(8);
+        &Adversary::Random { seed, steps } => {
             let mut rng = crate::gen::Rng(seed);
             let nt = tri.triangles().len();
             let mut way = vec![start.clone()];
-            for _ in 0..steps.min(1000) {
+            for _ in 0..steps {
                 let t = rng.below(nt.max(1));
                 // A rational point strictly inside t: positive barycentric weights.
                 let w: Vec<Rational> = (0..3)
@@ -168,20 +346,19 @@ pub(super) fn adversary(
             }
             through(s, tri, &way).ok_or_else(no_path)
         }
-        "oscillate" => {
-            let g: usize = args
-                .first()
-                .and_then(|a| a.parse().ok())
-                .ok_or_else(|| bad("--adversary oscillate:GUARD[:K]"))?;
-            let k: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(3);
-            let law = s
-                .guards
-                .get(g)
-                .ok_or_else(|| bad(format!("--adversary oscillate:{g}: no guard {g}")))?;
-            let active =
-                law.demand.first().copied().ok_or_else(|| {
-                    bad(format!("guard {g} is static: nothing to oscillate between"))
-                })?;
+        &Adversary::Oscillate { guard: g, trips } => {
+            let law = s.guards.get(g).ok_or_else(|| {
+                bad(format!(
+                    "--adversary {name}: no guard {g} (the deployment has {} guard{}, numbered from 0)",
+                    s.guards.len(),
+                    if s.guards.len() == 1 { "" } else { "s" }
+                ))
+            })?;
+            let active = law.demand.first().copied().ok_or_else(|| {
+                bad(format!(
+                    "--adversary {name}: guard {g} is static: nothing to oscillate between"
+                ))
+            })?;
             let rest = law
                 .rest_check
                 .as_ref()
@@ -193,15 +370,12 @@ pub(super) fn adversary(
                 centroid(s, tri, active).ok_or_else(no_path)?,
             );
             let mut way = vec![start.clone()];
-            for _ in 0..k.min(1000) {
+            for _ in 0..trips {
                 way.push(a.clone());
                 way.push(b.clone());
             }
             through(s, tri, &way).ok_or_else(no_path)
         }
-        _ => Err(bad(format!(
-            "--adversary {name}: expected shortest:X,Y, random:SEED[:STEPS] or oscillate:GUARD[:K]"
-        ))),
     }
 }
 
