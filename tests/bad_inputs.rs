@@ -344,3 +344,113 @@ fn malformed_path_files_are_refused() {
         );
     }
 }
+
+/// Issue 19 §6c: a replay file missing a required field, or with a malformed one, is exit
+/// status 2 naming the field (a certificate without `time_lost` used to be "not reproduced").
+#[test]
+fn replay_files_missing_or_malformed_fields_are_refused() {
+    let (code, cert, err) = vigil(&["certify", "--ratio", "1", "--json"]);
+    assert_eq!(code, 1, "{err}");
+    let c: serde_json::Value = serde_json::from_str(&cert).unwrap();
+    let good = scratch("replay_good", "json", cert.as_bytes());
+    let (code, out, err) = vigil(&[
+        "simulate",
+        "--ratio",
+        "1",
+        "--replay",
+        good.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("replay: reproduced"), "{out}");
+    type Edit = fn(&mut serde_json::Value);
+    let cases: Vec<(&str, Edit, &str)> = vec![
+        (
+            "no_time_lost",
+            |v| {
+                v["counterexample"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("time_lost");
+            },
+            "counterexample.time_lost: missing",
+        ),
+        (
+            "no_time_at_point",
+            |v| {
+                v["counterexample"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("time_at_point");
+            },
+            "counterexample.time_at_point: missing",
+        ),
+        (
+            "time_lost_no_exact",
+            |v| {
+                v["counterexample"]["time_lost"] = serde_json::json!({"decimal": "7.08"});
+            },
+            "counterexample.time_lost.exact: missing",
+        ),
+        (
+            "time_lost_not_text",
+            |v| {
+                v["counterexample"]["time_lost"] = serde_json::json!({"exact": 7});
+            },
+            "counterexample.time_lost.exact: expected an exact number as a string",
+        ),
+        (
+            "time_lost_bad",
+            |v| {
+                v["counterexample"]["time_lost"]["exact"] = serde_json::json!("3/22*sqrt(2701");
+            },
+            "counterexample.time_lost.exact: '3/22*sqrt(2701'",
+        ),
+        (
+            "time_at_point_bad",
+            |v| {
+                v["counterexample"]["time_at_point"]["exact"] = serde_json::json!("soon");
+            },
+            "counterexample.time_at_point.exact: 'soon'",
+        ),
+        (
+            "no_path",
+            |v| {
+                v["counterexample"].as_object_mut().unwrap().remove("path");
+            },
+            "counterexample.path: missing",
+        ),
+        (
+            "bad_path",
+            |v| {
+                v["counterexample"]["path"][0] = serde_json::json!(["1"]);
+            },
+            "counterexample.path[0]: a path point must be [x, y]",
+        ),
+        (
+            "no_counterexample",
+            |v| {
+                v["counterexample"] = serde_json::Value::Null;
+            },
+            "no counterexample to replay",
+        ),
+        (
+            "counterexample_not_object",
+            |v| {
+                v["counterexample"] = serde_json::json!([1, 2]);
+            },
+            "counterexample: expected an object",
+        ),
+    ];
+    for (name, edit, msg) in cases {
+        let mut v = c.clone();
+        edit(&mut v);
+        let p = scratch(&format!("replay_{name}"), "json", v.to_string().as_bytes());
+        let (code, out, err) =
+            vigil(&["simulate", "--ratio", "1", "--replay", p.to_str().unwrap()]);
+        assert_eq!(code, 2, "{name}: {out}{err}");
+        assert!(
+            err.contains("--replay") && err.contains(msg),
+            "{name}: expected {msg:?}, got {err:?}"
+        );
+    }
+}

@@ -277,7 +277,8 @@ pub enum Command {
         adversary: Option<String>,
         /// Replay the counterexample of `vigil certify --json` (saved to this file): the
         /// intruder must be first uncovered exactly at the certified `time_lost` and reach p*
-        /// uncovered exactly at `time_at_point`.
+        /// uncovered exactly at `time_at_point`. The counterexample's `path`, `time_lost` and
+        /// `time_at_point` (each `{"exact", ...}`) are required.
         #[arg(long)]
         replay: Option<PathBuf>,
         /// Also check line of sight (the segment guard-intruder inside P) at every stretch.

@@ -118,44 +118,124 @@ pub(super) fn read_path(path: &std::path::Path, limits: &Limits) -> Result<Vec<Q
     points(list, &format!("{flag}: path"), limits)
 }
 
-/// What a replay checks: the certified first loss and arrival at p* (exact texts; empty when
-/// absent).
+/// What a replay checks: the certified first loss and arrival at p*, as their exact texts
+/// and values.
 pub(super) struct Certified {
     pub time_lost: String,
     pub time_at_point: String,
+    lost: Real,
+    at_point: Real,
 }
 
-/// The counterexample of a `vigil certify --json` output: its path and certified times.
+/// An exact time of the certificate, `{"exact": "...", "decimal": "..."}` (the decimal is
+/// display only): missing or malformed is an input error naming the field.
+fn certified_time(
+    ce: &serde_json::Map<String, serde_json::Value>,
+    key: &str,
+    flag: &str,
+) -> Result<(String, Real), Error> {
+    let at = format!("{flag}: counterexample.{key}");
+    let t = ce.get(key).ok_or_else(|| bad_at(&at, "missing"))?;
+    let obj = t.as_object().ok_or_else(|| {
+        bad_at(
+            &at,
+            format!(
+                "expected {{\"exact\": ..., \"decimal\": ...}}, got {}",
+                short(t)
+            ),
+        )
+    })?;
+    let at = format!("{at}.exact");
+    let text = match obj.get("exact") {
+        None => return Err(bad_at(&at, "missing")),
+        Some(serde_json::Value::String(s)) => s.clone(),
+        Some(other) => {
+            return Err(bad_at(
+                &at,
+                format!("expected an exact number as a string, got {}", short(other)),
+            ))
+        }
+    };
+    use crate::exact::syntax::SyntaxErrorKind as K;
+    match crate::exact::syntax::parse_real(&text) {
+        Ok(x) => Ok((text, x)),
+        Err(
+            e @ crate::exact::syntax::SyntaxError {
+                kind: K::TooLong | K::TooDeep | K::TooExpensive(_),
+                ..
+            },
+        ) => Err(super::exact_error(
+            &e,
+            0,
+            crate::exact::syntax::PRECISION_LIMIT_BITS,
+        )),
+        Err(e) => {
+            let shown = if text.chars().count() > 60 {
+                format!("{}...", text.chars().take(57).collect::<String>())
+            } else {
+                text
+            };
+            Err(bad_at(
+                &at,
+                format!(
+                    "'{shown}' is not an exact number (byte {}: {})",
+                    e.position,
+                    e.message()
+                ),
+            ))
+        }
+    }
+}
+
+/// The counterexample of a `vigil certify --json` output: its path and certified times, all
+/// three required.
 pub(super) fn read_replay(
     path: &std::path::Path,
     limits: &Limits,
 ) -> Result<(Vec<QPoint>, Certified), Error> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| bad(format!("{}: not JSON: {e}", path.display())))?;
-    let ce = v
-        .get("counterexample")
-        .filter(|c| !c.is_null())
-        .ok_or_else(|| bad(format!("{}: no counterexample to replay", path.display())))?;
+    let flag = format!("--replay {}", path.display());
+    let v = read_json(path, &flag, limits)?;
+    let obj = v.as_object().ok_or_else(|| {
+        bad(format!(
+            "{flag}: expected the JSON object of `vigil certify --json`, got {}",
+            short(&v)
+        ))
+    })?;
+    let ce = match obj.get("counterexample") {
+        None => {
+            return Err(bad_at(
+                &format!("{flag}: counterexample"),
+                "missing (expected the output of `vigil certify --json`)",
+            ))
+        }
+        Some(serde_json::Value::Null) => {
+            return Err(bad(format!(
+                "{flag}: no counterexample to replay (the verdict is tracked)"
+            )))
+        }
+        Some(serde_json::Value::Object(ce)) => ce,
+        Some(other) => {
+            return Err(bad_at(
+                &format!("{flag}: counterexample"),
+                format!("expected an object, got {}", short(other)),
+            ))
+        }
+    };
+    let at = format!("{flag}: counterexample.path");
     let pts = points(
-        ce.get("path")
-            .ok_or_else(|| bad("the counterexample has no path"))?,
-        "counterexample.path",
+        ce.get("path").ok_or_else(|| bad_at(&at, "missing"))?,
+        &at,
         limits,
     )?;
-    let text = |key: &str| -> String {
-        ce.get(key)
-            .and_then(|t| t.get("exact"))
-            .and_then(|t| t.as_str())
-            .unwrap_or("")
-            .to_string()
-    };
+    let (time_lost, lost) = certified_time(ce, "time_lost", &flag)?;
+    let (time_at_point, at_point) = certified_time(ce, "time_at_point", &flag)?;
     Ok((
         pts,
         Certified {
-            time_lost: text("time_lost"),
-            time_at_point: text("time_at_point"),
+            time_lost,
+            time_at_point,
+            lost,
+            at_point,
         },
     ))
 }
@@ -430,18 +510,12 @@ pub(super) fn replay_check(sim: &Simulation, certified: Certified) -> Replay {
         .rev()
         .find_map(|l| l.last())
         .is_some_and(|st| !st.covered);
-    let same_time = crate::exact::syntax::parse_real(&certified.time_at_point)
-        .ok()
-        .and_then(|v| v.to_sqrt_sum())
-        .is_some_and(|t| t == sim.duration);
+    let same_time = (&certified.at_point - &Real::from_sqrt_sum(&sim.duration)).sign()
+        == crate::exact::Sign::Zero;
     let first_loss = sim.first_loss();
-    let first_loss_matches = match (
-        crate::exact::syntax::parse_real(&certified.time_lost),
-        &first_loss,
-    ) {
-        (Ok(c), Some(f)) => (&c - f).sign() == crate::exact::Sign::Zero,
-        _ => false,
-    };
+    let first_loss_matches = first_loss
+        .as_ref()
+        .is_some_and(|f| (&certified.lost - f).sign() == crate::exact::Sign::Zero);
     let reaches_point = ends_uncovered && same_time;
     Replay {
         certified,
