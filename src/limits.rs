@@ -63,11 +63,18 @@ impl Limits {
         Ok(())
     }
 
-    pub fn check_denominator_bits(&self, bits: u64) -> Result<(), LimitExceeded> {
+    /// `bits` of the common denominator of all coordinates, or of the first ones only
+    /// (`complete` false: the common denominator stops being computed once it is over the
+    /// limit, so the message says "at least").
+    pub fn check_denominator_bits(&self, bits: u64, complete: bool) -> Result<(), LimitExceeded> {
         if bits > self.max_denominator_bits {
             return Err(LimitExceeded {
                 what: "the bit length of the common denominator of the coordinates".into(),
-                value: bits.to_string(),
+                value: if complete {
+                    bits.to_string()
+                } else {
+                    format!("at least {bits}")
+                },
                 limit: self.max_denominator_bits.to_string(),
                 flag: "--max-denominator-bits",
             });

@@ -454,3 +454,101 @@ fn replay_files_missing_or_malformed_fields_are_refused() {
         );
     }
 }
+
+/// Issue 19 §6d: a limit's message gives the true count (WKT and GeoJSON rings used to stop
+/// counting at the limit, and counted the closing point, so a ring of exactly the limit was
+/// refused), or says "at least" where counting stops early for safety.
+#[test]
+fn limit_messages_give_the_true_count() {
+    // 44 vertices on a parabola (convex), closed as WKT and GeoJSON require.
+    let pts: Vec<(i64, i64)> = (0..44).map(|i| (i, i * i)).collect();
+    let mut ring: Vec<String> = pts.iter().map(|(x, y)| format!("{x} {y}")).collect();
+    ring.push("0 0".into());
+    let wkt = scratch(
+        "parabola44",
+        "wkt",
+        format!("POLYGON(({}))", ring.join(", ")).as_bytes(),
+    );
+    let mut coords: Vec<String> = pts.iter().map(|(x, y)| format!("[{x},{y}]")).collect();
+    coords.push("[0,0]".into());
+    let geo = scratch(
+        "parabola44",
+        "geojson",
+        format!(
+            r#"{{"type":"Polygon","coordinates":[[{}]]}}"#,
+            coords.join(",")
+        )
+        .as_bytes(),
+    );
+    let scene44 = scratch(
+        "parabola44",
+        "json",
+        scene(&format!(
+            r#""polygon": [{}]"#,
+            pts.iter()
+                .map(|(x, y)| format!("[{x},{y}]"))
+                .collect::<Vec<_>>()
+                .join(",")
+        ))
+        .as_bytes(),
+    );
+    let pol = scratch(
+        "parabola44",
+        "pol",
+        format!(
+            "44 {}",
+            pts.iter()
+                .map(|(x, y)| format!("{x} {y}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        )
+        .as_bytes(),
+    );
+    for f in [&wkt, &geo, &scene44, &pol] {
+        let f = f.to_str().unwrap();
+        let (code, _, err) = vigil(&["validate", "--max-vertices", "10", f]);
+        assert_eq!(code, 3, "{f}: {err}");
+        assert!(
+            err.contains("the number of vertices is 44, more than the limit 10"),
+            "{f}: {err}"
+        );
+        for limit in ["44", "45"] {
+            let (code, out, err) = vigil(&["validate", "--max-vertices", limit, f]);
+            assert_eq!(code, 0, "{f} at --max-vertices {limit}: {err}");
+            assert!(out.contains("44 vertices"), "{out}");
+        }
+        let (code, _, err) = vigil(&["validate", "--max-vertices", "43", f]);
+        assert_eq!(code, 3, "{f}: {err}");
+        assert!(err.contains("is 44, more than the limit 43"), "{f}: {err}");
+    }
+    // The common denominator stops growing at the limit: 257 has 9 bits, the lcm of all
+    // (257 * 3 * 5 = 3855) has 12; the message says "at least 9", not "is 9".
+    let p = scratch("denominators", "pol", b"4 0 0 1/257 0 1/3 1/5 0 1/5");
+    let (code, _, err) = vigil(&[
+        "validate",
+        p.to_str().unwrap(),
+        "--max-denominator-bits",
+        "8",
+    ]);
+    assert_eq!(code, 3, "{err}");
+    assert!(
+        err.contains(
+            "the common denominator of the coordinates is at least 9, more than the limit 8"
+        ),
+        "{err}"
+    );
+    // Digits and bytes are counted in full.
+    let p = scratch("digits", "pol", b"4 0 0 12345678901234567890 0 1 1 0 1");
+    let (code, _, err) = vigil(&["validate", p.to_str().unwrap(), "--max-digits", "8"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(err.contains("is 20, more than the limit 8"), "{err}");
+    let bytes = std::fs::metadata(&wkt).unwrap().len();
+    let (code, _, err) = vigil(&["validate", wkt.to_str().unwrap(), "--max-bytes", "100"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(
+        err.contains(&format!(
+            "the input size in bytes is {bytes}, more than the limit 100"
+        )),
+        "{err}"
+    );
+}

@@ -115,12 +115,15 @@ impl Coords {
     ) -> Result<(Coords, Rational), LimitExceeded> {
         // Common denominator D, then integers X = x·D divided by their gcd G.
         let mut d = BigInt::one();
-        for p in qs {
-            for x in p {
+        for (i, p) in qs.iter().enumerate() {
+            for (k, x) in p.iter().enumerate() {
                 // Most denominators divide the running lcm (AGPLIB's are powers of two).
                 if !x.denom().is_one() && !(&d % x.denom()).is_zero() {
                     d = d.lcm(x.denom());
-                    limits.check_denominator_bits(d.bits())?;
+                    // Over the limit, the lcm is not grown further: its bits so far are a
+                    // lower bound, exact only at the last coordinate.
+                    let complete = i + 1 == qs.len() && k == 1;
+                    limits.check_denominator_bits(d.bits(), complete)?;
                 }
             }
         }

@@ -88,14 +88,36 @@ fn point(v: &Value, path: &str, limits: &Limits, allow_extra: bool) -> Result<[N
     ])
 }
 
-fn ring(v: &Value, path: &str, limits: &Limits, allow_extra: bool) -> Result<Vec<[Num; 2]>, Error> {
+/// A ring of points. GeoJSON rings (`closed`) repeat the first point at the end; the
+/// limit counts vertices, so that closing point is not counted.
+fn ring(
+    v: &Value,
+    path: &str,
+    limits: &Limits,
+    allow_extra: bool,
+    closed: bool,
+) -> Result<Vec<[Num; 2]>, Error> {
     let a = v.as_array().ok_or_else(|| {
         perr(
             path,
             format!("expected an array of points, found {}", kind(v)),
         )
     })?;
-    limits.check_vertices(a.len())?;
+    if a.len() > limits.max_vertices {
+        // Refused before the points are read; only the first and last are, to tell whether
+        // the last closes the ring.
+        let same = |p: &Value, q: &Value| match (
+            point(p, path, limits, allow_extra),
+            point(q, path, limits, allow_extra),
+        ) {
+            (Ok(p), Ok(q)) => {
+                p[0].to_rational() == q[0].to_rational() && p[1].to_rational() == q[1].to_rational()
+            }
+            _ => false,
+        };
+        let closes = closed && a.len() >= 2 && same(&a[0], &a[a.len() - 1]);
+        limits.check_vertices(a.len() - usize::from(closes))?;
+    }
     a.iter()
         .enumerate()
         .map(|(i, p)| point(p, &format!("{path}[{i}]"), limits, allow_extra))
@@ -179,6 +201,7 @@ pub fn parse_scene(bytes: &[u8], limits: &Limits) -> Result<RawScene, Error> {
         "polygon",
         limits,
         false,
+        false,
     )?;
     let opt = |k: &str| obj.get(k).filter(|x| !x.is_null());
     Ok(RawScene {
@@ -256,7 +279,13 @@ pub fn parse_geojson(bytes: &[u8], limits: &Limits) -> Result<RawScene, Error> {
     if coords.len() > 1 {
         return Err(holes_error(&path, coords.len() - 1));
     }
-    let mut polygon = ring(&coords[0], &format!("{path}.coordinates[0]"), limits, true)?;
+    let mut polygon = ring(
+        &coords[0],
+        &format!("{path}.coordinates[0]"),
+        limits,
+        true,
+        true,
+    )?;
     super::drop_closing_point(&mut polygon);
     Ok(RawScene {
         polygon,

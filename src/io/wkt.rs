@@ -5,7 +5,7 @@
 
 use super::number::{parse_num, Num, NumberError};
 use super::{drop_closing_point, holes_error, tokenize, RawScene, Token};
-use crate::error::{Error, ParseError};
+use crate::error::{Error, LimitExceeded, ParseError};
 use crate::limits::Limits;
 
 struct Cursor<'a> {
@@ -52,6 +52,54 @@ impl<'a> Cursor<'a> {
             )))
         }
     }
+}
+
+/// The limit error of a ring longer than `--max-vertices`, with its true vertex count: the
+/// points after the `read` ones are counted without being parsed (their tokens are in memory
+/// already), and the last is compared with the first, as [`drop_closing_point`] does. When
+/// the ring does not end (the text is malformed further on), the count so far, as "at least".
+fn ring_too_long(c: &Cursor<'_>, read: &[[Num; 2]], limits: &Limits) -> LimitExceeded {
+    let mut points = read.len();
+    let mut last_start = None;
+    let mut end = None;
+    for (k, t) in c.toks.iter().enumerate().skip(c.pos) {
+        match t.text {
+            "," => {
+                points += 1;
+                last_start = Some(k + 1);
+            }
+            ")" => {
+                end = Some(k);
+                break;
+            }
+            "(" => break,
+            _ => {}
+        }
+    }
+    let over = |value: String| LimitExceeded {
+        what: "the number of vertices".into(),
+        value,
+        limit: limits.max_vertices.to_string(),
+        flag: "--max-vertices",
+    };
+    let Some(end) = end else {
+        return over(format!("at least {}", points - 1));
+    };
+    let last: Option<[Num; 2]> = match last_start {
+        None => read.last().cloned(),
+        Some(k) => match c.toks.get(k..end) {
+            Some([x, y, ..]) => match (parse_num(x.text, limits), parse_num(y.text, limits)) {
+                (Ok(x), Ok(y)) => Some([x, y]),
+                _ => None,
+            },
+            _ => None,
+        },
+    };
+    let closes = last.is_some_and(|l| {
+        let f = &read[0];
+        f[0].to_rational() == l[0].to_rational() && f[1].to_rational() == l[1].to_rational()
+    });
+    over((points - usize::from(closes)).to_string())
 }
 
 pub fn parse(s: &str, limits: &Limits) -> Result<RawScene, Error> {
@@ -145,12 +193,17 @@ pub fn parse(s: &str, limits: &Limits) -> Result<RawScene, Error> {
                 parse1(t)?;
             }
             ring.push([parse1(&vals[0])?, parse1(&vals[1])?]);
-            limits.check_vertices(ring.len())?;
+            // One point more than the limit may be the closing point; beyond it, the ring is
+            // refused before its points are read, with its true vertex count.
+            if ring.len() > limits.max_vertices.saturating_add(1) {
+                return Err(Error::Limit(ring_too_long(&c, &ring, limits)));
+            }
             if !c.more()? {
                 break;
             }
         }
         drop_closing_point(&mut ring);
+        limits.check_vertices(ring.len())?;
         rings.push(ring);
         if !c.more()? {
             break;
