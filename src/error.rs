@@ -133,13 +133,21 @@ pub enum Error {
     Unsupported(String),
     #[error("internal error (a bug in vigil, please report it): {0}")]
     Internal(String),
+    /// The command line itself is wrong (clap's message: an unknown flag, a missing or
+    /// malformed argument); exit status 2, like any bad input.
+    #[error("{0}")]
+    Usage(String),
 }
 
 impl Error {
     /// The process exit status for this error (SPEC section 11).
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::Io(_) | Error::Parse(_) | Error::Polygon(_) | Error::Scene(_) => 2,
+            Error::Io(_)
+            | Error::Parse(_)
+            | Error::Polygon(_)
+            | Error::Scene(_)
+            | Error::Usage(_) => 2,
             Error::Limit(_) | Error::Unsupported(_) => 3,
             Error::Internal(_) => 4,
         }
@@ -155,6 +163,7 @@ impl Error {
             Error::Limit(_) => "limit",
             Error::Unsupported(_) => "unsupported",
             Error::Internal(_) => "internal",
+            Error::Usage(_) => "usage",
         }
     }
 }

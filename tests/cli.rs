@@ -244,3 +244,60 @@ fn every_triangulator_agrees_on_counts() {
         "{counts:?}"
     );
 }
+
+/// Issue 19 §6e: with `--json` anywhere on the command line, a usage error (clap's) is the
+/// same JSON error object as every other error, on stdout, exit status 2; without `--json`,
+/// clap's own text on stderr.
+#[test]
+fn usage_errors_with_json_are_json_objects() {
+    for (args, names) in [
+        (vec!["certify", "--raito", "1/2", "--json"], "--raito"),
+        (vec!["certify", "--json", "--raito", "1/2"], "--raito"),
+        (vec!["--json", "certify"], "--json"),
+        (vec!["render", "--json"], "--json"),
+        (
+            vec!["triangulate", "--triangulator", "magic", "--json"],
+            "magic",
+        ),
+        (vec!["law", "--ratio", "1/2", "--json"], "--at"),
+        (
+            vec![
+                "simulate", "--path", "p.json", "--replay", "c.json", "--json",
+            ],
+            "--replay",
+        ),
+        (vec!["frobnicate", "--json"], "frobnicate"),
+        (vec!["plan", "--guards", "2", "--json"], "--maximize-rmax"),
+    ] {
+        let (code, out, err) = vigil(&args);
+        assert_eq!(code, 2, "{args:?}: {out}{err}");
+        let v: Value =
+            serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}: {out:?}"));
+        let e = &v["error"];
+        assert_eq!(e["kind"], "usage", "{args:?}: {out}");
+        assert_eq!(e["exit"], 2, "{args:?}: {out}");
+        let m = e["message"].as_str().unwrap();
+        assert!(m.contains(names), "{args:?}: {m}");
+        assert!(!m.starts_with("error:"), "{m}");
+        assert!(err.contains(names), "{args:?}: still on stderr: {err}");
+        // Without --json: clap's own text, nothing on stdout.
+        let plain: Vec<&str> = args.iter().copied().filter(|a| *a != "--json").collect();
+        if plain.as_slice() == ["render"] || plain.as_slice() == ["certify"] {
+            continue; // a valid command line once --json is gone
+        }
+        let (code, out, err) = vigil(&plain);
+        assert_eq!(code, 2, "{plain:?}: {err}");
+        assert!(out.is_empty(), "{plain:?}: {out}");
+        assert!(err.starts_with("error: "), "{plain:?}: {err}");
+    }
+    // Help and version are answers, not errors.
+    let (code, out, _) = vigil(&["certify", "--help", "--json"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Usage:"), "{out}");
+    // Every command's runtime errors with --json are objects too (report included).
+    let (code, out, _) = vigil(&["report", "/nonexistent/scene.json", "--json"]);
+    assert_eq!(code, 2);
+    let v: Value = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {out:?}"));
+    assert_eq!(v["error"]["kind"], "io");
+    assert_eq!(v["error"]["exit"], 2);
+}

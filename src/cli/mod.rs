@@ -477,21 +477,12 @@ pub fn run() -> i32 {
             default_hook(info);
         }
     }));
-    let cli = Cli::parse();
-    let json_mode = matches!(
-        cli.command,
-        Command::Validate { json: true, .. }
-            | Command::Triangulate { json: true, .. }
-            | Command::Deploy { json: true, .. }
-            | Command::Classify { json: true, .. }
-            | Command::Exact { json: true, .. }
-            | Command::Law { json: true, .. }
-            | Command::Certify { json: true, .. }
-            | Command::Rmax { json: true, .. }
-            | Command::Plan { json: true, .. }
-            | Command::Simulate { json: true, .. }
-            | Command::Curves { json: true, .. }
-    );
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(&e, wants_json(&args)),
+    };
+    let json_mode = cli.command.json();
     let mut out = std::io::stdout().lock();
     let result = execute(&cli, &mut out);
     if cli.stats {
@@ -501,15 +492,71 @@ pub fn run() -> i32 {
         Ok(code) => code,
         Err(e) => {
             if json_mode {
-                let _ = writeln!(
-                    out,
-                    "{}",
-                    json!({"error": {"kind": e.kind(), "message": e.to_string(), "exit": e.exit_code()}})
-                );
+                print_json_error(&mut out, &e);
             }
             let _ = out.flush();
             eprintln!("error: {e}");
             e.exit_code()
+        }
+    }
+}
+
+/// `{"error": {"kind", "message", "exit"}}`, the one shape of every error with `--json`.
+fn print_json_error(out: &mut dyn Write, e: &Error) {
+    let _ = writeln!(
+        out,
+        "{}",
+        json!({"error": {"kind": e.kind(), "message": e.to_string(), "exit": e.exit_code()}})
+    );
+}
+
+/// Is `--json` on the command line (before a `--` that ends the options)? Decides the shape
+/// of clap's usage errors, which come before any command is known.
+fn wants_json(args: &[std::ffi::OsString]) -> bool {
+    args.iter()
+        .skip(1)
+        .take_while(|a| *a != "--")
+        .any(|a| a == "--json" || a.to_string_lossy().starts_with("--json="))
+}
+
+/// clap's answer to a command line it cannot parse. Help and version are printed as clap
+/// does (exit 0). A usage error is clap's text on stderr and, with `--json`, also the JSON
+/// error object (kind "usage") on stdout; exit status 2 (bad input) either way.
+fn usage_error(e: &clap::Error, json_mode: bool) -> i32 {
+    use clap::error::ErrorKind;
+    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        let _ = e.print();
+        return 0;
+    }
+    if json_mode {
+        let text = e.render().to_string();
+        let text = text.trim();
+        let message = text.strip_prefix("error: ").unwrap_or(text);
+        let mut out = std::io::stdout().lock();
+        print_json_error(&mut out, &Error::Usage(message.to_string()));
+        let _ = out.flush();
+    }
+    let _ = e.print();
+    2
+}
+
+impl Command {
+    /// Was `--json` given (the commands without the flag: `render`, `convert`)?
+    fn json(&self) -> bool {
+        match self {
+            Command::Validate { json, .. }
+            | Command::Triangulate { json, .. }
+            | Command::Deploy { json, .. }
+            | Command::Classify { json, .. }
+            | Command::Curves { json, .. }
+            | Command::Law { json, .. }
+            | Command::Certify { json, .. }
+            | Command::Rmax { json, .. }
+            | Command::Simulate { json, .. }
+            | Command::Report { json, .. }
+            | Command::Plan { json, .. }
+            | Command::Exact { json, .. } => *json,
+            Command::Render { .. } | Command::Convert { .. } => false,
         }
     }
 }
