@@ -190,3 +190,365 @@ fn spade_refuses_non_double_coordinates() {
     let (code, _, err) = vigil(&["triangulate", p.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
 }
+
+/// Issue 19 §6a: every command that reads a scene validates all of it (polygon, given
+/// triangulation, guards) as `validate` does, with the same exit status and message; `plan`
+/// used to ignore the scene's guards and answer "tracked … optimal".
+#[test]
+fn a_scene_is_validated_whole_by_every_command() {
+    let out_html =
+        std::env::temp_dir().join(format!("vigil-bad-report-{}.html", std::process::id()));
+    let out_html = out_html.to_str().unwrap().to_string();
+    for (name, body, msg) in [
+        (
+            "scene_guard_0_0",
+            scene(&format!(r#""polygon": {SQUARE_PTS}, "guards": [[0,0]]"#)),
+            "guard 0 (0-0): joins a vertex to itself",
+        ),
+        (
+            "scene_guard_not_diagonal",
+            scene(&format!(
+                r#""polygon": {SQUARE_PTS}, "triangulation": [[0,2]], "guards": [[1,3]]"#
+            )),
+            "guard 0 (1-3): is not an edge of the triangulation",
+        ),
+    ] {
+        let path = scratch(name, "json", body.as_bytes());
+        let f = path.to_str().unwrap();
+        let (code, _, expected) = vigil(&["validate", f]);
+        assert_eq!(code, 2, "{name}: validate: {expected}");
+        assert!(expected.contains(msg), "{name}: {expected}");
+        let commands: Vec<Vec<&str>> = vec![
+            vec!["triangulate", f],
+            vec!["deploy", f],
+            vec!["deploy", f, "--guards", "0-1,2-3"],
+            vec!["classify", f],
+            vec!["render", f],
+            vec!["curves", f, "--ratio", "1/2"],
+            vec!["law", f, "--ratio", "1/2", "--at", "1,1"],
+            vec!["certify", f],
+            vec!["rmax", f],
+            vec!["simulate", f, "--adversary", "random:1"],
+            vec!["report", f, "-o", &out_html],
+            vec!["plan", f],
+            vec!["plan", f, "--ratio", "1/4", "--json"],
+            vec!["plan", f, "--maximize-rmax"],
+            vec!["convert", f],
+        ];
+        for args in commands {
+            let (code, _, err) = vigil(&args);
+            assert_eq!(code, 2, "{name}: {args:?}: {err}");
+            assert_eq!(
+                err, expected,
+                "{name}: {args:?}: the same message as validate"
+            );
+        }
+    }
+}
+
+/// Issue 19 §6b: a malformed `--adversary` is exit status 2 naming the bad part (it used to
+/// fall back to defaults: `random:1:abc` walked 8 steps); too many steps or round trips is
+/// the fixed limit (exit 3), no longer silently capped.
+#[test]
+fn malformed_adversary_arguments_are_refused() {
+    for (adv, code, msg) in [
+        ("random:1:abc", 2, "--adversary random:1:abc: step count 'abc' is not a positive integer"),
+        ("random:1:0", 2, "--adversary random:1:0: step count '0' is not a positive integer"),
+        ("random:1:-3", 2, "step count '-3' is not a positive integer"),
+        ("random:1:", 2, "--adversary random:1:: step count '' is not a positive integer"),
+        ("random:1:2:3", 2, "--adversary random:1:2:3: unexpected ':3' (expected random:SEED[:STEPS])"),
+        ("random::5", 2, "--adversary random::5: seed '' is not a non-negative integer"),
+        ("random:x", 2, "--adversary random:x: seed 'x' is not a non-negative integer"),
+        ("random", 2, "--adversary random: expected random:SEED[:STEPS]"),
+        ("random:1:5000", 3, "the step count of --adversary random:1:5000 is 5000, more than the limit 1000"),
+        ("oscillate:x", 2, "--adversary oscillate:x: guard 'x' is not a guard index"),
+        ("oscillate:0:y", 2, "--adversary oscillate:0:y: round-trip count 'y' is not a positive integer"),
+        ("oscillate:0:0", 2, "round-trip count '0' is not a positive integer"),
+        ("oscillate:0:1:2", 2, "unexpected ':2' (expected oscillate:GUARD[:K])"),
+        ("oscillate:0:2000", 3, "the round-trip count of --adversary oscillate:0:2000 is 2000, more than the limit 1000"),
+        ("oscillate:9", 2, "--adversary oscillate:9: no guard 9"),
+        ("shortest", 2, "--adversary shortest: expected shortest:X,Y"),
+        ("shortest:3", 2, "--adversary shortest:3: '3' is not X,Y"),
+        ("shortest:a,2", 2, "--adversary shortest:a,2: X 'a' is not a number"),
+        ("shortest:1,2,3", 2, "--adversary shortest:1,2,3: Y '2,3'"),
+        ("walk:1", 2, "--adversary walk:1: expected shortest:X,Y"),
+    ] {
+        let (got, out, err) = vigil(&["simulate", "--ratio", "1/2", "--adversary", adv]);
+        assert_eq!(got, code, "{adv}: {out}{err}");
+        assert!(err.contains(msg), "{adv}: expected {msg:?}, got {err:?}");
+    }
+    // `report` checks its adversary before the verdict: at r = 1 the built-in example escapes
+    // and the adversary is never walked, but a malformed one is still refused.
+    let out = std::env::temp_dir().join(format!("vigil-bad-adv-{}.html", std::process::id()));
+    let (code, _, err) = vigil(&[
+        "report",
+        "--ratio",
+        "1",
+        "--no-rmax",
+        "--adversary",
+        "random:1:abc",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("step count 'abc'"), "{err}");
+}
+
+/// Issue 19 §6b: a malformed `--path` file names the bad part.
+#[test]
+fn malformed_path_files_are_refused() {
+    for (name, content, msg) in [
+        (
+            "no_path_key",
+            r#"{"points": [["1","1"],["2","2"]]}"#,
+            "missing \"path\"",
+        ),
+        (
+            "unknown_key",
+            r#"{"path": [["1","1"],["2","2"]], "ratio": "1"}"#,
+            "unknown key \"ratio\"",
+        ),
+        (
+            "not_a_list",
+            r#"{"path": "1,1"}"#,
+            "path: expected a list of [x, y] points",
+        ),
+        (
+            "bad_point",
+            r#"{"path": [["1","1"],["2"]]}"#,
+            "path[1]: a path point must be [x, y]",
+        ),
+        (
+            "bad_number",
+            r#"[["1","1"],["2","abc"]]"#,
+            "path[1][1]: 'abc' is not a number",
+        ),
+        (
+            "null_number",
+            r#"[["1","1"],[null,"2"]]"#,
+            "path[1][0]: a coordinate must be a number",
+        ),
+        (
+            "scalar",
+            r#"7"#,
+            "expected {\"path\": [[x, y], ...]} or a list of points",
+        ),
+    ] {
+        let p = scratch(&format!("path_{name}"), "json", content.as_bytes());
+        let (code, out, err) =
+            vigil(&["simulate", "--ratio", "1/2", "--path", p.to_str().unwrap()]);
+        assert_eq!(code, 2, "{name}: {out}{err}");
+        assert!(
+            err.contains("--path") && err.contains(msg),
+            "{name}: expected {msg:?}, got {err:?}"
+        );
+    }
+}
+
+/// Issue 19 §6c: a replay file missing a required field, or with a malformed one, is exit
+/// status 2 naming the field (a certificate without `time_lost` used to be "not reproduced").
+#[test]
+fn replay_files_missing_or_malformed_fields_are_refused() {
+    let (code, cert, err) = vigil(&["certify", "--ratio", "1", "--json"]);
+    assert_eq!(code, 1, "{err}");
+    let c: serde_json::Value = serde_json::from_str(&cert).unwrap();
+    let good = scratch("replay_good", "json", cert.as_bytes());
+    let (code, out, err) = vigil(&[
+        "simulate",
+        "--ratio",
+        "1",
+        "--replay",
+        good.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("replay: reproduced"), "{out}");
+    type Edit = fn(&mut serde_json::Value);
+    let cases: Vec<(&str, Edit, &str)> = vec![
+        (
+            "no_time_lost",
+            |v| {
+                v["counterexample"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("time_lost");
+            },
+            "counterexample.time_lost: missing",
+        ),
+        (
+            "no_time_at_point",
+            |v| {
+                v["counterexample"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("time_at_point");
+            },
+            "counterexample.time_at_point: missing",
+        ),
+        (
+            "time_lost_no_exact",
+            |v| {
+                v["counterexample"]["time_lost"] = serde_json::json!({"decimal": "7.08"});
+            },
+            "counterexample.time_lost.exact: missing",
+        ),
+        (
+            "time_lost_not_text",
+            |v| {
+                v["counterexample"]["time_lost"] = serde_json::json!({"exact": 7});
+            },
+            "counterexample.time_lost.exact: expected an exact number as a string",
+        ),
+        (
+            "time_lost_bad",
+            |v| {
+                v["counterexample"]["time_lost"]["exact"] = serde_json::json!("3/22*sqrt(2701");
+            },
+            "counterexample.time_lost.exact: '3/22*sqrt(2701'",
+        ),
+        (
+            "time_at_point_bad",
+            |v| {
+                v["counterexample"]["time_at_point"]["exact"] = serde_json::json!("soon");
+            },
+            "counterexample.time_at_point.exact: 'soon'",
+        ),
+        (
+            "no_path",
+            |v| {
+                v["counterexample"].as_object_mut().unwrap().remove("path");
+            },
+            "counterexample.path: missing",
+        ),
+        (
+            "bad_path",
+            |v| {
+                v["counterexample"]["path"][0] = serde_json::json!(["1"]);
+            },
+            "counterexample.path[0]: a path point must be [x, y]",
+        ),
+        (
+            "no_counterexample",
+            |v| {
+                v["counterexample"] = serde_json::Value::Null;
+            },
+            "no counterexample to replay",
+        ),
+        (
+            "counterexample_not_object",
+            |v| {
+                v["counterexample"] = serde_json::json!([1, 2]);
+            },
+            "counterexample: expected an object",
+        ),
+    ];
+    for (name, edit, msg) in cases {
+        let mut v = c.clone();
+        edit(&mut v);
+        let p = scratch(&format!("replay_{name}"), "json", v.to_string().as_bytes());
+        let (code, out, err) =
+            vigil(&["simulate", "--ratio", "1", "--replay", p.to_str().unwrap()]);
+        assert_eq!(code, 2, "{name}: {out}{err}");
+        assert!(
+            err.contains("--replay") && err.contains(msg),
+            "{name}: expected {msg:?}, got {err:?}"
+        );
+    }
+}
+
+/// Issue 19 §6d: a limit's message gives the true count (WKT and GeoJSON rings used to stop
+/// counting at the limit, and counted the closing point, so a ring of exactly the limit was
+/// refused), or says "at least" where counting stops early for safety.
+#[test]
+fn limit_messages_give_the_true_count() {
+    // 44 vertices on a parabola (convex), closed as WKT and GeoJSON require.
+    let pts: Vec<(i64, i64)> = (0..44).map(|i| (i, i * i)).collect();
+    let mut ring: Vec<String> = pts.iter().map(|(x, y)| format!("{x} {y}")).collect();
+    ring.push("0 0".into());
+    let wkt = scratch(
+        "parabola44",
+        "wkt",
+        format!("POLYGON(({}))", ring.join(", ")).as_bytes(),
+    );
+    let mut coords: Vec<String> = pts.iter().map(|(x, y)| format!("[{x},{y}]")).collect();
+    coords.push("[0,0]".into());
+    let geo = scratch(
+        "parabola44",
+        "geojson",
+        format!(
+            r#"{{"type":"Polygon","coordinates":[[{}]]}}"#,
+            coords.join(",")
+        )
+        .as_bytes(),
+    );
+    let scene44 = scratch(
+        "parabola44",
+        "json",
+        scene(&format!(
+            r#""polygon": [{}]"#,
+            pts.iter()
+                .map(|(x, y)| format!("[{x},{y}]"))
+                .collect::<Vec<_>>()
+                .join(",")
+        ))
+        .as_bytes(),
+    );
+    let pol = scratch(
+        "parabola44",
+        "pol",
+        format!(
+            "44 {}",
+            pts.iter()
+                .map(|(x, y)| format!("{x} {y}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        )
+        .as_bytes(),
+    );
+    for f in [&wkt, &geo, &scene44, &pol] {
+        let f = f.to_str().unwrap();
+        let (code, _, err) = vigil(&["validate", "--max-vertices", "10", f]);
+        assert_eq!(code, 3, "{f}: {err}");
+        assert!(
+            err.contains("the number of vertices is 44, more than the limit 10"),
+            "{f}: {err}"
+        );
+        for limit in ["44", "45"] {
+            let (code, out, err) = vigil(&["validate", "--max-vertices", limit, f]);
+            assert_eq!(code, 0, "{f} at --max-vertices {limit}: {err}");
+            assert!(out.contains("44 vertices"), "{out}");
+        }
+        let (code, _, err) = vigil(&["validate", "--max-vertices", "43", f]);
+        assert_eq!(code, 3, "{f}: {err}");
+        assert!(err.contains("is 44, more than the limit 43"), "{f}: {err}");
+    }
+    // The common denominator stops growing at the limit: 257 has 9 bits, the lcm of all
+    // (257 * 3 * 5 = 3855) has 12; the message says "at least 9", not "is 9".
+    let p = scratch("denominators", "pol", b"4 0 0 1/257 0 1/3 1/5 0 1/5");
+    let (code, _, err) = vigil(&[
+        "validate",
+        p.to_str().unwrap(),
+        "--max-denominator-bits",
+        "8",
+    ]);
+    assert_eq!(code, 3, "{err}");
+    assert!(
+        err.contains(
+            "the common denominator of the coordinates is at least 9, more than the limit 8"
+        ),
+        "{err}"
+    );
+    // Digits and bytes are counted in full.
+    let p = scratch("digits", "pol", b"4 0 0 12345678901234567890 0 1 1 0 1");
+    let (code, _, err) = vigil(&["validate", p.to_str().unwrap(), "--max-digits", "8"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(err.contains("is 20, more than the limit 8"), "{err}");
+    let bytes = std::fs::metadata(&wkt).unwrap().len();
+    let (code, _, err) = vigil(&["validate", wkt.to_str().unwrap(), "--max-bytes", "100"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(
+        err.contains(&format!(
+            "the input size in bytes is {bytes}, more than the limit 100"
+        )),
+        "{err}"
+    );
+}

@@ -269,14 +269,16 @@ pub enum Command {
         /// The intruder's polyline: a JSON file `{"path": [[x, y], ...]}` (or a bare list).
         #[arg(long, conflicts_with_all = ["adversary", "replay"])]
         path: Option<PathBuf>,
-        /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS) |
-        /// oscillate:GUARD (or oscillate:GUARD:K),
-        /// starting at the scene's intruder (else the centroid of the first triangle).
+        /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS, default 8
+        /// steps) | oscillate:GUARD (or oscillate:GUARD:K, default 3 round trips); at most
+        /// 1000 steps or round trips; starting at the scene's intruder (else the centroid of
+        /// the first triangle).
         #[arg(long, conflicts_with = "replay", allow_hyphen_values = true)]
         adversary: Option<String>,
         /// Replay the counterexample of `vigil certify --json` (saved to this file): the
         /// intruder must be first uncovered exactly at the certified `time_lost` and reach p*
-        /// uncovered exactly at `time_at_point`.
+        /// uncovered exactly at `time_at_point`. The counterexample's `path`, `time_lost` and
+        /// `time_at_point` (each `{"exact", ...}`) are required.
         #[arg(long)]
         replay: Option<PathBuf>,
         /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
@@ -405,9 +407,7 @@ fn law_at(
     ),
     Error,
 > {
-    let (_, scene) = load(input, limits)?;
-    let tri = scene.triangulation(triangulator)?;
-    scene.check_guards(&tri)?;
+    let Loaded { scene, tri, .. } = load(input, triangulator, limits)?;
     let r = match (ratio, &scene.ratio) {
         (None, None) => crate::exact::Rational::new(1.into(), 2.into()),
         _ => scene_ratio(&scene, ratio, limits)?,
@@ -436,8 +436,19 @@ fn first_centroid(scene: &Scene, tri: &Triangulation) -> Result<crate::geom::cur
     Ok([c(0), c(1)])
 }
 
-/// Load and validate the scene named by `input`.
-pub fn load(input: &Input, limits: &Limits) -> Result<(RawScene, Scene), Error> {
+/// A scene read and validated whole: the polygon, the ratio and the intruder start
+/// ([`Scene::from_raw`]), the triangulation (the scene's own, checked, else computed by the
+/// given triangulator) and the scene's guards against it ([`Scene::check_guards`]).
+pub struct Loaded {
+    pub raw: RawScene,
+    pub scene: Scene,
+    pub tri: Triangulation,
+}
+
+/// Read the scene named by `input` and validate all of it, as `vigil validate` does: every
+/// command that reads a scene goes through here, so none answers on a scene `validate`
+/// refuses, and all refuse it with the same message.
+pub fn load(input: &Input, triangulator: Triangulator, limits: &Limits) -> Result<Loaded, Error> {
     let raw = match &input.file {
         Some(path) => io::read_file(path, input.format, limits)?,
         None => io::parse(
@@ -447,7 +458,10 @@ pub fn load(input: &Input, limits: &Limits) -> Result<(RawScene, Scene), Error> 
         )?,
     };
     let scene = Scene::from_raw(&raw, limits)?;
-    Ok((raw, scene))
+    let tri = scene.triangulation(triangulator)?;
+    // A scene is refused whole: its guards must be edges of this triangulation.
+    scene.check_guards(&tri)?;
+    Ok(Loaded { raw, scene, tri })
 }
 
 /// Run the command line; returns the process exit status.
@@ -463,21 +477,12 @@ pub fn run() -> i32 {
             default_hook(info);
         }
     }));
-    let cli = Cli::parse();
-    let json_mode = matches!(
-        cli.command,
-        Command::Validate { json: true, .. }
-            | Command::Triangulate { json: true, .. }
-            | Command::Deploy { json: true, .. }
-            | Command::Classify { json: true, .. }
-            | Command::Exact { json: true, .. }
-            | Command::Law { json: true, .. }
-            | Command::Certify { json: true, .. }
-            | Command::Rmax { json: true, .. }
-            | Command::Plan { json: true, .. }
-            | Command::Simulate { json: true, .. }
-            | Command::Curves { json: true, .. }
-    );
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(&e, wants_json(&args)),
+    };
+    let json_mode = cli.command.json();
     let mut out = std::io::stdout().lock();
     let result = execute(&cli, &mut out);
     if cli.stats {
@@ -487,15 +492,71 @@ pub fn run() -> i32 {
         Ok(code) => code,
         Err(e) => {
             if json_mode {
-                let _ = writeln!(
-                    out,
-                    "{}",
-                    json!({"error": {"kind": e.kind(), "message": e.to_string(), "exit": e.exit_code()}})
-                );
+                print_json_error(&mut out, &e);
             }
             let _ = out.flush();
             eprintln!("error: {e}");
             e.exit_code()
+        }
+    }
+}
+
+/// `{"error": {"kind", "message", "exit"}}`, the one shape of every error with `--json`.
+fn print_json_error(out: &mut dyn Write, e: &Error) {
+    let _ = writeln!(
+        out,
+        "{}",
+        json!({"error": {"kind": e.kind(), "message": e.to_string(), "exit": e.exit_code()}})
+    );
+}
+
+/// Is `--json` on the command line (before a `--` that ends the options)? Decides the shape
+/// of clap's usage errors, which come before any command is known.
+fn wants_json(args: &[std::ffi::OsString]) -> bool {
+    args.iter()
+        .skip(1)
+        .take_while(|a| *a != "--")
+        .any(|a| a == "--json" || a.to_string_lossy().starts_with("--json="))
+}
+
+/// clap's answer to a command line it cannot parse. Help and version are printed as clap
+/// does (exit 0). A usage error is clap's text on stderr and, with `--json`, also the JSON
+/// error object (kind "usage") on stdout; exit status 2 (bad input) either way.
+fn usage_error(e: &clap::Error, json_mode: bool) -> i32 {
+    use clap::error::ErrorKind;
+    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        let _ = e.print();
+        return 0;
+    }
+    if json_mode {
+        let text = e.render().to_string();
+        let text = text.trim();
+        let message = text.strip_prefix("error: ").unwrap_or(text);
+        let mut out = std::io::stdout().lock();
+        print_json_error(&mut out, &Error::Usage(message.to_string()));
+        let _ = out.flush();
+    }
+    let _ = e.print();
+    2
+}
+
+impl Command {
+    /// Was `--json` given (the commands without the flag: `render`, `convert`)?
+    fn json(&self) -> bool {
+        match self {
+            Command::Validate { json, .. }
+            | Command::Triangulate { json, .. }
+            | Command::Deploy { json, .. }
+            | Command::Classify { json, .. }
+            | Command::Curves { json, .. }
+            | Command::Law { json, .. }
+            | Command::Certify { json, .. }
+            | Command::Rmax { json, .. }
+            | Command::Simulate { json, .. }
+            | Command::Report { json, .. }
+            | Command::Plan { json, .. }
+            | Command::Exact { json, .. } => *json,
+            Command::Render { .. } | Command::Convert { .. } => false,
         }
     }
 }
@@ -513,9 +574,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             w(out, validate_report(&scene, &tri, *json))?;
         }
         Command::Triangulate {
@@ -523,10 +582,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            // A scene is refused whole: its guards must be edges of this triangulation.
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             w(out, triangulate_report(&scene, &tri, *json))?;
         }
         Command::Deploy {
@@ -536,9 +592,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             w(out, deploy_report(&scene, &tri, &d, *json))?;
         }
@@ -548,9 +602,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             w(out, classify_report(&tri, &c, *json))?;
@@ -564,9 +616,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             law,
             triangulator,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
             let opts = crate::render::RenderOptions {
@@ -620,9 +670,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 },
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let r = scene_ratio(&scene, ratio.as_deref(), &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
@@ -644,9 +692,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 },
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let r = scene_ratio(&scene, ratio.as_deref(), &limits)?;
             let p = parse_point_arg("--at", at, &limits)?;
             if scene.polygon.locate(&p) == crate::exact::predicates::Containment::Outside {
@@ -723,9 +769,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             max_decisions,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
-            scene.check_guards(&tri)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             let width = parse_rational_arg("--width", width, &limits)?;
             let d = deployment(&scene, &tri, guards.as_deref())?;
             let c = crate::classify::classify(&scene.polygon, &tri, &d)?;
@@ -758,6 +802,11 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 },
             json,
         } => {
+            // The intruder's argument is checked before the (costly) law is built.
+            let adversary = adversary
+                .as_deref()
+                .map(|a| simulate::Adversary::parse(a, &limits).map(|p| (a, p)))
+                .transpose()?;
             let (scene, tri, _, strategy) = law_at(
                 input,
                 ratio.as_deref(),
@@ -767,19 +816,19 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                 &limits,
             )?;
             let mut certified = None;
-            let points = match (path, adversary, replay) {
+            let points = match (path, adversary.as_ref(), replay) {
                 (Some(p), _, _) => simulate::read_path(p, &limits)?,
                 (_, _, Some(p)) => {
                     let (pts, times) = simulate::read_replay(p, &limits)?;
                     certified = Some(times);
                     pts
                 }
-                (_, Some(name), _) => {
+                (_, Some((name, adv)), _) => {
                     let start = match &scene.intruder {
                         Some(q) => q.clone(),
                         None => first_centroid(&scene, &tri)?,
                     };
-                    simulate::adversary(name, &strategy, &tri, &start, &limits)?
+                    simulate::adversary(adv, name, &strategy, &tri, &start)?
                 }
                 _ => {
                     return Err(Error::Parse(crate::error::ParseError::new(
@@ -814,6 +863,8 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
+            // Checked even when the verdict escapes and the counterexample is animated instead.
+            let adv = simulate::Adversary::parse(adversary, &limits)?;
             let (scene, tri, c, strategy) = law_at(
                 input,
                 ratio.as_deref(),
@@ -843,7 +894,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
                         None => first_centroid(&scene, &tri)?,
                     };
                     (
-                        simulate::adversary(adversary, &strategy, &tri, &start, &limits)?,
+                        simulate::adversary(&adv, adversary, &strategy, &tri, &start)?,
                         format!("adversary {adversary}"),
                     )
                 }
@@ -918,8 +969,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             triangulator,
             json,
         } => {
-            let (_, scene) = load(input, &limits)?;
-            let tri = scene.triangulation(*triangulator)?;
+            let Loaded { scene, tri, .. } = load(input, *triangulator, &limits)?;
             if *maximize_rmax {
                 let opts = crate::plan_rmax::MaxRmaxOptions {
                     guards: *guards,
@@ -1072,11 +1122,7 @@ pub fn execute(cli: &Cli, out: &mut dyn Write) -> Result<i32, Error> {
             w(out, exact_report(&report, *json))?;
         }
         Command::Convert { input, output } => {
-            let (raw, scene) = load(input, &limits)?;
-            if scene.diagonals.is_some() || scene.guards.is_some() {
-                let tri = scene.triangulation(Triangulator::Auto)?;
-                scene.check_guards(&tri)?;
-            }
+            let Loaded { raw, .. } = load(input, Triangulator::Auto, &limits)?;
             let text = io::write_scene(&raw);
             match output {
                 Some(p) if p.as_os_str() != "-" => std::fs::write(p, text)
