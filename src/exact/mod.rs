@@ -13,6 +13,7 @@ pub mod oneroot;
 pub mod predicates;
 pub mod rational;
 pub mod real;
+pub mod signed;
 pub mod sqrtsum;
 pub mod stats;
 pub mod syntax;
@@ -22,6 +23,7 @@ pub mod value;
 pub use num_bigint::BigInt;
 pub use oneroot::OneRoot;
 pub use real::Real;
+pub use signed::{NonNegative, Positive};
 pub use sqrtsum::SqrtSum;
 pub use value::Value;
 

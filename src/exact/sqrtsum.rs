@@ -438,8 +438,14 @@ impl SqrtSum {
         if q.is_negative() {
             return Err(ExactError::NegativeRadicand(rational::format_rational(q)));
         }
+        Ok(SqrtSum::scaled_sqrt_checked(c, q))
+    }
+
+    /// `c · √q` once `q ≥ 0` and both denominators are non-zero have been established (by
+    /// [`SqrtSum::scaled_sqrt`]'s checks, or by the type [`super::signed::NonNegative`]).
+    pub(crate) fn scaled_sqrt_checked(c: Rational, q: &Rational) -> SqrtSum {
         if q.is_zero() || c.is_zero() {
-            return Ok(SqrtSum::zero());
+            return SqrtSum::zero();
         }
         let (n, d) = (q.numer().magnitude(), q.denom().magnitude());
         let nd = if d.is_one() { n.clone() } else { n * d };
@@ -455,13 +461,13 @@ impl SqrtSum {
             rational::mul(&c, &kd)
         };
         let m = BigInt::from_biguint(BigSign::Plus, m);
-        Ok(match isqrt_exact(&m) {
+        match isqrt_exact(&m) {
             Some(root) => SqrtSum::from_rational(rational::mul_int(&coef, &root)),
             None => SqrtSum {
                 rational: Rational::zero(),
                 terms: vec![Term::new(coef, m, mask)],
             },
-        })
+        }
     }
 
     /// Exactly zero? Symbolic and free: a folded sum is zero iff it has no terms (Besicovitch).

@@ -1,0 +1,135 @@
+//! Rationals whose sign is part of their type (issue 19 §3).
+//!
+//! `SqrtSum::sqrt` and `div_rational` are fallible because a radicand may be negative and a
+//! divisor zero. Where the engine knows better (a squared length is ≥ 0, the speed ratio and
+//! a guard's squared length are > 0), that knowledge lives here, in the type, so the fallible
+//! call and its fallback disappear: [`NonNegative`] is made only from sums and products of
+//! squares and non-negatives, [`Positive`] only by a checked constructor or from positives.
+
+use super::{Rational, SqrtSum};
+use num_traits::{Signed, Zero};
+
+/// A rational `q ≥ 0`.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct NonNegative(Rational);
+
+/// A rational `q > 0`.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Positive(Rational);
+
+impl NonNegative {
+    /// `q` if `q ≥ 0`.
+    pub fn new(q: Rational) -> Option<NonNegative> {
+        (!q.denom().is_zero() && !q.is_negative()).then_some(NonNegative(q))
+    }
+
+    /// `x² + y²`: a squared length.
+    pub fn square_sum(x: &Rational, y: &Rational) -> NonNegative {
+        NonNegative(x * x + y * y)
+    }
+
+    /// The squared length of `b − a`.
+    pub fn distance2(a: &[Rational; 2], b: &[Rational; 2]) -> NonNegative {
+        NonNegative::square_sum(&(&b[0] - &a[0]), &(&b[1] - &a[1]))
+    }
+
+    pub fn get(&self) -> &Rational {
+        &self.0
+    }
+
+    pub fn into_inner(self) -> Rational {
+        self.0
+    }
+
+    /// `√q`: never fails (the radicand is ≥ 0 by construction).
+    pub fn sqrt(&self) -> SqrtSum {
+        SqrtSum::sqrt_nonneg(self)
+    }
+
+    /// `self · other`, still ≥ 0.
+    pub fn mul(&self, other: &NonNegative) -> NonNegative {
+        NonNegative(&self.0 * &other.0)
+    }
+
+    /// `q > 0` as a [`Positive`], `None` for 0.
+    pub fn positive(&self) -> Option<Positive> {
+        (!self.0.is_zero()).then(|| Positive(self.0.clone()))
+    }
+}
+
+impl Positive {
+    /// `q` if `q > 0`.
+    pub fn new(q: Rational) -> Option<Positive> {
+        (!q.denom().is_zero() && q.is_positive()).then_some(Positive(q))
+    }
+
+    pub fn get(&self) -> &Rational {
+        &self.0
+    }
+
+    pub fn into_inner(self) -> Rational {
+        self.0
+    }
+
+    /// `self · other`, still > 0.
+    pub fn mul(&self, other: &Positive) -> Positive {
+        Positive(&self.0 * &other.0)
+    }
+
+    /// `1/q`, still > 0.
+    pub fn recip(&self) -> Positive {
+        Positive(self.0.recip())
+    }
+
+    pub fn non_negative(&self) -> NonNegative {
+        NonNegative(self.0.clone())
+    }
+}
+
+impl SqrtSum {
+    /// `√q` for a radicand known to be ≥ 0: the failures of [`SqrtSum::sqrt`] (a negative
+    /// radicand, a zero denominator from `Ratio::new_raw`) are excluded by the type.
+    pub fn sqrt_nonneg(q: &NonNegative) -> SqrtSum {
+        SqrtSum::scaled_sqrt_checked(num_traits::One::one(), q.get())
+    }
+
+    /// `self / q` for a divisor known to be > 0: never a division by zero.
+    pub fn div_positive(&self, q: &Positive) -> SqrtSum {
+        self.mul_rational(&q.recip().0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::rational::parse_rational;
+
+    fn q(s: &str) -> Rational {
+        parse_rational(s).unwrap()
+    }
+
+    #[test]
+    fn signs_are_checked_at_the_door() {
+        assert!(NonNegative::new(q("-1/3")).is_none());
+        assert!(NonNegative::new(q("0")).is_some());
+        assert!(Positive::new(q("0")).is_none());
+        assert!(Positive::new(q("-2")).is_none());
+        assert!(Positive::new(q("1/7")).is_some());
+        assert!(NonNegative::new(q("0")).unwrap().positive().is_none());
+    }
+
+    #[test]
+    fn root_and_quotient_agree_with_the_fallible_forms() {
+        let d2 = NonNegative::distance2(&[q("1/2"), q("-3")], &[q("7/3"), q("5/4")]);
+        assert_eq!(d2.get(), &(q("11/6") * q("11/6") + q("17/4") * q("17/4")));
+        assert_eq!(d2.sqrt(), SqrtSum::sqrt(d2.get()).unwrap());
+        let r = Positive::new(q("3/8")).unwrap();
+        let x = d2.sqrt();
+        assert_eq!(x.div_positive(&r), x.div_rational(r.get()).unwrap());
+        assert_eq!(r.recip().get(), &q("8/3"));
+        assert_eq!(
+            NonNegative::square_sum(&q("0"), &q("0")).sqrt(),
+            SqrtSum::zero()
+        );
+    }
+}
