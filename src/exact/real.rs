@@ -38,7 +38,18 @@
 //!
 //! No precision cap can produce a wrong answer: [`Real::sign`] refines until the bound decides,
 //! and [`Real::try_sign_within`] returns [`PrecisionLimit`] instead of going beyond a
-//! caller-chosen precision. All traversals (evaluation, display, drop) are iterative, so a
+//! caller-chosen precision.
+//!
+//! Every sign goes through one private decision, `decide(cap)`, whatever asks for it: the
+//! explicit calls, the operators (`==`, `<`, `cmp`, `max`, sorting), `abs`, the sign tests
+//! inside `div` and `sqrt`, `to_decimal` and `enclose_f64`. It honours two caps, the caller's
+//! (`try_sign_within`, `div_within`, `to_decimal_within`) and the innermost
+//! [`Real::within_budget`] of the thread, so a comparison written as an operator is never
+//! unbounded by accident inside a budgeted computation (`plan`'s trials, `exact --max-bits`).
+//! Outside any budget the verdict's signs are uncapped by design (SPEC: no refusal on a valid
+//! polygon); they terminate because zeros end in the tower of quadratic extensions
+//! (`proofs/tower-sign.md`) or, past its work limit, at the separation bound
+//! (`proofs/separation-bound.md`). All traversals (evaluation, display, drop) are iterative, so a
 //! DAG millions of nodes deep cannot overflow the stack.
 
 use std::cmp::Ordering;
@@ -397,6 +408,7 @@ impl Real {
                 (Some(a), true) => Real::node(Kind::Sub(a, term)),
             });
         }
+        // Invariant: no non-zero coefficient, so the empty sum, which is 0.
         acc.unwrap_or_else(Real::zero)
     }
 
@@ -593,7 +605,7 @@ impl Real {
 impl Real {
     /// The exact sign; always terminates (see the module docs). Recorded in [`stats`].
     pub fn sign(&self) -> Sign {
-        let (s, how) = self.decide_uncapped();
+        let (s, how) = self.decide_in_scope();
         stats::record(Rung::Real, how);
         s
     }
@@ -611,7 +623,11 @@ impl Real {
         self.sign() == Sign::Zero
     }
 
-    fn decide_uncapped(&self) -> (Sign, Settled) {
+    /// The one discipline for signs without an explicit cap (`sign`, `==`, `cmp`, `abs`,
+    /// `enclose_f64`): exact and terminating on its own (tower, then the separation bound),
+    /// and capped by the innermost [`Real::within_budget`] when there is one (`decide` reads
+    /// it), so no comparison escapes a caller's budget.
+    fn decide_in_scope(&self) -> (Sign, Settled) {
         match self.decide(u64::MAX) {
             Ok(r) => r,
             // Refinement stops at the cap only; u64::MAX bits can never be reached.
@@ -730,6 +746,7 @@ impl Real {
         }
         let scale = decimal::pow10(digits);
         // About 3.32 bits per digit plus a margin; doubled until the estimate is within one.
+        // Invariant: saturating (usize fits u64 on every supported target; `max_bits` caps it).
         let want = u64::try_from(digits)
             .unwrap_or(u64::MAX)
             .saturating_mul(4)
@@ -799,7 +816,7 @@ impl Real {
                 return v.enclose_f64();
             }
         }
-        let (s, _) = self.decide_uncapped();
+        let (s, _) = self.decide_in_scope();
         if s == Sign::Zero {
             return (0.0, 0.0);
         }
@@ -1012,6 +1029,8 @@ impl<'a> Program<'a> {
     /// Integers with `lo·2^-p <= value <= hi·2^-p` for the root, or `None` when a divisor's
     /// interval still contains zero at this precision.
     fn eval(&self, p: u64) -> Interval {
+        // Invariant: saturating; total on 64-bit targets, and a precision beyond usize could
+        // not be allocated as a shift anyway (refinement stops at the separation bound).
         let p = usize::try_from(p).unwrap_or(usize::MAX);
         let mut v: Vec<Interval> = Vec::with_capacity(self.ins.len());
         for ins in &self.ins {
@@ -1094,7 +1113,12 @@ impl<'a> Program<'a> {
             };
             ul.push(x);
         }
-        let (u, l) = ul.get(self.root).copied().unwrap_or((Ub::ZERO, Ub::ONE));
+        // Invariant: `root` indexes `ins` (Program::new pushes every node it names); were it
+        // missing, the bound is unknown and u64::MAX (never certifies a zero) is the safe one,
+        // not a small bound that would.
+        let Some(&(u, l)) = ul.get(self.root) else {
+            return u64::MAX;
+        };
         let d_minus_1: u128 = if self.sqrt_count >= 128 {
             u128::MAX
         } else {
@@ -1103,6 +1127,7 @@ impl<'a> Program<'a> {
         let k = d_minus_1
             .saturating_mul(u128::from(u.log2_ceil()))
             .saturating_add(u128::from(l.log2_ceil()));
+        // Invariant: saturating up, so the bound only grows (a larger k is still a bound).
         u64::try_from(k).unwrap_or(u64::MAX)
     }
 
@@ -1256,6 +1281,7 @@ fn clamp(x: Interval, known: Option<Sign>) -> Interval {
 /// `[lo, hi]·2^-p ⊂ (−2^-k, 2^-k)`.
 fn within_bound(lo: &BigInt, hi: &BigInt, p: u64, k: u64) -> bool {
     if p >= k {
+        // Invariant: p − k ≤ p, which `eval` already shifted by as a usize.
         let t = BigInt::one() << usize::try_from(p - k).unwrap_or(usize::MAX);
         -&t < *lo && *hi < t
     } else {
@@ -1325,12 +1351,14 @@ impl Ub {
     fn from_biguint(n: &BigUint) -> Ub {
         let bits = n.bits();
         if bits <= 128 {
-            // Fits: the conversion cannot fail.
+            // Invariant: at most 128 bits, so the conversion cannot fail (and MAX rounds up).
             return Ub::round_up(n.to_u128().unwrap_or(u128::MAX), 0);
         }
         let shift = bits - 128;
+        // Invariant: n >> shift has exactly 128 bits, so it fits; MAX would only round up.
         let top = (n >> shift).to_u128().unwrap_or(u128::MAX);
         let lost = n.trailing_zeros().is_some_and(|t| t < shift);
+        // Invariant: saturating up keeps an upper bound (no integer has 2^63 bits in memory).
         let e = i64::try_from(shift).unwrap_or(i64::MAX);
         // n <= (top + 1) 2^shift when bits were dropped.
         match top.checked_add(u128::from(lost)) {
@@ -1405,6 +1433,7 @@ impl Ub {
         // m < 2^64, so m 2^e < 2^(64+e); m = 2^63 is exactly 2^(63+e).
         let top = if self.m == 1 << 63 { 63 } else { 64 };
         let b = top + i128::from(self.e);
+        // Invariant: b ≥ 0 here, so only b > u64::MAX saturates, upwards, as a ceiling must.
         u64::try_from(b.max(0)).unwrap_or(u64::MAX)
     }
 }
@@ -1689,7 +1718,7 @@ mod tests {
     }
 
     fn settled_by(x: &Real) -> Settled {
-        x.decide_uncapped().1
+        x.decide_in_scope().1
     }
 
     /// A leaf's cached enclosure (the filters' fast conversion, `proofs/double-filters.md`)
@@ -1818,9 +1847,9 @@ mod tests {
     #[test]
     fn exact_evaluation_finds_symbolic_zeros() {
         let x = sqrt(2).mul(&sqrt(3)).sub(&sqrt(6));
-        assert_eq!(x.decide_uncapped(), (Sign::Zero, Settled::SymbolicZero));
+        assert_eq!(x.decide_in_scope(), (Sign::Zero, Settled::SymbolicZero));
         let y = sqrt(8).sub(&sqrt(2).mul(&int(2)));
-        assert_eq!(y.decide_uncapped(), (Sign::Zero, Settled::SymbolicZero));
+        assert_eq!(y.decide_in_scope(), (Sign::Zero, Settled::SymbolicZero));
     }
 
     #[test]
@@ -1833,7 +1862,7 @@ mod tests {
             .sub(&int(1))
             .sub(&two);
         assert!(!x.0.sqrt_sum_form);
-        assert_eq!(x.decide_uncapped(), (Sign::Zero, Settled::SeparationBound));
+        assert_eq!(x.decide_in_scope(), (Sign::Zero, Settled::SeparationBound));
         let program = Program::new(&x.0);
         assert_eq!(program.sqrt_count, 2);
         let k = program.bound_bits();
@@ -1888,7 +1917,7 @@ mod tests {
             y = y.sub(&r);
         }
         // 200000 √2 − 200000 √2: one radical, exact evaluation.
-        assert_eq!(y.decide_uncapped(), (Sign::Zero, Settled::SymbolicZero));
+        assert_eq!(y.decide_in_scope(), (Sign::Zero, Settled::SymbolicZero));
         drop(x);
         drop(y);
     }

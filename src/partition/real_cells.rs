@@ -444,12 +444,16 @@ impl RealGeometry {
                 let (p, q) = (s.p(), s.q());
                 match q.y.sub(&p.y).div(&q.x.sub(&p.x)) {
                     Ok(slope) => p.y.add(&x.sub(&p.x).mul(&slope)),
+                    // Invariant: a vertical segment lies on one critical line and bounds no
+                    // slab, so its height is never asked; its lower end is the limit anyway.
                     Err(_) => p.y.clone(),
                 }
             }
             Some(RPiece::Arc { circle, .. }) => {
                 let c = circle.center();
                 let dx = x.sub(&c.x);
+                // Invariant: x lies in the branch's closed x-extent (a bound is defined across
+                // its slab), so r² − dx² ≥ 0, and it is 0 exactly at the extent's ends.
                 let root = circle
                     .radius_squared()
                     .sub(&dx.mul(&dx))
@@ -484,6 +488,8 @@ impl RealGeometry {
 /// Keep the items whose flag is set (parallel vectors thinned alike).
 fn retain_kept<T>(v: &mut Vec<T>, keep: &[bool]) {
     let mut k = keep.iter();
+    // Invariant: one flag per item (the five parallel vectors are pushed together and
+    // `keep` has their length), so the fallback is never read.
     v.retain(|_| k.next().copied().unwrap_or(true));
 }
 
@@ -508,6 +514,7 @@ pub(super) fn triangle_cells(
     for (k, e) in exact.iter().enumerate() {
         if let Some(p) = RPiece::from_exact(e) {
             pieces.push(p);
+            // Invariant: `distinct_pieces` returns one owner list per piece, so `get` hits.
             owners.push(exact_owners.get(k).cloned().unwrap_or_default());
             tags.push(super::FIELD);
             lifted.push(Some(k));
@@ -568,6 +575,7 @@ pub(super) fn triangle_cells(
                 ));
             }
         } else {
+            // Invariant: `marks` is parallel to `pieces` (pushed and thinned together).
             let m_i = marks.get(i).copied().unwrap_or([0, 0]);
             for (e, m) in p.ends().into_iter().zip(m_i) {
                 // The edges the end is known to lie on, from the level set's clipping.
@@ -613,12 +621,14 @@ pub(super) fn triangle_cells(
             }
         }
     }
+    // Invariant: three vertices, so min and max exist.
     let lo = verts
         .iter()
         .map(|v| &v[0])
         .min()
         .unwrap_or(&verts[0][0])
         .clone();
+    // Invariant: as for `lo`.
     let hi = verts
         .iter()
         .map(|v| &v[0])
