@@ -97,8 +97,9 @@ fn sub_inside(f: &DistanceField, p: &LevelPiece, a: &RootPoint, b: &RootPoint, c
             if cross.0 > 0.0 && r.0 > 0.0 {
                 let (dx, dy) = (iv::sub(ea.0, eb.0), iv::sub(ea.1, eb.1));
                 let chord2 = iv::add(iv::mul(dx, dx), iv::mul(dy, dy)).1;
-                // w² = chord²/4 exactly in doubles (a power of two), then one rounded division.
-                ((chord2 * 0.25) / r.0).next_up()
+                // w² = chord²/4, rounded up (exact unless chord² is subnormal), then one
+                // division rounded up: two roundings, each moved one ulp up.
+                ((chord2 * 0.25).next_up() / r.0).next_up()
             } else {
                 (2.0 * r.1).next_up()
             }
