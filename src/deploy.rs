@@ -13,7 +13,7 @@
 
 use crate::error::{Error, SceneError};
 use crate::exact::predicates::mul_u128;
-use crate::exact::Rational;
+use crate::exact::NonNegative;
 use crate::geom::coords::Coords;
 use crate::geom::triangulation::NONE;
 use crate::geom::{Polygon, Triangulation};
@@ -162,6 +162,8 @@ pub fn minimum(poly: &Polygon, tri: &Triangulation) -> Result<Deployment, Error>
     let headroom = 64 - (n as u64 / 4 + 2).leading_zeros();
     let guards = match squared_lengths(poly, &keys) {
         Lengths::Wide(w) => {
+            // Invariant: `keys` holds the polygon's n >= 3 edges, so `w` is never empty; were it,
+            // 0 bits would be right (no length to add, the u128 DP handles it).
             let top = w.iter().map(U320::bits).max().unwrap_or(0);
             if top + headroom < 127 {
                 let small: Vec<u128> = w.iter().map(|x| x.low_u128()).collect();
@@ -215,25 +217,22 @@ fn squared_lengths(poly: &Polygon, keys: &[[u32; 2]]) -> Lengths {
         );
     }
     // General case: exact rationals, brought to a common denominator.
-    let q: Vec<Rational> = keys
+    let q: Vec<NonNegative> = keys
         .iter()
         .map(|&[a, b]| {
             let (p, r) = (poly.stored_point(a as usize), poly.stored_point(b as usize));
-            let (dx, dy) = (&p[0] - &r[0], &p[1] - &r[1]);
-            &dx * &dx + &dy * &dy
+            NonNegative::square_sum(&(&p[0] - &r[0]), &(&p[1] - &r[1]))
         })
         .collect();
     let mut den = BigInt::from(1);
     for x in &q {
-        den = den.lcm(x.denom());
+        den = den.lcm(x.get().denom());
     }
+    // Each squared length is >= 0 (its type) and den / denom > 0, so the integer numerator on
+    // the common denominator is >= 0: its magnitude is the number itself.
     Lengths::Big(
         q.iter()
-            .map(|x| {
-                (x.numer() * (&den / x.denom()))
-                    .to_biguint()
-                    .unwrap_or_default()
-            })
+            .map(|x| (x.get().numer() * (&den / x.get().denom())).into_parts().1)
             .collect(),
     )
 }
@@ -269,6 +268,8 @@ fn integer_grid(c: &Coords) -> Option<Vec<[i128; 2]>> {
                 .flat_map(|p| p.iter())
                 .map(|&x| parts(x).1)
                 .min()
+                // Invariant: with no coordinate at all the loop below has nothing to shift, so
+                // any grid exponent is right; otherwise `min` is Some.
                 .unwrap_or(0);
             let mut out = Vec::with_capacity(v.len());
             for p in v {
@@ -580,6 +581,7 @@ fn dp<L: Clone + Ord + Add<Output = L> + Zero>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::Rational;
     use crate::io::number::Num;
     use crate::limits::Limits;
 

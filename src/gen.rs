@@ -283,6 +283,7 @@ impl Transform {
 pub fn to_nums(v: &[[Rational; 2]]) -> Vec<[Num; 2]> {
     let one = |q: &Rational| -> Num {
         if q.denom() == &BigInt::from(1) && q.numer().bits() <= 53 {
+            // Invariant: `BigInt::to_f64` is `Some` for every integer, exact here (<= 53 bits).
             Num::Double(q.numer().to_f64().unwrap_or(0.0))
         } else {
             Num::Exact(Box::new(q.clone()))

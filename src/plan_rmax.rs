@@ -104,6 +104,7 @@ pub fn maximize_rmax(
     on_candidate: &mut dyn FnMut(usize),
 ) -> Result<MaxRmaxPlan, PlanError> {
     let minimum = crate::deploy::minimum(poly, tri)?;
+    // Invariant: no `--guards K` means K = the minimum (`MaxRmaxOptions::guards`'s meaning).
     let k = opts.guards.unwrap_or(minimum.guards.len());
     if k < minimum.guards.len() {
         return Err(PlanError::TooFewGuards {
@@ -135,6 +136,8 @@ pub fn maximize_rmax(
         let mut current = minimum.guards.clone();
         while current.len() < k {
             let zero = crate::steer::zero_triangles(poly, tri, &current)?;
+            // Invariant: no zero triangle means no steering move; the shortest unused edges
+            // (`all`, chained below) then pad the deployment.
             let near = zero
                 .first()
                 .map(|&z| crate::steer::moves(tri, z, &current))

@@ -135,19 +135,19 @@ pub fn check(g: &RegionGraph, f: &Fixpoint) -> Result<(), FixpointMismatch> {
 fn distances(g: &RegionGraph, sources: &[usize]) -> Vec<Option<usize>> {
     let n = g.uncovered.len();
     let mut d: Vec<Option<usize>> = vec![None; n];
+    // Each queued region carries its distance, so none is read back from `d`.
     let mut queue = VecDeque::new();
     for &s in sources {
         if s < n && d[s].is_none() {
             d[s] = Some(0);
-            queue.push_back(s);
+            queue.push_back((s, 0));
         }
     }
-    while let Some(u) = queue.pop_front() {
-        let du = d[u].unwrap_or(0);
+    while let Some((u, du)) = queue.pop_front() {
         for &v in g.adjacency.get(u).map_or(&[][..], |a| a.as_slice()) {
             if v < n && d[v].is_none() {
                 d[v] = Some(du + 1);
-                queue.push_back(v);
+                queue.push_back((v, du + 1));
             }
         }
     }

@@ -9,7 +9,7 @@
 //! point per stretch): |a(p') − a(p)|·l_i·r ≤ |p' − p|, i.e. the average speed over every such
 //! sub-segment, and reports the largest of these averages (a lower bound on the supremum).
 
-use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
+use crate::exact::{NonNegative, Positive, Rational, Real, Sign, SqrtSum, Value};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
 use crate::partition::walk::{along, Stretch};
@@ -81,6 +81,10 @@ pub enum SimError {
     SegmentLeaves { leg: usize, next: usize },
     #[error("the path needs at least one point")]
     Empty,
+    /// The law gave no placement at a point of the path already checked inside P (a bug:
+    /// formerly the point was skipped, so the speed check silently lost an evaluation).
+    #[error("the law gave no placement at ({point}) on path segment {leg}, a point inside the polygon (a bug)")]
+    NoPlacement { leg: usize, point: String },
     #[error(transparent)]
     Partition(#[from] PartitionError),
 }
@@ -94,7 +98,7 @@ fn pt(p: &QPoint) -> String {
 }
 
 fn length(d: &QPoint) -> SqrtSum {
-    SqrtSum::sqrt(&(&d[0] * &d[0] + &d[1] * &d[1])).unwrap_or_else(|_| SqrtSum::zero())
+    NonNegative::square_sum(&d[0], &d[1]).sqrt()
 }
 
 /// Does the segment a → b lie in P? The clipped parameter intervals of the triangles (closed)
@@ -186,7 +190,7 @@ pub fn simulate_with(
     for (j, w) in path.windows(2).enumerate() {
         let d: QPoint = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
         let len = length(&d);
-        let per_u = per_u(&len, &s.ratio).ok_or(PartitionError::Incomplete)?;
+        let per_u = per_u(&len, s.positive_ratio());
         let stretches = along(s, tri, &curves, &w[0], &w[1])?;
         for st in &stretches {
             let time = leg_time(&t0, &st.lo, &per_u);
@@ -214,34 +218,35 @@ pub fn simulate_with(
                     covered: st.covered,
                 });
             }
-            if let Some(pl) = placements(&st.point) {
-                if line_of_sight {
-                    sight.push(Sight {
-                        leg: j,
-                        time: Real::from_sqrt_sum(&t0)
-                            + &Real::from_rational(st.u.clone()) * &per_u,
-                        covered: st.covered,
-                        visible: pl
-                            .iter()
-                            .map(|x| match (x.position[0].as_k1(), x.position[1].as_k1()) {
-                                (Some(gx), Some(gy)) => {
-                                    Some(visible(s.points(), &[gx.clone(), gy.clone()], &st.point))
-                                }
-                                _ => None,
-                            })
-                            .collect(),
-                    });
-                }
-                evals.push((st.point.clone(), pl.iter().map(|p| p.a.clone()).collect()));
+            let pl = placements(&st.point).ok_or_else(|| SimError::NoPlacement {
+                leg: j,
+                point: pt(&st.point),
+            })?;
+            if line_of_sight {
+                sight.push(Sight {
+                    leg: j,
+                    time: Real::from_sqrt_sum(&t0) + &Real::from_rational(st.u.clone()) * &per_u,
+                    covered: st.covered,
+                    visible: pl
+                        .iter()
+                        .map(|x| match (x.position[0].as_k1(), x.position[1].as_k1()) {
+                            (Some(gx), Some(gy)) => {
+                                Some(visible(s.points(), &[gx.clone(), gy.clone()], &st.point))
+                            }
+                            _ => None,
+                        })
+                        .collect(),
+                });
             }
+            evals.push((st.point.clone(), pl.iter().map(|p| p.a.clone()).collect()));
         }
-        if let Some(pl) = placements(&w[1]) {
-            evals.push((w[1].clone(), pl.iter().map(|p| p.a.clone()).collect()));
-        }
+        let pl = placements(&w[1]).ok_or_else(|| SimError::NoPlacement {
+            leg: j,
+            point: pt(&w[1]),
+        })?;
+        evals.push((w[1].clone(), pl.iter().map(|p| p.a.clone()).collect()));
         legs.push(stretches);
-        t0 += len
-            .div_rational(&s.ratio)
-            .unwrap_or_else(|_| SqrtSum::zero());
+        t0 += len.div_positive(s.positive_ratio());
     }
     let (max_speed, speed_ok) = speeds(s, &evals);
     Ok(Simulation {
@@ -268,11 +273,9 @@ pub fn leg_time(t0: &SqrtSum, u: &Real, per_u: &Real) -> Real {
     }
 }
 
-/// |leg| / r as a `Real` (the factor of [`leg_time`]).
-pub fn per_u(len: &SqrtSum, ratio: &Rational) -> Option<Real> {
-    Real::from_sqrt_sum(len)
-        .div(&Real::from_rational(ratio.clone()))
-        .ok()
+/// |leg| / r as a `Real` (the factor of [`leg_time`]); r > 0 by its type.
+pub fn per_u(len: &SqrtSum, ratio: &Positive) -> Real {
+    Real::from_sqrt_sum(len).div_positive(ratio)
 }
 
 impl Simulation {
@@ -299,13 +302,11 @@ fn speeds(s: &Strategy, evals: &[(QPoint, Vec<Value>)]) -> (Vec<Option<SqrtSum>>
     let mut ok = true;
     for w in evals.windows(2) {
         let (p, q) = (&w[0].0, &w[1].0);
-        let d2 = {
-            let d = [&q[0] - &p[0], &q[1] - &p[1]];
-            &d[0] * &d[0] + &d[1] * &d[1]
-        };
-        if d2 == Rational::from_integer(0.into()) {
+        let d2 = NonNegative::distance2(p, q);
+        // Two evaluation points at one place: no distance to average a speed over.
+        let Some(d2_pos) = d2.positive() else {
             continue;
-        }
+        };
         for (i, g) in s.guards.iter().enumerate() {
             let (Some(a0), Some(a1)) = (w[0].1.get(i), w[1].1.get(i)) else {
                 continue;
@@ -317,11 +318,8 @@ fn speeds(s: &Strategy, evals: &[(QPoint, Vec<Value>)]) -> (Vec<Option<SqrtSum>>
                         continue;
                     }
                     // v = |Δa|·√(L)·r·√(D)/D with L = l², D = |Δp|².
-                    let v = (&da * &SqrtSum::sqrt(&g.length2).unwrap_or_else(|_| SqrtSum::zero()))
-                        .mul_rational(&s.ratio);
-                    let v = (&v * &SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
-                        .div_rational(&d2)
-                        .unwrap_or_else(|_| SqrtSum::zero());
+                    let v = (&da * &g.length2.sqrt()).mul_rational(&s.ratio);
+                    let v = (&v * &d2.sqrt()).div_positive(&d2_pos);
                     ok &= v.cmp_rational(&Rational::from_integer(1.into()))
                         != std::cmp::Ordering::Greater;
                     if best[i].as_ref().is_none_or(|b| v > *b) {
@@ -331,8 +329,9 @@ fn speeds(s: &Strategy, evals: &[(QPoint, Vec<Value>)]) -> (Vec<Option<SqrtSum>>
                 _ => {
                     // `Real` a (atom fields): (Δa)²·L·r² − D <= 0, decided on `Real`.
                     let da = a0.to_real() - a1.to_real();
-                    let lhs = &(&da * &da) * &Real::from_rational(&g.length2 * &s.ratio * &s.ratio);
-                    ok &= (lhs - Real::from_rational(d2.clone())).sign() != Sign::Positive;
+                    let lhs =
+                        &(&da * &da) * &Real::from_rational(g.length2.get() * &s.ratio * &s.ratio);
+                    ok &= (lhs - Real::from_rational(d2.get().clone())).sign() != Sign::Positive;
                 }
             }
         }

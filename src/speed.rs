@@ -22,7 +22,7 @@
 
 use crate::classify::Classification;
 use crate::exact::rational::to_f64_approx;
-use crate::exact::{Rational, Sign, SqrtSum};
+use crate::exact::{Positive, Rational, Sign, SqrtSum};
 use crate::geodesic::{Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
@@ -291,20 +291,20 @@ pub fn covered_beyond_r_inf(g: &[Coverer], tri: &Triangulation, t: usize) -> Opt
     }))
 }
 
-/// 1 / (√A + √B) · x for rationals A, B > 0, in K1: (√A − √B)/(A − B), or √A/(2A) when A = B.
-fn over_sum_of_roots(x: &SqrtSum, a: &Rational, b: &Rational) -> Option<SqrtSum> {
-    let ra = SqrtSum::sqrt(a).ok()?;
-    if a == b {
-        return (x * &ra).div_rational(&(a * q(2))).ok();
+/// 1 / (√A + √B) · x for rationals A, B > 0, in K1: (√A − √B)/(A − B) with A > B (the
+/// expression is symmetric, so the larger is taken first), or √A/(2A) when A = B.
+fn over_sum_of_roots(x: &SqrtSum, a: &Positive, b: &Positive) -> SqrtSum {
+    let (big, small) = if a >= b { (a, b) } else { (b, a) };
+    match Positive::new(big.get() - small.get()) {
+        Some(gap) => (x * &(&big.sqrt() - &small.sqrt())).div_positive(&gap),
+        // A = B: √A/(2A) = (x/√A)/2.
+        None => over_root(x, a).mul_rational(&Rational::new(1.into(), 2.into())),
     }
-    let rb = SqrtSum::sqrt(b).ok()?;
-    (x * &(&ra - &rb)).div_rational(&(a - b)).ok()
 }
 
-/// x / √A in K1.
-fn over_root(x: &SqrtSum, a: &Rational) -> Option<SqrtSum> {
-    let ra = SqrtSum::sqrt(a).ok()?;
-    (x * &ra).div_rational(a).ok()
+/// x / √A in K1 (x·√A / A).
+fn over_root(x: &SqrtSum, a: &Positive) -> SqrtSum {
+    (x * &a.sqrt()).div_positive(a)
 }
 
 /// The closed-form thresholds of triangles whose interior points can be covered only by
@@ -348,14 +348,12 @@ pub fn thresholds(s: &Strategy, tri: &Triangulation) -> (Vec<Threshold>, Vec<Thr
                 let g = &s.guards[*k];
                 let Some(f) = g.field() else { continue };
                 if let SetDistance::Apart { distance, .. } = f.distance_to_triangles(&[t]) {
-                    if let Some(v) = over_root(&distance, &g.length2) {
-                        singles.push(Threshold {
-                            triangle: t,
-                            guards: vec![*k],
-                            value: v,
-                            exact: true,
-                        });
-                    }
+                    singles.push(Threshold {
+                        triangle: t,
+                        guards: vec![*k],
+                        value: over_root(&distance, &g.length2),
+                        exact: true,
+                    });
                 }
             }
             [a, b] => {
@@ -366,7 +364,7 @@ pub fn thresholds(s: &Strategy, tri: &Triangulation) -> (Vec<Threshold>, Vec<Thr
                         let (ga, gb) = (&s.guards[*a], &s.guards[*b]);
                         match ga.field()?.distance_to_triangles(&gb.demand) {
                             SetDistance::Apart { distance, .. } => {
-                                over_sum_of_roots(&distance, &ga.length2, &gb.length2)
+                                Some(over_sum_of_roots(&distance, &ga.length2, &gb.length2))
                             }
                             _ => None,
                         }
@@ -402,9 +400,7 @@ pub fn r_prime(s: &Strategy) -> Vec<(usize, SqrtSum)> {
             SetDistance::Touching(_) => SqrtSum::zero(),
             _ => continue,
         };
-        if let Some(v) = over_root(&d, &g.length2) {
-            out.push((i, v));
-        }
+        out.push((i, over_root(&d, &g.length2)));
     }
     out
 }
@@ -417,7 +413,7 @@ pub fn around(x: &SqrtSum, w: &Rational) -> Option<(Rational, Rational)> {
     }
     let quarter = w / q(4);
     if let Some(r) = x.as_rational() {
-        let hi = crate::partition::simplest_between(&r, &(&r * (q(1) + &quarter)));
+        let hi = crate::partition::simplest_between(&r, &(&r * (q(1) + &quarter)))?;
         return Some((r, hi));
     }
     let (lo_f, hi_f) = x.enclose_f64();
@@ -437,8 +433,8 @@ pub fn around(x: &SqrtSum, w: &Rational) -> Option<(Rational, Rational)> {
     }
     let eighth = &quarter / q(2);
     // a < x < b (x irrational); widen by w/8 on each side to land on simple rationals.
-    let lo = crate::partition::simplest_between(&(&a * (q(1) - &eighth)), &a);
-    let hi = crate::partition::simplest_between(&b, &(&b * (q(1) + &eighth)));
+    let lo = crate::partition::simplest_between(&(&a * (q(1) - &eighth)), &a)?;
+    let hi = crate::partition::simplest_between(&b, &(&b * (q(1) + &eighth)))?;
     (x.cmp_rational(&lo) == Ordering::Greater && x.cmp_rational(&hi) == Ordering::Less)
         .then_some((lo, hi))
 }
@@ -526,21 +522,32 @@ impl Search<'_> {
     /// lo and s's denominator at most 10⁴ (then s is the simplest by a wide margin: an
     /// interval of relative width 10⁻³ holds few rationals of smaller height). Three guesses
     /// at most, so a search whose r_max is no such root spends at most six extra decisions.
-    fn square_guess(&self, guessed: &[Rational]) -> Option<Rational> {
+    fn square_guess(&self, guessed: &[Rational]) -> Option<Positive> {
         let (lo, hi) = (&self.lo, &self.hi);
         if guessed.len() >= 3 || lo.is_zero() || self.witness.is_none() || (hi - lo) * q(1000) > *lo
         {
             return None;
         }
-        let s = crate::partition::simplest_between(&(lo * lo), &(hi * hi));
-        (*s.denom() <= 10_000.into() && !guessed.contains(&s)).then_some(s)
+        // s > lo² > 0, so `Positive::new` holds it (a `None` would only skip the guess).
+        let s = Positive::new(crate::partition::simplest_between(&(lo * lo), &(hi * hi))?)?;
+        (*s.get().denom() <= 10_000.into() && !guessed.contains(s.get())).then_some(s)
     }
 
     /// The next bisection point in (lo, hi): a simple rational, geometric when the bracket
-    /// spans more than a factor 2, an eighth of hi while nothing is proven.
-    fn midpoint(&self) -> Rational {
+    /// spans more than a factor 2, an eighth of hi while nothing is proven. An empty bracket
+    /// (lo >= hi, or hi <= 0 with nothing proven) contradicts the search's monotonicity checks
+    /// ([`Search::decide_with_law`]): an internal error, not a guess.
+    fn midpoint(&self) -> Result<Rational, RmaxError> {
         let (lo, hi) = (&self.lo, &self.hi);
-        let simple = |a: Rational, b: Rational| crate::partition::simplest_between(&a, &b);
+        let simple = |a: Rational, b: Rational| {
+            crate::partition::simplest_between(&a, &b).ok_or_else(|| {
+                RmaxError::Verdict(VerdictError::Internal(format!(
+                    "the r_max bracket [{}, {}] has no interior to bisect",
+                    crate::exact::rational::format_rational(lo),
+                    crate::exact::rational::format_rational(hi),
+                )))
+            })
+        };
         if lo.is_zero() {
             return simple(hi / q(10), hi / q(6));
         }
@@ -700,11 +707,9 @@ pub fn rmax(
     let mut guessed: Vec<Rational> = Vec::new();
     while !search.done() && !search.out_of_budget() {
         if let Some(s) = search.square_guess(&guessed) {
-            guessed.push(s.clone());
-            if let Some((a, b)) = SqrtSum::sqrt(&s)
-                .ok()
-                .and_then(|x| around(&x, &opts.width))
-                .filter(|(a, b)| *a > search.lo && *b < search.hi)
+            guessed.push(s.get().clone());
+            if let Some((a, b)) =
+                around(&s.sqrt(), &opts.width).filter(|(a, b)| *a > search.lo && *b < search.hi)
             {
                 if search.decide(&a, "root guess")? && !search.out_of_budget() {
                     search.decide(&b, "root guess")?;
@@ -712,7 +717,7 @@ pub fn rmax(
                 continue;
             }
         }
-        let m = search.midpoint();
+        let m = search.midpoint()?;
         search.decide(&m, "bisection")?;
     }
     let reached = search.done();

@@ -16,7 +16,7 @@
 //! giving a wrong law.
 
 use crate::classify::Classification;
-use crate::exact::{Rational, Real, Sign, SqrtSum, Value};
+use crate::exact::{NonNegative, Positive, Rational, Real, Sign, SqrtSum, Value};
 use crate::geodesic::atom::{Atom, AtomConstraint, AtomDistance, AtomField, AtomSide};
 use crate::geodesic::atom_dist::AtomSetDistance;
 use crate::geodesic::atom_pair::{atom_pair_distance_with, Outline};
@@ -53,6 +53,10 @@ pub enum StrategyError {
         triangle: usize,
         reason: &'static str,
     },
+    /// A guard whose endpoints coincide (|h_i| = 0): validated scenes have none (their
+    /// vertices are distinct), so this is a bug, not an input error.
+    #[error("guard {guard} ({a}-{b}) has length 0, so d_M = r·|h| and a = 1 − δ/d_M are undefined (a bug)")]
+    DegenerateGuard { guard: usize, a: usize, b: usize },
     #[error(transparent)]
     Field(#[from] FieldError),
 }
@@ -128,9 +132,7 @@ fn b_t(
             let Some(law) = law(*l) else {
                 return Ok(BT::Unknown);
             };
-            let Some(fields) = law.piece_fields(vertices, tri, metric) else {
-                return Ok(BT::Unknown);
-            };
+            let fields = law.piece_fields(vertices, tri, metric)?;
             if dense_on(law, fields, tri, t) {
                 return Ok(BT::Whole);
             }
@@ -147,7 +149,7 @@ fn b_t(
             })
         }
         [l1, l2] => match (law(*l1), law(*l2)) {
-            (Some(a), Some(b)) => Ok(b_t_pair(tri, t, (*l1, a), (*l2, b), vertices, metric)),
+            (Some(a), Some(b)) => b_t_pair(tri, t, (*l1, a), (*l2, b), vertices, metric),
             _ => Ok(BT::Unknown),
         },
         _ => Ok(BT::Unknown),
@@ -158,6 +160,8 @@ fn b_t(
 /// is `dist(piece, t) < d_M` (the distance to int t is the distance to t)?
 fn piece_reaches(law: &GuardLaw, f: &DistanceField, t: usize) -> bool {
     // Euclidean: the threshold test alone, mostly in certified doubles.
+    // Invariant: `triangles_nearer_than` is `None` only for a geodesic field (or d_M = 0),
+    // where it does not apply: the fallback is the exact answer by `distance_to_triangles`.
     f.triangles_nearer_than(&[t], &law.d_m2).unwrap_or_else(|| {
         match f.distance_to_triangles(&[t]) {
             SetDistance::Touching(_) => true,
@@ -191,16 +195,12 @@ fn b_t_pair(
     (i2, l2): (usize, &GuardLaw),
     vertices: &std::sync::Arc<crate::geodesic::Vertices>,
     metric: Metric,
-) -> BT {
+) -> Result<BT, StrategyError> {
     use crate::geodesic::pair::{pair_nonempty, Constraint};
-    let (Some(f1), Some(f2)) = (
-        l1.piece_fields(vertices, tri, metric),
-        l2.piece_fields(vertices, tri, metric),
-    ) else {
-        return BT::Unknown;
-    };
+    let f1 = l1.piece_fields(vertices, tri, metric)?;
+    let f2 = l2.piece_fields(vertices, tri, metric)?;
     if dense_on(l1, f1, tri, t) && dense_on(l2, f2, tri, t) {
-        return BT::Whole;
+        return Ok(BT::Whole);
     }
     // A pair's sublevel sets meet in int t only if each alone does: test each piece once,
     // then only the surviving pairs (of |f1|·|f2|, most fail on one side).
@@ -221,27 +221,27 @@ fn b_t_pair(
                 field: fa,
                 piece: pa,
                 c: &l1.d_m,
-                w: &l1.length2,
+                w: l1.length2.get(),
             };
             let b = Constraint {
                 field: fb,
                 piece: pb,
                 c: &l2.d_m,
-                w: &l2.length2,
+                w: l2.length2.get(),
             };
             if pair_nonempty(t, &a, &b) {
                 atoms.push(vec![(i1, ja), (i2, jb)]);
             }
         }
     }
-    if atoms.is_empty() {
+    Ok(if atoms.is_empty() {
         BT::Empty
     } else {
         BT::Partial(atoms)
-    }
+    })
 }
 
-/// The atoms of triangle t, one per choice; `None` if a co-coverer's fields are missing.
+/// The atoms of triangle t, one per choice; `None` if a co-coverer's law or piece is missing.
 fn build_atoms(
     laws: &[Option<GuardLaw>],
     vertices: &std::sync::Arc<crate::geodesic::Vertices>,
@@ -249,11 +249,15 @@ fn build_atoms(
     t: usize,
     choices: &[Vec<(usize, usize)>],
     metric: Metric,
-) -> Option<Vec<Atom>> {
-    choices
-        .iter()
-        .map(|c| build_atom(laws, vertices, tri, t, c, metric))
-        .collect()
+) -> Result<Option<Vec<Atom>>, StrategyError> {
+    let mut out = Vec::with_capacity(choices.len());
+    for c in choices {
+        match build_atom(laws, vertices, tri, t, c, metric)? {
+            Some(atom) => out.push(atom),
+            None => return Ok(None),
+        }
+    }
+    Ok(Some(out))
 }
 
 /// The atom of triangle t for one choice of convex pieces (co-coverer law, piece index).
@@ -264,16 +268,20 @@ fn build_atom(
     t: usize,
     choice: &[(usize, usize)],
     metric: Metric,
-) -> Option<Atom> {
+) -> Result<Option<Atom>, StrategyError> {
     let mut cons = Vec::new();
     for &(l, j) in choice {
-        let law = laws.get(l)?.as_ref()?;
-        let field = law.piece_fields(vertices, tri, metric)?.get(j)?;
+        let Some(law) = laws.get(l).and_then(|x| x.as_ref()) else {
+            return Ok(None);
+        };
+        let Some(field) = law.piece_fields(vertices, tri, metric)?.get(j) else {
+            return Ok(None);
+        };
         cons.push(AtomConstraint { field, c: &law.d_m });
     }
     let mut atom = Atom::new(vertices, tri, t, &cons);
     atom.sources = choice.to_vec();
-    Some(atom)
+    Ok(Some(atom))
 }
 
 /// The two-sided check `dist(D^ρ, D^α) >= d_M` with D^ρ = `rest_tris` ∪ `rest_atoms` and D^α
@@ -419,8 +427,8 @@ pub struct GuardLaw {
     pub gtype: u8,
     pub rest: usize,
     pub active: Option<usize>,
-    /// `|h_i|²`.
-    pub length2: Rational,
+    /// `|h_i|²`, > 0 by its type (a guard's endpoints are distinct).
+    pub length2: Positive,
     /// `d_M = r·|h_i|`.
     pub d_m: SqrtSum,
     /// `d_M² = r²·|h_i|²`, for [`Strategy::fixed_state`].
@@ -430,7 +438,7 @@ pub struct GuardLaw {
     /// D_i^α as convex pieces: the P_R pieces (edge-connected, geodesically convex; under
     /// `--metric euclidean` each P_R triangle) and each triangle added for a set B_t.
     pub pieces: Vec<Vec<usize>>,
-    piece_fields: std::sync::OnceLock<Option<Vec<DistanceField>>>,
+    piece_fields: std::sync::OnceLock<Result<Vec<DistanceField>, FieldError>>,
     /// For a two-sided guard: whether it also serves its rest demand D_i^ρ, i.e.
     /// `dist(D^ρ, D^α) >= d_M` (SPEC §6, `proofs/law.md` §3), with the closest pair.
     pub rest_check: RestStatus,
@@ -487,15 +495,16 @@ impl GuardLaw {
         vertices: &std::sync::Arc<crate::geodesic::Vertices>,
         tri: &Triangulation,
         metric: Metric,
-    ) -> Option<&[DistanceField]> {
+    ) -> Result<&[DistanceField], StrategyError> {
         self.piece_fields
             .get_or_init(|| {
                 self.pieces
                     .iter()
-                    .map(|p| DistanceField::with_vertices(vertices, tri, p, metric, None).ok())
+                    .map(|p| DistanceField::with_vertices(vertices, tri, p, metric, None))
                     .collect()
             })
             .as_deref()
+            .map_err(|e| StrategyError::Field(e.clone()))
     }
 
     /// The distance field of D_i^α's triangles (None for a static guard); with atoms, δ_i^α
@@ -630,6 +639,8 @@ pub struct Strategy {
     pub type2: Type2,
     pub guards: Vec<GuardLaw>,
     pub(crate) points: Vec<QPoint>,
+    /// `ratio`, with its sign in the type (checked once in [`Strategy::new`]).
+    positive_ratio: Positive,
 }
 
 impl Strategy {
@@ -641,11 +652,11 @@ impl Strategy {
         metric: Metric,
         type2: Type2,
     ) -> Result<Strategy, StrategyError> {
-        if *ratio <= Rational::from_integer(0.into()) {
+        let Some(positive_ratio) = Positive::new(ratio.clone()) else {
             return Err(StrategyError::Ratio(
                 crate::exact::rational::format_rational(ratio),
             ));
-        }
+        };
         let points: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
         let vertices = crate::geodesic::Vertices::of(poly);
         // Type-2 demands read their co-coverers' laws, which are resolved earlier (SPEC §5.4):
@@ -663,10 +674,10 @@ impl Strategy {
         for &i in &build_order {
             let g = &c.guards[i];
             let [a, b] = g.segment;
-            let d = [&points[b][0] - &points[a][0], &points[b][1] - &points[a][1]];
-            let length2 = &d[0] * &d[0] + &d[1] * &d[1];
-            let d_m =
-                SqrtSum::scaled_sqrt(ratio.clone(), &length2).unwrap_or_else(|_| SqrtSum::zero());
+            let Some(length2) = NonNegative::distance2(&points[a], &points[b]).positive() else {
+                return Err(StrategyError::DegenerateGuard { guard: i, a, b });
+            };
+            let d_m = length2.scaled_sqrt(&positive_ratio);
             let (demand, pieces, field, rest_check, atoms) = match g.active {
                 None => (
                     Vec::new(),
@@ -711,7 +722,7 @@ impl Strategy {
                             }
                             BT::Partial(list) => {
                                 let Some(built) =
-                                    build_atoms(&laws, &vertices, tri, rd.triangle, &list, metric)
+                                    build_atoms(&laws, &vertices, tri, rd.triangle, &list, metric)?
                                 else {
                                     return Err(refuse("a proper part of the triangle whose co-coverer fields are missing"));
                                 };
@@ -763,7 +774,7 @@ impl Strategy {
                                         rd.triangle,
                                         &list,
                                         metric,
-                                    ) {
+                                    )? {
                                         Some(built) => rest_atoms.extend(built),
                                         None => {
                                             unbuilt.get_or_insert(format!(
@@ -813,7 +824,7 @@ impl Strategy {
                 gtype: g.gtype,
                 rest: g.rest,
                 active: g.active,
-                d_m2: Bound2::new(ratio * ratio * &length2),
+                d_m2: Bound2::new(ratio * ratio * length2.get()),
                 length2,
                 d_m,
                 demand,
@@ -831,7 +842,13 @@ impl Strategy {
             type2,
             guards,
             points,
+            positive_ratio,
         })
+    }
+
+    /// The speed ratio r = v_e / v_g (the same number as `ratio`), > 0 by its type.
+    pub fn positive_ratio(&self) -> &Positive {
+        &self.positive_ratio
     }
 
     /// Guard `i`'s placement for the intruder at p (a rational point of P); `None` when p is
@@ -985,15 +1002,12 @@ impl Strategy {
             return Some(rest(Some(d)));
         }
         // a = 1 − δ/(r|h|) = 1 − δ·|h|/(r|h|²): division by a rational only.
-        let h = SqrtSum::sqrt(&g.length2).unwrap_or_else(|_| SqrtSum::zero());
-        let scale = &self.ratio * &g.length2;
+        let h = g.length2.sqrt();
+        let scale = self.positive_ratio.mul(&g.length2);
         let (vr, va) = (&self.points[g.rest], &self.points[alpha]);
         let (a, position) = match &d {
             Value::K1(d) => {
-                let a = SqrtSum::one()
-                    - (d * &h)
-                        .div_rational(&scale)
-                        .unwrap_or_else(|_| SqrtSum::zero());
+                let a = SqrtSum::one() - (d * &h).div_positive(&scale);
                 let position = [0, 1].map(|k| {
                     Value::K1(
                         SqrtSum::from_rational(vr[k].clone()) + a.mul_rational(&(&va[k] - &vr[k])),
@@ -1002,11 +1016,7 @@ impl Strategy {
                 (Value::K1(a), position)
             }
             Value::Real(d) => {
-                let a = Real::one().sub(
-                    &d.mul(&Real::from_sqrt_sum(&h))
-                        .div(&Real::from_rational(scale))
-                        .unwrap_or_else(|_| Real::zero()),
-                );
+                let a = Real::one().sub(&d.mul(&Real::from_sqrt_sum(&h)).div_positive(&scale));
                 let position = [0, 1].map(|k| {
                     Value::Real(
                         Real::from_rational(vr[k].clone())

@@ -120,8 +120,17 @@ fn certify_with(
     let start: QPoint = match start {
         Some(q) => q.clone(),
         None => {
-            let r = fixpoint.last_removed().first().copied().unwrap_or(0);
-            let c = p.regions[r].cells[0];
+            // An uncovered cell's region leaves at iteration 1, so some region left last.
+            let r = fixpoint.last_removed().first().copied().ok_or_else(|| {
+                VerdictError::Internal(
+                    "a cell is uncovered but no region left the invariant set".into(),
+                )
+            })?;
+            let c = p.regions[r]
+                .cells
+                .first()
+                .copied()
+                .ok_or_else(|| VerdictError::Internal("a region without cells".into()))?;
             p.cells[c].sample.clone()
         }
     };
@@ -192,9 +201,7 @@ fn counterexample(
     for w in path.windows(2) {
         len += length(&[&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]]);
     }
-    let time_at_point = len
-        .div_rational(&s.ratio)
-        .map_err(|_| internal("a zero ratio"))?;
+    let time_at_point = len.div_positive(s.positive_ratio());
     if loss.time > Real::from_sqrt_sum(&time_at_point) {
         return Err(internal("the first loss comes after p* is reached"));
     }
@@ -255,7 +262,7 @@ fn first_loss(
     for (j, w) in path.windows(2).enumerate() {
         let d = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
         let len = length(&d);
-        let per_u = crate::sim::per_u(&len, &s.ratio).ok_or_else(|| internal("a zero ratio"))?;
+        let per_u = crate::sim::per_u(&len, s.positive_ratio());
         // Leg j of the path is leg j of the walk when that leg was walked whole (same ends,
         // so the same stretches); the last leg ends at p* and is cut here.
         let stretches = match walked.get(j) {
@@ -302,9 +309,7 @@ fn first_loss(
                 hi: st.hi,
             });
         }
-        t0 += len
-            .div_rational(&s.ratio)
-            .map_err(|_| internal("a zero ratio"))?;
+        t0 += len.div_positive(s.positive_ratio());
     }
     Err(internal("the reported path met no uncovered stretch"))
 }

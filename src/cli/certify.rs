@@ -77,9 +77,7 @@ pub(super) fn report(
             tri.triangles()[c.triangle],
             c.path.iter().map(pt).collect::<Vec<_>>().join(" -> "),
             c.time_lost.to_decimal(digits),
-            super::simulate::exact_json(&c.time_lost, digits)["exact"]
-                .as_str()
-                .unwrap_or_default(),
+            super::simulate::exact_text(&c.time_lost),
             c.time_at_point.to_decimal(digits),
             c.time_at_point
         );

@@ -453,6 +453,7 @@ pub fn load(input: &Input, triangulator: Triangulator, limits: &Limits) -> Resul
         Some(path) => io::read_file(path, input.format, limits)?,
         None => io::parse(
             EXAMPLE_SCENE.as_bytes(),
+            // Invariant: the built-in example is a vigil-scene/1 document; `--format` overrides.
             input.format.unwrap_or(Format::Scene),
             limits,
         )?,
@@ -531,6 +532,7 @@ fn usage_error(e: &clap::Error, json_mode: bool) -> i32 {
     if json_mode {
         let text = e.render().to_string();
         let text = text.trim();
+        // Invariant: a message without clap's "error: " prefix is kept whole.
         let message = text.strip_prefix("error: ").unwrap_or(text);
         let mut out = std::io::stdout().lock();
         print_json_error(&mut out, &Error::Usage(message.to_string()));
@@ -1366,6 +1368,7 @@ fn strategy_error(e: crate::strategy::StrategyError) -> Error {
     match e {
         S::Ratio(_) => Error::Parse(crate::error::ParseError::new(e.to_string())),
         S::Type2Unsupported { .. } => Error::Unsupported(e.to_string()),
+        S::DegenerateGuard { .. } => Error::Internal(e.to_string()),
         S::Field(f) => Error::Internal(f.to_string()),
     }
 }

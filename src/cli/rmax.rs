@@ -18,6 +18,8 @@ pub(super) fn run(
 ) -> Result<RmaxReport, Error> {
     let bar = indicatif::ProgressBar::new_spinner();
     bar.set_style(
+        // Invariant: the template is a constant that parses (a bad one would only lose the
+        // elapsed time on the stderr spinner, never an answer).
         indicatif::ProgressStyle::with_template("{spinner} rmax {elapsed} {msg}")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
     );

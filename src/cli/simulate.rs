@@ -346,6 +346,7 @@ impl Adversary {
                     None => 8,
                     Some(t) => count(t, "step count")?,
                 };
+                // Invariant: no parts after the second means no extra parts.
                 extra(parts.get(2..).unwrap_or_default(), "random:SEED[:STEPS]")?;
                 Ok(Adversary::Random { seed, steps })
             }
@@ -366,6 +367,7 @@ impl Adversary {
                     None => 3,
                     Some(t) => count(t, "round-trip count")?,
                 };
+                // Invariant: no parts after the second means no extra parts.
                 extra(parts.get(2..).unwrap_or_default(), "oscillate:GUARD[:K]")?;
                 Ok(Adversary::Oscillate { guard, trips })
             }
@@ -462,6 +464,7 @@ pub(super) fn adversary(
 pub(super) fn sim_error(e: SimError) -> Error {
     match e {
         SimError::Partition(p) => super::verdict_error(crate::verdict::VerdictError::Partition(p)),
+        e @ SimError::NoPlacement { .. } => Error::Internal(e.to_string()),
         other => bad(other.to_string()),
     }
 }
@@ -482,6 +485,14 @@ pub(super) fn exact_json(x: &Real, digits: usize) -> serde_json::Value {
     match x.to_sqrt_sum() {
         Some(s) => json!({"exact": s.to_string(), "decimal": s.to_decimal(digits)}),
         None => json!({"exact": x.to_string(), "decimal": x.to_decimal(digits)}),
+    }
+}
+
+/// The `"exact"` text of [`exact_json`].
+pub(super) fn exact_text(x: &Real) -> String {
+    match x.to_sqrt_sum() {
+        Some(s) => s.to_string(),
+        None => x.to_string(),
     }
 }
 
@@ -633,7 +644,7 @@ pub(super) fn report(
             r.first_loss.as_ref().map_or("never".into(), |t| format!(
                 "{} (= {})",
                 t.to_decimal(digits),
-                exact_json(t, digits)["exact"].as_str().unwrap_or_default()
+                exact_text(t)
             )),
             yes(r.first_loss_matches),
             r.certified.time_lost,

@@ -6,7 +6,7 @@
 //! call and its fallback disappear: [`NonNegative`] is made only from sums and products of
 //! squares and non-negatives, [`Positive`] only by a checked constructor or from positives.
 
-use super::{Rational, SqrtSum};
+use super::{Rational, Real, SqrtSum};
 use num_traits::{Signed, Zero};
 
 /// A rational `q ≥ 0`.
@@ -84,6 +84,17 @@ impl Positive {
     pub fn non_negative(&self) -> NonNegative {
         NonNegative(self.0.clone())
     }
+
+    /// `√q`, never failing (the radicand is > 0 by construction).
+    pub fn sqrt(&self) -> SqrtSum {
+        SqrtSum::scaled_sqrt_checked(num_traits::One::one(), &self.0)
+    }
+
+    /// `c·√q` (as [`SqrtSum::scaled_sqrt`], which fails only on a negative radicand or a zero
+    /// denominator, both excluded by the types).
+    pub fn scaled_sqrt(&self, c: &Positive) -> SqrtSum {
+        SqrtSum::scaled_sqrt_checked(c.0.clone(), &self.0)
+    }
 }
 
 impl SqrtSum {
@@ -96,6 +107,18 @@ impl SqrtSum {
     /// `self / q` for a divisor known to be > 0: never a division by zero.
     pub fn div_positive(&self, q: &Positive) -> SqrtSum {
         self.mul_rational(&q.recip().0)
+    }
+}
+
+impl Real {
+    /// `self / q` for a rational divisor known to be > 0: the DAG node of [`Real::div`] (so
+    /// the same display), without its error.
+    pub fn div_positive(&self, q: &Positive) -> Real {
+        let divisor = Real::from_rational(q.0.clone());
+        // Invariant: `Real::div` fails only on a divisor whose exact sign is 0, and a rational
+        // leaf > 0 (`Positive`) has sign +; the arm is dead and would give the same number.
+        self.div(&divisor)
+            .unwrap_or_else(|_| self.mul(&Real::from_rational(q.recip().0)))
     }
 }
 
@@ -131,5 +154,16 @@ mod tests {
             NonNegative::square_sum(&q("0"), &q("0")).sqrt(),
             SqrtSum::zero()
         );
+        let l = Positive::new(q("18/5")).unwrap();
+        assert_eq!(l.sqrt(), SqrtSum::sqrt(l.get()).unwrap());
+        assert_eq!(
+            l.scaled_sqrt(&r),
+            SqrtSum::scaled_sqrt(r.get().clone(), l.get()).unwrap()
+        );
+        let y = Real::from_sqrt_sum(&x).add(&Real::from_integer(1));
+        let by = Real::from_rational(r.get().clone());
+        let (ours, theirs) = (y.div_positive(&r), y.div(&by).unwrap());
+        assert_eq!(ours.to_string(), theirs.to_string());
+        assert!(ours.sub(&theirs).is_zero());
     }
 }

@@ -39,6 +39,8 @@ pub struct RawScene {
 
 /// The format implied by a file name and, for `.json`, by its content.
 pub fn detect_format(path: &Path, bytes: &[u8]) -> Result<Format, Error> {
+    // Invariant: no (UTF-8) extension is "", which matches no format: the error arm below
+    // names it, so the fallback refuses rather than guesses.
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -122,6 +124,8 @@ pub fn write_scene(raw: &RawScene) -> String {
     if let Some(p) = &raw.intruder {
         m.insert("intruder".into(), pair(p));
     }
+    // Invariant: serializing a `serde_json::Value` cannot fail (string keys, no custom
+    // `Serialize`), so the empty fallback is never taken.
     let mut s = serde_json::to_string_pretty(&Value::Object(m)).unwrap_or_default();
     s.push('\n');
     s

@@ -23,6 +23,8 @@ impl Num {
     pub fn to_rational(&self) -> Rational {
         match self {
             // A finite double is a dyadic rational, converted exactly.
+            // Invariant: `Num::Double` holds a finite double (the parser's exact doubles,
+            // `gen::to_nums`' small integers, stored coordinates), so this is always Some.
             Num::Double(x) => from_f64_exact(*x).unwrap_or_else(Rational::zero),
             Num::Exact(q) => (**q).clone(),
         }
@@ -170,6 +172,8 @@ fn parse_decimal(t: &str, limits: &Limits) -> Result<Num, NumberError> {
                     &format!("is out of range: its exponent exceeds ±{MAX_EXPONENT} (a double reader would make it infinite or zero); write the exact value as an integer or a fraction"),
                 ));
             }
+            // Invariant: `mag` is at most 6 ASCII digits (checked above), so it parses; it is
+            // empty only for an exponent of zeros, whose value 0 is the fallback.
             let v: i64 = mag.parse().unwrap_or(0);
             if v > MAX_EXPONENT {
                 return Err(bad(

@@ -216,9 +216,11 @@ pub fn parse(s: &str, limits: &Limits) -> Result<RawScene, Error> {
         )));
     }
     if rings.len() > 1 {
+        // Invariant: `hole_at` is set when the second ring opens, so it is Some here.
         return Err(holes_error(hole_at.unwrap_or_default(), rings.len() - 1));
     }
     Ok(RawScene {
+        // Invariant: the loop pushes a ring before each of its exits, so there is exactly one.
         polygon: rings.pop().unwrap_or_default(),
         ..RawScene::default()
     })

@@ -66,10 +66,12 @@ pub enum PartitionError {
     /// decided exactly (`exact::tower`, `proofs/tower-sign.md`).
     #[error("triangle {triangle}: two curve pieces with deep `Real` data nearly coincide (in doubles); deciding them exactly is beyond this version's budget")]
     NearlyCoincident { triangle: usize },
-    /// The law gave no state for a guard at a cell's sample (a bug: the sample is strictly
-    /// inside its triangle, where every guard's state is defined). Formerly read as
-    /// "moving", a silent default.
-    #[error("guard {guard}'s state at a sample inside triangle {triangle} could not be determined (a bug)")]
+    /// The law gave no state for a guard at a cell's sample or a walked stretch's (a bug: the
+    /// sample is inside its closed triangle, in P, where every guard's state is defined).
+    /// Formerly read as "moving", a silent default.
+    #[error(
+        "guard {guard}'s state at a sample in triangle {triangle} could not be determined (a bug)"
+    )]
     NoState { triangle: usize, guard: usize },
 }
 
@@ -168,6 +170,8 @@ impl Piece {
                 if !(inside(&ax, &bx) || inside(&bx, &ax)) {
                     return Vec::new();
                 }
+                // Invariant: n[1] != 0 (a vertical line returned above), so the division
+                // by n[1] cannot fail and the fallback is never taken.
                 let y = (&line.k - &k1(&rat::mul(&line.n[0], xs)))
                     .div_rational(&line.n[1])
                     .unwrap_or_else(|_| SqrtSum::zero());
@@ -408,10 +412,10 @@ fn between_enclosed<T: Placed>(
         crate::exact::rational::from_f64_exact(a + (b - a) / 3.0)?,
         crate::exact::rational::from_f64_exact(b - (b - a) / 3.0)?,
     );
-    let m = if l < h {
-        simplest_between(&l, &h)
-    } else {
-        crate::exact::rational::from_f64_exact(a + (b - a) / 2.0)?
+    let m = match simplest_between(&l, &h) {
+        Some(m) => m,
+        // l >= h: the thirds rounded together; the double midpoint, checked below.
+        None => crate::exact::rational::from_f64_exact(a + (b - a) / 2.0)?,
     };
     (lo.cmp_rational(&m) == Ordering::Less && hi.cmp_rational(&m) == Ordering::Greater).then_some(m)
 }
@@ -433,20 +437,28 @@ fn between_by_halving<T: Placed>(lo: &T, hi: &T) -> Option<Rational> {
     None
 }
 
-/// The rational with the smallest denominator strictly inside (l, h), l < h (continued
-/// fractions: the Stern–Brocot descent).
-pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Rational {
+/// The rational with the smallest denominator strictly inside (l, h) (continued fractions:
+/// the Stern–Brocot descent), `None` when the interval is empty (l >= h). Exact, with no term
+/// cap: the descent ends (below), so the result is never an unchecked truncation.
+pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Option<Rational> {
     use num_traits::{One, Zero};
+    if l >= h {
+        return None;
+    }
     let zero = Rational::zero();
     if *l < zero && zero < *h {
-        return zero;
+        return Some(zero);
     }
     if *h <= zero {
-        return -simplest_between(&-h, &-l);
+        return simplest_between(&-h, &-l).map(|m| -m);
     }
     // 0 <= l < h. Collect the continued-fraction terms, then fold them back, on integer
-    // pairs: l = a/b, h = c/d (or ∞), no gcd until the end. Each step is a step of Euclid's
-    // algorithm on both ends, so it ends (no cap needed).
+    // pairs: l = a/b, h = c/d (or ∞), no gcd until the end. Each step maps (l, h) to
+    // (1/(h − fl), 1/(l − fl)): the new pairs are (d, c − fl·d) and (b, a − fl·b), a step of
+    // Euclid's algorithm on each end, with c − fl·d <= d (h <= fl + 1) and a − fl·b < b, so
+    // the sum of the denominators b + d strictly decreases and the loop ends (no cap needed);
+    // the new b = c − fl·d > 0 because h > l >= fl, and a − fl·b = 0 makes h = ∞ (then the
+    // next step ends).
     use num_bigint::BigInt;
     use num_integer::Integer;
     let (mut a, mut b) = (l.numer().clone(), l.denom().clone());
@@ -481,7 +493,8 @@ pub(crate) fn simplest_between(l: &Rational, h: &Rational) -> Rational {
         q = p;
         p = np;
     }
-    Rational::new(p, q)
+    // q >= 1: it starts at 1 and then takes p's previous value, at least `last` >= 1.
+    Some(Rational::new(p, q))
 }
 
 /// The level pieces of `f` at c in triangle t as the partition uses them: in the Euclidean
@@ -1016,6 +1029,8 @@ impl TriangleCells {
             Bound::Piece(i, branch) => match self.pieces.get(i) {
                 Some(Piece::Line { line, .. }) => {
                     let k = Real::from_sqrt_sum(&line.k);
+                    // Invariant: a `Bound::Piece` comes only from `Piece::crossings`, which
+                    // gives none for a vertical line, so n[1] != 0 and `div` cannot fail.
                     k.sub(&xr.mul(&Real::from_rational(line.n[0].clone())))
                         .div(&Real::from_rational(line.n[1].clone()))
                         .unwrap_or_else(|_| Real::zero())
@@ -1024,7 +1039,9 @@ impl TriangleCells {
                     let c = arc.circle();
                     let dx = xr.sub(&Real::from_rational(c.center[0].clone()));
                     let r = Real::from_sqrt_sum(&c.radius);
-                    // X lies in the branch's closed x-extent, so the radicand is ≥ 0.
+                    // Invariant: X lies in the branch's closed x-extent (a `Bound::Piece` arc
+                    // crosses the slab, whose ends are critical values, the arc's extreme x
+                    // among them), so the radicand is ≥ 0, decided exactly: `sqrt` cannot fail.
                     let root = r
                         .mul(&r)
                         .sub(&dx.mul(&dx))
@@ -1469,7 +1486,7 @@ mod tests {
             (q(-5, 1), q(-4, 1)),
         ];
         for (l, h) in cases {
-            let m = simplest_between(&l, &h);
+            let m = simplest_between(&l, &h).unwrap();
             assert!(l < m && m < h, "{l} {h} -> {m}");
             let best = (1i64..2000)
                 .find(|&d| {
@@ -1483,6 +1500,8 @@ mod tests {
                 num_bigint::BigInt::from(best),
                 "({l}, {h}) -> {m}"
             );
+            assert_eq!(simplest_between(&h, &l), None, "an empty interval");
+            assert_eq!(simplest_between(&l, &l), None, "an empty interval");
         }
     }
 }

@@ -227,9 +227,11 @@ fn build(
         per.iter_mut().for_each(TriangleCells::fill_outlines);
     }
     let mut offset = Vec::with_capacity(nt + 1);
-    offset.push(0);
+    let mut total = 0;
+    offset.push(total);
     for tc in &per {
-        offset.push(offset.last().copied().unwrap_or(0) + tc.cells.len());
+        total += tc.cells.len();
+        offset.push(total);
     }
     let mut touching: Vec<(usize, usize)> = Vec::new();
     for (t, tc) in per.iter().enumerate() {

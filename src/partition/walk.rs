@@ -59,16 +59,31 @@ fn clip(v: &[QPoint; 3], a: &QPoint, d: &QPoint) -> Option<(Rational, Rational)>
     (lo < hi).then_some((lo, hi))
 }
 
-fn mode_at(s: &Strategy, p: &QPoint) -> Vec<State> {
+/// Every guard's state at p, a point of P on the boundary of triangle t (on the path inside
+/// P, so the law is defined there); an undetermined state is [`PartitionError::NoState`],
+/// never read as "moving".
+fn mode_at(s: &Strategy, p: &QPoint, t: usize) -> Result<Vec<State>, PartitionError> {
     (0..s.guards.len())
-        .map(|i| s.placement(i, p).map_or(State::Moving, |pl| pl.state))
+        .map(|i| {
+            s.placement(i, p)
+                .map(|pl| pl.state)
+                .ok_or(PartitionError::NoState {
+                    triangle: t,
+                    guard: i,
+                })
+        })
         .collect()
 }
 
 /// [`mode_at`] for p strictly inside triangle t: the law in t only (no scans).
-fn mode_in(s: &Strategy, p: &QPoint, t: usize) -> Vec<State> {
+fn mode_in(s: &Strategy, p: &QPoint, t: usize) -> Result<Vec<State>, PartitionError> {
     (0..s.guards.len())
-        .map(|i| s.state_in(i, p, t).unwrap_or(State::Moving))
+        .map(|i| {
+            s.state_in(i, p, t).ok_or(PartitionError::NoState {
+                triangle: t,
+                guard: i,
+            })
+        })
         .collect()
 }
 
@@ -150,6 +165,8 @@ pub fn along(
         }
         let param = |x: &crate::geom::curve::RootPoint| -> Option<OneRoot> {
             // u = (x − a)·d / |d|².
+            // Invariant: |d|² > 0 (`along` returned early for a = b), so this division cannot
+            // fail; the `?` is never taken.
             let u = x
                 .linear(&-(&a[0] * &d[0] + &a[1] * &d[1]), &d[0], &d[1])
                 .div_rational(&d2)
@@ -219,11 +236,11 @@ pub fn along(
             let (mode, covered) = if inside {
                 // Strictly inside t: the open span is (its midpoint was checked), and u is
                 // strictly inside it.
-                let mode = mode_in(s, &point, t);
+                let mode = mode_in(s, &point, t)?;
                 let covered = s.triangle_covered(tv, &mode);
                 (mode, covered)
             } else {
-                let mode = mode_at(s, &point);
+                let mode = mode_at(s, &point, t)?;
                 let covered = tri.triangles().iter().any(|w| {
                     let wv = w.map(|i| s.points[i as usize].clone());
                     (0..3).all(|k| {
