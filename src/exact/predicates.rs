@@ -147,11 +147,14 @@ fn sign_big(d: &BigInt) -> Sign {
 fn rational_as_safe_f64(q: &Rational) -> Option<f64> {
     use num_traits::ToPrimitive;
     let den = q.denom();
+    // Invariant: `trailing_zeros` is None only for 0; a zero denominator then has bits() = 0
+    // ≠ 1, so it is refused just below (the exact path decides).
     let tz = den.trailing_zeros().unwrap_or(0);
     if den.bits() != tz + 1 {
         return None; // denominator is not a power of two
     }
     let num = q.numer();
+    // Invariant: None only for the numerator 0, which has no trailing zeros to strip (x = 0).
     let ntz = num.trailing_zeros().unwrap_or(0);
     if num.bits().saturating_sub(ntz) > 53 || num.bits() > 120 || tz > 120 {
         return None;

@@ -236,6 +236,7 @@ const QR11: u128 = square_residues(11);
 /// False only if `n` is certainly not a perfect square (residues mod 64, 63, 65, 11 reject
 /// all but about 1% of non-squares).
 pub(crate) fn may_be_square(n: &BigUint) -> bool {
+    // Invariant: n = 0 has no digits, and 0 is its low 64 bits.
     let low = n.iter_u64_digits().next().unwrap_or(0);
     if QR64 >> (low & 63) & 1 == 0 {
         return false;
@@ -328,7 +329,9 @@ pub(crate) fn lehmer_gcd(mut u: BigUint, mut v: BigUint) -> BigUint {
             return BigUint::from(gcd_u64(mod_u64(&u, y), y));
         }
         let shift = u.bits().saturating_sub(63);
+        // Invariant: shift leaves at most 63 bits of u (and v <= u), so both fit an i128.
         let mut uh = (&u >> shift).to_i128().unwrap_or(0);
+        // Invariant: as for uh (v <= u).
         let mut vh = (&v >> shift).to_i128().unwrap_or(0);
         let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
         loop {

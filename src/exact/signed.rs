@@ -6,6 +6,7 @@
 //! call and its fallback disappear: [`NonNegative`] is made only from sums and products of
 //! squares and non-negatives, [`Positive`] only by a checked constructor or from positives.
 
+use super::rational as rat;
 use super::{Rational, SqrtSum};
 use num_traits::{Signed, Zero};
 
@@ -23,14 +24,25 @@ impl NonNegative {
         (!q.denom().is_zero() && !q.is_negative()).then_some(NonNegative(q))
     }
 
-    /// `x² + y²`: a squared length.
+    /// 0.
+    pub fn zero() -> NonNegative {
+        NonNegative(Rational::zero())
+    }
+
+    /// `x²`.
+    pub fn square(x: &Rational) -> NonNegative {
+        NonNegative(rat::mul(x, x))
+    }
+
+    /// `x² + y²`: a squared length (through `exact::rational`, as the geodesic code's own
+    /// squared distances are: the same value, without num-rational's binary gcd).
     pub fn square_sum(x: &Rational, y: &Rational) -> NonNegative {
-        NonNegative(x * x + y * y)
+        NonNegative(rat::add(&rat::mul(x, x), &rat::mul(y, y)))
     }
 
     /// The squared length of `b − a`.
     pub fn distance2(a: &[Rational; 2], b: &[Rational; 2]) -> NonNegative {
-        NonNegative::square_sum(&(&b[0] - &a[0]), &(&b[1] - &a[1]))
+        NonNegative::square_sum(&rat::sub(&b[0], &a[0]), &rat::sub(&b[1], &a[1]))
     }
 
     pub fn get(&self) -> &Rational {
@@ -46,9 +58,19 @@ impl NonNegative {
         SqrtSum::sqrt_nonneg(self)
     }
 
+    /// `c · √q`: never fails (c is any rational, the radicand is ≥ 0 by construction).
+    pub fn scaled_sqrt(&self, c: Rational) -> SqrtSum {
+        SqrtSum::scaled_sqrt_checked(c, &self.0)
+    }
+
     /// `self · other`, still ≥ 0.
     pub fn mul(&self, other: &NonNegative) -> NonNegative {
         NonNegative(&self.0 * &other.0)
+    }
+
+    /// `self / d`, still ≥ 0 (never a division by zero).
+    pub fn div_positive(&self, d: &Positive) -> NonNegative {
+        NonNegative(rat::div(&self.0, &d.0))
     }
 
     /// `q > 0` as a [`Positive`], `None` for 0.
@@ -83,6 +105,11 @@ impl Positive {
 
     pub fn non_negative(&self) -> NonNegative {
         NonNegative(self.0.clone())
+    }
+
+    /// `√q`: never fails.
+    pub fn sqrt(&self) -> SqrtSum {
+        SqrtSum::scaled_sqrt_checked(num_traits::One::one(), &self.0)
     }
 }
 
@@ -131,5 +158,25 @@ mod tests {
             NonNegative::square_sum(&q("0"), &q("0")).sqrt(),
             SqrtSum::zero()
         );
+        assert_eq!(NonNegative::zero().sqrt(), SqrtSum::zero());
+        assert_eq!(r.sqrt(), SqrtSum::sqrt(r.get()).unwrap());
+    }
+
+    #[test]
+    fn squares_quotients_and_scaled_roots() {
+        let sq = NonNegative::square(&q("-5/3"));
+        assert_eq!(sq.get(), &q("25/9"));
+        let d = Positive::new(q("7/2")).unwrap();
+        assert_eq!(sq.div_positive(&d).get(), &q("50/63"));
+        let x = NonNegative::new(q("8/5")).unwrap();
+        assert_eq!(
+            x.scaled_sqrt(q("-3/7")),
+            SqrtSum::scaled_sqrt(q("-3/7"), x.get()).unwrap()
+        );
+        assert_eq!(x.scaled_sqrt(q("0")), SqrtSum::zero());
+        assert_eq!(NonNegative::zero().scaled_sqrt(q("4")), SqrtSum::zero());
+        // The same value as num-rational's operators.
+        let (a, b) = (q("-7/12"), q("22/15"));
+        assert_eq!(NonNegative::square_sum(&a, &b).get(), &(&a * &a + &b * &b));
     }
 }

@@ -204,6 +204,7 @@ fn class_key(rad: &BigInt, mask: u32) -> ClassKey {
     ClassKey {
         square_free,
         mask,
+        // Invariant: a zero radicand has no digits, and 0 is its low 64 bits.
         low: m.iter_u64_digits().next().unwrap_or(0),
         res: mod_u64(m, GROUP_C),
     }

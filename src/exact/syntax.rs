@@ -22,7 +22,6 @@
 use std::fmt;
 
 use num_bigint::BigInt;
-use num_traits::Zero;
 
 use super::real::{Real, Refusal};
 use super::{ExactError, Rational, Sign};
@@ -363,8 +362,11 @@ impl Parser<'_> {
         if frac_digits > 0 {
             digits.extend_from_slice(&self.s[int_end + 1..self.pos]);
         }
-        // Only ASCII digits were collected, and at least one.
-        let n = BigInt::parse_bytes(&digits, 10).unwrap_or_else(BigInt::zero);
+        // Only ASCII digits were collected, and at least one (the caller saw a digit): a
+        // failure here would be a bug, refused as a missing digit rather than read as 0.
+        let Some(n) = BigInt::parse_bytes(&digits, 10) else {
+            return Err(SyntaxError::new(start, SyntaxErrorKind::ExpectedDigit));
+        };
         let d = num_traits::pow(BigInt::from(10u32), frac_digits);
         Ok(Real::from_rational(Rational::new(n, d)))
     }

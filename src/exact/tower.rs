@@ -285,38 +285,47 @@ impl Tower {
         }
     }
 
-    /// Integer bounds of p at scale `2^-prec` (generators refined by integer square roots).
-    fn bounds(&self, p: &Poly, prec: usize, memo: &mut HashMap<*const PNode, Bounds>) -> Bounds {
+    /// Integer bounds of p at scale `2^-prec` (generators refined by integer square roots);
+    /// `None` when a generator's radicand gets no sound bound (see [`Tower::gen_bounds`]).
+    fn bounds(
+        &self,
+        p: &Poly,
+        prec: usize,
+        memo: &mut HashMap<*const PNode, Bounds>,
+    ) -> Option<Bounds> {
         let key = Rc::as_ptr(&p.0);
         if let Some(b) = memo.get(&key) {
-            return b.clone();
+            return Some(b.clone());
         }
         let b = match &p.0.kind {
             PKind::K(c) => c.bounds_at(prec),
             PKind::E { g, a, b } => {
-                let (al, ah) = self.bounds(a, prec, memo);
-                let bb = self.bounds(b, prec, memo);
-                let s = self.gen_bounds(*g, prec);
+                let (al, ah) = self.bounds(a, prec, memo)?;
+                let bb = self.bounds(b, prec, memo)?;
+                let s = self.gen_bounds(*g, prec)?;
                 let (ml, mh) = mul_interval(&bb, &s, prec);
                 (al + ml, ah + mh)
             }
         };
         memo.insert(key, b.clone());
-        b
+        Some(b)
     }
 
-    fn gen_bounds(&self, g: usize, prec: usize) -> Bounds {
+    /// Bounds of a generator `√rad`; `None` when rad's interval lies below 0 (impossible for
+    /// a sound interval of a radicand ≥ 0): no bound is then claimed, and the sign that
+    /// asked is left to the exact comparison.
+    fn gen_bounds(&self, g: usize, prec: usize) -> Option<Bounds> {
         if let Some((p, b)) = self.gens[g].bounds.borrow().as_ref() {
             if *p == prec {
-                return b.clone();
+                return Some(b.clone());
             }
         }
         let rad = self.gens[g].rad.clone();
-        let r = self.bounds(&rad, prec, &mut HashMap::new());
-        let (lo, hi) = sqrt_interval(&r, prec).unwrap_or((BigInt::zero(), BigInt::zero()));
+        let r = self.bounds(&rad, prec, &mut HashMap::new())?;
+        let (lo, hi) = sqrt_interval(&r, prec)?;
         let b = (lo.max(BigInt::zero()), hi);
         *self.gens[g].bounds.borrow_mut() = Some((prec, b.clone()));
-        b
+        Some(b)
     }
 
     /// A sign settled by refined intervals (most non-zero values whose doubles cancel), or
@@ -331,7 +340,7 @@ impl Tower {
         };
         let mut prec = (bits + 96).max(128);
         for _ in 0..2 {
-            let (l, h) = self.bounds(p, prec, &mut HashMap::new());
+            let (l, h) = self.bounds(p, prec, &mut HashMap::new())?;
             if l.is_positive() {
                 return Some(Sign::Positive);
             }

@@ -19,11 +19,11 @@
 //! weights `g = dist(x, A)`, square roots of `OneRoot`s: values and comparisons are on the
 //! `Real` rung, where signs are exact.
 
-use super::funnel::{dist2, dot, Ray, SiteKind};
+use super::funnel::{dist2, dist2_nn, dot, Ray, SiteKind};
 use super::{closest_on_segment, DistanceField, Vertices};
 use crate::exact::oneroot::iv;
 use crate::exact::rational::{self as rat, enclose_f64};
-use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
+use crate::exact::{NonNegative, OneRoot, Rational, Real, Sign, SqrtSum};
 use crate::geom::bounds::sq_lower;
 use crate::geom::curve::{circle_circle, segment_segment, Circle, CircleCircle, QPoint, RootPoint};
 use crate::geom::triangulation::NONE;
@@ -209,10 +209,7 @@ pub(super) fn dist2_root(q: &RootPoint, p: &QPoint) -> OneRoot {
     let uy = &q.ay - &k1(&p[1]);
     let a = &ux * &ux + &uy * &uy + &(&q.bx * &q.bx + &q.by * &q.by) * &q.gamma;
     let b = (&ux * &q.bx + &uy * &q.by).mul_rational(&Rational::from_integer(2.into()));
-    if b.is_zero() || q.gamma.is_zero() {
-        return OneRoot::from_sqrt_sum(a);
-    }
-    OneRoot::new(a.clone(), b, q.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
+    q.in_radicand(a, b)
 }
 
 /// Certified bounds `(lo, hi)` of `|q − p|²` for a corner q and p's enclosure: the lower
@@ -344,10 +341,7 @@ fn curve_dist2_lower(c: &Curve, px: (f64, f64), py: (f64, f64)) -> f64 {
 pub(super) fn line_value(l: &K1Line, q: &RootPoint) -> OneRoot {
     let a = q.ax.mul_rational(&l.n[0]) + q.ay.mul_rational(&l.n[1]) - &l.k;
     let b = q.bx.mul_rational(&l.n[0]) + q.by.mul_rational(&l.n[1]);
-    if b.is_zero() || q.gamma.is_zero() {
-        return OneRoot::from_sqrt_sum(a);
-    }
-    OneRoot::new(a.clone(), b, q.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
+    q.in_radicand(a, b)
 }
 
 fn line_through(a: &QPoint, dir: &QPoint) -> K1Line {
@@ -604,6 +598,8 @@ impl PiecesF64 {
 
 impl Local {
     fn of(field: &DistanceField, t: usize, c: &SqrtSum) -> Local {
+        // Invariant: A's triangle t is one of the field's triangulation (`Atom::new` takes it
+        // from the same one); a t beyond it would be no part of D either.
         let inside = field.in_source.get(t).copied().unwrap_or(false);
         let mut funnels = Vec::new();
         if !inside && field.metric == super::Metric::Euclidean {
@@ -1249,26 +1245,25 @@ fn negate(q: &RootPoint) -> RootPoint {
     }
 }
 
+/// `√x` for a squared distance x (a `dist2_root` or `Atom::nearest` value, `|q − p|²` of a
+/// point with coordinates in K1(√γ), so ≥ 0 exactly).
 pub(super) fn sqrt_real(x: &OneRoot) -> Real {
+    // Invariant: x ≥ 0 (a squared distance, above), and `Real::sqrt` refuses only an exactly
+    // negative radicand, its sign being decided exactly.
     Real::from_one_root(x)
         .sqrt()
         .unwrap_or_else(|_| Real::zero())
 }
 
 /// The squared Euclidean distance between two closed segments (rational).
-fn seg_seg_dist2(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> Rational {
+fn seg_seg_dist2(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> NonNegative {
     use crate::geom::curve::SegmentSegment;
     match segment_segment(a, b, c, d) {
-        SegmentSegment::NoIntersect => [
-            dist2(a, &closest_on_segment(a, c, d)),
-            dist2(b, &closest_on_segment(b, c, d)),
-            dist2(c, &closest_on_segment(c, a, b)),
-            dist2(d, &closest_on_segment(d, a, b)),
-        ]
-        .into_iter()
-        .min()
-        .unwrap_or_else(zero),
-        _ => zero(),
+        SegmentSegment::NoIntersect => dist2_nn(a, &closest_on_segment(a, c, d))
+            .min(dist2_nn(b, &closest_on_segment(b, c, d)))
+            .min(dist2_nn(c, &closest_on_segment(c, a, b)))
+            .min(dist2_nn(d, &closest_on_segment(d, a, b))),
+        _ => NonNegative::zero(),
     }
 }
 
@@ -1318,10 +1313,7 @@ impl AtomField {
 
     fn value(&self, arena: &[ANode], site: u32, p: &QPoint) -> Real {
         match &arena[site as usize].kind {
-            ASite::Point { c, g } => Real::from_sqrt_sum(
-                &SqrtSum::sqrt(&dist2(p, c)).unwrap_or_else(|_| SqrtSum::zero()),
-            )
-            .add(g),
+            ASite::Point { c, g } => Real::from_sqrt_sum(&dist2_nn(p, c).sqrt()).add(g),
             ASite::Atom => self
                 .atom
                 .nearest(p)
@@ -1381,11 +1373,14 @@ impl AtomField {
             rays: vec![
                 ARay {
                     origin: pu.clone(),
+                    // Invariant: `away` is None exactly where the end lies in A (or A has no
+                    // point, `Atom::nearest`), the case the comment above gives e's normal.
                     dir: self.away(&pu).unwrap_or_else(|| normal.clone()),
                     behind: Sign::Zero,
                 },
                 ARay {
                     origin: pv.clone(),
+                    // Invariant: as for u's ray just above.
                     dir: self.away(&pv).unwrap_or(normal),
                     behind: Sign::Zero,
                 },
@@ -1427,7 +1422,8 @@ impl AtomField {
         let gx = self.value(arena, parent, &x);
         let dir = match &arena[parent as usize].kind {
             ASite::Point { c, .. } => RootPoint::from_rational(&[&x[0] - &c[0], &x[1] - &c[1]]),
-            // x is beyond the diagonal, so not in A ⊂ t: the direction is non-zero.
+            // Invariant: x is beyond the diagonal, so not in A ⊂ t: `away` is Some with a
+            // non-zero direction whenever A has a point (`Atom::nearest`).
             ASite::Atom => self
                 .away(&x)
                 .unwrap_or_else(|| RootPoint::from_rational(&[zero(), zero()])),
@@ -1469,17 +1465,14 @@ impl AtomField {
         f.sites.iter().all(|&s| {
             let lower = match &arena[s as usize].kind {
                 ASite::Point { c, g } => {
-                    let d2 = dist2(c, &closest_on_segment(c, pa, pb));
-                    Real::from_sqrt_sum(&SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
-                        .add(g)
+                    Real::from_sqrt_sum(&dist2_nn(c, &closest_on_segment(c, pa, pb)).sqrt()).add(g)
                 }
                 ASite::Atom => {
                     let t = &self.atom.t;
-                    let d2 = (0..3)
-                        .map(|i| seg_seg_dist2(pa, pb, &t[i], &t[(i + 1) % 3]))
-                        .min()
-                        .unwrap_or_else(zero);
-                    Real::from_sqrt_sum(&SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
+                    let d2 = seg_seg_dist2(pa, pb, &t[0], &t[1])
+                        .min(seg_seg_dist2(pa, pb, &t[1], &t[2]))
+                        .min(seg_seg_dist2(pa, pb, &t[2], &t[0]));
+                    Real::from_sqrt_sum(&d2.sqrt())
                 }
             };
             lower.sub(&bound).sign() != Sign::Negative
@@ -1624,9 +1617,9 @@ impl AtomField {
                         }
                         let d2 = seg_seg_dist2(here[u], here[v], &a[w], &a[z]);
                         if strict {
-                            d2 > c2.value
+                            *d2.get() > c2.value
                         } else {
-                            d2 >= c2.value
+                            *d2.get() >= c2.value
                         }
                     })
                 })

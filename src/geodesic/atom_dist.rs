@@ -58,9 +58,7 @@ impl DistanceField {
                     .add(&Real::from_sqrt_sum(g)),
                 SiteKind::Line { n, k, inv_n2 } => {
                     let l = q.linear(&-k.clone(), &n[0], &n[1]);
-                    Real::from_one_root(&l).mul(&Real::from_sqrt_sum(
-                        &SqrtSum::sqrt(inv_n2).unwrap_or_else(|_| SqrtSum::zero()),
-                    ))
+                    Real::from_one_root(&l).mul(&Real::from_sqrt_sum(&inv_n2.sqrt()))
                 }
             };
             if best.as_ref().is_none_or(|b| v < b.0) {
@@ -111,6 +109,8 @@ impl Atom {
         let t = self.triangle;
         let pieces = self.boundary()?;
         let mut cands: Vec<RootPoint> = pieces.iter().map(|p| p.from.clone()).collect();
+        // Invariant: A's triangle t is a triangle of the field's triangulation (`Atom::new`
+        // takes it from the same one); an index beyond it would be no part of X either.
         if field.in_source.get(t).copied().unwrap_or(false) {
             return Some(AtomSetDistance::Touching(cands.first()?.clone()));
         }

@@ -16,7 +16,7 @@
 //! on a circle).
 
 use super::atom::{line_value, Atom, AtomField, Curve, K1Line};
-use crate::exact::{Rational, Real, Sign, SqrtSum};
+use crate::exact::{NonNegative, Rational, Real, Sign, SqrtSum};
 use crate::geom::arc::orient as orient_root;
 use crate::geom::curve::{QPoint, RootPoint};
 use crate::geom::real_curve::{
@@ -433,7 +433,6 @@ impl Atom {
     }
 }
 
-/// The outward unit normal of the piece's curve at the point q of it.
 /// The sign s of a line piece's outward normal s·n/|n|: n points out of A unless the line
 /// is one of t's edges (no owner), whose normals point in.
 fn outward_sign(owner: Option<usize>) -> i64 {
@@ -444,13 +443,13 @@ fn outward_sign(owner: Option<usize>) -> i64 {
     }
 }
 
-fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> [Real; 2] {
-    match &atom.curves[ci] {
+/// The outward unit normal of the piece's curve at the point q of it; `None` for a curve
+/// without one (a line with n = 0, a circle of radius 0), never a zero "normal".
+fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> Option<[Real; 2]> {
+    Some(match &atom.curves[ci] {
         Curve::Line(l) => {
-            let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
-            let inv = Real::from_sqrt_sum(
-                &SqrtSum::sqrt(&n2.recip()).unwrap_or_else(|_| SqrtSum::zero()),
-            );
+            let n2 = NonNegative::square_sum(&l.n[0], &l.n[1]).positive()?;
+            let inv = Real::from_sqrt_sum(&n2.recip().sqrt());
             let s = Real::from_integer(outward_sign(atom.owners[ci]));
             [
                 real(&l.n[0]).mul(&inv).mul(&s),
@@ -463,12 +462,9 @@ fn outward(atom: &Atom, ci: usize, q: &RealPoint) -> [Real; 2] {
                 c.center[0].clone(),
                 c.center[1].clone(),
             ));
-            [
-                v[0].div(&rho).unwrap_or_else(|_| Real::zero()),
-                v[1].div(&rho).unwrap_or_else(|_| Real::zero()),
-            ]
+            [v[0].div(&rho).ok()?, v[1].div(&rho).ok()?]
         }
-    }
+    })
 }
 
 /// Why a constructed point lies where it does: lets "is it exactly on this line?" be decided
@@ -549,21 +545,24 @@ impl Atom {
         let cr = Real::from_sqrt_sum(c);
         let pieces = self.boundary()?;
         let mut out = Vec::new();
-        let shifted = |ci: usize, q: &RootPoint| -> Pt {
+        let shifted = |ci: usize, q: &RootPoint| -> Option<Pt> {
             let p = RealPoint::from(q);
-            let n = outward(self, ci, &p);
-            Pt {
+            let n = outward(self, ci, &p)?;
+            Some(Pt {
                 p: p.offset(&cr, &n),
                 prov: Prov::Offset {
                     base: q.clone(),
                     dir: self.dir_of(ci),
                 },
-            }
+            })
         };
         // One point per junction, shared by the pieces that meet there: the offset of a
         // corner is built once, so later stages see one `Real` (the same node), never two
         // equal expressions whose equality would be a zero test at a separation bound.
-        let starts: Vec<Pt> = pieces.iter().map(|p| shifted(p.curve, &p.from)).collect();
+        let starts: Vec<Pt> = pieces
+            .iter()
+            .map(|p| shifted(p.curve, &p.from))
+            .collect::<Option<_>>()?;
         for (k, p) in pieces.iter().enumerate() {
             let next_k = (k + 1) % pieces.len();
             let next = &pieces[next_k];
@@ -576,7 +575,7 @@ impl Atom {
             let b = if same {
                 starts[next_k].clone()
             } else {
-                shifted(p.curve, &p.to)
+                shifted(p.curve, &p.to)?
             };
             match &self.curves[p.curve] {
                 Curve::Line(_) => out.push(OPiece::Segment(a, b.clone())),
@@ -604,7 +603,7 @@ impl Atom {
                 continue;
             }
             let v = RealPoint::from(&p.to);
-            let (ni, no) = (outward(self, p.curve, &v), outward(self, next.curve, &v));
+            let (ni, no) = (outward(self, p.curve, &v)?, outward(self, next.curve, &v)?);
             let turn = ni[0].mul(&no[1]).sub(&ni[1].mul(&no[0])).sign();
             if turn == Sign::Positive {
                 out.push(OPiece::Arc {
@@ -1344,6 +1343,9 @@ impl AtomField {
             };
             // Built once (per c, for every triangle): the points it shares stay single nodes.
             let offset = self.offset_pieces(c);
+            // Invariant: the offset only lends `ray_crossing` its points (shared nodes); without
+            // it (∂A not walked) the crossing is computed directly, the same value, and the
+            // atom site below refuses on its own.
             let built = offset.as_deref().unwrap_or(&[]);
             let canon: Vec<Option<RealPoint>> = (0..f.rays.len())
                 .map(|k| ray_crossing(&seg.arena, f, k, c, built))

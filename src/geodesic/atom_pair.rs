@@ -20,7 +20,7 @@ use super::atom::{
 use super::atom_dist::AtomSetDistance;
 use super::atom_level::BPiece;
 use super::Metric;
-use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
+use crate::exact::{NonNegative, OneRoot, Rational, Real, Sign, SqrtSum};
 use crate::geom::arc;
 use crate::geom::curve::{QPoint, RootPoint};
 use crate::geom::real_curve::RealPoint;
@@ -134,11 +134,12 @@ fn foot(l: &K1Line, q: &RootPoint) -> Option<RootPoint> {
 }
 
 impl<'a> Outline<'a> {
+    /// `None` when ∂A could not be walked or has no piece (an A without area has no
+    /// outline to measure from: its distances would all be the fallback of
+    /// [`Outline::euclid`]).
     pub(crate) fn of(atom: &'a Atom) -> Option<Outline<'a>> {
-        Some(Outline {
-            atom,
-            pieces: atom.boundary()?,
-        })
+        let pieces = atom.boundary()?;
+        (!pieces.is_empty()).then_some(Outline { atom, pieces })
     }
 
     fn breaks(&self) -> impl Iterator<Item = &RootPoint> {
@@ -175,6 +176,8 @@ impl<'a> Outline<'a> {
                         Real::from_one_root(&q.y()).sub(&Real::from_one_root(&e.y())),
                     );
                     (
+                        // Invariant: x² + y² is a sum of squares, and `Real::sqrt` refuses only
+                        // an exactly negative radicand (its sign is decided exactly).
                         x.mul(&x)
                             .add(&y.mul(&y))
                             .sqrt()
@@ -198,10 +201,11 @@ impl<'a> Outline<'a> {
                         continue;
                     }
                     let v = line_value(l, q);
-                    let n2 = &l.n[0] * &l.n[0] + &l.n[1] * &l.n[1];
-                    let Ok(inv) = SqrtSum::sqrt(&n2.recip()) else {
+                    // `foot` answered, so n ≠ 0.
+                    let Some(n2) = NonNegative::square_sum(&l.n[0], &l.n[1]).positive() else {
                         continue;
                     };
+                    let inv = n2.recip().sqrt();
                     let value = Real::from_one_root(&v)
                         .abs()
                         .mul(&Real::from_sqrt_sum(&inv));
@@ -250,6 +254,8 @@ impl<'a> Outline<'a> {
                 }
             }
         }
+        // Invariant: `Outline::of` refuses an A without boundary pieces, so the first
+        // piece's corner (kept unconditionally above) has set `best`.
         best.unwrap_or(Eval {
             value: Real::zero(),
             key: None,
@@ -411,13 +417,10 @@ fn candidates(x: &Outline, fy: &AtomField, y: &Outline) -> Vec<RootPoint> {
                     .map(|p| [&p[0] - &w[0], &p[1] - &w[1]])
                     .chain(normals.iter().cloned());
                 for dir in dirs {
-                    let l2 = &dir[0] * &dir[0] + &dir[1] * &dir[1];
-                    if l2 == Rational::from_integer(0.into()) {
-                        continue;
-                    }
-                    let Ok(inv) = SqrtSum::sqrt(&l2.recip()) else {
-                        continue;
+                    let Some(l2) = NonNegative::square_sum(&dir[0], &dir[1]).positive() else {
+                        continue; // no direction
                     };
+                    let inv = l2.recip().sqrt();
                     let s = &c.radius * &inv;
                     for sign in [1i64, -1] {
                         let s = s.mul_rational(&Rational::from_integer(sign.into()));

@@ -11,7 +11,7 @@
 
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::rational as rat;
-use crate::exact::{Rational, Sign, SqrtSum};
+use crate::exact::{NonNegative, Rational, Sign, SqrtSum};
 use crate::geom::curve::QPoint;
 
 /// An index into a field's site arena.
@@ -31,8 +31,9 @@ pub enum SiteKind {
     Line {
         n: QPoint,
         k: Rational,
-        /// `1/|n|²`, so the value is `(n·p − k)·√(1/|n|²)`.
-        inv_n2: Rational,
+        /// `1/|n|²` (0 only for a degenerate e), so the value is `(n·p − k)·√(1/|n|²)`; ≥ 0
+        /// by its type, so the root never fails.
+        inv_n2: NonNegative,
     },
 }
 
@@ -47,15 +48,9 @@ impl Site {
     /// The site's value at a rational point.
     pub fn value(&self, p: &QPoint) -> SqrtSum {
         match &self.kind {
-            SiteKind::Point { c, g, .. } => {
-                let d2 = dist2(p, c);
-                // d2 >= 0, so the root exists; `sqrt` of a square folds to a rational.
-                SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()) + g
-            }
-            SiteKind::Line { n, k, inv_n2 } => {
-                let s = dot(n, p) - k;
-                SqrtSum::scaled_sqrt(s, inv_n2).unwrap_or_else(|_| SqrtSum::zero())
-            }
+            // `sqrt` of a square folds to a rational.
+            SiteKind::Point { c, g, .. } => dist2_nn(p, c).sqrt() + g,
+            SiteKind::Line { n, k, inv_n2 } => inv_n2.scaled_sqrt(dot(n, p) - k),
         }
     }
 }
@@ -65,8 +60,8 @@ impl SiteKind {
     /// `K = k + c·|n|`. `None` for a point site.
     pub fn line_level(&self, c: &SqrtSum) -> Option<SqrtSum> {
         match self {
-            SiteKind::Line { k, inv_n2, .. } if *inv_n2 != Rational::from_integer(0.into()) => {
-                let norm = SqrtSum::sqrt(&inv_n2.recip()).ok()?;
+            SiteKind::Line { k, inv_n2, .. } => {
+                let norm = inv_n2.positive()?.recip().sqrt();
                 Some(SqrtSum::from_rational(k.clone()) + c * &norm)
             }
             _ => None,
@@ -171,6 +166,11 @@ pub(crate) fn dist2(a: &QPoint, b: &QPoint) -> Rational {
     dot(&d, &d)
 }
 
+/// [`dist2`] as a [`NonNegative`] (the same value), whose root cannot fail.
+pub(crate) fn dist2_nn(a: &QPoint, b: &QPoint) -> NonNegative {
+    NonNegative::distance2(b, a)
+}
+
 /// The initial funnel of the segment source e = (u, v) (the triangle beyond on the left of
 /// u → v): `[u (g = 0), LINE(e), v (g = 0)]` with the perpendiculars at u and v. The three new
 /// sites are pushed on `arena`.
@@ -178,7 +178,7 @@ pub fn initial(arena: &mut Vec<Site>, ui: usize, u: &QPoint, vi: usize, v: &QPoi
     let d = sub(v, u);
     // Left normal of u → v: into the triangle beyond e.
     let n = [-d[1].clone(), d[0].clone()];
-    let n2 = dot(&n, &n);
+    let n2 = NonNegative::square_sum(&n[0], &n[1]);
     let k = dot(&n, u);
     let base = arena.len() as SiteId;
     arena.push(Site {
@@ -193,11 +193,11 @@ pub fn initial(arena: &mut Vec<Site>, ui: usize, u: &QPoint, vi: usize, v: &QPoi
         kind: SiteKind::Line {
             n: n.clone(),
             k,
-            // e has positive length (an edge of a triangulation), so |n|² > 0.
-            inv_n2: if n2 == Rational::from_integer(0.into()) {
-                n2
-            } else {
-                n2.recip()
+            // e has positive length (an edge of a triangulation), so |n|² > 0; a degenerate
+            // e would keep 1/|n|² = 0 (a zero line value), as `line_level` knows.
+            inv_n2: match n2.positive() {
+                Some(n2) => n2.recip().non_negative(),
+                None => n2,
             },
         },
         parent: None,
@@ -300,8 +300,7 @@ pub fn beyond_bound(arena: &[Site], f: &Funnel, a: &QPoint, b: &QPoint, bound: &
         let site = &arena[s as usize];
         let lower = match &site.kind {
             SiteKind::Point { c, g, .. } => {
-                let d2 = dist2(c, &super::closest_on_segment(c, a, b));
-                SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()) + g
+                dist2_nn(c, &super::closest_on_segment(c, a, b)).sqrt() + g
             }
             SiteKind::Line { .. } => site.value(a).min(site.value(b)),
         };

@@ -13,7 +13,7 @@ use super::funnel::{Funnel, Ray, SiteKind};
 use super::DistanceField;
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::rational as rat;
-use crate::exact::{Rational, Sign, SqrtSum};
+use crate::exact::{NonNegative, Rational, Sign, SqrtSum};
 use crate::geom::arc::Arc;
 use crate::geom::curve::{segment_circle, Circle, LineCircle, QPoint, RootPoint};
 use crate::geom::Orientation;
@@ -276,6 +276,7 @@ impl DistanceField {
     ) -> Vec<(Vec<QPoint>, std::borrow::Cow<'_, SiteKind>)> {
         use std::borrow::Cow;
         let mut out = Vec::new();
+        // Invariant: an out-of-range t has no regions, the documented answer (as for t ⊂ D).
         if c.sign() != Sign::Positive || self.in_source.get(t).copied().unwrap_or(true) {
             return out;
         }
@@ -303,10 +304,9 @@ impl DistanceField {
                 let (a, b) = (&self.points[u], &self.points[v]);
                 let d = [rat::sub(&b[0], &a[0]), rat::sub(&b[1], &a[1])];
                 let n = [-&d[1], d[0].clone()];
-                let n2 = rat::add(&rat::mul(&n[0], &n[0]), &rat::mul(&n[1], &n[1]));
-                if n2 == zero() {
+                let Some(n2) = NonNegative::square_sum(&n[0], &n[1]).positive() else {
                     continue;
-                }
+                };
                 let k = rat::add(&rat::mul(&n[0], &a[0]), &rat::mul(&n[1], &a[1]));
                 let ray = |o: &QPoint| Ray {
                     origin: o.clone(),
@@ -322,7 +322,7 @@ impl DistanceField {
                 let line = |flip: bool| SiteKind::Line {
                     n: if flip { [-&n[0], -&n[1]] } else { n.clone() },
                     k: if flip { -&k } else { k.clone() },
-                    inv_n2: n2.recip(),
+                    inv_n2: n2.recip().non_negative(),
                 };
                 let point = |vertex: usize, p: &QPoint| SiteKind::Point {
                     vertex,

@@ -23,12 +23,12 @@ pub mod path;
 
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::rational::enclose_f64;
-use crate::exact::{Rational, Sign, SqrtSum};
+use crate::exact::{NonNegative, Rational, Sign, SqrtSum};
 use crate::geom::bounds;
 use crate::geom::curve::QPoint;
 use crate::geom::triangulation::NONE;
 use crate::geom::{Polygon, Triangulation};
-use funnel::{dist2, dot, sub, Funnel, Site, SiteKind};
+use funnel::{dot, sub, Funnel, Site, SiteKind};
 use std::sync::Arc;
 
 /// P's vertices in input coordinates with certified double enclosures, shared by fields.
@@ -530,6 +530,7 @@ impl DistanceField {
 
     /// Is triangle t part of D?
     pub fn in_source(&self, t: usize) -> bool {
+        // Invariant: a t that is not a triangle of the triangulation is no part of D.
         self.in_source.get(t).copied().unwrap_or(false)
     }
 
@@ -609,9 +610,9 @@ impl DistanceField {
                                             &self.points[v],
                                         );
                                         if strict {
-                                            d2 > c2.value
+                                            *d2.get() > c2.value
                                         } else {
-                                            d2 >= c2.value
+                                            *d2.get() >= c2.value
                                         }
                                     })
                             })
@@ -655,7 +656,7 @@ impl DistanceField {
         }
         Some(undecided.into_iter().any(|i| {
             let [a, b] = self.boundary[i];
-            point_segment_dist2_direct(p, &self.points[a], &self.points[b]) < c2.value
+            *point_segment_dist2_direct(p, &self.points[a], &self.points[b]).get() < c2.value
         }))
     }
 
@@ -692,7 +693,7 @@ impl DistanceField {
             Metric::Euclidean => self
                 .euclidean_nearest(p)
                 .map_or(Distance::Unreachable, |(d2, _)| {
-                    Distance::Outside(SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()))
+                    Distance::Outside(d2.sqrt())
                 }),
         }
     }
@@ -820,6 +821,9 @@ impl DistanceField {
         match best {
             Some((v, q)) if v.is_zero() => SetDistance::Touching(q),
             Some((v, q)) => {
+                // Invariant: q is a point of X ⊂ P where δ = v < ∞ was found (through a
+                // site, or a boundary segment of D), so `shortest_path` locates q and reaches
+                // D; the fallback `to = q` would only misplace the witness `to`, never v.
                 let to = self
                     .shortest_path(&q)
                     .and_then(|p| p.last().cloned())
@@ -862,13 +866,15 @@ impl DistanceField {
         }
         Some(undecided.into_iter().any(|(a, b, i)| {
             let [u, v] = self.boundary[i];
-            segment_distance_exact(
+            *segment_distance_exact(
                 &self.points[a],
                 &self.points[b],
                 &self.points[u],
                 &self.points[v],
             )
-            .0 < c2.value
+            .0
+            .get()
+                < c2.value
         }))
     }
 
@@ -897,22 +903,25 @@ impl DistanceField {
         // Likely nearest first (a stable sort keeps ties in the pairs' order).
         pairs.retain(|p| p.3 <= least_upper);
         pairs.sort_by(|x, y| x.4.total_cmp(&y.4));
-        let mut best: Option<(Rational, QPoint)> = None;
+        let mut best: Option<(NonNegative, QPoint)> = None;
         for (a, b, i, lo, _) in pairs {
-            if best.as_ref().is_some_and(|(bv, _)| lo > enclose_f64(bv).1) {
+            if best
+                .as_ref()
+                .is_some_and(|(bv, _)| lo > enclose_f64(bv.get()).1)
+            {
                 continue; // certified farther than the best so far
             }
             let [u, v] = self.boundary[i];
             let cand = segment_distance_exact(a, b, &self.points[u], &self.points[v]);
             if best.as_ref().is_none_or(|(bv, _)| cand.0 < *bv) {
-                let touching = cand.0 == Rational::from_integer(0.into());
+                let touching = cand.0 == NonNegative::zero();
                 best = Some(cand);
                 if touching {
                     break; // nothing is nearer
                 }
             }
         }
-        let best = best.map(|(d2, q)| (SqrtSum::sqrt(&d2).unwrap_or_else(|_| SqrtSum::zero()), q));
+        let best = best.map(|(d2, q)| (d2.sqrt(), q));
         self.set_distance(best, false)
     }
 
@@ -923,7 +932,7 @@ impl DistanceField {
     /// bound exceeds the least upper bound is strictly farther than the nearest, so never the
     /// nearest nor tied with it; the others are computed exactly, likely nearest first,
     /// skipping those certified farther than the best so far.
-    fn euclidean_nearest(&self, p: &QPoint) -> Option<(Rational, [usize; 2])> {
+    fn euclidean_nearest(&self, p: &QPoint) -> Option<(NonNegative, [usize; 2])> {
         let pf = [enclose_f64(&p[0]), enclose_f64(&p[1])];
         let f = &self.points.enc;
         let bounds: Vec<(f64, f64)> = self
@@ -936,11 +945,11 @@ impl DistanceField {
             .filter(|&i| bounds[i].0 <= least_upper)
             .collect();
         order.sort_by(|&x, &y| bounds[x].1.total_cmp(&bounds[y].1));
-        let mut best: Option<(Rational, usize)> = None;
+        let mut best: Option<(NonNegative, usize)> = None;
         for i in order {
             if best
                 .as_ref()
-                .is_some_and(|(bv, _)| bounds[i].0 > enclose_f64(bv).1)
+                .is_some_and(|(bv, _)| bounds[i].0 > enclose_f64(bv.get()).1)
             {
                 continue;
             }
@@ -983,6 +992,7 @@ impl DistanceField {
                         }
                         SiteKind::Line { .. } => {
                             let [u, v] = seg.edge;
+                            // Invariant: `path` starts as [p] and only grows, so it has a last.
                             let last = path.last().cloned().unwrap_or_else(|| p.clone());
                             let foot = closest_on_segment(&last, &self.points[u], &self.points[v]);
                             if path.last() != Some(&foot) {
@@ -1042,25 +1052,32 @@ impl DistanceField {
 
 /// Squared distance from p to the closed segment [a, b].
 pub fn point_segment_dist2(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
-    dist2(p, &closest_on_segment(p, a, b))
+    point_segment_nn(p, a, b).into_inner()
+}
+
+/// [`point_segment_dist2`] as a [`NonNegative`], whose root cannot fail.
+fn point_segment_nn(p: &QPoint, a: &QPoint, b: &QPoint) -> NonNegative {
+    funnel::dist2_nn(p, &closest_on_segment(p, a, b))
 }
 
 /// [`point_segment_dist2`] without building the foot point: `|p − a|²` or `|p − b|²` beyond
 /// the ends, else `cross(b − a, p − a)² / |b − a|²` (Lagrange's identity: the same rational).
-fn point_segment_dist2_direct(p: &QPoint, a: &QPoint, b: &QPoint) -> Rational {
+fn point_segment_dist2_direct(p: &QPoint, a: &QPoint, b: &QPoint) -> NonNegative {
     let d = sub(b, a);
     let w = sub(p, a);
-    let l2 = dot(&d, &d);
     let s = dot(&w, &d);
     let zero = Rational::from_integer(0.into());
-    if l2 == zero || s <= zero {
-        return dot(&w, &w);
+    let Some(l2) = NonNegative::square_sum(&d[0], &d[1]).positive() else {
+        return NonNegative::square_sum(&w[0], &w[1]); // a = b
+    };
+    if s <= zero {
+        return NonNegative::square_sum(&w[0], &w[1]);
     }
-    if s >= l2 {
-        return dist2(p, b);
+    if s >= *l2.get() {
+        return funnel::dist2_nn(p, b);
     }
     let cross = &d[0] * &w[1] - &d[1] * &w[0];
-    &cross * &cross / &l2
+    NonNegative::square(&cross).div_positive(&l2)
 }
 
 /// The point of [a, b] nearest to p (rational).
@@ -1251,29 +1268,27 @@ impl Box2 {
 
 /// The squared distance between two closed rational segments and a point of [a, b] where it is
 /// attained (disjoint segments: the closest pair has an endpoint of one of them).
-fn segment_distance_exact(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (Rational, QPoint) {
+fn segment_distance_exact(a: &QPoint, b: &QPoint, c: &QPoint, d: &QPoint) -> (NonNegative, QPoint) {
     use crate::geom::curve::{segment_segment, SegmentSegment};
     match segment_segment(a, b, c, d) {
-        SegmentSegment::Touch(x) | SegmentSegment::OneIntersect(x) => {
-            (Rational::from_integer(0.into()), x)
-        }
-        SegmentSegment::Overlapping(x, _) => (Rational::from_integer(0.into()), x),
+        SegmentSegment::Touch(x) | SegmentSegment::OneIntersect(x) => (NonNegative::zero(), x),
+        SegmentSegment::Overlapping(x, _) => (NonNegative::zero(), x),
         SegmentSegment::NoIntersect => {
-            let opts = [
-                (point_segment_dist2(a, c, d), a.clone()),
-                (point_segment_dist2(b, c, d), b.clone()),
+            let first = (point_segment_nn(a, c, d), a.clone());
+            let rest = [
+                (point_segment_nn(b, c, d), b.clone()),
                 {
                     let x = closest_on_segment(c, a, b);
-                    (dist2(c, &x), x)
+                    (funnel::dist2_nn(c, &x), x)
                 },
                 {
                     let x = closest_on_segment(d, a, b);
-                    (dist2(d, &x), x)
+                    (funnel::dist2_nn(d, &x), x)
                 },
             ];
-            opts.into_iter()
-                .min_by(|x, y| x.0.cmp(&y.0))
-                .unwrap_or((Rational::from_integer(0.into()), a.clone()))
+            // The first of the least (as `min_by` would pick), over four candidates.
+            rest.into_iter()
+                .fold(first, |best, o| if o.0 < best.0 { o } else { best })
         }
     }
 }
@@ -1315,7 +1330,7 @@ mod bounds_tests {
             if a == b || c == d {
                 continue;
             }
-            let (exact, _) = segment_distance_exact(&a, &b, &c, &d);
+            let exact = segment_distance_exact(&a, &b, &c, &d).0.into_inner();
             let (lo, hi) = bounds::segment_segment(boxed(&a), boxed(&b), boxed(&c), boxed(&d));
             assert!(holds(lo, hi, &exact), "{lo} {exact} {hi}");
             seen[usize::from(exact == Rational::from_integer(0.into()))] += 1;
@@ -1369,11 +1384,11 @@ mod bounds_tests {
             inside += usize::from(round % 4 == 0);
             near += usize::from(round % 4 == 1 && lo > 0.0);
             // Segment pairs: [x, d] touches [b, c] at x in round 0 mod 4.
-            let (exact, _) = segment_distance_exact(&x, &d, &b, &c);
+            let exact = segment_distance_exact(&x, &d, &b, &c).0.into_inner();
             let (lo, hi) = bounds::segment_segment(boxed(&x), boxed(&d), boxed(&b), boxed(&c));
             check(lo, hi, &exact);
             decided += usize::from(lo > 0.0 || hi < f64::INFINITY);
-            let (exact, _) = segment_distance_exact(&a, &b, &c, &d);
+            let exact = segment_distance_exact(&a, &b, &c, &d).0.into_inner();
             let (lo, hi) = bounds::segment_segment(boxed(&a), boxed(&b), boxed(&c), boxed(&d));
             check(lo, hi, &exact);
         }
@@ -1429,7 +1444,7 @@ mod bounds_tests {
                 b = c.clone(); // degenerate segment
             }
             assert_eq!(
-                point_segment_dist2_direct(&a, &b, &c),
+                point_segment_dist2_direct(&a, &b, &c).into_inner(),
                 point_segment_dist2(&a, &b, &c)
             );
         }

@@ -12,7 +12,7 @@
 
 use super::funnel::SiteKind;
 use super::{dot, sub, DistanceField, SetDistance};
-use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
+use crate::exact::{OneRoot, Positive, Rational, Sign, SqrtSum};
 use crate::geom::curve::{QPoint, RootPoint};
 use std::cmp::Ordering;
 
@@ -63,6 +63,7 @@ impl DistanceField {
         b: &QPoint,
         c: &SqrtSum,
     ) -> Option<(OneRoot, OneRoot)> {
+        // Invariant: a t that is not a triangle is no part of D (and no funnel enters it).
         if self.in_source.get(t).copied().unwrap_or(false) {
             return Some((
                 OneRoot::from_rational(zero()),
@@ -124,17 +125,19 @@ impl DistanceField {
                             OneRoot::from_rational(s0.clone()),
                             OneRoot::from_rational(s1.clone()),
                         );
-                        match m.cmp(&zero()) {
-                            Ordering::Equal if kk.sign() == Sign::Positive => (lo, hi),
-                            Ordering::Equal => continue,
-                            Ordering::Greater => {
-                                let root = kk.div_rational(&m).unwrap_or_else(|_| SqrtSum::zero());
+                        // s·m < K: s < K/m for m > 0, s > K/m = −K/(−m) for m < 0.
+                        match (Positive::new(m.clone()), Positive::new(-&m)) {
+                            (Some(m), _) => {
+                                let root = kk.div_positive(&m);
                                 (lo, min(hi, OneRoot::from_sqrt_sum(root)))
                             }
-                            Ordering::Less => {
-                                let root = kk.div_rational(&m).unwrap_or_else(|_| SqrtSum::zero());
+                            (_, Some(neg)) => {
+                                let root = -kk.div_positive(&neg);
                                 (max(lo, OneRoot::from_sqrt_sum(root)), hi)
                             }
+                            // m = 0: all of the piece or none of it.
+                            _ if kk.sign() == Sign::Positive => (lo, hi),
+                            _ => continue,
                         }
                     }
                 };

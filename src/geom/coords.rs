@@ -83,6 +83,9 @@ impl Coords {
     /// Stored coordinates of point `i` as exact rationals.
     pub fn rational(&self, i: usize) -> [Rational; 2] {
         match self {
+            // Invariant: `Coords::F64` is built only in this file, from finite doubles
+            // (`all_doubles` refuses others, `from_rationals` converts integers below 2^53),
+            // and `from_f64_exact` fails only for NaN and infinities.
             Coords::F64(v) => v[i].map(|x| from_f64_exact(x).unwrap_or_else(Rational::zero)),
             Coords::I128(v) => v[i].map(|x| Rational::from_integer(x.into())),
             Coords::Big(v) => [
@@ -156,6 +159,7 @@ impl Coords {
             }
         }
         let scale = Rational::new(d, g);
+        // Invariant: no point, no bits: an empty ring is stored as (empty) doubles.
         let max_bits = ints
             .iter()
             .flat_map(|p| p.iter())
@@ -165,12 +169,14 @@ impl Coords {
         let coords = if max_bits <= 53 {
             Coords::F64(
                 ints.iter()
+                    // Invariant: every x has at most max_bits <= 53 bits: `to_f64` is Some, exact.
                     .map(|p| p.clone().map(|x| x.to_f64().unwrap_or(0.0)))
                     .collect(),
             )
         } else if max_bits <= 126 {
             Coords::I128(
                 ints.iter()
+                    // Invariant: every x has at most max_bits <= 126 bits: `to_i128` is Some.
                     .map(|p| p.clone().map(|x| x.to_i128().unwrap_or(0)))
                     .collect(),
             )
@@ -223,6 +229,9 @@ fn all_doubles(pts: &[[Num; 2]]) -> Option<(Coords, Rational)> {
             return None;
         };
         for c in [*x, *y] {
+            if !c.is_finite() {
+                return None; // not a `Num::Double` as parsed: never stored as a double
+            }
             if c != 0.0 {
                 lo = lo.min(c.abs());
                 hi = hi.max(c.abs());

@@ -12,7 +12,7 @@
 //! endpoint tests mix points with different radicands, fall back to the `Real` rung.
 
 use crate::exact::rational as rat;
-use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
+use crate::exact::{NonNegative, OneRoot, Rational, Sign, SqrtSum};
 use num_bigint::BigInt;
 use num_traits::Zero;
 use std::cmp::Ordering;
@@ -61,13 +61,22 @@ impl RootPoint {
     }
 
     fn coord(&self, a: &SqrtSum, b: &SqrtSum) -> OneRoot {
+        self.in_radicand(a.clone(), b.clone())
+    }
+
+    /// `a + b√γ` with this point's radicand γ, as a `OneRoot` (for values linear in the
+    /// point's coordinates, or built from them, that share its γ).
+    pub fn in_radicand(&self, a: SqrtSum, b: SqrtSum) -> OneRoot {
         // No root part (structurally, for free): no radicand to test.
         if b.is_zero() || self.gamma.is_zero() {
-            return OneRoot::from_sqrt_sum(a.clone());
+            return OneRoot::from_sqrt_sum(a);
         }
-        // γ >= 0 is an invariant of every constructor here.
-        OneRoot::new(a.clone(), b.clone(), self.gamma.clone())
-            .unwrap_or_else(|_| OneRoot::from_sqrt_sum(a.clone()))
+        // Invariant: γ ≥ 0 for every RootPoint: each one built sets γ = 0, a radicand inside
+        // the `Sign::Positive` arm of its sign (`line_circle_params`, `circle_circle`,
+        // `arc::vertical_crossings`, `geodesic::atom::line_circle`, the partition's arc
+        // crossings), a `OneRoot`'s γ (≥ 0 by `OneRoot::new`) or another point's γ; so
+        // `OneRoot::new` does not refuse it.
+        OneRoot::new(a.clone(), b, self.gamma.clone()).unwrap_or_else(|_| OneRoot::from_sqrt_sum(a))
     }
 
     pub fn x(&self) -> OneRoot {
@@ -301,6 +310,8 @@ fn line_circle_params(p: &QPoint, q: &QPoint, c: &Circle) -> Vec<(OneRoot, RootP
     let step = [mul(&inv, &d[0]), mul(&inv, &d[1])];
     let point = |sign: i64| -> (OneRoot, RootPoint) {
         let signed = |x: &Rational| if sign < 0 { -x } else { x.clone() };
+        // Invariant: `point` is called only in the `Sign::Positive` arm of `disc.sign()`
+        // below, so `OneRoot::new` does not refuse the radicand.
         let t = OneRoot::new(k1(&t0), k1(&signed(&inv)), disc.clone())
             .unwrap_or_else(|_| OneRoot::from_rational(t0.clone()));
         let pt = RootPoint {
@@ -464,34 +475,33 @@ impl Circle {
 /// Two circles.
 pub fn circle_circle(c1: &Circle, c2: &Circle) -> CircleCircle {
     let d = sub(&c2.center, &c1.center);
-    let l = dot(&d, &d);
-    if !l.is_zero() {
-        if circles_apart_f64(c1, c2, &l) {
-            return CircleCircle::NoIntersect;
-        }
-        // t² within doubles of 0: try the exact tangency relations first.
-        let near_tangent =
-            meet_parameters_f64(c1, c2, &l).is_some_and(|(_, t2)| t2.0 <= 0.0 && t2.1 >= 0.0);
-        if let Some(p) = near_tangent
-            .then(|| structural_tangency(c1, c2, &d, &l))
-            .flatten()
-        {
-            return CircleCircle::Tangent(p);
-        }
-    }
-    let (r1, r2) = (&c1.radius * &c1.radius, &c2.radius * &c2.radius);
-    if l.is_zero() {
+    // L = |d|² > 0 from here on, by its type.
+    let Some(lp) = NonNegative::square_sum(&d[0], &d[1]).positive() else {
         return if c1.radius == c2.radius {
             CircleCircle::Overlapping
         } else {
             CircleCircle::NoIntersect
         };
+    };
+    let l = lp.get();
+    if circles_apart_f64(c1, c2, l) {
+        return CircleCircle::NoIntersect;
     }
+    // t² within doubles of 0: try the exact tangency relations first.
+    let near_tangent =
+        meet_parameters_f64(c1, c2, l).is_some_and(|(_, t2)| t2.0 <= 0.0 && t2.1 >= 0.0);
+    if let Some(p) = near_tangent
+        .then(|| structural_tangency(c1, c2, &d, l))
+        .flatten()
+    {
+        return CircleCircle::Tangent(p);
+    }
+    let (r1, r2) = (&c1.radius * &c1.radius, &c2.radius * &c2.radius);
     // Points c1 + s d + t d⊥ with s = (L + R1² − R2²) / (2L) and t² = R1²/L − s².
-    let s = (k1(&l) + &r1 - &r2)
-        .div_rational(&(&l * two()))
-        .unwrap_or_else(|_| SqrtSum::zero());
-    let t2 = r1.div_rational(&l).unwrap_or_else(|_| SqrtSum::zero()) - &s * &s;
+    let s = (k1(l) + &r1 - &r2)
+        .div_positive(&lp)
+        .mul_rational(&Rational::new(1.into(), 2.into()));
+    let t2 = r1.div_positive(&lp) - &s * &s;
     let base_x = k1(&c1.center[0]) + s.mul_rational(&d[0]);
     let base_y = k1(&c1.center[1]) + s.mul_rational(&d[1]);
     let perp = [-&d[1], d[0].clone()];
@@ -670,7 +680,7 @@ pub fn cmp_along(p: &QPoint, q: &QPoint, a: &RootPoint, b: &RootPoint) -> Orderi
 
 /// |v| as a K1 value (for tests and callers building radii from lengths).
 pub fn length(v: &QPoint) -> SqrtSum {
-    SqrtSum::sqrt(&(&v[0] * &v[0] + &v[1] * &v[1])).unwrap_or_else(|_| SqrtSum::zero())
+    NonNegative::square_sum(&v[0], &v[1]).sqrt()
 }
 
 /// How two closed segments with rational endpoints meet, with the common points (rational).

@@ -59,6 +59,8 @@ pub fn triangulate(poly: &Polygon, how: Triangulator) -> Result<Triangulation, E
         if let Coords::F64(pts) = poly.coords() {
             // spade is a dependency: if it ever panics or returns something that fails the
             // exact check on a validated polygon, vigil's own CDT takes over (with `auto`).
+            // Invariant: not a default but the error: a panic in spade becomes Err, handled
+            // below as spade's own errors are (auto: vigil's CDT; spade: internal error).
             let attempt = std::panic::catch_unwind(|| cdt::triangulate(poly, pts))
                 .unwrap_or_else(|_| Err("spade panicked".into()))
                 .and_then(|tris| finish(poly, tris, Method::SpadeCdt));

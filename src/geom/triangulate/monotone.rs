@@ -282,19 +282,24 @@ fn triangulate_monotone<P: ExactPoints>(
     }
     let mut stack: Vec<(u32, Chain)> = vec![u[0], u[1]];
     for &(uj, cj) in &u[2..m - 1] {
-        let (_, ctop) = *stack.last().unwrap_or(&u[0]);
-        if cj != ctop {
+        // The stack holds at least two vertices here (it starts with two and every step
+        // below leaves two on it); an empty one would be a bug, reported, never patched.
+        let Some(&top) = stack.last() else {
+            return Err("monotone triangulation: empty vertex stack".into());
+        };
+        if cj != top.1 {
             // Opposite chains: fan from uj to the whole stack.
             for w in stack.windows(2) {
                 emit(uj, w[0].0, w[1].0, out)?;
             }
-            let last = *stack.last().unwrap_or(&u[0]);
             stack.clear();
-            stack.push(last);
+            stack.push(top);
             stack.push((uj, cj));
         } else {
-            let mut last = stack.pop().unwrap_or(u[0]);
-            while let Some(&(s, _)) = stack.last() {
+            stack.pop();
+            let mut last = top;
+            while let Some(&below) = stack.last() {
+                let s = below.0;
                 let convex = match cj {
                     Chain::Left => p.orient(s as usize, last.0 as usize, uj as usize),
                     _ => p.orient(uj as usize, last.0 as usize, s as usize),
@@ -303,7 +308,8 @@ fn triangulate_monotone<P: ExactPoints>(
                     break;
                 }
                 emit(s, last.0, uj, out)?;
-                last = stack.pop().unwrap_or(u[0]);
+                stack.pop();
+                last = below;
             }
             stack.push(last);
             stack.push((uj, cj));
