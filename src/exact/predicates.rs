@@ -159,9 +159,20 @@ fn rational_as_safe_f64(q: &Rational) -> Option<f64> {
     if num.bits().saturating_sub(ntz) > 53 || num.bits() > 120 || tz > 120 {
         return None;
     }
-    // numerator exact as f64 (53 significant bits, < 2^120), divided by 2^tz exactly.
-    let x = num.to_f64()? / (tz as f64).exp2();
+    // x = odd · 2^(ntz − tz) with |odd| < 2^53: `odd as f64` is exact (an i64 of at most 53
+    // bits), the power of two is built from its bits, and their product is exact (its
+    // exponent lies in [−120, 120], far from the subnormals and from overflow).
+    let odd = (num >> ntz).to_i64()?;
+    let x = odd as f64 * pow2(ntz as i32 - tz as i32)?;
     f64_in_safe_range(x).then_some(x)
+}
+
+/// `2^e` as a double, built from its bits (exact: no libm `exp2`, whose accuracy the standard
+/// does not promise); `None` outside the normal range `[−1022, 1023]`.
+pub(crate) fn pow2(e: i32) -> Option<f64> {
+    (-1022..=1023)
+        .contains(&e)
+        .then(|| f64::from_bits(((e + 1023) as u64) << 52))
 }
 
 /// Orientation of three rational points: `robust` when all six coordinates are exact doubles
@@ -536,6 +547,57 @@ pub fn point_on_segment<P: ExactPoints + ?Sized>(p: &P, u: usize, v: usize, q: u
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `pow2` is the exact power of two on the whole normal range, and `rational_as_safe_f64`
+    /// gives back exactly the rational it was handed (checked through `from_f64_exact`, an
+    /// independent bit-level conversion) or refuses; in particular dyadics at both ends of
+    /// robust's safe range and odd numerators of exactly 53 bits.
+    #[test]
+    fn safe_doubles_are_the_rationals_themselves() {
+        use crate::exact::rational::from_f64_exact;
+        use num_bigint::BigInt;
+        for e in -1022..=1023 {
+            let x = pow2(e).unwrap();
+            let want = if e >= 0 {
+                Rational::from_integer(BigInt::from(1) << e as usize)
+            } else {
+                Rational::new(1.into(), BigInt::from(1) << (-e) as usize)
+            };
+            assert_eq!(from_f64_exact(x).unwrap(), want, "2^{e}");
+        }
+        assert_eq!(pow2(-1023), None);
+        assert_eq!(pow2(1024), None);
+        let odd53: BigInt = (BigInt::from(1) << 53usize) - 1;
+        for (n, d) in [
+            (odd53.clone(), 120usize),
+            (-odd53.clone(), 67),
+            (odd53.clone() << 60usize, 120),
+            (BigInt::from(3), 100),
+            (BigInt::from(-5) << 99usize, 0),
+            (BigInt::from(1) << 119usize, 119),
+        ] {
+            let q = Rational::new(n.clone(), BigInt::from(1) << d);
+            if let Some(x) = rational_as_safe_f64(&q) {
+                assert_eq!(from_f64_exact(x).unwrap(), q, "{n}/2^{d}");
+            }
+        }
+        // 53 odd bits at 2^-67 is an exact double in range: it must be taken, exactly.
+        let q = Rational::new(odd53.clone(), BigInt::from(1) << 67usize);
+        assert_eq!(
+            from_f64_exact(rational_as_safe_f64(&q).unwrap()).unwrap(),
+            q
+        );
+        // 54 odd bits or a non-dyadic denominator: refused, never rounded.
+        let q54 = Rational::new(
+            (BigInt::from(1) << 54usize) - BigInt::from(1),
+            BigInt::from(1) << 3usize,
+        );
+        assert_eq!(rational_as_safe_f64(&q54), None);
+        assert_eq!(
+            rational_as_safe_f64(&Rational::new(1.into(), 3.into())),
+            None
+        );
+    }
 
     /// Rational orientation beyond the filter: collinear points with 200-bit denominators
     /// (the filter cannot decide them) are exactly collinear, and moving one by 2^-300 gives

@@ -240,8 +240,11 @@ fn small_decimal_as_double(mut m: u64, mut e10: i64) -> Option<f64> {
             return None;
         }
         let m2 = m / p5;
-        // m2 · 2^-k; both factors exact, k <= 27 so no underflow.
-        fits53(m2 as u128).then(|| m2 as f64 * (-(k as f64)).exp2())
+        // m2 · 2^-k; both factors exact (the power of two built from its bits), k <= 27 so
+        // no underflow: the product is exact.
+        fits53(m2 as u128)
+            .then(|| crate::exact::predicates::pow2(-(k as i32)).map(|p| m2 as f64 * p))
+            .flatten()
     }
 }
 
