@@ -29,3 +29,5 @@ pub use error::{Error, Result};
 #[doc(hidden)]
 pub mod fuzzing;
 pub mod gen;
+#[doc(hidden)]
+pub mod margins;

@@ -1547,30 +1547,47 @@ fn every_comparison_on_deep_data_obeys_the_budget() {
         ("!=", |a, b| format!("{}", a != b)),
         ("<", |a, b| format!("{}", a < b)),
         ("cmp", |a, b| format!("{:?}", a.cmp(b))),
-        ("max", |a, b| format!("{:?}", a.clone().max(b.clone()).to_f64_approx())),
+        ("max", |a, b| {
+            format!("{:?}", a.clone().max(b.clone()).to_f64_approx())
+        }),
         ("sort", |a, b| {
             let mut v = [b.clone(), a.clone(), int(1)];
             v.sort();
-            format!("{:?}", v.iter().map(Real::to_f64_approx).collect::<Vec<_>>())
+            format!(
+                "{:?}",
+                v.iter().map(Real::to_f64_approx).collect::<Vec<_>>()
+            )
         }),
         ("abs", |a, b| format!("{:?}", a.sub(b).abs().is_zero())),
-        ("enclose_f64", |a, b| format!("{:?}", a.sub(b).enclose_f64())),
+        ("enclose_f64", |a, b| {
+            format!("{:?}", a.sub(b).enclose_f64())
+        }),
     ];
     for (name, probe) in probes {
         let (a, b) = fresh();
         let capped = Real::within_budget(1, || probe(&a, &b));
-        assert!(capped.is_err(), "{name} ran past a 1-bit budget: {capped:?}");
+        assert!(
+            capped.is_err(),
+            "{name} ran past a 1-bit budget: {capped:?}"
+        );
         // Outside the budget the same comparison is decided exactly (nothing was cached).
         let (a2, b2) = fresh();
         let exact = probe(&a2, &b2);
-        assert_eq!(probe(&a, &b), exact, "{name}: the refused nodes were not poisoned");
+        assert_eq!(
+            probe(&a, &b),
+            exact,
+            "{name}: the refused nodes were not poisoned"
+        );
     }
     let (a, b) = fresh();
     assert!(a == b && a.cmp(&b) == Ordering::Equal && a.sub(&b).enclose_f64() == (0.0, 0.0));
     // Division and square root test their argument's sign the same way.
     let (a, b) = fresh();
     assert!(Real::within_budget(1, || int(1).div(&a.sub(&b))).is_err());
-    assert!(matches!(int(1).div(&a.sub(&b)), Err(ExactError::DivisionByZero)));
+    assert!(matches!(
+        int(1).div(&a.sub(&b)),
+        Err(ExactError::DivisionByZero)
+    ));
     let (a, b) = fresh();
     assert!(Real::within_budget(1, || a.sub(&b).sqrt()).is_err());
     assert_eq!(a.sub(&b).sqrt().map(|r| r.is_zero()), Ok(true));

@@ -22,7 +22,8 @@ pub fn enclose_f64(q: &Rational) -> (f64, f64) {
     enclose_parts(q.numer(), q.denom())
 }
 
-/// A certified enclosure of `q`, up to about four ulps wide, without a big division: the
+/// A certified enclosure of `q`, at most eight ulps wide (the relative 2^-52 of each truncated
+/// operand, then one rounding and one step outwards per end), without a big division: the
 /// filters' conversion (`proofs/double-filters.md`, "fast rational enclosure").
 ///
 /// With `m`'s top 53 bits `a` and `e` the bits below them, `a 2^e <= m < (a + 1) 2^e` (and

@@ -932,7 +932,7 @@ impl DistanceField {
     /// bound exceeds the least upper bound is strictly farther than the nearest, so never the
     /// nearest nor tied with it; the others are computed exactly, likely nearest first,
     /// skipping those certified farther than the best so far.
-    fn euclidean_nearest(&self, p: &QPoint) -> Option<(NonNegative, [usize; 2])> {
+    pub(crate) fn euclidean_nearest(&self, p: &QPoint) -> Option<(NonNegative, [usize; 2])> {
         let pf = [enclose_f64(&p[0]), enclose_f64(&p[1])];
         let f = &self.points.enc;
         let bounds: Vec<(f64, f64)> = self
@@ -1209,9 +1209,9 @@ impl SegmentGrid {
 
 /// An axis-aligned box enclosing some rational points, by certified double enclosures.
 #[derive(Clone, Copy, Debug)]
-struct Box2 {
-    lo: [f64; 2],
-    hi: [f64; 2],
+pub(crate) struct Box2 {
+    pub(crate) lo: [f64; 2],
+    pub(crate) hi: [f64; 2],
 }
 
 impl Box2 {
@@ -1249,7 +1249,7 @@ impl Box2 {
     /// A lower bound of the squared distance between any point of `self` and any of `o`:
     /// per axis the gap between the boxes, each difference, square and sum rounded down
     /// (`next_down` after the correctly rounded operation). 0 when not finite.
-    fn gap2_lower(&self, o: &Box2) -> f64 {
+    pub(crate) fn gap2_lower(&self, o: &Box2) -> f64 {
         let mut g2 = 0.0f64;
         for k in 0..2 {
             let g = (o.lo[k] - self.hi[k])

@@ -189,7 +189,7 @@ impl RootPoint {
     /// The side of the circle by certified outward-rounded double intervals (the parts'
     /// filter enclosures), `None` when they overlap. Skips building |p − c|² − R² in
     /// `SqrtSum`s, whose products are the expensive part of the exact test.
-    fn side_of_circle_f64(&self, c: &Circle) -> Option<Sign> {
+    pub(crate) fn side_of_circle_f64(&self, c: &Circle) -> Option<Sign> {
         use crate::exact::oneroot::iv;
         let (x, y) = self.enclosure_f64();
         let q = |x: &Rational| crate::exact::rational::enclose_f64(x);
@@ -441,7 +441,7 @@ fn circle_f64(c: &Circle) -> Option<(super::bounds::Box64, (f64, f64))> {
 /// outside the disc (a certified lower bound of its squared distance to the centre above
 /// R², `geom::bounds`) or inside the open disc (both ends certainly nearer than R: the disc
 /// is convex). `false` means "not certain".
-fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
+pub(crate) fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
     use super::bounds::{point_point, point_segment};
     let Some((centre, r2)) = circle_f64(c) else {
         return false;

@@ -287,7 +287,7 @@ impl Piece {
 }
 
 /// p = q exactly (doubles screen out the distant pairs first; never a decision).
-fn same_point(p: &RootPoint, q: &RootPoint) -> bool {
+pub(crate) fn same_point(p: &RootPoint, q: &RootPoint) -> bool {
     let (px, py, qx, qy) = (p.x(), p.y(), q.x(), q.y());
     let close = |a: &OneRoot, b: &OneRoot| {
         let (a, b) = (a.enclose_f64(), b.enclose_f64());
