@@ -1420,6 +1420,82 @@ mod tests {
         Rational::new(n.into(), d.into())
     }
 
+    /// `Piece::bbox_f64` holds its piece, checked exactly: a segment's ends (points
+    /// `a + b√γ` at magnitudes 2^-500 … 2^500, the box's ends being exact rationals) and an
+    /// arc's whole circle (centre ± a rational or irrational radius). Its two uses (disjoint
+    /// boxes: no meet; an x-interval without x: no crossing there) follow from containment.
+    #[test]
+    fn piece_boxes_contain_their_pieces() {
+        use crate::exact::rational::from_f64_exact;
+        let mut rng = crate::gen::Rng(0xb0c5);
+        let inside = |v: &OneRoot, (lo, hi): (f64, f64)| {
+            (lo == f64::NEG_INFINITY
+                || v.cmp_rational(&from_f64_exact(lo).unwrap()) != Ordering::Less)
+                && (hi == f64::INFINITY
+                    || v.cmp_rational(&from_f64_exact(hi).unwrap()) != Ordering::Greater)
+        };
+        let mut decided = 0;
+        for round in 0..400 {
+            let e = [-500i64, -60, 0, 60, 500][round % 5];
+            let scale = if e >= 0 {
+                Rational::from_integer(num_bigint::BigInt::from(1) << e as usize)
+            } else {
+                Rational::new(1.into(), num_bigint::BigInt::from(1) << (-e) as usize)
+            };
+            let r = |rng: &mut crate::gen::Rng| q(rng.range(-999, 999), rng.range(1, 7)) * &scale;
+            let root = |rng: &mut crate::gen::Rng| {
+                let gamma = k1(&q(rng.range(2, 30), 1));
+                RootPoint {
+                    ax: k1(&r(rng)),
+                    ay: k1(&r(rng)),
+                    bx: k1(&r(rng)),
+                    by: k1(&r(rng)),
+                    gamma,
+                }
+            };
+            let (a, b) = (root(&mut rng), root(&mut rng));
+            let line = Piece::Line {
+                line: K1Line {
+                    n: [q(1, 1), q(0, 1)],
+                    k: SqrtSum::zero(),
+                },
+                a: a.clone(),
+                b: b.clone(),
+            };
+            let bx = line.bbox_f64();
+            for p in [&a, &b] {
+                assert!(
+                    inside(&p.x(), bx[0]) && inside(&p.y(), bx[1]),
+                    "segment box {bx:?}"
+                );
+            }
+            let centre = [r(&mut rng), r(&mut rng)];
+            let radius = if round % 2 == 0 {
+                k1(&num_traits::Signed::abs(&r(&mut rng)))
+            } else {
+                SqrtSum::sqrt(&(q(rng.range(1, 50), rng.range(1, 9)) * &scale * &scale)).unwrap()
+            };
+            let Some(circle) = Circle::new(centre.clone(), radius.clone()) else {
+                continue;
+            };
+            let arc = Piece::Arc(Arc::full_circle(circle));
+            let bx = arc.bbox_f64();
+            if bx[0].0.is_finite() {
+                decided += 1;
+            }
+            for (k, c) in centre.iter().enumerate() {
+                for s in [1i64, -1] {
+                    let extreme = k1(c) + radius.mul_rational(&Rational::from_integer(s.into()));
+                    assert!(
+                        inside(&OneRoot::from_sqrt_sum(extreme), bx[k]),
+                        "circle box {bx:?} misses the circle's extreme"
+                    );
+                }
+            }
+        }
+        assert!(decided > 100, "the boxes were finite on most inputs");
+    }
+
     /// The pieces a critical point records as built from (its ends, extreme points and
     /// meets) are ones the exact incidence test puts it on, on both branches alike, so
     /// `height_at`'s shortcut picks the same bounds as the test. Over generated polygons,
