@@ -889,15 +889,54 @@ impl DistanceField {
             Err(p) => return SetDistance::Touching(p.clone()),
         };
         let mut pairs: Vec<(&QPoint, &QPoint, usize, f64, f64)> = Vec::new();
-        let mut least_upper = f64::INFINITY;
         let f = &self.points.enc;
-        for (_, a, b) in edges {
-            {
-                for (i, &[u, v]) in self.boundary.iter().enumerate() {
-                    let (lo, hi) = bounds::segment_segment(f[a], f[b], f[u], f[v]);
-                    least_upper = least_upper.min(hi);
-                    pairs.push((&self.points[a], &self.points[b], i, lo, hi));
+        let edge_box = |a: usize, b: usize| {
+            Box2::from_intervals(
+                [0, 1].map(|k| (f[a][k].0.min(f[b][k].0), f[a][k].1.max(f[b][k].1))),
+            )
+        };
+        let boxes: Vec<Box2> = edges.iter().map(|&(_, a, b)| edge_box(a, b)).collect();
+        // A certified upper bound L of the least squared distance, from the pairs nearest by
+        // their boxes; then only pairs whose box gap (a certified lower bound of their squared
+        // distance) is at most L can be nearest or tied (`proofs/double-filters.md`, "Pruning
+        // the nearest pair"). The |X|·|∂D| pass is one box gap per pair; the dearer segment
+        // bounds are taken only where boxes are near.
+        let mut least_upper = {
+            const SEEDS: usize = 8;
+            let mut seeds: Vec<(f64, usize, usize)> = Vec::with_capacity(SEEDS + 1);
+            for (e, eb) in boxes.iter().enumerate() {
+                for (i, bb) in self.boundary_box.iter().enumerate() {
+                    let g = eb.gap2_lower(bb);
+                    if seeds.len() < SEEDS || g < seeds[SEEDS - 1].0 {
+                        let at = seeds.partition_point(|s| s.0 <= g);
+                        seeds.insert(at, (g, e, i));
+                        seeds.truncate(SEEDS);
+                    }
                 }
+            }
+            seeds
+                .iter()
+                .map(|&(_, e, i)| {
+                    let ((_, a, b), [u, v]) = (edges[e], self.boundary[i]);
+                    bounds::segment_segment(f[a], f[b], f[u], f[v]).1
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        for (&(_, a, b), eb) in edges.iter().zip(&boxes) {
+            if self
+                .boundary_hull
+                .as_ref()
+                .is_some_and(|h| eb.gap2_lower(h) > least_upper)
+            {
+                continue;
+            }
+            for (i, (&[u, v], bb)) in self.boundary.iter().zip(&self.boundary_box).enumerate() {
+                if eb.gap2_lower(bb) > least_upper {
+                    continue; // certified farther than some pair: never nearest nor tied
+                }
+                let (lo, hi) = bounds::segment_segment(f[a], f[b], f[u], f[v]);
+                least_upper = least_upper.min(hi);
+                pairs.push((&self.points[a], &self.points[b], i, lo, hi));
             }
         }
         // Likely nearest first (a stable sort keeps ties in the pairs' order).
