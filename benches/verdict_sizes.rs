@@ -1,10 +1,13 @@
 //! The verdict per polygon size (issue 18): median and worst `certify` time per size, over
 //! the first K polygons of each AGPLIB random family (simple and orthogonal), at r = 1/8,
-//! 1/2 and 2, geodesic, `--type2 exact`; and criterion timings of the frozen former refusals.
+//! 1/2 and 2, geodesic (or Euclidean), `--type2 exact`; and criterion timings of the frozen
+//! former refusals.
 //!
 //!   cargo bench --bench verdict_sizes                     # K = 5, then criterion
 //!   VIGIL_BENCH_QUICK=1 cargo bench --bench verdict_sizes # K = 2, no criterion
 //!   VIGIL_BENCH_SIZES=40,60,100 cargo bench --bench verdict_sizes
+//!   VIGIL_BENCH_METRIC=euclidean VIGIL_BENCH_SIZES=1000,2500 VIGIL_BENCH_QUICK=1 \
+//!       cargo bench --bench verdict_sizes                 # the Euclidean verdict
 //!
 //! Each row: size, calls, how many were decided, median, worst (and which call), in seconds
 //! (law + verdict, one run each: the worst case is the point, not its noise).
@@ -20,12 +23,20 @@ use vigil::limits::Limits;
 use vigil::scene::Scene;
 use vigil::strategy::{Strategy, Type2};
 
-const SIZES: [usize; 8] = [20, 40, 60, 100, 200, 500, 700, 1000];
+const SIZES: [usize; 9] = [20, 40, 60, 100, 200, 500, 700, 1000, 2500];
 
 fn scene(path: &Path) -> Option<Scene> {
     let limits = Limits::default();
     let raw = vigil::io::read_file(path, None, &limits).ok()?;
     Scene::from_raw(&raw, &limits).ok()
+}
+
+/// The metric of every run: `VIGIL_BENCH_METRIC=euclidean`, else geodesic.
+fn metric() -> Metric {
+    match std::env::var("VIGIL_BENCH_METRIC").as_deref() {
+        Ok("euclidean") => Metric::Euclidean,
+        _ => Metric::Geodesic,
+    }
 }
 
 /// Law + verdict once: (seconds, decided).
@@ -36,7 +47,7 @@ fn run(scene: &Scene, r: &Rational) -> (f64, bool) {
         .expect("triangulation");
     let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
-    let ok = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact)
+    let ok = Strategy::new(&scene.polygon, &tri, &c, r, metric(), Type2::Exact)
         .ok()
         .map(|s| vigil::verdict::certify(&s, &tri, None).is_ok())
         .unwrap_or(false);
@@ -53,6 +64,7 @@ fn ratios() -> [Rational; 3] {
 
 fn per_size(k: usize, sizes: &[usize]) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    println!("{:?} metric", metric());
     println!("   n  calls  decided   median    worst  (worst call)");
     for &n in sizes {
         let mut times: Vec<(f64, String)> = Vec::new();
