@@ -854,7 +854,20 @@ impl DistanceField {
         let f = &self.points.enc;
         let mut undecided = Vec::new();
         for (_, a, b) in edges {
-            for (i, &[u, v]) in self.boundary.iter().enumerate() {
+            // A pair whose boxes are at least c apart (certified lower bound of its squared
+            // distance >= c2.hi) is not nearer than c, and cannot settle `true` either.
+            let eb = edge_box(f, a, b);
+            if self
+                .boundary_hull
+                .as_ref()
+                .is_some_and(|h| eb.gap2_lower(h) >= c2.hi)
+            {
+                continue;
+            }
+            for (i, (&[u, v], bb)) in self.boundary.iter().zip(&self.boundary_box).enumerate() {
+                if eb.gap2_lower(bb) >= c2.hi {
+                    continue;
+                }
                 let (lo, hi) = bounds::segment_segment(f[a], f[b], f[u], f[v]);
                 if hi < c2.lo {
                     return Some(true);
@@ -890,12 +903,7 @@ impl DistanceField {
         };
         let mut pairs: Vec<(&QPoint, &QPoint, usize, f64, f64)> = Vec::new();
         let f = &self.points.enc;
-        let edge_box = |a: usize, b: usize| {
-            Box2::from_intervals(
-                [0, 1].map(|k| (f[a][k].0.min(f[b][k].0), f[a][k].1.max(f[b][k].1))),
-            )
-        };
-        let boxes: Vec<Box2> = edges.iter().map(|&(_, a, b)| edge_box(a, b)).collect();
+        let boxes: Vec<Box2> = edges.iter().map(|&(_, a, b)| edge_box(f, a, b)).collect();
         // A certified upper bound L of the least squared distance, from the pairs nearest by
         // their boxes; then only pairs whose box gap (a certified lower bound of their squared
         // distance) is at most L can be nearest or tied (`proofs/double-filters.md`, "Pruning
@@ -1303,6 +1311,13 @@ impl Box2 {
             0.0
         }
     }
+}
+
+/// The box of the segment [a, b]: the hull of its ends' certified enclosures.
+fn edge_box(enc: &[[(f64, f64); 2]], a: usize, b: usize) -> Box2 {
+    Box2::from_intervals(
+        [0, 1].map(|k| (enc[a][k].0.min(enc[b][k].0), enc[a][k].1.max(enc[b][k].1))),
+    )
 }
 
 /// The squared distance between two closed rational segments and a point of [a, b] where it is
