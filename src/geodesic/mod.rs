@@ -169,6 +169,12 @@ impl Vertices {
         }
     }
 
+    /// The box of the segment between vertices a and b, from their certified enclosures.
+    fn segment_box(&self, a: usize, b: usize) -> Box2 {
+        let (ea, eb) = (&self.enc[a], &self.enc[b]);
+        Box2::from_intervals([0, 1].map(|k| (ea[k].0.min(eb[k].0), ea[k].1.max(eb[k].1))))
+    }
+
     /// Is the rational point p strictly inside the counter-clockwise triangle t (exact)?
     /// Are the two triangles certainly farther apart than √c2_hi (certified box gap)? Then
     /// so are any sets inside them, in both metrics (a geodesic is at least as long as the
@@ -402,9 +408,8 @@ impl DistanceField {
                     continue;
                 }
                 field.boundary.push([a, b]);
-                field
-                    .boundary_box
-                    .push(Box2::of(&[&field.points[a], &field.points[b]]));
+                let b2 = field.points.segment_box(a, b);
+                field.boundary_box.push(b2);
                 if beyond != NONE && metric == Metric::Geodesic {
                     // t is on the left of a → b, so the triangle beyond is on the left of b → a.
                     let (seg, cut) = field.propagate(tri, b, a, beyond as usize);
@@ -856,7 +861,7 @@ impl DistanceField {
         for (_, a, b) in edges {
             // A pair whose boxes are at least c apart (certified lower bound of its squared
             // distance >= c2.hi) is not nearer than c, and cannot settle `true` either.
-            let eb = edge_box(f, a, b);
+            let eb = self.points.segment_box(a, b);
             if self
                 .boundary_hull
                 .as_ref()
@@ -903,7 +908,10 @@ impl DistanceField {
         };
         let mut pairs: Vec<(&QPoint, &QPoint, usize, f64, f64)> = Vec::new();
         let f = &self.points.enc;
-        let boxes: Vec<Box2> = edges.iter().map(|&(_, a, b)| edge_box(f, a, b)).collect();
+        let boxes: Vec<Box2> = edges
+            .iter()
+            .map(|&(_, a, b)| self.points.segment_box(a, b))
+            .collect();
         // A certified upper bound L of the least squared distance, from the pairs nearest by
         // their boxes; then only pairs whose box gap (a certified lower bound of their squared
         // distance) is at most L can be nearest or tied (`proofs/double-filters.md`, "Pruning
@@ -1262,21 +1270,6 @@ pub(crate) struct Box2 {
 }
 
 impl Box2 {
-    fn of(points: &[&QPoint]) -> Box2 {
-        let mut b = Box2 {
-            lo: [f64::INFINITY; 2],
-            hi: [f64::NEG_INFINITY; 2],
-        };
-        for p in points {
-            for k in 0..2 {
-                let (l, h) = enclose_f64(&p[k]);
-                b.lo[k] = b.lo[k].min(l);
-                b.hi[k] = b.hi[k].max(h);
-            }
-        }
-        b
-    }
-
     /// The box `[x, y]` of two certified intervals.
     fn from_intervals(b: [(f64, f64); 2]) -> Box2 {
         Box2 {
@@ -1311,13 +1304,6 @@ impl Box2 {
             0.0
         }
     }
-}
-
-/// The box of the segment [a, b]: the hull of its ends' certified enclosures.
-fn edge_box(enc: &[[(f64, f64); 2]], a: usize, b: usize) -> Box2 {
-    Box2::from_intervals(
-        [0, 1].map(|k| (enc[a][k].0.min(enc[b][k].0), enc[a][k].1.max(enc[b][k].1))),
-    )
 }
 
 /// The squared distance between two closed rational segments and a point of [a, b] where it is
