@@ -23,7 +23,7 @@ fn main() {
     let tri = scene
         .triangulation(Default::default())
         .expect("triangulation");
-    let d = vigil::cli::deployment(&scene, &tri, None).expect("deployment");
+    let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
     let curves = Curves::of(&s, &tri);

@@ -19,7 +19,7 @@ fn main() {
     let tri = scene
         .triangulation(Default::default())
         .expect("triangulation");
-    let d = vigil::cli::deployment(&scene, &tri, None).expect("deployment");
+    let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let t0 = std::time::Instant::now();
     let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");

@@ -41,7 +41,7 @@ fn main() {
         let Ok(tri) = scene.triangulation(Default::default()) else {
             continue;
         };
-        let Ok(d) = vigil::cli::deployment(&scene, &tri, None) else {
+        let Ok(d) = vigil::pipeline::deployment(&scene, &tri, None) else {
             continue;
         };
         let Ok(c) = classify(&scene.polygon, &tri, &d) else {

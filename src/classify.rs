@@ -342,8 +342,8 @@ pub fn classify(
         let (r1, r2) = (regular_at(0), regular_at(1));
         if r1.len() == r2.len() {
             st.tie_breaks.push(format!(
-                "type-3 conversion of guard {i}: both endpoints have {} regular triangles, the first listed ({}) is converted",
-                r1.len(),
+                "type-3 conversion of guard {i}: both endpoints have {}, the first listed ({}) is converted",
+                crate::output::count(r1.len(), "regular triangle"),
                 guards[i][0]
             ));
         }
@@ -442,7 +442,8 @@ fn finish(
                 let (n1, n2) = (gc.regular[0].len(), gc.regular[1].len());
                 if n1 == n2 {
                     st.tie_breaks.push(format!(
-                        "guard {i}: both endpoints have {n1} regular triangles, so it rests at the first listed ({})",
+                        "guard {i}: both endpoints have {}, so it rests at the first listed ({})",
+                        crate::output::count(n1, "regular triangle"),
                         h[0]
                     ));
                 }

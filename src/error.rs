@@ -137,6 +137,9 @@ pub enum Error {
     /// malformed argument); exit status 2, like any bad input.
     #[error("{0}")]
     Usage(String),
+    /// An error about the content of an input file, with the file's name.
+    #[error("{file}: {error}")]
+    InFile { file: String, error: Box<Error> },
 }
 
 impl Error {
@@ -150,6 +153,7 @@ impl Error {
             | Error::Usage(_) => 2,
             Error::Limit(_) | Error::Unsupported(_) => 3,
             Error::Internal(_) => 4,
+            Error::InFile { error, .. } => error.exit_code(),
         }
     }
 
@@ -164,6 +168,7 @@ impl Error {
             Error::Unsupported(_) => "unsupported",
             Error::Internal(_) => "internal",
             Error::Usage(_) => "usage",
+            Error::InFile { error, .. } => error.kind(),
         }
     }
 }

@@ -51,7 +51,7 @@ pub fn exact_syntax(data: &[u8]) {
 pub fn law(data: &[u8]) {
     use crate::exact::Rational;
     use crate::geodesic::Metric;
-    use crate::strategy::{State, Strategy, Type2};
+    use crate::strategy::{State, Type2};
     if data.len() < 6 || data.len() > 4096 {
         return;
     }
@@ -67,26 +67,11 @@ pub fn law(data: &[u8]) {
         Metric::Euclidean
     };
     let w = [i64::from(data[4] % 7), i64::from(data[5] % 7), 1];
-    let limits = Limits {
-        max_vertices: 200,
-        ..fuzz_limits()
-    };
-    let Ok(raw) = io::parse(&data[6..], format, &limits) else {
+    let Some(p) = classified(&data[6..], format, 200) else {
         return;
     };
-    let Ok(scene) = Scene::from_raw(&raw, &limits) else {
-        return;
-    };
-    let Ok(tri) = scene.triangulation(Triangulator::Auto) else {
-        return;
-    };
-    let Ok(d) = crate::deploy::minimum(&scene.polygon, &tri) else {
-        return;
-    };
-    let Ok(c) = crate::classify::classify(&scene.polygon, &tri, &d) else {
-        return;
-    };
-    let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, Type2::Exact) else {
+    let (scene, tri) = (p.scene(), p.tri());
+    let Ok(s) = p.law(&ratio, metric, Type2::Exact) else {
         return;
     };
     // A rational point of a triangle chosen by the data.
@@ -128,12 +113,12 @@ pub fn law(data: &[u8]) {
             assert!(a.atom.vertices().iter().all(|v| a.atom.contains(v)));
         }
     }
-    let covered = s.covered(&tri, &placements);
-    let _ = s.uncovered(&tri, &covered, &p);
+    let covered = s.covered(tri, &placements);
+    let _ = s.uncovered(tri, &covered, &p);
     // The critical curves: every s_ext arc lies on its circle (checked by `Arc::new`) and in
     // its triangle.
     for g in &s.guards {
-        for (t, piece) in g.s_ext(&tri).pieces {
+        for (t, piece) in g.s_ext(tri).pieces {
             let (a, b) =
                 match &piece {
                     crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Arc(
@@ -197,13 +182,14 @@ pub fn certify(data: &[u8]) {
     } else {
         Type2::Exact
     };
-    let Some((scene, tri, c)) = classified(&data[5..], format, 40) else {
+    let Some(p) = classified(&data[5..], format, 40) else {
         return;
     };
-    let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, type2) else {
+    let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
+    let Ok(s) = Strategy::new(&scene.polygon, tri, c, &ratio, metric, type2) else {
         return;
     };
-    match crate::verdict::certify(&s, &tri, scene.intruder.as_ref()) {
+    match crate::verdict::certify(&s, tri, scene.intruder.as_ref()) {
         Ok(v) => {
             assert_eq!(v.tracked(), v.fixpoint.invariant().next().is_some());
             if let Some(ce) = &v.counterexample {
@@ -235,22 +221,23 @@ pub fn rmax_and_simulate(data: &[u8]) {
     } else {
         Metric::Euclidean
     };
-    let Some((scene, tri, c)) = classified(&data[4..], format, 24) else {
+    let Some(p) = classified(&data[4..], format, 24) else {
         return;
     };
+    let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
     let opts = crate::speed::RmaxOptions {
         width: Rational::new(1.into(), 16.into()),
         metric,
         type2: Type2::Exact,
         max_decisions: 6,
     };
-    let report = match crate::speed::rmax(&scene.polygon, &tri, &c, None, &opts, &mut |_| {}) {
+    let report = match crate::speed::rmax(&scene.polygon, tri, c, None, &opts, &mut |_| {}) {
         Ok(r) => Some(r),
         Err(e) if e.is_limit() => None,
         Err(e) => panic!("rmax: {e}"),
     };
     let ratio = Rational::new((1 + i64::from(data[2] % 12)).into(), 4.into());
-    let Ok(s) = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, Type2::Exact) else {
+    let Ok(s) = Strategy::new(&scene.polygon, tri, c, &ratio, metric, Type2::Exact) else {
         return;
     };
     let path = match report.and_then(|r| r.witness) {
@@ -272,13 +259,13 @@ pub fn rmax_and_simulate(data: &[u8]) {
                 centroid(usize::from(data[3])),
                 centroid(usize::from(data[2])),
             );
-            match crate::geodesic::path::shortest_path(s.points(), &tri, &a, &b) {
+            match crate::geodesic::path::shortest_path(s.points(), tri, &a, &b) {
                 Some(p) => p,
                 None => return,
             }
         }
     };
-    match crate::sim::simulate(&s, &tri, &path) {
+    match crate::sim::simulate(&s, tri, &path) {
         Ok(sim) => assert!(sim.speed_ok, "a guard faster than v_g"),
         Err(crate::sim::SimError::Partition(_)) => {}
         Err(e) => panic!("simulate on a path inside P: {e}"),
@@ -299,14 +286,15 @@ pub fn plan(data: &[u8]) {
     }
     let format =
         [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
-    let Some((scene, tri, c)) = classified(&data[4..], format, 16) else {
+    let Some(pl) = classified(&data[4..], format, 16) else {
         return;
     };
+    let (scene, tri, c) = (pl.scene(), pl.tri(), &pl.classification);
     let (poly, min) = (&scene.polygon, &c.guards);
     let min: Vec<[usize; 2]> = min.iter().map(|g| g.segment).collect();
-    let s = crate::steer::steer(poly, &tri, &min, 200).expect("steer on a complete deployment");
+    let s = crate::steer::steer(poly, tri, &min, 200).expect("steer on a complete deployment");
     assert_eq!(s.guards.len(), min.len());
-    assert!(crate::deploy::uncovered(&tri, &s.guards).is_empty());
+    assert!(crate::deploy::uncovered(tri, &s.guards).is_empty());
     let ratio = Rational::new((1 + i64::from(data[1] % 12)).into(), 8.into());
     let opts = crate::plan::PlanOptions {
         ratio: ratio.clone(),
@@ -314,17 +302,17 @@ pub fn plan(data: &[u8]) {
         type2: Type2::Exact,
         max_guards: None,
     };
-    let p = match crate::plan::plan(poly, &tri, None, &opts, &mut |_, _| {}) {
+    let p = match crate::plan::plan(poly, tri, None, &opts, &mut |_, _| {}) {
         Ok(p) => p,
         Err(crate::plan::PlanError::Verdict(_) | crate::plan::PlanError::Strategy(_)) => return,
         Err(e) => panic!("plan: {e}"),
     };
-    assert!(crate::deploy::uncovered(&tri, &p.guards).is_empty());
+    assert!(crate::deploy::uncovered(tri, &p.guards).is_empty());
     assert!(p.guards.len() >= p.lower_bound);
-    let c = crate::steer::classify(poly, &tri, &p.guards).expect("the plan classifies");
-    let s = Strategy::new(poly, &tri, &c, &ratio, Metric::Geodesic, Type2::Exact)
+    let c = crate::steer::classify(poly, tri, &p.guards).expect("the plan classifies");
+    let s = Strategy::new(poly, tri, &c, &ratio, Metric::Geodesic, Type2::Exact)
         .expect("the plan's strategy builds");
-    let v = crate::verdict::certify(&s, &tri, None).expect("the plan's verdict");
+    let v = crate::verdict::certify(&s, tri, None).expect("the plan's verdict");
     assert!(v.tracked(), "a plan that escapes");
 }
 
@@ -332,21 +320,20 @@ fn classified(
     data: &[u8],
     format: Format,
     max_vertices: usize,
-) -> Option<(
-    Scene,
-    crate::geom::Triangulation,
-    crate::classify::Classification,
-)> {
+) -> Option<crate::pipeline::Pipeline> {
+    use crate::pipeline::{Loaded, Source};
     let limits = Limits {
         max_vertices,
         ..fuzz_limits()
     };
-    let raw = io::parse(data, format, &limits).ok()?;
-    let scene = Scene::from_raw(&raw, &limits).ok()?;
-    let tri = scene.triangulation(Triangulator::Auto).ok()?;
-    let d = crate::deploy::minimum(&scene.polygon, &tri).ok()?;
-    let c = crate::classify::classify(&scene.polygon, &tri, &d).ok()?;
-    Some((scene, tri, c))
+    let source = Source::Bytes {
+        bytes: data,
+        format,
+    };
+    let mut loaded = Loaded::load(&source, Triangulator::Auto, &limits).ok()?;
+    // The minimum deployment, whatever guards the input names.
+    loaded.scene.guards = None;
+    loaded.deploy(None).ok()
 }
 
 /// Small limits keep each fuzz input fast.

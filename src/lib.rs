@@ -3,6 +3,8 @@
 //! Targets: Hybrid Systems meets Computational Geometry"). See `ARCHITECTURE.md` for the
 //! pipeline and where each concept of the paper lives.
 
+#![forbid(unsafe_code)]
+
 pub mod classify;
 pub mod cli;
 pub mod deploy;
@@ -12,7 +14,9 @@ pub mod geodesic;
 pub mod geom;
 pub mod io;
 pub mod limits;
+pub mod output;
 pub mod partition;
+pub mod pipeline;
 pub mod plan;
 pub mod plan_rmax;
 pub mod reach;

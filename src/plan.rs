@@ -78,7 +78,7 @@ pub enum PlanError {
     Deploy(#[from] crate::error::Error),
     #[error("the plan needs {count} guards, more than --max-guards {limit}")]
     TooManyGuards { limit: usize, count: usize },
-    #[error("--guards {requested} is below {minimum}, the size of the minimum complete deployment: no deployment of {requested} guards is complete")]
+    #[error("{requested} guards is below {minimum}, the size of the minimum complete deployment: no deployment of {requested} guards is complete")]
     TooFewGuards { requested: usize, minimum: usize },
     #[error("no complete deployment of {guards} guards could be bracketed: every r_max search tried was refused as a limit of this version ({tried} tried)")]
     NothingBracketed { guards: usize, tried: usize },

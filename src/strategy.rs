@@ -25,7 +25,7 @@ use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
 
 /// How a type-2 guard's demand takes a regular triangle t (SPEC §5.4(b)).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Type2 {
     /// B_t itself.

@@ -27,7 +27,7 @@ use common::load;
 
 fn strategy(scene: &Scene, r: &Rational) -> (Strategy, Triangulation) {
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
     let c = classify(&scene.polygon, &tri, &d).unwrap();
     let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
     (s, tri)
@@ -227,7 +227,7 @@ fn atom_corners_agree_with_the_plain_construction() {
         for &(f, n, d) in WITH_ATOMS {
             let scene = load(&format!("../shared/corpus/agplib/{f}"));
             let tri = scene.triangulation(Triangulator::Auto).unwrap();
-            let dep = vigil::cli::deployment(&scene, &tri, None).unwrap();
+            let dep = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
             let c = classify(&scene.polygon, &tri, &dep).unwrap();
             let s = Strategy::new(&scene.polygon, &tri, &c, &q(n, d), metric, Type2::Exact);
             for g in &s.unwrap().guards {
@@ -1213,7 +1213,7 @@ fn offset_lines_hold_the_straight_level_pieces() {
     let (mut segments, mut lines) = (0usize, 0usize);
     for (scene, r) in scenes {
         let tri = scene.triangulation(Triangulator::Auto).unwrap();
-        let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+        let d = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
         let c = classify(&scene.polygon, &tri, &d).unwrap();
         let s = Strategy::new(
             &scene.polygon,

@@ -429,7 +429,9 @@ fn replay_files_missing_or_malformed_fields_are_refused() {
         (
             "no_counterexample",
             |v| {
-                v["counterexample"] = serde_json::Value::Null;
+                // A tracked verdict's output: no counterexample key at all.
+                v.as_object_mut().unwrap().remove("counterexample");
+                v["verdict"] = serde_json::json!("tracked");
             },
             "no counterexample to replay",
         ),

@@ -376,12 +376,13 @@ fn cli_classify_json_shape_and_reruns_are_byte_identical() {
     assert_eq!(v["guards"][0]["type"], 3);
     assert_eq!(v["guards"][0]["rest"], 5);
     assert_eq!(v["guards"][0]["active"], 2);
-    assert!(
-        v["guards"][0]["unsafe_zones"]["2"].is_array()
-            && v["guards"][0]["unsafe_zones"]["5"].is_array()
-    );
-    assert_eq!(v["guards"][0]["s_int"]["2"], serde_json::json!([[2, 9]]));
-    assert!(v["guards"][0]["p_r"]["2"].as_array().unwrap().len() == 2);
+    // One zone per endpoint with a non-empty unsafe zone, in the segment's order.
+    let zones = v["guards"][0]["zones"].as_array().unwrap();
+    let at: Vec<&serde_json::Value> = zones.iter().map(|z| &z["vertex"]).collect();
+    assert_eq!(serde_json::json!(at), serde_json::json!([2, 5]));
+    assert!(zones.iter().all(|z| z["unsafe_zone"].is_array()));
+    assert_eq!(zones[0]["s_int"], serde_json::json!([[2, 9]]));
+    assert!(zones[0]["p_r"].as_array().unwrap().len() == 2);
     let tris = v["triangles"].as_array().unwrap();
     assert_eq!(tris.len(), 8);
     assert!(tris
@@ -395,11 +396,11 @@ fn cli_classify_json_shape_and_reruns_are_byte_identical() {
         tj["triangles"],
         "the same triangles in the same order"
     );
-    // A static guard has active null.
+    // A static guard has no active endpoint: the field is absent.
     let f2 = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/fig2-type0.json");
     let (_, s, _) = common::vigil(&["classify", f2.to_str().unwrap(), "--json"]);
     let v: serde_json::Value = serde_json::from_str(&s).unwrap();
-    assert!(v["guards"][0]["active"].is_null());
+    assert!(v["guards"][0].get("active").is_none());
     assert_eq!(v["guards"][0]["type"], 0);
 }
 

@@ -46,7 +46,7 @@ fn builtin_example_runs() {
     // The README's main job: tracked at the scene's 1/4, escapes at 1.
     let (code, out, err) = vigil(&["certify"]);
     assert_eq!(code, 0, "{out}{err}");
-    assert!(out.starts_with("tracked"), "{out}");
+    assert!(out.starts_with("TRACKED"), "{out}");
     let (code, out, _) = vigil(&["certify", "--ratio", "1"]);
     assert_eq!(code, 1, "{out}");
     let v = ok_json(&["classify", "--json"]);
@@ -145,13 +145,21 @@ fn deploy_json_shape() {
     let guards = v["guards"].as_array().unwrap();
     assert!(!guards.is_empty() && guards.len() <= 7);
     for g in guards {
-        assert!(g[0].as_u64() < g[1].as_u64(), "smaller index first");
+        let s = &g["segment"];
+        assert!(s[0].as_u64() < s[1].as_u64(), "smaller index first");
+        assert!(g["kind"] == "diagonal" || g["kind"] == "edge", "{g}");
     }
     // Given guards are kept as given, in order and orientation.
     let g = ok_json(&["deploy", fp, "--json", "--guards", "1-0,4-9,17-12,25-20"]);
     assert_eq!(g["source"], "given");
+    let segments: Vec<&Value> = g["guards"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| &x["segment"])
+        .collect();
     assert_eq!(
-        g["guards"],
+        serde_json::json!(segments),
         serde_json::json!([[1, 0], [4, 9], [17, 12], [25, 20]])
     );
     // Deterministic across runs.
@@ -195,7 +203,7 @@ fn formats_and_overrides() {
     );
     let v = ok_json(&["validate", s.to_str().unwrap(), "--json"]);
     assert_eq!(v["ratio"], "3/4");
-    assert_eq!(v["representation"], "exact-double");
+    assert_eq!(v["coordinates"], "rational");
 }
 
 #[test]
@@ -267,7 +275,7 @@ fn usage_errors_with_json_are_json_objects() {
             "--replay",
         ),
         (vec!["frobnicate", "--json"], "frobnicate"),
-        (vec!["plan", "--guards", "2", "--json"], "--maximize-rmax"),
+        (vec!["plan", "--count", "2", "--json"], "--maximize-rmax"),
     ] {
         let (code, out, err) = vigil(&args);
         assert_eq!(code, 2, "{args:?}: {out}{err}");

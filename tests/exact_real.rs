@@ -1095,8 +1095,8 @@ fn evaluate_reports_as_json() {
         (1, false, want.as_str())
     );
     assert_eq!(
-        r.to_json(),
-        format!("{{\"sign\": 1, \"zero\": false, \"decimal\": \"{want}\"}}")
+        vigil::output::document("exact", &r),
+        format!("{{\"schema\":\"vigil/1\",\"command\":\"exact\",\"sign\":1,\"zero\":false,\"decimal\":\"{want}\"}}\n")
     );
     let cases = [
         // φ² − φ − 1
@@ -1137,7 +1137,13 @@ fn evaluate_reports_as_json() {
             "{expr}"
         );
         // The JSON is valid and says the same as the serde serialisation of the report.
-        let parsed: serde_json::Value = serde_json::from_str(&r.to_json()).unwrap();
+        let mut parsed: serde_json::Value =
+            serde_json::from_str(&vigil::output::document("exact", &r)).unwrap();
+        assert_eq!(parsed["schema"], "vigil/1");
+        assert_eq!(parsed["command"], "exact");
+        let o = parsed.as_object_mut().unwrap();
+        o.remove("schema");
+        o.remove("command");
         assert_eq!(parsed, serde_json::to_value(&r).unwrap(), "{expr}");
         assert_eq!(parsed["decimal"], decimal);
         assert_eq!(parsed["zero"], sign == 0);

@@ -26,7 +26,7 @@ use common::load;
 
 fn strategy(scene: &Scene, r: &Rational, metric: Metric) -> (Strategy, vigil::geom::Triangulation) {
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
     let c = classify(&scene.polygon, &tri, &d).unwrap();
     (
         Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap(),
@@ -125,7 +125,7 @@ fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
     for rel in &candidates {
         let scene = load(rel);
         let tri = scene.triangulation(Triangulator::Auto).unwrap();
-        let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+        let d = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
         let c = classify(&scene.polygon, &tri, &d).unwrap();
         if Strategy::new(
             &scene.polygon,
@@ -234,9 +234,9 @@ fn law_command_end_to_end() {
     assert_eq!(g["state"], "moving");
     // The exact strings read back with `vigil exact` to the printed decimals.
     for k in 0..2 {
-        let exact = g["position_exact"][k].as_str().unwrap();
+        let exact = g["position"][k]["exact"].as_str().unwrap();
         let e = law_json(&["exact", exact, "--digits", "20", "--json"]);
-        assert_eq!(e["decimal"], g["position"][k], "{exact}");
+        assert_eq!(e["decimal"], g["position"][k]["decimal"], "{exact}");
     }
     // Covered: a moving guard covers A(i), the two triangles on 2-5 (t1, t2).
     assert_eq!(v["covered"], serde_json::json!([1, 2]));
@@ -266,7 +266,10 @@ fn law_command_end_to_end() {
     assert_eq!(v["guards"][0]["state"], "at_v1");
     assert_eq!(
         v["guards"][0]["position"],
-        serde_json::json!(["-500.00000000000000000000", "866.00000000000000000000"])
+        serde_json::json!([
+            {"exact": "-500", "decimal": "-500.00000000000000000000"},
+            {"exact": "866", "decimal": "866.00000000000000000000"}
+        ])
     );
     // The scene's own ratio is used without --ratio.
     let v = law_json(&["law", "examples/fig3-type1.json", "--at", "0,0", "--json"]);
@@ -805,7 +808,7 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
 fn type_one_demands_ignore_regular_triangles() {
     let scene = load("../shared/corpus/agplib/agp2009a-orthorand/random-100-5.pol");
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
     let c = classify(&scene.polygon, &tri, &d).unwrap();
     let mut with_regular = 0;
     for mode in [Type2::Exact, Type2::Triangle] {

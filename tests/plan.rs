@@ -310,10 +310,10 @@ fn plan_command_line() {
     assert_eq!(code, 3, "{err}");
     assert!(err.contains("--max-guards"), "{err}");
     // Fewer guards than any complete deployment: a usage error naming the minimum.
-    let (code, _, err) = vigil(&["plan", h, "--maximize-rmax", "--guards", "0"]);
+    let (code, _, err) = vigil(&["plan", h, "--maximize-rmax", "--count", "0"]);
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("--guards 0") && err.contains("below 1"),
+        err.contains("--count 0") && err.contains("below 1"),
         "{err}"
     );
 }

@@ -62,7 +62,7 @@ fn law_at(s: &Strategy, tv: [u32; 3], p: &QPoint) -> (Vec<State>, bool) {
 /// The verdict of the scene's own triangulation and guards (default: the DP minimum).
 fn verdict(scene: &Scene, r: &Rational, m: Metric) -> (bool, Vec<[usize; 2]>, Vec<[u32; 2]>) {
     let tri = scene.triangulation(Default::default()).unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
     let s = Strategy::new(&scene.polygon, &tri, &c, r, m, Type2::Exact).unwrap();
     let v = vigil::verdict::certify(&s, &tri, scene.intruder.as_ref())

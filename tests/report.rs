@@ -161,8 +161,8 @@ fn report_pages_load_animate_and_draw_in_a_browser() {
     }
 }
 
-/// `report --json` writes the same page and prints a summary whose verdict and exit status
-/// agree with `certify` on the same scene (the census tool passes `--json` to every command).
+/// `report --json` writes the same page and prints a summary whose verdict agrees with
+/// `certify` on the same scene; having written the page it exits 0 whatever the verdict.
 #[test]
 fn report_json_summary_agrees_with_certify() {
     let dir = std::env::temp_dir().join(format!("vigil-report-json-{}", std::process::id()));
@@ -176,10 +176,15 @@ fn report_json_summary_agrees_with_certify() {
             serde_json::from_str(stdout.trim()).unwrap_or_else(|e| panic!("{e}: {stdout} {err}"));
         let (ccode, cout, _) = vigil(&["certify", "--ratio", r, "--json"]);
         let c: serde_json::Value = serde_json::from_str(cout.trim()).unwrap();
-        assert_eq!(code, ccode, "r = {r}");
+        assert_eq!(code, 0, "r = {r}: the page was written");
+        assert_eq!(
+            ccode,
+            if c["verdict"] == "tracked" { 0 } else { 1 },
+            "r = {r}"
+        );
         assert_eq!(v["verdict"], c["verdict"], "r = {r}");
         assert_eq!(v["ratio"], r);
-        assert_eq!(v["rmax"], false);
+        assert!(v.get("rmax").is_none(), "--no-rmax: {v}");
         assert_eq!(v["output"], out_s);
         self_contained(&std::fs::read_to_string(&out).unwrap());
     }

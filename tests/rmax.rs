@@ -25,7 +25,7 @@ fn scene_of(json: &str) -> Scene {
 
 fn setup(scene: &Scene) -> (Triangulation, Classification) {
     let tri = scene.triangulation(Default::default()).unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
     (tri, c)
 }
@@ -281,15 +281,18 @@ fn rmax_command_line() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["rmax"]["lo"], "3/5");
     assert!(v["rmax"]["hi"].is_string());
-    assert_eq!(v["paper"]["r_prime"]["value"], "3/5");
+    assert_eq!(v["paper"]["r_prime"]["value"]["exact"], "3/5");
+    assert_eq!(v["rmax"]["kind"], "bracket");
     assert_eq!(v["paper"]["r_prime"]["upper_bound_consistent"], true);
     assert_eq!(
         v["decisions"].as_u64(),
         Some(v["log"].as_array().unwrap().len() as u64)
     );
     let (_, again, _) = vigil(&["rmax", p, "--json"]);
-    let w: serde_json::Value = serde_json::from_str(&again).unwrap();
-    assert_eq!(v["rmax"], w["rmax"]);
+    assert_eq!(
+        out, again,
+        "byte-identical reruns (no wall-clock without --timings)"
+    );
     // Bad widths are input errors.
     for bad in ["0", "2", "-1/2", "x"] {
         let (code, _, err) = vigil(&["rmax", p, "--width", bad]);

@@ -28,7 +28,7 @@ fn scene_of(json: &str) -> Scene {
 
 fn law(scene: &Scene, r: &Rational) -> (Triangulation, Strategy) {
     let tri = scene.triangulation(Default::default()).unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
     let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
     (tri, s)

@@ -1,104 +1,194 @@
-//! `vigil certify`: the verdict's report (text or the JSON of issue 6 / SPEC §11).
+//! `vigil certify`: the exact verdict at a ratio (SPEC §7), with the counterexample when
+//! the intruder escapes, and optionally the automaton.
 
+use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
+use super::{emit, Ctx, Report};
+use crate::error::Error;
 use crate::exact::rational::format_rational;
-use crate::exact::Value;
-use crate::geom::curve::QPoint;
-use crate::geom::Triangulation;
-use crate::strategy::{State, Strategy};
-use crate::verdict::Verdict;
-use serde_json::json;
+use crate::output::{human, point, Num, HUMAN_DIGITS};
+use crate::strategy::State;
+use serde::Serialize;
+use std::path::PathBuf;
 
-fn point_json(p: &QPoint) -> serde_json::Value {
-    json!([format_rational(&p[0]), format_rational(&p[1])])
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    pub input: Input,
+    #[command(flatten)]
+    pub ratio: RatioArg,
+    #[command(flatten)]
+    pub law: LawOpts,
+    #[command(flatten)]
+    pub guards: GuardArg,
+    /// Write the hybrid automaton (modes, laws, regions, transitions) as JSON here.
+    #[arg(long, value_name = "FILE")]
+    pub automaton: Option<PathBuf>,
+    /// Write the region graph as Graphviz DOT here.
+    #[arg(long, value_name = "FILE")]
+    pub dot: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutputOpts,
 }
 
-/// SPEC §11: a rational as "p/q", any other exact number as {"exact", "decimal"}.
-fn value_json(v: &Value, digits: usize) -> serde_json::Value {
-    match v.as_k1().and_then(|s| s.as_rational()) {
-        Some(q) => json!(format_rational(&q)),
-        None => json!({"exact": v.to_string(), "decimal": v.to_decimal(digits)}),
-    }
+/// An intruder path from the start to an uncovered point p*, re-checked against the law.
+#[derive(Serialize)]
+pub(super) struct Counterexample {
+    /// p*, strictly inside its cell.
+    point: [String; 2],
+    triangle: [u32; 3],
+    triangle_index: usize,
+    start: [String; 2],
+    path: Vec<[String; 2]>,
+    /// The mode (one state per guard) along each stretch of the path.
+    modes: Vec<Vec<State>>,
+    /// When coverage is first lost (the intruder at speed r).
+    time_lost: Num,
+    /// When the intruder reaches p*.
+    time_at_point: Num,
+    states_at_loss: Vec<State>,
+    guards_at_loss: Vec<[Num; 2]>,
+    #[serde(skip)]
+    text: String,
 }
 
-pub(super) fn report(
-    s: &Strategy,
-    tri: &Triangulation,
-    v: &Verdict,
-    digits: usize,
-    as_json: bool,
-) -> String {
-    let ce = v.counterexample.as_ref();
-    if as_json {
-        let counterexample = ce.map(|c| {
-            json!({
-                "point": point_json(&c.point),
-                "triangle": tri.triangles()[c.triangle],
-                "triangle_index": c.triangle,
-                "start": point_json(&c.start),
-                "path": c.path.iter().map(point_json).collect::<Vec<_>>(),
-                "modes": c.modes,
-                "time_lost": super::simulate::exact_json(&c.time_lost, digits),
-                "time_at_point": {"exact": c.time_at_point.to_string(), "decimal": c.time_at_point.to_decimal(digits)},
-                "states_at_loss": c.states_at_loss,
-                "guards_at_loss": c.guards_at_loss.iter()
-                    .map(|p| json!([value_json(&p[0], digits), value_json(&p[1], digits)]))
-                    .collect::<Vec<_>>(),
-            })
-        });
-        let out = json!({
-            "verdict": if v.tracked() { "tracked" } else { "escapes" },
-            "ratio": format_rational(&s.ratio),
-            "metric": s.metric,
-            "type2": s.type2.as_str(),
-            "guards": s.guards.len(),
-            "cells": v.partition.cells.len(),
-            "regions": v.partition.regions.len(),
-            "fixpoint": {"iterations": v.fixpoint.iterations},
-            "counterexample": counterexample,
-        });
-        return format!("{out}\n");
-    }
-    let mut out = format!(
-        "{}: r = {}, {:?} metric, type2 {}, {} guards, {} cells, {} regions, fixpoint after {} iterations\n",
-        if v.tracked() { "tracked" } else { "escapes" },
-        format_rational(&s.ratio),
-        s.metric,
-        s.type2.as_str(),
-        s.guards.len(),
-        v.partition.cells.len(),
-        v.partition.regions.len(),
-        v.fixpoint.iterations,
-    );
-    if let Some(c) = ce {
-        let pt = |p: &QPoint| format!("({}, {})", format_rational(&p[0]), format_rational(&p[1]));
-        out += &format!(
-            "uncovered point p* = {} in triangle {:?}\npath: {}\nfirst loss at t = {} (= {}), reaches p* at t = {} (= {})\n",
-            pt(&c.point),
-            tri.triangles()[c.triangle],
-            c.path.iter().map(pt).collect::<Vec<_>>().join(" -> "),
-            c.time_lost.to_decimal(digits),
-            super::simulate::exact_text(&c.time_lost),
-            c.time_at_point.to_decimal(digits),
-            c.time_at_point
+#[derive(Serialize)]
+struct CertifyReport {
+    /// "tracked" or "escapes".
+    verdict: &'static str,
+    ratio: String,
+    metric: crate::geodesic::Metric,
+    type2: crate::strategy::Type2,
+    guards: Vec<[usize; 2]>,
+    cells: usize,
+    regions: usize,
+    fixpoint: Fixpoint,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    counterexample: Option<Counterexample>,
+    #[serde(skip)]
+    setting: String,
+}
+
+#[derive(Serialize)]
+struct Fixpoint {
+    iterations: usize,
+}
+
+impl Report for CertifyReport {
+    fn text(&self) -> String {
+        let mut out = format!(
+            "{}: {}; {}, {}, {}, fixpoint after {}\n",
+            if self.counterexample.is_none() {
+                "TRACKED"
+            } else {
+                "ESCAPES"
+            },
+            self.setting,
+            crate::output::count(self.guards.len(), "guard"),
+            crate::output::count(self.cells, "cell"),
+            crate::output::count(self.regions, "region"),
+            crate::output::count(self.fixpoint.iterations, "iteration"),
         );
-        for (g, (st, p)) in s
-            .guards
-            .iter()
-            .zip(c.states_at_loss.iter().zip(&c.guards_at_loss))
-        {
-            let at = match st {
-                State::AtV1 => format!("at {}", g.segment[0]),
-                State::AtV2 => format!("at {}", g.segment[1]),
-                State::Moving => "moving".into(),
-            };
-            out += &format!(
-                "  guard {}-{}: {at}, ({}, {})\n",
-                g.segment[0],
-                g.segment[1],
-                p[0].to_decimal(digits),
-                p[1].to_decimal(digits)
-            );
+        if let Some(c) = &self.counterexample {
+            out += &c.text;
         }
+        out
     }
-    out
+}
+
+pub(super) fn counterexample(
+    s: &crate::strategy::Strategy,
+    tri: &crate::geom::Triangulation,
+    c: &crate::verdict::Counterexample,
+    digits: usize,
+) -> Counterexample {
+    let pt = |p: &crate::geom::curve::QPoint| {
+        format!("({}, {})", format_rational(&p[0]), format_rational(&p[1]))
+    };
+    let hv = |v: &crate::exact::Value| human(&v.to_string(), &v.to_decimal(HUMAN_DIGITS));
+    let lost = Num::real(&c.time_lost, HUMAN_DIGITS);
+    let mut text = format!(
+        "uncovered point p* = {} in triangle {} {} {}\npath: {}\ncoverage first lost at t = {}; p* reached at t = {}\n",
+        pt(&c.point),
+        tri.triangles()[c.triangle][0],
+        tri.triangles()[c.triangle][1],
+        tri.triangles()[c.triangle][2],
+        c.path.iter().map(pt).collect::<Vec<_>>().join(" -> "),
+        human(&lost.exact, &lost.decimal),
+        human(&c.time_at_point.to_string(), &c.time_at_point.to_decimal(HUMAN_DIGITS)),
+    );
+    for (g, (st, p)) in s
+        .guards
+        .iter()
+        .zip(c.states_at_loss.iter().zip(&c.guards_at_loss))
+    {
+        text += &format!(
+            "  guard {}-{} when p* is reached: {}, at ({}, {})\n",
+            g.segment[0],
+            g.segment[1],
+            super::law::state_text(g.segment, *st),
+            hv(&p[0]),
+            hv(&p[1])
+        );
+    }
+    Counterexample {
+        point: point(&c.point),
+        triangle: tri.triangles()[c.triangle],
+        triangle_index: c.triangle,
+        start: point(&c.start),
+        path: c.path.iter().map(point).collect(),
+        modes: c.modes.clone(),
+        time_lost: Num::real(&c.time_lost, digits),
+        time_at_point: Num::sqrt_sum(&c.time_at_point, digits),
+        states_at_loss: c.states_at_loss.clone(),
+        guards_at_loss: c
+            .guards_at_loss
+            .iter()
+            .map(|p| [Num::value(&p[0], digits), Num::value(&p[1], digits)])
+            .collect(),
+        text,
+    }
+}
+
+impl Args {
+    pub(super) fn run(&self, ctx: &Ctx, out: &mut dyn std::io::Write) -> Result<i32, Error> {
+        let p = self.guards.pipeline(&self.input, &ctx.limits)?;
+        let r = self.ratio.of(p.scene(), &ctx.limits)?;
+        let s = p.law(&r, self.law.metric(), self.law.type2())?;
+        let v = p.verdict(&s)?;
+        let digits = self.out.digits;
+        let write = |path: &PathBuf, text: String| {
+            std::fs::write(path, text).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
+        };
+        if let Some(path) = &self.automaton {
+            write(
+                path,
+                crate::partition::automaton::to_json(&s, &v.partition, &v.fixpoint, digits),
+            )?;
+        }
+        if let Some(path) = &self.dot {
+            write(
+                path,
+                crate::partition::automaton::to_dot(&v.partition, &v.fixpoint),
+            )?;
+        }
+        let rep = CertifyReport {
+            verdict: if v.tracked() { "tracked" } else { "escapes" },
+            ratio: format_rational(&s.ratio),
+            metric: s.metric,
+            type2: s.type2,
+            guards: s.guards.iter().map(|g| g.segment).collect(),
+            cells: v.partition.cells.len(),
+            regions: v.partition.regions.len(),
+            fixpoint: Fixpoint {
+                iterations: v.fixpoint.iterations,
+            },
+            counterexample: v
+                .counterexample
+                .as_ref()
+                .map(|c| counterexample(&s, p.tri(), c, digits)),
+            setting: super::curves::setting(&s),
+        };
+        emit(out, "certify", self.out.json, &rep)?;
+        Ok(if v.tracked() { 0 } else { 1 })
+    }
 }

@@ -1,539 +1,179 @@
 //! `vigil simulate`: the intruder along a polyline (given, an adversary, or a certify
 //! counterexample replayed), the guards by the law, coverage events at exact times.
 
+use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
+use super::simulate_input::{self as input, Adversary, Certified};
+use super::{emit, Ctx, Report};
 use crate::error::{Error, ParseError};
 use crate::exact::rational::format_rational;
-use crate::exact::{Rational, Real, SqrtSum};
-use crate::geom::curve::QPoint;
-use crate::geom::Triangulation;
-use crate::limits::Limits;
-use crate::sim::{EventKind, SimError, Simulation};
-use crate::strategy::Strategy;
-use serde_json::json;
+use crate::exact::{Rational, Real};
+use crate::output::{count, human, point, Num, HUMAN_DIGITS};
+use crate::sim::{EventKind, Simulation};
+use crate::strategy::State;
+use serde::Serialize;
+use std::path::PathBuf;
 
-fn bad(m: impl Into<String>) -> Error {
-    Error::Parse(ParseError::new(m.into()))
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    pub input: Input,
+    #[command(flatten)]
+    pub ratio: RatioArg,
+    /// The intruder's polyline: a JSON file `{"path": [[x, y], ...]}` (or a bare list).
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["adversary", "replay"])]
+    pub path: Option<PathBuf>,
+    /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS, default 8
+    /// steps) | oscillate:GUARD (or oscillate:GUARD:K, default 3 round trips); at most 1000
+    /// steps or round trips; from the scene's intruder start, else the centroid of the
+    /// first triangle.
+    #[arg(
+        long,
+        value_name = "NAME",
+        conflicts_with = "replay",
+        allow_hyphen_values = true
+    )]
+    pub adversary: Option<String>,
+    /// Replay the counterexample of a `vigil certify --json` output saved to this file: the
+    /// intruder must be first uncovered exactly at its `time_lost` and reach p* uncovered
+    /// exactly at its `time_at_point` (the report says whether it was reproduced).
+    #[arg(long, value_name = "FILE")]
+    pub replay: Option<PathBuf>,
+    /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
+    #[arg(long)]
+    pub line_of_sight: bool,
+    #[command(flatten)]
+    pub law: LawOpts,
+    #[command(flatten)]
+    pub guards: GuardArg,
+    #[command(flatten)]
+    pub out: OutputOpts,
 }
 
-fn bad_at(location: &str, m: impl Into<String>) -> Error {
-    Error::Parse(ParseError::at(location, m))
-}
-
-/// One coordinate, a JSON string or number read exactly; `at` names it (`path[3][1]`).
-fn number(v: &serde_json::Value, at: &str, limits: &Limits) -> Result<Rational, Error> {
-    let text = match v {
-        serde_json::Value::String(s) => s.clone(),
-        serde_json::Value::Number(n) => n.to_string(),
-        other => {
-            return Err(bad_at(
-                at,
-                format!("a coordinate must be a number, got {other}"),
-            ))
-        }
-    };
-    crate::io::number::parse_num(&text, limits)
-        .map(|n| n.to_rational())
-        .map_err(|e| match e {
-            crate::io::number::NumberError::Limit(l) => Error::Limit(l),
-            crate::io::number::NumberError::Bad(m) => bad_at(at, m),
-        })
-}
-
-/// A list of `[x, y]` points; `at` names the list (`--path FILE: path`), and each error
-/// the point and coordinate (`…path[2][0]`).
-fn points(v: &serde_json::Value, at: &str, limits: &Limits) -> Result<Vec<QPoint>, Error> {
-    let list = v.as_array().ok_or_else(|| {
-        bad_at(
-            at,
-            format!("expected a list of [x, y] points, got {}", short(v)),
-        )
-    })?;
-    list.iter()
-        .enumerate()
-        .map(|(i, p)| match p.as_array().map(Vec::as_slice) {
-            Some([x, y]) => Ok([
-                number(x, &format!("{at}[{i}][0]"), limits)?,
-                number(y, &format!("{at}[{i}][1]"), limits)?,
-            ]),
-            _ => Err(bad_at(
-                &format!("{at}[{i}]"),
-                format!("a path point must be [x, y], got {}", short(p)),
-            )),
-        })
-        .collect()
-}
-
-/// A JSON value for a message, cut to 60 characters.
-fn short(v: &serde_json::Value) -> String {
-    let t = v.to_string();
-    if t.chars().count() > 60 {
-        format!("{}...", t.chars().take(57).collect::<String>())
-    } else {
-        t
+/// The default intruder start: the scene's, else the centroid of triangle 0.
+pub(super) fn start_of(p: &crate::pipeline::Pipeline) -> Result<crate::geom::curve::QPoint, Error> {
+    if let Some(q) = &p.scene().intruder {
+        return Ok(q.clone());
     }
-}
-
-/// Read a JSON argument file within `--max-bytes`; `flag` (`--path FILE`) prefixes errors.
-fn read_json(
-    path: &std::path::Path,
-    flag: &str,
-    limits: &Limits,
-) -> Result<serde_json::Value, Error> {
-    if let Ok(meta) = std::fs::metadata(path) {
-        limits.check_bytes(meta.len())?;
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io(format!("{flag}: {e}")))?;
-    serde_json::from_str(&text).map_err(|e| bad(format!("{flag}: not JSON: {e}")))
-}
-
-/// A path file: `{"path": [[x, y], ...]}` (free-form keys name, description, comment, x-*
-/// allowed, as in a scene) or a bare list of points.
-pub(super) fn read_path(path: &std::path::Path, limits: &Limits) -> Result<Vec<QPoint>, Error> {
-    let flag = format!("--path {}", path.display());
-    let v = read_json(path, &flag, limits)?;
-    let list = match &v {
-        serde_json::Value::Object(o) => {
-            let list = o
-                .get("path")
-                .ok_or_else(|| bad(format!("{flag}: missing \"path\"")))?;
-            for k in o.keys() {
-                let free =
-                    k.starts_with("x-") || matches!(k.as_str(), "name" | "description" | "comment");
-                if k != "path" && !free {
-                    return Err(bad(format!(
-                        "{flag}: unknown key \"{k}\" (expected \"path\"; free-form keys: name, description, comment, x-*)"
-                    )));
-                }
-            }
-            list
-        }
-        serde_json::Value::Array(_) => &v,
-        other => {
-            return Err(bad(format!(
-                "{flag}: expected {{\"path\": [[x, y], ...]}} or a list of points, got {}",
-                short(other)
-            )))
-        }
-    };
-    points(list, &format!("{flag}: path"), limits)
-}
-
-/// What a replay checks: the certified first loss and arrival at p*, as their exact texts
-/// and values.
-pub(super) struct Certified {
-    pub time_lost: String,
-    pub time_at_point: String,
-    lost: Real,
-    at_point: Real,
-}
-
-/// An exact time of the certificate, `{"exact": "...", "decimal": "..."}` (the decimal is
-/// display only): missing or malformed is an input error naming the field.
-fn certified_time(
-    ce: &serde_json::Map<String, serde_json::Value>,
-    key: &str,
-    flag: &str,
-) -> Result<(String, Real), Error> {
-    let at = format!("{flag}: counterexample.{key}");
-    let t = ce.get(key).ok_or_else(|| bad_at(&at, "missing"))?;
-    let obj = t.as_object().ok_or_else(|| {
-        bad_at(
-            &at,
-            format!(
-                "expected {{\"exact\": ..., \"decimal\": ...}}, got {}",
-                short(t)
-            ),
-        )
-    })?;
-    let at = format!("{at}.exact");
-    let text = match obj.get("exact") {
-        None => return Err(bad_at(&at, "missing")),
-        Some(serde_json::Value::String(s)) => s.clone(),
-        Some(other) => {
-            return Err(bad_at(
-                &at,
-                format!("expected an exact number as a string, got {}", short(other)),
-            ))
-        }
-    };
-    use crate::exact::syntax::SyntaxErrorKind as K;
-    match crate::exact::syntax::parse_real(&text) {
-        Ok(x) => Ok((text, x)),
-        Err(
-            e @ crate::exact::syntax::SyntaxError {
-                kind: K::TooLong | K::TooDeep | K::TooExpensive(_),
-                ..
-            },
-        ) => Err(super::exact_error(
-            &e,
-            0,
-            crate::exact::syntax::PRECISION_LIMIT_BITS,
-        )),
-        Err(e) => {
-            let shown = if text.chars().count() > 60 {
-                format!("{}...", text.chars().take(57).collect::<String>())
-            } else {
-                text
-            };
-            Err(bad_at(
-                &at,
-                format!(
-                    "'{shown}' is not an exact number (byte {}: {})",
-                    e.position,
-                    e.message()
-                ),
-            ))
-        }
-    }
-}
-
-/// The counterexample of a `vigil certify --json` output: its path and certified times, all
-/// three required.
-pub(super) fn read_replay(
-    path: &std::path::Path,
-    limits: &Limits,
-) -> Result<(Vec<QPoint>, Certified), Error> {
-    let flag = format!("--replay {}", path.display());
-    let v = read_json(path, &flag, limits)?;
-    let obj = v.as_object().ok_or_else(|| {
-        bad(format!(
-            "{flag}: expected the JSON object of `vigil certify --json`, got {}",
-            short(&v)
-        ))
-    })?;
-    let ce = match obj.get("counterexample") {
-        None => {
-            return Err(bad_at(
-                &format!("{flag}: counterexample"),
-                "missing (expected the output of `vigil certify --json`)",
-            ))
-        }
-        Some(serde_json::Value::Null) => {
-            return Err(bad(format!(
-                "{flag}: no counterexample to replay (the verdict is tracked)"
-            )))
-        }
-        Some(serde_json::Value::Object(ce)) => ce,
-        Some(other) => {
-            return Err(bad_at(
-                &format!("{flag}: counterexample"),
-                format!("expected an object, got {}", short(other)),
-            ))
-        }
-    };
-    let at = format!("{flag}: counterexample.path");
-    let pts = points(
-        ce.get("path").ok_or_else(|| bad_at(&at, "missing"))?,
-        &at,
-        limits,
-    )?;
-    let (time_lost, lost) = certified_time(ce, "time_lost", &flag)?;
-    let (time_at_point, at_point) = certified_time(ce, "time_at_point", &flag)?;
-    Ok((
-        pts,
-        Certified {
-            time_lost,
-            time_at_point,
-            lost,
-            at_point,
-        },
-    ))
-}
-
-fn centroid(s: &Strategy, tri: &Triangulation, t: usize) -> Option<QPoint> {
-    let tv = tri.triangles().get(t)?;
+    let tv = p
+        .tri()
+        .triangles()
+        .first()
+        .ok_or_else(|| Error::Internal("no triangle".into()))?;
     let three = Rational::from_integer(3.into());
-    let sum = |k: usize| -> Rational {
+    let c = |k: usize| {
         tv.iter()
-            .map(|&v| s.points[v as usize][k].clone())
+            .map(|&v| p.scene().polygon.point(v as usize)[k].clone())
             .fold(Rational::from_integer(0.into()), |a, b| a + b)
             / &three
     };
-    Some([sum(0), sum(1)])
+    Ok([c(0), c(1)])
 }
 
-/// Join waypoints by geodesics (so the path stays in P; bends at polygon vertices).
-fn through(s: &Strategy, tri: &Triangulation, way: &[QPoint]) -> Option<Vec<QPoint>> {
-    let mut out: Vec<QPoint> = vec![way.first()?.clone()];
-    for w in way.windows(2) {
-        let leg = crate::geodesic::path::shortest_path(&s.points, tri, &w[0], &w[1])?;
-        out.extend(leg.into_iter().skip(1));
-    }
-    Some(out)
+/// The replay's verdict: the intruder is first uncovered exactly at the certified first
+/// loss, and ends at p* uncovered exactly at the certified arrival time.
+struct Replay {
+    certified: Certified,
+    first_loss_matches: bool,
+    reaches_point: bool,
+    first_loss: Option<Real>,
 }
 
-/// Most steps of `random:SEED:STEPS` and round trips of `oscillate:GUARD:K`.
-pub(super) const MAX_ADVERSARY_STEPS: usize = 1000;
-
-/// A generated intruder, parsed from `--adversary` (syntax only: the guard of `oscillate`
-/// is checked against the deployment when the path is built).
-#[derive(Clone, Debug, PartialEq)]
-pub(super) enum Adversary {
-    /// The geodesic from the start to X,Y.
-    Shortest(QPoint),
-    /// A seeded walk through `steps` random points of random triangles.
-    Random { seed: u64, steps: usize },
-    /// `trips` round trips between guard `guard`'s rest and active demand.
-    Oscillate { guard: usize, trips: usize },
-}
-
-impl Adversary {
-    /// `shortest:X,Y` | `random:SEED[:STEPS]` (8 steps by default) | `oscillate:GUARD[:K]`
-    /// (3 round trips by default). Every malformed part is an input error naming it; more
-    /// than [`MAX_ADVERSARY_STEPS`] steps or round trips is a limit.
-    pub(super) fn parse(name: &str, limits: &Limits) -> Result<Adversary, Error> {
-        let err = |m: String| bad(format!("--adversary {name}: {m}"));
-        let (kind, arg) = match name.split_once(':') {
-            Some((k, a)) => (k, Some(a)),
-            None => (name, None),
-        };
-        // A positive count of at most MAX_ADVERSARY_STEPS; `what` names it.
-        let count = |text: &str, what: &str| -> Result<usize, Error> {
-            let digits = !text.is_empty() && text.bytes().all(|b| b.is_ascii_digit());
-            match text.parse::<usize>() {
-                Ok(k) if digits && k > 0 && k <= MAX_ADVERSARY_STEPS => Ok(k),
-                Ok(k) if digits && k > MAX_ADVERSARY_STEPS => Err(too_many(name, what, text)),
-                Err(_) if digits && text.bytes().any(|b| b != b'0') => {
-                    Err(too_many(name, what, text))
-                }
-                _ => Err(err(format!("{what} '{text}' is not a positive integer"))),
-            }
-        };
-        let extra = |parts: &[&str], form: &str| -> Result<(), Error> {
-            match parts {
-                [] => Ok(()),
-                rest => Err(err(format!(
-                    "unexpected ':{}' (expected {form})",
-                    rest.join(":")
-                ))),
-            }
-        };
-        match (kind, arg) {
-            ("shortest", None) => Err(err("expected shortest:X,Y".into())),
-            ("shortest", Some(xy)) => {
-                let (x, y) = xy.split_once(',').ok_or_else(|| {
-                    err(format!(
-                        "'{xy}' is not X,Y (two exact numbers separated by a comma)"
-                    ))
-                })?;
-                let coord = |axis: &str, t: &str| -> Result<Rational, Error> {
-                    crate::io::number::parse_num(t, limits)
-                        .map(|n| n.to_rational())
-                        .map_err(|e| match e {
-                            crate::io::number::NumberError::Limit(l) => Error::Limit(l),
-                            crate::io::number::NumberError::Bad(_) if t.trim().is_empty() => {
-                                err(format!("{axis} is empty"))
-                            }
-                            crate::io::number::NumberError::Bad(m) => err(format!("{axis} {m}")),
-                        })
-                };
-                Ok(Adversary::Shortest([coord("X", x)?, coord("Y", y)?]))
-            }
-            ("random", None) => Err(err("expected random:SEED[:STEPS]".into())),
-            ("random", Some(a)) => {
-                let parts: Vec<&str> = a.split(':').collect();
-                let seed_text = parts[0];
-                let seed: u64 = seed_text
-                    .parse()
-                    .ok()
-                    .filter(|_| seed_text.bytes().all(|b| b.is_ascii_digit()))
-                    .ok_or_else(|| {
-                        err(format!(
-                            "seed '{seed_text}' is not a non-negative integer (below 2^64)"
-                        ))
-                    })?;
-                let steps = match parts.get(1) {
-                    None => 8,
-                    Some(t) => count(t, "step count")?,
-                };
-                // Invariant: no parts after the second means no extra parts.
-                extra(parts.get(2..).unwrap_or_default(), "random:SEED[:STEPS]")?;
-                Ok(Adversary::Random { seed, steps })
-            }
-            ("oscillate", None) => Err(err("expected oscillate:GUARD[:K]".into())),
-            ("oscillate", Some(a)) => {
-                let parts: Vec<&str> = a.split(':').collect();
-                let g_text = parts[0];
-                let guard: usize = g_text
-                    .parse()
-                    .ok()
-                    .filter(|_| g_text.bytes().all(|b| b.is_ascii_digit()))
-                    .ok_or_else(|| {
-                        err(format!(
-                            "guard '{g_text}' is not a guard index (a non-negative integer)"
-                        ))
-                    })?;
-                let trips = match parts.get(1) {
-                    None => 3,
-                    Some(t) => count(t, "round-trip count")?,
-                };
-                // Invariant: no parts after the second means no extra parts.
-                extra(parts.get(2..).unwrap_or_default(), "oscillate:GUARD[:K]")?;
-                Ok(Adversary::Oscillate { guard, trips })
-            }
-            _ => Err(err(
-                "expected shortest:X,Y, random:SEED[:STEPS] or oscillate:GUARD[:K]".into(),
-            )),
-        }
+impl Replay {
+    fn reproduced(&self) -> bool {
+        self.reaches_point && self.first_loss_matches
     }
 }
 
-fn too_many(name: &str, what: &str, text: &str) -> Error {
-    Error::Limit(crate::error::LimitExceeded {
-        what: format!("the {what} of --adversary {name}"),
-        value: text.to_string(),
-        limit: MAX_ADVERSARY_STEPS.to_string(),
-        flag: "a fixed limit",
-    })
-}
-
-/// The adversary's path from `start` (`name` is its `--adversary` text, for messages):
-/// `shortest` (geodesic from the start to X,Y), `random` (a seeded walk through random points
-/// of random triangles, joined by geodesics), `oscillate` (K round trips between a triangle
-/// of guard G's rest demand — or its rest fan — and a triangle of its active demand).
-pub(super) fn adversary(
-    adv: &Adversary,
-    name: &str,
-    s: &Strategy,
-    tri: &Triangulation,
-    start: &QPoint,
-) -> Result<Vec<QPoint>, Error> {
-    let no_path = || bad(format!("--adversary {name}: no path inside the polygon"));
-    match adv {
-        Adversary::Shortest(to) => {
-            through(s, tri, &[start.clone(), to.clone()]).ok_or_else(no_path)
-        }
-        &Adversary::Random { seed, steps } => {
-            let mut rng = crate::gen::Rng(seed);
-            let nt = tri.triangles().len();
-            let mut way = vec![start.clone()];
-            for _ in 0..steps {
-                let t = rng.below(nt.max(1));
-                // A rational point strictly inside t: positive barycentric weights.
-                let w: Vec<Rational> = (0..3)
-                    .map(|_| Rational::from_integer(((rng.below(97) + 1) as i64).into()))
-                    .collect();
-                let total: Rational = w
-                    .iter()
-                    .cloned()
-                    .fold(Rational::from_integer(0.into()), |a, b| a + b);
-                let tv = tri.triangles()[t];
-                let coord = |k: usize| -> Rational {
-                    (0..3)
-                        .map(|i| &w[i] * &s.points[tv[i] as usize][k])
-                        .fold(Rational::from_integer(0.into()), |a, b| a + b)
-                        / &total
-                };
-                way.push([coord(0), coord(1)]);
-            }
-            through(s, tri, &way).ok_or_else(no_path)
-        }
-        &Adversary::Oscillate { guard: g, trips } => {
-            let law = s.guards.get(g).ok_or_else(|| {
-                bad(format!(
-                    "--adversary {name}: no guard {g} (the deployment has {} guard{}, numbered from 0)",
-                    s.guards.len(),
-                    if s.guards.len() == 1 { "" } else { "s" }
-                ))
-            })?;
-            let active = law.demand.first().copied().ok_or_else(|| {
-                bad(format!(
-                    "--adversary {name}: guard {g} is static: nothing to oscillate between"
-                ))
-            })?;
-            let rest = law
-                .rest_check
-                .checked()
-                .and_then(|r| r.rest_demand.first().copied())
-                .or_else(|| tri.fan(law.rest).first().map(|&t| t as usize))
-                .ok_or_else(no_path)?;
-            let (a, b) = (
-                centroid(s, tri, rest).ok_or_else(no_path)?,
-                centroid(s, tri, active).ok_or_else(no_path)?,
-            );
-            let mut way = vec![start.clone()];
-            for _ in 0..trips {
-                way.push(a.clone());
-                way.push(b.clone());
-            }
-            through(s, tri, &way).ok_or_else(no_path)
-        }
-    }
-}
-
-pub(super) fn sim_error(e: SimError) -> Error {
-    match e {
-        SimError::Partition(p) => super::verdict_error(crate::verdict::VerdictError::Partition(p)),
-        e @ SimError::NoPlacement { .. } => Error::Internal(e.to_string()),
-        other => bad(other.to_string()),
-    }
-}
-
-fn real_json(x: &Real, digits: usize) -> serde_json::Value {
-    match x.to_sqrt_sum() {
-        Some(s) => match s.as_rational() {
-            Some(q) => json!(format_rational(&q)),
-            None => json!({"exact": s.to_string(), "decimal": s.to_decimal(digits)}),
-        },
-        None => json!({"exact": x.to_string(), "decimal": x.to_decimal(digits)}),
-    }
-}
-
-/// An exact time as `{"exact", "decimal"}` whatever its rung (the shape of certify's
-/// `time_lost` and `time_at_point`): the `SqrtSum` text when it is one, else the `Real`'s.
-pub(super) fn exact_json(x: &Real, digits: usize) -> serde_json::Value {
-    match x.to_sqrt_sum() {
-        Some(s) => json!({"exact": s.to_string(), "decimal": s.to_decimal(digits)}),
-        None => json!({"exact": x.to_string(), "decimal": x.to_decimal(digits)}),
-    }
-}
-
-/// The `"exact"` text of [`exact_json`].
-pub(super) fn exact_text(x: &Real) -> String {
-    match x.to_sqrt_sum() {
-        Some(s) => s.to_string(),
-        None => x.to_string(),
-    }
-}
-
-fn k1_json(x: &SqrtSum, digits: usize) -> serde_json::Value {
-    real_json(&Real::from_sqrt_sum(x), digits)
-}
-
-/// The replay's verdict: the intruder is first uncovered exactly at the certified first loss,
-/// and ends at p* uncovered exactly at the certified arrival time.
-pub(super) struct Replay {
-    pub certified: Certified,
-    /// The simulation's own first loss (`Simulation::first_loss`) equals the certified
-    /// `time_lost` (exact comparison of values).
-    pub first_loss_matches: bool,
-    /// The simulated duration equals the certified `time_at_point` and the last stretch is
-    /// uncovered.
-    pub reaches_point: bool,
-    pub reproduced: bool,
-    pub first_loss: Option<Real>,
-}
-
-pub(super) fn replay_check(sim: &Simulation, certified: Certified) -> Replay {
+fn replay_check(sim: &Simulation, certified: Certified) -> Replay {
     let ends_uncovered = sim
         .legs
         .iter()
         .rev()
         .find_map(|l| l.last())
         .is_some_and(|st| !st.covered);
-    let same_time = (&certified.at_point - &Real::from_sqrt_sum(&sim.duration)).sign()
+    let same_time = (certified.at_point() - &Real::from_sqrt_sum(&sim.duration)).sign()
         == crate::exact::Sign::Zero;
     let first_loss = sim.first_loss();
     let first_loss_matches = first_loss
         .as_ref()
-        .is_some_and(|f| (&certified.lost - f).sign() == crate::exact::Sign::Zero);
-    let reaches_point = ends_uncovered && same_time;
+        .is_some_and(|f| (certified.lost() - f).sign() == crate::exact::Sign::Zero);
     Replay {
         certified,
         first_loss_matches,
-        reaches_point,
-        reproduced: reaches_point && first_loss_matches,
+        reaches_point: ends_uncovered && same_time,
         first_loss,
+    }
+}
+
+#[derive(Serialize)]
+struct EventJson {
+    kind: EventKind,
+    time: Num,
+    leg: usize,
+    /// The parameter on the leg, in [0, 1].
+    u: Num,
+}
+
+#[derive(Serialize)]
+struct ModeJson {
+    /// The exact time the mode is entered.
+    from: Num,
+    mode: Vec<State>,
+    covered: bool,
+}
+
+#[derive(Serialize)]
+struct SightSample {
+    leg: usize,
+    time: Num,
+    covered: bool,
+    /// Per guard: "visible", "hidden", or "unknown" where its position is not in one
+    /// quadratic extension.
+    visible: Vec<&'static str>,
+}
+
+#[derive(Serialize)]
+struct LineOfSight {
+    samples: Vec<SightSample>,
+    uncovered_but_seen: usize,
+    covered_but_unseen: usize,
+}
+
+#[derive(Serialize)]
+struct ReplayJson {
+    time_lost_certified: String,
+    time_at_point_certified: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    first_loss: Option<Num>,
+    first_loss_matches: bool,
+    reaches_point: bool,
+    reproduced: bool,
+}
+
+#[derive(Serialize)]
+pub(super) struct SimulateReport {
+    ratio: String,
+    metric: crate::geodesic::Metric,
+    type2: crate::strategy::Type2,
+    path: Vec<[String; 2]>,
+    duration: Num,
+    covered_at_start: bool,
+    events: Vec<EventJson>,
+    modes: Vec<ModeJson>,
+    /// Per guard, the largest average speed over a stretch (0 for a guard that never moves).
+    max_speed: Vec<Num>,
+    speed_ok: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    line_of_sight: Option<LineOfSight>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    replay: Option<ReplayJson>,
+    #[serde(skip)]
+    text: String,
+}
+
+impl Report for SimulateReport {
+    fn text(&self) -> String {
+        self.text.clone()
     }
 }
 
@@ -546,112 +186,183 @@ fn sight_summary(sim: &Simulation) -> (usize, usize) {
     )
 }
 
-pub(super) fn report(
-    s: &Strategy,
+fn report(
+    s: &crate::strategy::Strategy,
     sim: &Simulation,
     replay: Option<&Replay>,
     digits: usize,
-    as_json: bool,
-) -> String {
-    if as_json {
-        let out = json!({
-            "ratio": format_rational(&s.ratio),
-            "metric": s.metric,
-            "type2": s.type2.as_str(),
-            "path": sim.path.iter().map(|p| json!([format_rational(&p[0]), format_rational(&p[1])])).collect::<Vec<_>>(),
-            "duration": k1_json(&sim.duration, digits),
-            "covered_at_start": sim.covered_at_start,
-            "events": sim.events.iter().map(|e| json!({
-                "kind": e.kind,
-                "time": real_json(&e.time, digits),
-                "leg": e.leg,
-                "u": real_json(&e.u, digits),
-            })).collect::<Vec<_>>(),
-            "modes": sim.modes.iter().map(|m| json!({
-                "from": real_json(&m.from, digits),
-                "mode": m.mode,
-                "covered": m.covered,
-            })).collect::<Vec<_>>(),
-            "max_speed": sim.max_speed.iter().map(|v| v.as_ref().map(|v| k1_json(v, digits))).collect::<Vec<_>>(),
-            "speed_ok": sim.speed_ok,
-            "line_of_sight": (!sim.sight.is_empty()).then(|| json!({
-                "samples": sim.sight.iter().map(|x| json!({
-                    "leg": x.leg,
-                    "time": real_json(&x.time, digits),
-                    "covered": x.covered,
-                    "visible": x.visible,
-                })).collect::<Vec<_>>(),
-                "uncovered_but_seen": sight_summary(sim).0,
-                "covered_but_unseen": sight_summary(sim).1,
-            })),
-            "replay": replay.map(|r| json!({
-                "time_lost_certified": r.certified.time_lost,
-                "time_at_point_certified": r.certified.time_at_point,
-                "first_loss": r.first_loss.as_ref().map(|t| exact_json(t, digits)),
-                "first_loss_matches": r.first_loss_matches,
-                "reaches_point": r.reaches_point,
-                "reproduced": r.reproduced,
-            })),
-        });
-        return format!("{out}\n");
-    }
-    let mut out = format!(
-        "r = {}: {} legs, duration {} (= {}), {} at the start, {} mode changes\n",
-        format_rational(&s.ratio),
-        sim.legs.len(),
-        sim.duration.to_decimal(digits),
-        sim.duration,
+) -> SimulateReport {
+    let zero = crate::exact::SqrtSum::zero();
+    let hr = |x: &Real| {
+        let n = Num::real(x, HUMAN_DIGITS);
+        human(&n.exact, &n.decimal)
+    };
+    let mut text = format!(
+        "{}: {}, duration {}, {} at the start, {}\n",
+        super::curves::setting(s),
+        count(sim.legs.len(), "leg"),
+        human(
+            &sim.duration.to_string(),
+            &sim.duration.to_decimal(HUMAN_DIGITS)
+        ),
         if sim.covered_at_start {
             "covered"
         } else {
             "uncovered"
         },
-        sim.modes.len().saturating_sub(1)
+        count(sim.modes.len().saturating_sub(1), "mode change")
     );
     for e in &sim.events {
-        out += &format!(
+        text += &format!(
             "  coverage {} at t = {} (leg {})\n",
             match e.kind {
                 EventKind::Lost => "lost",
                 EventKind::Regained => "regained",
             },
-            e.time.to_decimal(digits),
+            hr(&e.time),
             e.leg
         );
     }
     if sim.events.is_empty() {
-        out += "  no coverage event\n";
+        text += "  no coverage event\n";
     }
     for (i, v) in sim.max_speed.iter().enumerate() {
-        out += &format!(
+        text += &format!(
             "  guard {i}: largest average speed {}\n",
-            v.as_ref()
-                .map_or("0 (never moves)".into(), |v| v.to_decimal(6))
+            v.as_ref().map_or("0 (never moves)".into(), |v| human(
+                &v.to_string(),
+                &v.to_decimal(HUMAN_DIGITS)
+            ))
         );
     }
+    let (seen, unseen) = sight_summary(sim);
     if !sim.sight.is_empty() {
-        let (seen, unseen) = sight_summary(sim);
-        out += &format!(
-            "line of sight at {} stretch samples: {seen} uncovered but seen by a guard, {unseen} covered but seen by none\n",
-            sim.sight.len()
+        text += &format!(
+            "line of sight at {}: {seen} uncovered but seen by a guard, {unseen} covered but seen by none\n",
+            count(sim.sight.len(), "stretch sample")
         );
     }
     if let Some(r) = replay {
         let yes = |b: bool| if b { "" } else { "NOT " };
-        out += &format!(
+        text += &format!(
             "replay: {}reproduced: first loss at t = {} ({}as certified: {}), reaches p* at t = {} ({}as certified: {})\n",
-            yes(r.reproduced),
-            r.first_loss.as_ref().map_or("never".into(), |t| format!(
-                "{} (= {})",
-                t.to_decimal(digits),
-                exact_text(t)
-            )),
+            yes(r.reproduced()),
+            r.first_loss.as_ref().map_or("never".into(), hr),
             yes(r.first_loss_matches),
             r.certified.time_lost,
-            sim.duration.to_decimal(digits),
+            human(&sim.duration.to_string(), &sim.duration.to_decimal(HUMAN_DIGITS)),
             yes(r.reaches_point),
             r.certified.time_at_point,
         );
     }
-    out
+    SimulateReport {
+        ratio: format_rational(&s.ratio),
+        metric: s.metric,
+        type2: s.type2,
+        path: sim.path.iter().map(point).collect(),
+        duration: Num::sqrt_sum(&sim.duration, digits),
+        covered_at_start: sim.covered_at_start,
+        events: sim
+            .events
+            .iter()
+            .map(|e| EventJson {
+                kind: e.kind,
+                time: Num::real(&e.time, digits),
+                leg: e.leg,
+                u: Num::real(&e.u, digits),
+            })
+            .collect(),
+        modes: sim
+            .modes
+            .iter()
+            .map(|m| ModeJson {
+                from: Num::real(&m.from, digits),
+                mode: m.mode.clone(),
+                covered: m.covered,
+            })
+            .collect(),
+        max_speed: sim
+            .max_speed
+            .iter()
+            .map(|v| match v {
+                Some(v) => Num::sqrt_sum(v, digits),
+                None => Num::sqrt_sum(&zero, digits),
+            })
+            .collect(),
+        speed_ok: sim.speed_ok,
+        line_of_sight: (!sim.sight.is_empty()).then(|| LineOfSight {
+            samples: sim
+                .sight
+                .iter()
+                .map(|x| SightSample {
+                    leg: x.leg,
+                    time: Num::real(&x.time, digits),
+                    covered: x.covered,
+                    visible: x
+                        .visible
+                        .iter()
+                        .map(|v| match v {
+                            Some(true) => "visible",
+                            Some(false) => "hidden",
+                            None => "unknown",
+                        })
+                        .collect(),
+                })
+                .collect(),
+            uncovered_but_seen: seen,
+            covered_but_unseen: unseen,
+        }),
+        replay: replay.map(|r| ReplayJson {
+            time_lost_certified: r.certified.time_lost.clone(),
+            time_at_point_certified: r.certified.time_at_point.clone(),
+            first_loss: r.first_loss.as_ref().map(|t| Num::real(t, digits)),
+            first_loss_matches: r.first_loss_matches,
+            reaches_point: r.reaches_point,
+            reproduced: r.reproduced(),
+        }),
+        text,
+    }
+}
+
+impl Args {
+    pub(super) fn run(&self, ctx: &Ctx, out: &mut dyn std::io::Write) -> Result<i32, Error> {
+        // The intruder's argument is checked before the (costly) law is built.
+        let adversary = self
+            .adversary
+            .as_deref()
+            .map(|a| Adversary::parse(a, &ctx.limits).map(|p| (a, p)))
+            .transpose()?;
+        let p = self.guards.pipeline(&self.input, &ctx.limits)?;
+        let r = self.ratio.of(p.scene(), &ctx.limits)?;
+        let s = p.law(&r, self.law.metric(), self.law.type2())?;
+        let mut certified = None;
+        let points = match (&self.path, adversary.as_ref(), &self.replay) {
+            (Some(f), _, _) => input::read_path(f, &ctx.limits)?,
+            (_, _, Some(f)) => {
+                let (pts, times) = input::read_replay(f, &ctx.limits)?;
+                certified = Some(times);
+                pts
+            }
+            (_, Some((name, adv)), _) => input::adversary(adv, name, &s, p.tri(), &start_of(&p)?)?,
+            _ => {
+                return Err(Error::Parse(ParseError::new(
+                    "give the intruder: --path FILE, --adversary NAME or --replay CERT",
+                )))
+            }
+        };
+        let sim = crate::sim::simulate_with(&s, p.tri(), &points, self.line_of_sight)?;
+        if !sim.speed_ok {
+            return Err(Error::Internal(
+                "a guard moved faster than v_g: the law's Lipschitz bound is violated".into(),
+            ));
+        }
+        let rep = certified.map(|c| replay_check(&sim, c));
+        emit(
+            out,
+            "simulate",
+            self.out.json,
+            &report(&s, &sim, rep.as_ref(), self.out.digits),
+        )?;
+        Ok(0)
+    }
 }

@@ -151,16 +151,6 @@ pub struct ExactReport {
     pub decimal: String,
 }
 
-impl ExactReport {
-    /// `{"sign": -1, "zero": false, "decimal": "-0.41"}` (the decimal needs no escaping).
-    pub fn to_json(&self) -> String {
-        format!(
-            "{{\"sign\": {}, \"zero\": {}, \"decimal\": \"{}\"}}",
-            self.sign, self.zero, self.decimal
-        )
-    }
-}
-
 /// Parse `expr` and report its exact sign and its value to `digits` decimals.
 pub fn evaluate(expr: &str, digits: usize) -> Result<ExactReport, SyntaxError> {
     evaluate_within(expr, digits, PRECISION_LIMIT_BITS)
@@ -555,8 +545,8 @@ mod tests {
             }
         );
         assert_eq!(
-            r.to_json(),
-            r#"{"sign": -1, "zero": false, "decimal": "-0.58579"}"#
+            crate::output::document("exact", &r),
+            "{\"schema\":\"vigil/1\",\"command\":\"exact\",\"sign\":-1,\"zero\":false,\"decimal\":\"-0.58579\"}\n"
         );
         let z = evaluate("sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)", 3).unwrap();
         assert_eq!((z.sign, z.zero, z.decimal.as_str()), (0, true, "0.000"));

@@ -219,7 +219,7 @@ impl std::ops::Index<usize> for Vertices {
 }
 
 /// Which distance the law measures (SPEC §6).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, clap::ValueEnum, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Metric {
     /// Shortest paths inside P.

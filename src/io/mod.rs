@@ -15,7 +15,7 @@ use number::Num;
 use std::path::Path;
 
 /// An input format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     /// vigil-scene/1 JSON.
     Scene,

@@ -1,13 +1,13 @@
 //! The hybrid automaton of SPEC §7 as data: modes (one state per guard), each guard's law in a
 //! mode, regions (the automaton's locations: connected sets of cells of one mode) and
 //! transitions (two regions share boundary, so the intruder can cross between them, either
-//! way). Exported as JSON (`vigil-automaton/1`) and Graphviz DOT.
+//! way). Exported as JSON (schema `vigil/1`, command `automaton`) and Graphviz DOT.
 
 use super::Partition;
 use crate::exact::rational::format_rational;
+use crate::output::Num;
 use crate::reach::Fixpoint;
 use crate::strategy::{State, Strategy};
-use serde_json::json;
 
 /// The distinct modes in order of first appearance, and per region its mode's index.
 fn modes(p: &Partition) -> (Vec<Vec<State>>, Vec<usize>) {
@@ -50,48 +50,93 @@ fn short(st: State) -> &'static str {
     }
 }
 
-/// The automaton as JSON.
-pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> serde_json::Value {
+#[derive(serde::Serialize)]
+struct GuardLaw {
+    segment: [usize; 2],
+    #[serde(rename = "type")]
+    gtype: u8,
+    rest: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    active: Option<usize>,
+    d_m: Num,
+}
+
+#[derive(serde::Serialize)]
+struct Mode<'a> {
+    id: usize,
+    /// One state per guard.
+    states: &'a [State],
+    /// Each guard's law in this mode, in words and symbols.
+    law: Vec<String>,
+}
+
+#[derive(serde::Serialize)]
+struct Region<'a> {
+    id: usize,
+    mode: usize,
+    triangles: &'a [usize],
+    cells: usize,
+    /// A rational point strictly inside one of the region's cells.
+    sample: [String; 2],
+    uncovered: bool,
+    /// The fixpoint iteration that removed the region (absent: never removed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    removed_at: Option<usize>,
+}
+
+#[derive(serde::Serialize)]
+struct Fixed {
+    iterations: usize,
+}
+
+#[derive(serde::Serialize)]
+struct Automaton<'a> {
+    ratio: String,
+    metric: crate::geodesic::Metric,
+    type2: crate::strategy::Type2,
+    guards: Vec<GuardLaw>,
+    modes: Vec<Mode<'a>>,
+    regions: Vec<Region<'a>>,
+    /// Pairs of regions that share boundary (the intruder crosses either way).
+    transitions: Vec<[usize; 2]>,
+    fixpoint: Fixed,
+}
+
+/// The automaton as one line of JSON (schema vigil/1, command "automaton").
+pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> String {
     let (modes, mode_of) = modes(p);
-    let guards: Vec<_> = s
+    let guards = s
         .guards
         .iter()
-        .map(|g| {
-            json!({
-                "segment": g.segment,
-                "type": g.gtype,
-                "rest": g.rest,
-                "active": g.active,
-                "d_m": {"exact": g.d_m.to_string(), "decimal": g.d_m.to_decimal(digits)},
-            })
+        .map(|g| GuardLaw {
+            segment: g.segment,
+            gtype: g.gtype,
+            rest: g.rest,
+            active: g.active,
+            d_m: Num::sqrt_sum(&g.d_m, digits),
         })
         .collect();
-    let modes_json: Vec<_> = modes
+    let modes = modes
         .iter()
         .enumerate()
-        .map(|(k, m)| {
-            json!({
-                "id": k,
-                "states": m,
-                "law": m.iter().enumerate().map(|(i, &st)| law(s, i, st)).collect::<Vec<_>>(),
-            })
+        .map(|(k, m)| Mode {
+            id: k,
+            states: m,
+            law: m.iter().enumerate().map(|(i, &st)| law(s, i, st)).collect(),
         })
         .collect();
-    let regions: Vec<_> = p
+    let regions = p
         .regions
         .iter()
         .enumerate()
-        .map(|(r, reg)| {
-            let c = &p.cells[reg.cells[0]];
-            json!({
-                "id": r,
-                "mode": mode_of[r],
-                "triangles": reg.triangles,
-                "cells": reg.cells.len(),
-                "sample": [format_rational(&c.sample[0]), format_rational(&c.sample[1])],
-                "uncovered": reg.uncovered,
-                "removed_at": f.removed_at[r],
-            })
+        .map(|(r, reg)| Region {
+            id: r,
+            mode: mode_of[r],
+            triangles: &reg.triangles,
+            cells: reg.cells.len(),
+            sample: crate::output::point(&p.cells[reg.cells[0]].sample),
+            uncovered: reg.uncovered,
+            removed_at: f.removed_at[r],
         })
         .collect();
     let mut transitions = Vec::new();
@@ -102,17 +147,21 @@ pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> serd
             }
         }
     }
-    json!({
-        "format": "vigil-automaton/1",
-        "ratio": format_rational(&s.ratio),
-        "metric": s.metric,
-        "type2": s.type2.as_str(),
-        "guards": guards,
-        "modes": modes_json,
-        "regions": regions,
-        "transitions": transitions,
-        "fixpoint": {"iterations": f.iterations},
-    })
+    crate::output::document(
+        "automaton",
+        &Automaton {
+            ratio: format_rational(&s.ratio),
+            metric: s.metric,
+            type2: s.type2,
+            guards,
+            modes,
+            regions,
+            transitions,
+            fixpoint: Fixed {
+                iterations: f.iterations,
+            },
+        },
+    )
 }
 
 /// The automaton as Graphviz DOT: one node per region labelled with its mode (per guard: 1 at

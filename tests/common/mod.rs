@@ -214,7 +214,7 @@ pub fn classified(
     let tri = scene
         .triangulation(vigil::geom::triangulate::Triangulator::Auto)
         .unwrap();
-    let d = vigil::cli::deployment(scene, &tri, None).unwrap();
+    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
     let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
     let pts = (0..scene.polygon.n())
         .map(|v| scene.polygon.point(v))

@@ -22,7 +22,7 @@ use monotone::Ranked;
 pub const SPADE_MAX_VERTICES: usize = 20_000;
 
 /// Which triangulator to use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Triangulator {
     /// A constrained Delaunay triangulation: spade's for exact-double coordinates up to
     /// `SPADE_MAX_VERTICES` vertices, vigil's own (monotone + exact flips) otherwise.

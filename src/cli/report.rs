@@ -1,0 +1,151 @@
+//! `vigil report`: a self-contained HTML page with the picture, the verdict, r_max, the
+//! coverage events and an animation.
+
+use super::options::{rational_arg, GuardArg, Input, LawOpts, OutputOpts, RatioArg};
+use super::simulate_input::{self as input, Adversary};
+use super::{emit, Ctx, Report};
+use crate::error::Error;
+use crate::exact::rational::format_rational;
+use serde::Serialize;
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    pub input: Input,
+    #[command(flatten)]
+    pub ratio: RatioArg,
+    /// The HTML file to write.
+    #[arg(short, long, default_value = "report.html")]
+    pub output: PathBuf,
+    /// The animated intruder when the verdict is tracked (see `simulate --adversary`).
+    #[arg(
+        long,
+        value_name = "NAME",
+        default_value = "random:1:6",
+        allow_hyphen_values = true
+    )]
+    pub adversary: String,
+    /// Relative width of the r_max bracket.
+    #[arg(long, value_name = "W", default_value = "1e-6")]
+    pub width: String,
+    /// Skip r_max.
+    #[arg(long)]
+    pub no_rmax: bool,
+    /// Animation frames (each an exact evaluation of the law), 2 to 240.
+    #[arg(long, value_name = "N", default_value_t = 120)]
+    pub frames: usize,
+    #[command(flatten)]
+    pub law: LawOpts,
+    #[command(flatten)]
+    pub guards: GuardArg,
+    #[command(flatten)]
+    pub out: OutputOpts,
+}
+
+#[derive(Serialize)]
+struct ReportSummary {
+    /// The page written.
+    output: String,
+    verdict: &'static str,
+    ratio: String,
+    /// Coverage events along the animated path.
+    events: usize,
+    /// r_max on the page (absent with --no-rmax).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rmax: Option<super::rmax::RmaxValue>,
+    /// What is animated: "the counterexample" or "adversary NAME".
+    animation: String,
+    #[serde(skip)]
+    text: String,
+}
+
+impl Report for ReportSummary {
+    fn text(&self) -> String {
+        self.text.clone()
+    }
+}
+
+impl Args {
+    pub(super) fn run(&self, ctx: &Ctx, out: &mut dyn std::io::Write) -> Result<i32, Error> {
+        // Checked even when the verdict escapes and the counterexample is animated instead.
+        let adv = Adversary::parse(&self.adversary, &ctx.limits)?;
+        let width = rational_arg("--width", &self.width, &ctx.limits)?;
+        let p = self.guards.pipeline(&self.input, &ctx.limits)?;
+        let r = self.ratio.of(p.scene(), &ctx.limits)?;
+        let s = p.law(&r, self.law.metric(), self.law.type2())?;
+        let v = p.verdict_drawn(&s)?;
+        let rmax = if self.no_rmax {
+            None
+        } else {
+            let opts = crate::speed::RmaxOptions {
+                width,
+                metric: self.law.metric(),
+                type2: self.law.type2(),
+                max_decisions: 200,
+            };
+            Some(super::rmax::search(&p, &opts)?)
+        };
+        let (path, animation) = match &v.counterexample {
+            Some(ce) => (ce.path.clone(), "the counterexample".to_string()),
+            None => (
+                input::adversary(
+                    &adv,
+                    &self.adversary,
+                    &s,
+                    p.tri(),
+                    &super::simulate::start_of(&p)?,
+                )?,
+                format!("adversary {}", self.adversary),
+            ),
+        };
+        let (poly, tri, c) = (&p.scene().polygon, p.tri(), &p.classification);
+        let sim = crate::sim::simulate(&s, tri, &path)?;
+        let canvas = crate::render::Canvas::of(poly);
+        let svg = crate::render::render_verdict(poly, tri, c, &Default::default(), &s, &v);
+        let frames = crate::report::frames(
+            &s,
+            tri,
+            &canvas,
+            &path,
+            self.frames.clamp(2, crate::report::MAX_FRAMES),
+        );
+        let title = format!("vigil report: {}", self.input.name());
+        let page = crate::report::html(&crate::report::ReportParts {
+            title: &title,
+            svg,
+            law: &s,
+            verdict: &v,
+            rmax: rmax.as_ref(),
+            sim: &sim,
+            animation: &animation,
+            frames,
+            digits: self.out.digits,
+        });
+        std::fs::write(&self.output, page)
+            .map_err(|e| Error::Io(format!("{}: {e}", self.output.display())))?;
+        let verdict = if v.tracked() { "tracked" } else { "escapes" };
+        let summary = ReportSummary {
+            output: self.output.display().to_string(),
+            verdict,
+            ratio: format_rational(&s.ratio),
+            events: sim.events.len(),
+            rmax: rmax.as_ref().map(|x| super::rmax::rmax_value(&x.rmax, tri)),
+            text: format!(
+                "wrote {}: {verdict} at r = {}{}, {} animated, {}\n",
+                self.output.display(),
+                format_rational(&s.ratio),
+                rmax.as_ref().map_or(String::new(), |x| format!(
+                    ", {}",
+                    super::rmax::rmax_text(&x.rmax)
+                )),
+                animation,
+                crate::output::count(sim.events.len(), "coverage event"),
+            ),
+            animation,
+        };
+        emit(out, "report", self.out.json, &summary)?;
+        // The page was written: the command did its job whatever the verdict.
+        Ok(0)
+    }
+}
