@@ -23,7 +23,7 @@ fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
 }
 
-use common::load;
+use common::{data, load};
 
 fn strategy(scene: &Scene, r: &Rational) -> (Strategy, Triangulation) {
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
@@ -195,7 +195,7 @@ fn corpus_atoms() -> Vec<(Scene, Triangulation, Vec<AtomField>)> {
     WITH_ATOMS
         .iter()
         .map(|&(f, n, d)| {
-            let scene = load(&format!("../shared/corpus/agplib/{f}"));
+            let scene = load(data(&format!("agplib/{f}")));
             let (s, tri) = strategy(&scene, &q(n, d));
             let atoms: Vec<AtomField> = s.guards.iter().flat_map(|g| g.atoms.clone()).collect();
             assert!(!atoms.is_empty(), "{f}: no atoms");
@@ -225,7 +225,7 @@ fn atom_corners_agree_with_the_plain_construction() {
         .enumerate()
     {
         for &(f, n, d) in WITH_ATOMS {
-            let scene = load(&format!("../shared/corpus/agplib/{f}"));
+            let scene = load(data(&format!("agplib/{f}")));
             let tri = scene.triangulation(Triangulator::Auto).unwrap();
             let dep = vigil::cli::deployment(&scene, &tri, None).unwrap();
             let c = classify(&scene.polygon, &tri, &dep).unwrap();
@@ -1208,7 +1208,7 @@ fn offset_lines_hold_the_straight_level_pieces() {
     };
     let mut scenes = vec![(load("examples/fig4-type2.json"), q(1, 2))];
     for &(f, n, d) in WITH_ATOMS.iter().take(4) {
-        scenes.push((load(&format!("../shared/corpus/agplib/{f}")), q(n, d)));
+        scenes.push((load(data(&format!("agplib/{f}"))), q(n, d)));
     }
     let (mut segments, mut lines) = (0usize, 0usize);
     for (scene, r) in scenes {

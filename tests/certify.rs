@@ -4,7 +4,7 @@
 //! inside P by an exact visibility test, the loss time recomputed); TRACKED is cross-checked
 //! by the exact law at random rational points.
 mod common;
-use common::{load, vigil};
+use common::{data, load, vigil};
 use proptest::prelude::*;
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Real, Sign, SqrtSum};
@@ -359,7 +359,7 @@ fn verdicts_on_corpus_polygons() {
         ("agp2009a-orthorand/random-60-3.pol", 2_000),
         ("agp2009a-orthorand/random-200-1.pol", 300),
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let (tri, c, pts) = common::classified(&scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 16), q(1, 4), q(1, 1)] {
@@ -408,7 +408,7 @@ fn large_corpus_polygons_get_a_verdict() {
         ("agp2009a-orthorand/random-1000-1.pol", q(2, 1)),
         ("agp2009a-simplerand/randsimple-1000-1.pol", q(1, 2)),
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let (tri, c, pts) = common::classified(&scene);
         let s =
             Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, Type2::Exact).unwrap();
@@ -430,7 +430,7 @@ proptest! {
             "agp2009a-simplerand/randsimple-20-3.pol",
             "agp2009a-rvk/randvon-20-2.pol",
         ];
-        let scene = load(&format!("../shared/corpus/agplib/{}", files[k]));
+        let scene = load(data(&format!("agplib/{}", files[k])));
         let (tri, c, _) = common::classified(&scene);
         let (r1, r2) = (q(a.min(b), den), q(a.max(b) + 1, den));
         let verdict = |r: &Rational| {

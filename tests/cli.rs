@@ -21,11 +21,7 @@ fn tmp(name: &str, content: &str) -> PathBuf {
 }
 
 fn corpus(p: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/corpus")
-        .join(p)
-        .to_string_lossy()
-        .into_owned()
+    common::data(p).to_string_lossy().into_owned()
 }
 
 #[test]

@@ -5,7 +5,6 @@
 mod common;
 
 use num_bigint::BigInt;
-use std::path::Path;
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign, SqrtSum};
 use vigil::gen::{self, Rng};
@@ -423,9 +422,7 @@ fn agrees_with_the_visibility_graph_oracle_on_generated_polygons() {
 }
 
 fn corpus_scene(rel: &str) -> (Polygon, Triangulation) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/corpus")
-        .join(rel);
+    let path = common::data(rel);
     let limits = Limits::default();
     let raw = vigil::io::read_file(&path, None, &limits).unwrap();
     let scene = Scene::from_raw(&raw, &limits).unwrap();

@@ -7,6 +7,7 @@ mod common;
 use common::vigil;
 use num_bigint::BigInt;
 use serde_json::Value;
+use std::path::PathBuf;
 use vigil::classify::classify;
 use vigil::exact::{Rational, Real, Sign, SqrtSum, Value as Exact};
 use vigil::gen::Rng;
@@ -22,7 +23,7 @@ fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
 }
 
-use common::load;
+use common::{data, load};
 
 fn strategy(scene: &Scene, r: &Rational, metric: Metric) -> (Strategy, vigil::geom::Triangulation) {
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
@@ -112,14 +113,14 @@ fn figure_three_hexagon_by_hand() {
 fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
     let mut rng = Rng(0x1a3);
     // Scenes whose laws need no type-2 set B_t (not built yet); at least four are found.
-    let mut candidates = vec!["examples/floorplan.json".to_string()];
+    let mut candidates = vec![PathBuf::from("examples/floorplan.json")];
     for k in 1..=20 {
-        candidates.push(format!(
-            "../shared/corpus/agplib/agp2009a-orthorand/random-100-{k}.pol"
-        ));
-        candidates.push(format!(
-            "../shared/corpus/agplib/agp2009a-simplerand/randsimple-60-{k}.pol"
-        ));
+        candidates.push(data(&format!(
+            "agplib/agp2009a-orthorand/random-100-{k}.pol"
+        )));
+        candidates.push(data(&format!(
+            "agplib/agp2009a-simplerand/randsimple-60-{k}.pol"
+        )));
     }
     let mut tested = 0;
     for rel in &candidates {
@@ -541,7 +542,7 @@ fn euclidean_type_two_atoms_on_corpus_polygons() {
         ("agp2009a-orthorand/random-20-18.pol", q(1, 2)),
         ("agp2009a-simplerand/randsimple-40-6.pol", q(1, 2)),
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let (seen, split) = type_two_demands_against_placements(&scene, Metric::Euclidean, &[r]);
         assert_eq!(seen[3], 0, "{f}: refused");
         eprintln!("{f}: {seen:?} {split:?}");
@@ -803,7 +804,7 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
 /// only type-2 demands take B-triangles. random-100-5 has type-1 guards of that kind.
 #[test]
 fn type_one_demands_ignore_regular_triangles() {
-    let scene = load("../shared/corpus/agplib/agp2009a-orthorand/random-100-5.pol");
+    let scene = load(data("agplib/agp2009a-orthorand/random-100-5.pol"));
     let tri = scene.triangulation(Triangulator::Auto).unwrap();
     let d = vigil::cli::deployment(&scene, &tri, None).unwrap();
     let c = classify(&scene.polygon, &tri, &d).unwrap();

@@ -3,7 +3,7 @@
 //! mode met at a random point of a triangle is the mode of one of its cells, and an uncovered
 //! random point implies an uncovered cell of its triangle (`proofs/open-set.md`).
 mod common;
-use common::load;
+use common::{data, load};
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
 use vigil::gen::Rng;
@@ -120,7 +120,7 @@ fn cells_of_corpus_polygons() {
         "agp2009a-rvk/randvon-20-2.pol",
         "agp2009a-simplerand/randsimple-40-6.pol",
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             let seen = check_scene(&scene, &[q(1, 4), q(1, 1)], metric, &mut rng);
             for k in 0..4 {
@@ -147,7 +147,7 @@ fn cells_of_polygons_with_atoms() {
         "agp2009a-simplerand/randsimple-40-6.pol",
         "agp2009a-rvk/randvon-40-14.pol",
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             let seen = check_scene(&scene, &[q(1, 2)], metric, &mut rng);
             assert_eq!(seen[3], 0, "{f} {metric:?}: {seen:?}");
@@ -198,7 +198,7 @@ fn the_cell_verdict_is_monotone_in_r() {
         "agp2009a-rvk/randvon-20-2.pol",
         "agp2009a-simplerand/randsimple-40-6.pol",
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let (tri, c, _) = common::classified(&scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             let mut escaped_at: Option<Rational> = None;

@@ -230,16 +230,17 @@ fn against_oracle(name: &str, poly: &Polygon, pairs: usize, seed: u64) -> usize 
 #[test]
 fn corpus_paths_match_the_visibility_graph_oracle() {
     let scenes = [
-        "examples/floorplan.json",
-        "examples/fig4-type2.json",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-40-1.pol",
-        "../shared/corpus/agplib/agp2009a-simplerand/randsimple-40-1.pol",
-        "../shared/corpus/agplib/agp2007-minarea/min-14-1.pol",
-        "../shared/corpus/cgshop2025/cgshop2025_examples_ortho_40_e5365b34.wkt",
-        "../shared/corpus/cgshop2025/cgshop2025_examples_simple-polygon_40_986defab.wkt",
+        "examples/floorplan.json".into(),
+        "examples/fig4-type2.json".into(),
+        common::data("agplib/agp2009a-orthorand/random-40-1.pol"),
+        common::data("agplib/agp2009a-simplerand/randsimple-40-1.pol"),
+        common::data("agplib/agp2007-minarea/min-14-1.pol"),
+        common::data("cgshop2025/cgshop2025_examples_ortho_40_e5365b34.wkt"),
+        common::data("cgshop2025/cgshop2025_examples_simple-polygon_40_986defab.wkt"),
     ];
-    for (i, name) in scenes.iter().enumerate() {
-        let scene = common::load(name);
+    for (i, path) in scenes.iter().enumerate() {
+        let name = &*path.to_string_lossy();
+        let scene = common::load(path);
         let bends = against_oracle(name, &scene.polygon, 70, 1000 + i as u64);
         // The figure of the paper is convex: every path is straight there.
         assert_eq!(bends == 0, name.contains("fig4"), "{name}: {bends} bends");

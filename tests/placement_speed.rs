@@ -6,7 +6,8 @@
 //! atoms); and timed on random-1000-1 (reported, not asserted). Also: `GuardLaw::s_ext`
 //! skipping triangles where a level set is certainly empty changes no piece.
 mod common;
-use common::load;
+use common::{data, load};
+use std::path::PathBuf;
 use std::time::Instant;
 use vigil::exact::Rational;
 use vigil::gen::Rng;
@@ -84,18 +85,19 @@ fn check(scene: &vigil::scene::Scene, metric: Metric, r: &Rational, rng: &mut Rn
 fn placement_in_and_fixed_state_agree_with_placement() {
     let mut rng = Rng(0x9a1ace);
     let files = [
-        "examples/fig3-type1.json",
-        "examples/fig4-type2.json",
-        "examples/fig5-type3.json",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-20-1.pol",
-        "../shared/corpus/agplib/agp2009a-simplerand/randsimple-40-6.pol",
-        "../shared/corpus/agplib/agp2009a-rvk/randvon-20-2.pol",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-100-14.pol",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-100-5.pol",
+        PathBuf::from("examples/fig3-type1.json"),
+        PathBuf::from("examples/fig4-type2.json"),
+        PathBuf::from("examples/fig5-type3.json"),
+        data("agplib/agp2009a-orthorand/random-20-1.pol"),
+        data("agplib/agp2009a-simplerand/randsimple-40-6.pol"),
+        data("agplib/agp2009a-rvk/randvon-20-2.pol"),
+        data("agplib/agp2009a-orthorand/random-100-14.pol"),
+        data("agplib/agp2009a-orthorand/random-100-5.pol"),
     ];
     let mut total = [0usize; 6];
-    for f in files {
-        let scene = load(f);
+    for path in files {
+        let f = path.display();
+        let scene = load(&path);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 2), q(2, 1)] {
                 let seen = check(&scene, metric, &r, &mut rng);
@@ -120,7 +122,7 @@ fn placement_in_and_fixed_state_agree_with_placement() {
 /// must agree; the times are reported only.
 #[test]
 fn all_guards_at_every_triangle_of_random_1000_1() {
-    let scene = load("../shared/corpus/agplib/agp2009a-orthorand/random-1000-1.pol");
+    let scene = load(data("agplib/agp2009a-orthorand/random-1000-1.pol"));
     let (tri, c, pts) = common::classified(&scene);
     for (metric, r) in [(Metric::Geodesic, q(1, 2)), (Metric::Euclidean, q(1, 2))] {
         let start = Instant::now();
@@ -196,16 +198,17 @@ fn all_guards_at_every_triangle_of_random_1000_1() {
 fn s_ext_skips_only_empty_level_sets() {
     use vigil::strategy::SExtPiece;
     let files = [
-        "examples/fig4-type2.json",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-20-1.pol",
-        "../shared/corpus/agplib/agp2009a-simplerand/randsimple-40-6.pol",
-        "../shared/corpus/agplib/agp2009a-rvk/randvon-20-2.pol",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-100-14.pol",
-        "../shared/corpus/agplib/agp2009a-orthorand/random-100-5.pol",
+        PathBuf::from("examples/fig4-type2.json"),
+        data("agplib/agp2009a-orthorand/random-20-1.pol"),
+        data("agplib/agp2009a-simplerand/randsimple-40-6.pol"),
+        data("agplib/agp2009a-rvk/randvon-20-2.pol"),
+        data("agplib/agp2009a-orthorand/random-100-14.pol"),
+        data("agplib/agp2009a-orthorand/random-100-5.pol"),
     ];
     let (mut pieces, mut real) = (0, 0);
-    for f in files {
-        let scene = load(f);
+    for path in files {
+        let f = path.display();
+        let scene = load(&path);
         let (tri, c, _) = common::classified(&scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 4), q(1, 2), q(2, 1)] {

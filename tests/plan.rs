@@ -1,7 +1,7 @@
 //! `vigil::plan::plan` and `vigil plan`: every plan re-certified here independently, its size
 //! against the DP lower bound, and against brute force on a small scene.
 mod common;
-use common::{load, vigil};
+use common::{data, load, vigil};
 use vigil::deploy::{Deployment, Source};
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
@@ -153,7 +153,7 @@ fn corpus_plans_track_under_an_independent_verdict() {
         "agp2009a-orthorand/random-20-3.pol",
         "agp2009a-rvk/randvon-20-2.pol",
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let tri = scene.triangulation(Default::default()).unwrap();
         for r in [q(1, 8), q(1, 2)] {
             let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
@@ -186,7 +186,7 @@ fn corpus_plans_track_under_an_independent_verdict() {
 #[test]
 fn formerly_refused_trials_are_decided() {
     let f = "agp2009a-simplerand/randsimple-100-10.pol";
-    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
     let r = q(1, 2);
     let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
@@ -201,7 +201,7 @@ fn formerly_refused_trials_are_decided() {
 #[test]
 fn unsupported_type2_sets_steer_the_plan_instead_of_ending_it() {
     let f = "agp2009a-simplerand/randsimple-80-2.pol";
-    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
     let r = q(1, 2);
     let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
@@ -325,7 +325,7 @@ fn plan_command_line() {
 fn maximize_rmax_local_search_finds_a_positive_bracket() {
     use vigil::speed::{Rmax, RmaxOptions};
     let f = "agp2009a-simplerand/randsimple-40-1.pol";
-    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
     let opts = vigil::plan_rmax::MaxRmaxOptions {
         guards: Some(9),
@@ -355,7 +355,7 @@ fn maximize_rmax_local_search_finds_a_positive_bracket() {
 fn maximize_rmax_survives_a_refused_start() {
     use vigil::speed::RmaxOptions;
     let f = "agp2009a-simplerand/randsimple-40-3.pol";
-    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
     let opts = vigil::plan_rmax::MaxRmaxOptions {
         guards: None,

@@ -2,7 +2,7 @@
 //! triangle edges), their adjacency, and Algorithm 1 on them. Checked by hand on figure 3,
 //! against the cell verdict and against the law along random segments on corpus polygons.
 mod common;
-use common::load;
+use common::{data, load};
 use vigil::exact::Rational;
 use vigil::gen::Rng;
 use vigil::geodesic::Metric;
@@ -69,7 +69,7 @@ fn regions_of_corpus_polygons() {
         "agp2009a-simplerand/randsimple-40-6.pol",
         "agp2009a-orthorand/random-60-3.pol",
     ] {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let (tri, c, pts) = common::classified(&scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 8), q(1, 2), q(2, 1)] {

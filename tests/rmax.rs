@@ -1,7 +1,7 @@
 //! `vigil::speed::rmax` and `vigil rmax`: certified brackets around r_max, checked here by
 //! verdicts of our own at the bracket's ends and just around hand-derived closed forms.
 mod common;
-use common::{load, vigil};
+use common::{data, load, vigil};
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use vigil::classify::Classification;
@@ -202,7 +202,7 @@ fn corpus_rmax_answers_agree_with_verdicts() {
     ];
     let w = q(1, 1_000_000);
     for f in files {
-        let scene = load(&format!("../shared/corpus/agplib/{f}"));
+        let scene = load(data(&format!("agplib/{f}")));
         let (tri, c, r) = run(&scene, w.clone());
         match &r.rmax {
             Rmax::Zero { .. } => {

@@ -2,7 +2,7 @@
 //! verdict; the swap and shrink searches checked for their invariants; the smaller-deployment
 //! enumeration checked against brute force.
 mod common;
-use common::load;
+use common::{data, load};
 use std::collections::BTreeSet;
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
@@ -15,7 +15,7 @@ fn q(n: i64, d: i64) -> Rational {
 }
 
 fn corpus(f: &str) -> (Scene, Triangulation) {
-    let scene = load(&format!("../shared/corpus/agplib/{f}"));
+    let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
     (scene, tri)
 }

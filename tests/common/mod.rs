@@ -2,8 +2,16 @@
 //! triangle list with exact rational arithmetic, not through the engine's own checks.
 #![allow(dead_code)]
 
+// The fixtures and the full corpus: `data(rel)`, `data_dir()`, `full_corpus()` (in their own
+// file so that the benches and examples can include it too).
+mod corpus_root;
+#[allow(unused_imports)] // not every test binary uses each
+pub use corpus_root::{data, data_dir, full_corpus};
+
 use num_traits::Zero;
 use std::collections::{HashMap, VecDeque};
+use std::io::Write;
+use std::path::{Path, PathBuf};
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
 use vigil::geom::{Polygon, Triangulation};
@@ -191,9 +199,32 @@ pub fn visible(poly: &Polygon, a: &[Rational; 2], b: &[Rational; 2]) -> bool {
     })
 }
 
-/// A scene from a path relative to the crate root (examples, or `../shared/corpus`).
-pub fn load(rel: &str) -> vigil::scene::Scene {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
+/// The full corpus for the whole-corpus part of the test `test`, or `None` after one line on
+/// standard error saying that part is skipped and how to run it. (Written to the stderr handle,
+/// not with `eprintln!`, so the test harness does not swallow it.)
+pub fn full_corpus_or_skip(test: &str) -> Option<PathBuf> {
+    let root = full_corpus();
+    if root.is_none() {
+        let why = match std::env::var_os("VIGIL_CORPUS") {
+            Some(v) => format!(
+                "VIGIL_CORPUS={} is not a directory",
+                Path::new(&v).display()
+            ),
+            None => "VIGIL_CORPUS is not set".to_string(),
+        };
+        let _ = writeln!(
+            std::io::stderr(),
+            "{test}: full-corpus part skipped ({why}); \
+             set VIGIL_CORPUS to the corpus folder (e.g. ../shared/corpus) to run it"
+        );
+    }
+    root
+}
+
+/// A scene from a path relative to the crate root (e.g. `examples/...`) or absolute (e.g.
+/// `data(...)`).
+pub fn load(rel: impl AsRef<Path>) -> vigil::scene::Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
     let limits = vigil::limits::Limits::default();
     vigil::scene::Scene::from_raw(
         &vigil::io::read_file(&path, None, &limits).unwrap(),
