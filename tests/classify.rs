@@ -200,9 +200,9 @@ fn check_invariants(p: &Polygon, tri: &Triangulation, d: &Deployment, c: &Classi
     assert_eq!(o, want);
 }
 
-#[test]
-fn corpus_invariants() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus");
+/// The invariants on every simple polygon with n <= 1000 of the corpus at `root`:
+/// (polygons checked, guards seen of each type).
+fn corpus_invariants_of(root: &Path) -> (usize, [usize; 4]) {
     let limits = Limits::default();
     let mut count = 0;
     let mut types = [0usize; 4];
@@ -231,9 +231,22 @@ fn corpus_invariants() {
         }
         count += 1;
     }
-    assert!(count > 500, "{count} polygons");
-    // The corpus exercises every guard type.
+    (count, types)
+}
+
+#[test]
+fn corpus_invariants() {
+    // The fixtures: 93 simple polygons with n <= 1000.
+    let (count, types) = corpus_invariants_of(&common::data_dir());
+    assert!(count >= 93, "{count} polygons in tests/data");
+    // The fixtures exercise every guard type.
     assert!(types.iter().all(|&k| k > 0), "types seen: {types:?}");
+    if let Some(root) = common::full_corpus_or_skip("corpus_invariants") {
+        let (count, types) = corpus_invariants_of(&root);
+        assert!(count > 500, "{count} polygons");
+        // The corpus exercises every guard type.
+        assert!(types.iter().all(|&k| k > 0), "types seen: {types:?}");
+    }
 }
 
 /// Rotate vertex indices by k: vertex v becomes (v + k) mod n. Guards and diagonals follow,

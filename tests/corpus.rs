@@ -1,17 +1,15 @@
-//! Every file of the shared corpus: the simple ones validate and triangulate (both
-//! triangulators), the ones with holes are refused with the holes error.
+//! Every file of a corpus: the simple ones validate and triangulate (both triangulators), the
+//! ones with holes are refused with the holes error. Always on the fixtures in `tests/data/`;
+//! on the full corpus too when `VIGIL_CORPUS` names it.
 
 mod common;
 
+use common::{data, data_dir, full_corpus_or_skip};
 use std::path::{Path, PathBuf};
 use vigil::error::Error;
 use vigil::geom::triangulate::{triangulate, Triangulator};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-
-fn corpus() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus")
-}
 
 fn files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).expect("corpus folder readable") {
@@ -32,13 +30,12 @@ struct Manifest {
     orientation: Option<String>,
 }
 
-#[test]
-fn every_corpus_file() {
-    let root = corpus();
+/// Check every file of the corpus at `root` against its `MANIFEST.jsonl`: (files on disk,
+/// simple files checked, files with holes refused).
+fn check_every_file(root: &Path) -> (usize, usize, usize) {
     let mut all = Vec::new();
-    files(&root, &mut all);
+    files(root, &mut all);
     all.sort();
-    assert!(all.len() > 1000, "the corpus has {} files", all.len());
     let manifest: Vec<Manifest> = std::fs::read_to_string(root.join("MANIFEST.jsonl"))
         .expect("manifest")
         .lines()
@@ -103,14 +100,62 @@ fn every_corpus_file() {
         simple += 1;
     }
     assert_eq!(simple + holes, manifest.len());
-    assert!(holes >= 8 && simple > 1000);
     // Every file on disk is in the manifest.
     assert_eq!(all.len(), manifest.len());
+    (all.len(), simple, holes)
+}
+
+#[test]
+fn every_corpus_file() {
+    // The fixtures: 104 files, 96 simple and all 8 of the corpus's files with holes.
+    let (files, simple, holes) = check_every_file(&data_dir());
+    assert!(files >= 104, "tests/data has {files} files");
+    assert!(
+        holes >= 8 && simple >= 96,
+        "{simple} simple, {holes} with holes"
+    );
+    if let Some(root) = full_corpus_or_skip("every_corpus_file") {
+        let (files, simple, holes) = check_every_file(&root);
+        assert!(files > 1000, "the corpus has {files} files");
+        assert!(
+            holes >= 8 && simple > 1000,
+            "{simple} simple, {holes} with holes"
+        );
+    }
+}
+
+/// The fixtures are the corpus's files unmodified, and their manifest lines the corpus's.
+#[test]
+fn fixtures_are_unmodified_corpus_copies() {
+    let Some(root) = full_corpus_or_skip("fixtures_are_unmodified_corpus_copies") else {
+        return;
+    };
+    let lines = |dir: &Path| -> Vec<String> {
+        std::fs::read_to_string(dir.join("MANIFEST.jsonl"))
+            .expect("manifest")
+            .lines()
+            .map(str::to_string)
+            .collect()
+    };
+    let full = lines(&root);
+    let mut copied = 0;
+    for line in lines(&data_dir()) {
+        assert!(full.contains(&line), "not a corpus manifest line: {line}");
+        let m: Manifest = serde_json::from_str(&line).expect("manifest line");
+        assert_eq!(
+            std::fs::read(data(&m.path)).expect("fixture"),
+            std::fs::read(root.join(&m.path)).expect("corpus file"),
+            "{} differs from the corpus",
+            m.path
+        );
+        copied += 1;
+    }
+    assert!(copied >= 104, "{copied} fixtures");
 }
 
 #[test]
 fn randsimple_takes_the_exact_path_and_orthogonal_files_take_spade() {
-    let root = corpus().join("agplib");
+    let root = data_dir().join("agplib");
     let limits = Limits::default();
     let load = |p: &str| {
         Scene::from_raw(
