@@ -236,9 +236,9 @@ fn corpus_invariants_of(root: &Path) -> (usize, [usize; 4]) {
 
 #[test]
 fn corpus_invariants() {
-    // The fixtures: 93 simple polygons with n <= 1000.
+    // The fixtures: 95 simple polygons with n <= 1000.
     let (count, types) = corpus_invariants_of(&common::data_dir());
-    assert!(count >= 93, "{count} polygons in tests/data");
+    assert!(count >= 95, "{count} polygons in tests/data");
     // The fixtures exercise every guard type.
     assert!(types.iter().all(|&k| k > 0), "types seen: {types:?}");
     if let Some(root) = common::full_corpus_or_skip("corpus_invariants") {

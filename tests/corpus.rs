@@ -107,11 +107,11 @@ fn check_every_file(root: &Path) -> (usize, usize, usize) {
 
 #[test]
 fn every_corpus_file() {
-    // The fixtures: 104 files, 96 simple and all 8 of the corpus's files with holes.
+    // The fixtures: 107 files, 99 simple and all 8 of the corpus's files with holes.
     let (files, simple, holes) = check_every_file(&data_dir());
-    assert!(files >= 104, "tests/data has {files} files");
+    assert!(files >= 107, "tests/data has {files} files");
     assert!(
-        holes >= 8 && simple >= 96,
+        holes >= 8 && simple >= 99,
         "{simple} simple, {holes} with holes"
     );
     if let Some(root) = full_corpus_or_skip("every_corpus_file") {
@@ -150,7 +150,7 @@ fn fixtures_are_unmodified_corpus_copies() {
         );
         copied += 1;
     }
-    assert!(copied >= 104, "{copied} fixtures");
+    assert!(copied >= 107, "{copied} fixtures");
 }
 
 #[test]
