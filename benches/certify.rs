@@ -8,9 +8,12 @@
 //! (`Strategy::new`) and of `verdict::certify`, the verdict, cells and regions, and the sign
 //! counters (per rung: double filter, refinement, symbolic zero, separation bound).
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::{Duration, Instant};
 use vigil::classify::Classification;
 use vigil::exact::{stats, Rational};
@@ -37,7 +40,7 @@ const FILES: [(&str, &str); 6] = [
 ];
 
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let limits = Limits::default();
     let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
     let scene = Scene::from_raw(&raw, &limits).expect("valid");

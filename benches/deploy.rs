@@ -4,16 +4,19 @@
 //!
 //! Target (issue 3): deploy + classify on n = 2500 under 50 ms.
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Duration;
 use vigil::geom::triangulate::Triangulator;
 use vigil::limits::Limits;
 use vigil::scene::Scene;
 
 fn bench(c: &mut Criterion) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let mut g = c.benchmark_group("deploy");
     g.measurement_time(Duration::from_secs(4));
     for (name, file) in [

@@ -6,9 +6,12 @@
 //! Before the criterion groups a one-shot run prints, per polygon: the fields' build time,
 //! the sites created, 1000 evaluations' time, and the sign counters per rung.
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::{Duration, Instant};
 use vigil::classify::Classification;
 use vigil::exact::stats;
@@ -31,7 +34,7 @@ const FILES: [(&str, &str); 2] = [
 ];
 
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let limits = Limits::default();
     let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
     let scene = Scene::from_raw(&raw, &limits).expect("valid");

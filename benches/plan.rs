@@ -3,9 +3,12 @@
 //!   cargo bench --bench plan                 # the table, then criterion on n = 20
 //!   VIGIL_BENCH_QUICK=1 cargo bench --bench plan   # the table only
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Instant;
 use vigil::exact::Rational;
 use vigil::geom::{Polygon, Triangulation};
@@ -18,7 +21,7 @@ const FILES: [&str; 3] = [
 ];
 
 fn load(file: &str) -> (Polygon, Triangulation) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let limits = vigil::limits::Limits::default();
     let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
     let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");

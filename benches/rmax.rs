@@ -4,9 +4,12 @@
 //!   cargo bench --bench rmax               # one-shot table + criterion on small scenes
 //!   VIGIL_BENCH_QUICK=1 cargo bench --bench rmax   # the table only
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Instant;
 use vigil::classify::Classification;
 use vigil::exact::Rational;
@@ -26,7 +29,7 @@ const FILES: [&str; 5] = [
 ];
 
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let limits = Limits::default();
     let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
     let scene = Scene::from_raw(&raw, &limits).expect("valid");

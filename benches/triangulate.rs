@@ -9,10 +9,13 @@
 //! is quadratic; above 20,000 vertices `auto` uses vigil's own CDT). The target: vigil
 //! within 1.5x of raw spade on exact-double inputs.
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation as _};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Duration;
 use vigil::exact::rational::to_f64_approx;
 use vigil::geom::triangulate::Triangulator;
@@ -76,7 +79,7 @@ fn compare(c: &mut Criterion, group: &str, id: &str, bytes: &[u8], format: Forma
 }
 
 fn corpus(c: &mut Criterion) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     for (family, dir, stem) in [
         ("orthorand", "agp2009a-orthorand", "random"),
         ("randsimple", "agp2009a-simplerand", "randsimple"),

@@ -12,6 +12,10 @@
 //! Each row: size, calls, how many were decided, median, worst (and which call), in seconds
 //! (law + verdict, one run each: the worst case is the point, not its noise).
 
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
 use std::path::Path;
@@ -63,7 +67,7 @@ fn ratios() -> [Rational; 3] {
 }
 
 fn per_size(k: usize, sizes: &[usize]) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     println!("{:?} metric", metric());
     println!("   n  calls  decided   median    worst  (worst call)");
     for &n in sizes {

@@ -3,6 +3,12 @@
 //!   cargo run --release --example plan_corpus -- FAMILY... [--min-n N] [--max-n N] [--per-n K]
 //!       [--ratio R]...
 //! (`--per-n K`: only the first K instances of each size, in file-name order.)
+//! FAMILY is a folder under the corpus's agplib/; the corpus is VIGIL_CORPUS, else
+//! ../shared/corpus beside the crate, else tests/data (a subset).
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use vigil::plan::{plan, PlanOptions};
 
 fn main() {
@@ -28,7 +34,7 @@ fn main() {
             vigil::exact::Rational::new(1.into(), 2.into()),
         ];
     }
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let limits = vigil::limits::Limits::default();
     for r in &ratios {
         let (mut runs, mut failed, mut min_ok, mut optimal, mut calls) = (0, 0, 0, 0, 0usize);

@@ -1,7 +1,12 @@
 //! r_max over corpus families with their minimum deployments, and the paper's closed forms
 //! compared against each answer.
 //!   cargo run --release --example rmax_corpus -- FAMILY... [--max-n N] [--width W]
-//! FAMILY is a folder under ../shared/corpus/agplib (e.g. agp2009a-simplerand).
+//! FAMILY is a folder under the corpus's agplib/ (e.g. agp2009a-simplerand); the corpus is
+//! VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (a subset).
+// The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
+// fixtures' subset only).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
 use std::cmp::Ordering;
 use vigil::speed::{rmax, Rmax, RmaxOptions};
 
@@ -23,7 +28,7 @@ fn main() {
             f => families.push(f.to_string()),
         }
     }
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus/agplib");
+    let root = corpus_root::corpus_root().join("agplib");
     let limits = vigil::limits::Limits::default();
     let (mut zero, mut inf, mut bracket, mut refused) = (0, 0, 0, 0);
     let (mut rp_total, mut rp_ok, mut rp_tight) = (0, 0, 0);

@@ -1,7 +1,11 @@
 //! Build every guard's law on corpus polygons and report what `--type2 exact` did.
 //!   cargo run --release --example sweep_strategy -- DIR [MAX_N] [RATIO] [geodesic|euclidean]
 //! Prints one line per file (n, guards, atoms, milliseconds or the refusal) and a summary.
-use std::path::Path;
+//! DIR defaults to the corpus's agplib/: VIGIL_CORPUS, else ../shared/corpus beside the crate,
+//! else tests/data (a subset).
+#[path = "../tests/common/corpus_root.rs"]
+mod corpus_root;
+use std::path::{Path, PathBuf};
 use vigil::classify::classify;
 use vigil::geodesic::Metric;
 use vigil::limits::Limits;
@@ -10,10 +14,9 @@ use vigil::strategy::{Strategy, Type2};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let dir = Path::new(
-        args.get(1)
-            .map_or("../shared/corpus/agplib", |s| s.as_str()),
-    );
+    let dir = args
+        .get(1)
+        .map_or_else(|| corpus_root::corpus_root().join("agplib"), PathBuf::from);
     let max_n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
     let ratio = vigil::exact::rational::parse_rational(args.get(3).map_or("1/2", |s| s.as_str()))
         .expect("ratio");
@@ -22,7 +25,7 @@ fn main() {
     } else {
         Metric::Geodesic
     };
-    let mut files: Vec<_> = walk(dir);
+    let mut files: Vec<_> = walk(&dir);
     files.sort();
     let limits = Limits::default();
     let (mut ok, mut refused, mut with_atoms, mut atoms_total, mut two_total) = (0, 0, 0, 0, 0);
