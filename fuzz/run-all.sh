@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Run every fuzz target for SECONDS (default 300) on the stable toolchain, seeded from the
-# shared corpus and the examples. Prints executions and crashes per target.
+# shared corpus (VIGIL_CORPUS, else ../shared/corpus, else the fixtures in tests/data) and the
+# examples. Prints executions and crashes per target.
 #   fuzz/run-all.sh [SECONDS] [TARGET...]
 set -u
 cd "$(dirname "$0")"
@@ -8,7 +9,8 @@ secs=${1:-300}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves arcs exact_syntax law certify)
-corpus=../../shared/corpus
+corpus=${VIGIL_CORPUS:-../../shared/corpus}
+[ -d "$corpus" ] || corpus=../tests/data
 seed() { # target, files...
     local t=$1; shift
     mkdir -p "corpus/$t"
