@@ -37,7 +37,7 @@ fn q(n: i64, d: i64) -> Rational {
 }
 
 fn fixture(name: &str) -> Scene {
-    common::load(&format!("tests/fixtures/former-refusals/{name}"))
+    common::load(format!("tests/fixtures/former-refusals/{name}"))
 }
 
 /// The guards' modes at p and whether p's triangle (vertices tv) is covered (SPEC §5.5),
