@@ -12,7 +12,7 @@ use std::fmt;
 impl Real {
     /// The value rounded to `digits` digits after the decimal point, ties to even, decided by
     /// exact comparisons with the rounding boundaries (format as in [`decimal`]). The
-    /// comparisons are not recorded in [`stats`].
+    /// comparisons are not recorded in [`stats`](crate::exact::stats).
     pub fn to_decimal(&self, digits: usize) -> String {
         match self.to_decimal_within(digits, u64::MAX) {
             Ok(s) => s,

@@ -12,7 +12,7 @@ use super::SqrtSum;
 use crate::exact::{rational, Rational};
 
 impl PartialEq for SqrtSum {
-    /// Exact: the difference folds to nothing. Not recorded in [`stats`].
+    /// Exact: the difference folds to nothing. Not recorded in [`stats`](crate::exact::stats).
     fn eq(&self, other: &SqrtSum) -> bool {
         self.same_form(other) || (self - other).is_zero()
     }

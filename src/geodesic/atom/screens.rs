@@ -146,7 +146,7 @@ pub(super) fn curve_dist2_lower(c: &Curve, px: (f64, f64), py: (f64, f64)) -> f6
     }
 }
 
-/// A certified double enclosure of [`project`]`(curve, p)` from p's enclosure, `None` where
+/// A certified double enclosure of [`project`](super::project)`(curve, p)` from p's enclosure, `None` where
 /// doubles do not bound it (p near a circle's centre, overflow). Every step rounds outwards
 /// (`oneroot::iv`).
 fn project_f64(curve: &Curve, px: (f64, f64), py: (f64, f64)) -> Option<[(f64, f64); 2]> {
