@@ -15,14 +15,14 @@ mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
-use vigil::classify::Classification;
 use vigil::exact::{stats, Rational};
 use vigil::geodesic::Metric;
 use vigil::geom::triangulate::Triangulator;
 use vigil::geom::{Polygon, Triangulation};
+use vigil::guards::classify::Classification;
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-use vigil::strategy::{Strategy, Type2};
 
 const FILES: [(&str, &str); 6] = [
     ("orthorand-100", "agp2009a-orthorand/random-100-1.pol"),
@@ -47,8 +47,8 @@ fn load(file: &str) -> (Polygon, Triangulation, Classification) {
     let tri = scene
         .triangulation(Triangulator::Auto)
         .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let d = vigil::guards::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     (scene.polygon, tri, c)
 }
 
@@ -72,7 +72,7 @@ fn one_shot(runs: usize) {
                 let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
                     .expect("law");
                 let t1 = Instant::now();
-                let v = vigil::verdict::certify(&s, &tri, None);
+                let v = vigil::verify::verdict::certify(&s, &tri, None);
                 cert_t.push(t1.elapsed());
                 law_t.push(t1 - t0);
                 summary = match v {
@@ -131,7 +131,7 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| {
                     let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
                         .expect("law");
-                    black_box(vigil::verdict::certify(&s, &tri, None).is_ok())
+                    black_box(vigil::verify::verdict::certify(&s, &tri, None).is_ok())
                 })
             });
         }

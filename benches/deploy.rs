@@ -36,7 +36,7 @@ fn bench(c: &mut Criterion) {
         g.bench_function(format!("{name}/deploy"), |b| {
             b.iter(|| {
                 black_box(
-                    vigil::deploy::minimum(&scene.polygon, &tri)
+                    vigil::guards::deploy::minimum(&scene.polygon, &tri)
                         .expect("deploy")
                         .guards
                         .len(),
@@ -45,9 +45,9 @@ fn bench(c: &mut Criterion) {
         });
         g.bench_function(format!("{name}/deploy+classify"), |b| {
             b.iter(|| {
-                let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+                let d = vigil::guards::deploy::minimum(&scene.polygon, &tri).expect("deploy");
                 black_box(
-                    vigil::classify::classify(&scene.polygon, &tri, &d)
+                    vigil::guards::classify::classify(&scene.polygon, &tri, &d)
                         .expect("classify")
                         .order
                         .len(),

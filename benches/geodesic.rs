@@ -13,17 +13,17 @@ mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
-use vigil::classify::Classification;
 use vigil::exact::stats;
 use vigil::exact::{Rational, SqrtSum};
-use vigil::gen::Rng;
 use vigil::geodesic::{DistanceField, Metric};
 use vigil::geom::curve::QPoint;
 use vigil::geom::triangulate::Triangulator;
 use vigil::geom::{Polygon, Triangulation};
+use vigil::guards::classify::Classification;
+use vigil::law::strategy::{SExtPiece, Strategy, Type2};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-use vigil::strategy::{SExtPiece, Strategy, Type2};
+use vigil::testing::gen::Rng;
 
 const FILES: [(&str, &str); 2] = [
     ("orthorand-1000", "agp2009a-orthorand/random-1000-1.pol"),
@@ -41,8 +41,8 @@ fn load(file: &str) -> (Polygon, Triangulation, Classification) {
     let tri = scene
         .triangulation(Triangulator::Auto)
         .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let d = vigil::guards::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     (scene.polygon, tri, c)
 }
 

@@ -35,7 +35,7 @@ fn opts() -> PlanOptions {
     PlanOptions {
         ratio: Rational::new(1.into(), 2.into()),
         metric: vigil::geodesic::Metric::Geodesic,
-        type2: vigil::strategy::Type2::Exact,
+        type2: vigil::law::strategy::Type2::Exact,
         max_guards: None,
     }
 }

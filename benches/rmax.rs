@@ -1,4 +1,4 @@
-//! `speed::rmax` at width 1e-12 on AGPLIB polygons of n = 1000 (and n = 20 cases whose r_max
+//! `rmax::rmax` at width 1e-12 on AGPLIB polygons of n = 1000 (and n = 20 cases whose r_max
 //! is positive), against one `certify` at r = 1/2 on the same scene.
 //!
 //!   cargo bench --bench rmax               # one-shot table + criterion on small scenes
@@ -11,14 +11,14 @@ mod corpus_root;
 use criterion::{criterion_group, Criterion};
 use std::hint::black_box;
 use std::time::Instant;
-use vigil::classify::Classification;
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::{Polygon, Triangulation};
+use vigil::guards::classify::Classification;
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::limits::Limits;
+use vigil::rmax::{rmax, RmaxOptions};
 use vigil::scene::Scene;
-use vigil::speed::{rmax, RmaxOptions};
-use vigil::strategy::{Strategy, Type2};
 
 const FILES: [&str; 5] = [
     "agp2009a-orthorand/random-1000-1.pol",
@@ -36,8 +36,8 @@ fn load(file: &str) -> (Polygon, Triangulation, Classification) {
     let tri = scene
         .triangulation(Default::default())
         .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let d = vigil::guards::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     (scene.polygon, tri, c)
 }
 
@@ -56,7 +56,7 @@ fn one_shot() {
         let t0 = Instant::now();
         let half = Rational::new(1.into(), 2.into());
         let s = Strategy::new(&poly, &tri, &c, &half, Metric::Geodesic, Type2::Exact).expect("law");
-        let one = vigil::verdict::certify(&s, &tri, None).map(|v| v.tracked());
+        let one = vigil::verify::verdict::certify(&s, &tri, None).map(|v| v.tracked());
         let certify_ms = t0.elapsed().as_secs_f64() * 1e3;
         let t1 = Instant::now();
         let r = rmax(&poly, &tri, &c, None, &opts(), &mut |_| {});

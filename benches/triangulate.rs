@@ -107,8 +107,8 @@ fn pol_text(v: &[[i64; 2]]) -> String {
 }
 
 fn generated(c: &mut Criterion) {
-    let mut rng = vigil::gen::Rng(1);
-    let v = vigil::gen::star(100_000, 1 << 30, &mut rng);
+    let mut rng = vigil::testing::gen::Rng(1);
+    let v = vigil::testing::gen::star(100_000, 1 << 30, &mut rng);
     compare(
         c,
         "triangulate/star",
@@ -116,7 +116,7 @@ fn generated(c: &mut Criterion) {
         pol_text(&v).as_bytes(),
         Format::Pol,
     );
-    let v = vigil::gen::comb(25_000);
+    let v = vigil::testing::gen::comb(25_000);
     compare(
         c,
         "triangulate/comb",

@@ -23,9 +23,9 @@ use std::time::{Duration, Instant};
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::triangulate::Triangulator;
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-use vigil::strategy::{Strategy, Type2};
 
 const SIZES: [usize; 9] = [20, 40, 60, 100, 200, 500, 700, 1000, 2500];
 
@@ -49,11 +49,11 @@ fn run(scene: &Scene, r: &Rational) -> (f64, bool) {
     let tri = scene
         .triangulation(Triangulator::Auto)
         .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let d = vigil::guards::deploy::minimum(&scene.polygon, &tri).expect("deploy");
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let ok = Strategy::new(&scene.polygon, &tri, &c, r, metric(), Type2::Exact)
         .ok()
-        .map(|s| vigil::verdict::certify(&s, &tri, None).is_ok())
+        .map(|s| vigil::verify::verdict::certify(&s, &tri, None).is_ok())
         .unwrap_or(false);
     (t0.elapsed().as_secs_f64(), ok)
 }

@@ -3,8 +3,8 @@
 //!   cargo run --release --example cell_census -- FILE RATIO [euclidean] [TOP]
 //! With PIECES_ONLY set: only the triangles with the most pieces, no cells.
 use vigil::geodesic::Metric;
-use vigil::partition::{cells, Curves};
-use vigil::strategy::{Strategy, Type2};
+use vigil::law::strategy::{Strategy, Type2};
+use vigil::verify::partition::{cells, Curves};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -24,7 +24,7 @@ fn main() {
         .triangulation(Default::default())
         .expect("triangulation");
     let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
     let curves = Curves::of(&s, &tri);
     if let Some(t) = std::env::var("DUMP_REAL")

@@ -7,12 +7,12 @@ fn main() {
     let family = args.get(1).map(String::as_str).unwrap_or("star");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(100_000);
     let seed: u64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
-    let mut rng = vigil::gen::Rng(seed);
+    let mut rng = vigil::testing::gen::Rng(seed);
     let v = match family {
-        "star" => vigil::gen::star(n, 1 << 30, &mut rng),
-        "skyline" => vigil::gen::skyline(n / 2, 1000, &mut rng),
-        "comb" => vigil::gen::comb(n / 4),
-        "space-partition" => vigil::gen::space_partition(n, 1 << 30, &mut rng),
+        "star" => vigil::testing::gen::star(n, 1 << 30, &mut rng),
+        "skyline" => vigil::testing::gen::skyline(n / 2, 1000, &mut rng),
+        "comb" => vigil::testing::gen::comb(n / 4),
+        "space-partition" => vigil::testing::gen::space_partition(n, 1 << 30, &mut rng),
         other => {
             eprintln!("unknown family {other} (star, skyline, comb, space-partition)");
             std::process::exit(2);

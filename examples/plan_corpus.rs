@@ -67,7 +67,7 @@ fn main() {
                 let opts = PlanOptions {
                     ratio: r.clone(),
                     metric: vigil::geodesic::Metric::Geodesic,
-                    type2: vigil::strategy::Type2::Exact,
+                    type2: vigil::law::strategy::Type2::Exact,
                     max_guards: None,
                 };
                 runs += 1;

@@ -1,7 +1,7 @@
 //! Partition one scene into cells and regions (for a profiler).
 //!   cargo run --release --example profile_partition -- FILE RATIO [euclidean]
 use vigil::geodesic::Metric;
-use vigil::strategy::{Strategy, Type2};
+use vigil::law::strategy::{Strategy, Type2};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -20,11 +20,11 @@ fn main() {
         .triangulation(Default::default())
         .expect("triangulation");
     let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
     let t0 = std::time::Instant::now();
     let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
     let t1 = std::time::Instant::now();
-    match vigil::partition::partition(&s, &tri) {
+    match vigil::verify::partition::partition(&s, &tri) {
         Ok(p) => println!(
             "law {:?}, partition {:?}: {} cells, {} regions, uncovered: {}",
             t1 - t0,

@@ -8,7 +8,7 @@
 #[path = "../tests/common/corpus_root.rs"]
 mod corpus_root;
 use std::cmp::Ordering;
-use vigil::speed::{rmax, Rmax, RmaxOptions};
+use vigil::rmax::{rmax, Rmax, RmaxOptions};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -58,11 +58,11 @@ fn main() {
                 .triangulation(Default::default())
                 .expect("triangulation");
             let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
-            let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+            let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
             let opts = RmaxOptions {
                 width: width.clone(),
                 metric: vigil::geodesic::Metric::Geodesic,
-                type2: vigil::strategy::Type2::Exact,
+                type2: vigil::law::strategy::Type2::Exact,
                 max_decisions: 200,
             };
             let t0 = std::time::Instant::now();

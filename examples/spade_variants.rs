@@ -30,7 +30,7 @@ fn main() {
     );
     if std::env::var("INCREMENTAL").is_ok() {
         let t = Instant::now();
-        let mut rng = vigil::gen::Rng(7);
+        let mut rng = vigil::testing::gen::Rng(7);
         let mut order: Vec<usize> = (0..n).collect();
         for i in (1..n).rev() {
             order.swap(i, rng.below(i + 1));

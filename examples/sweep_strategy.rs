@@ -6,11 +6,11 @@
 #[path = "../tests/common/corpus_root.rs"]
 mod corpus_root;
 use std::path::{Path, PathBuf};
-use vigil::classify::classify;
 use vigil::geodesic::Metric;
+use vigil::guards::classify::classify;
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-use vigil::strategy::{Strategy, Type2};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

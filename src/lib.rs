@@ -5,33 +5,28 @@
 
 #![forbid(unsafe_code)]
 
-pub mod classify;
+// The pipeline's stages, in order: input (io, scene, limits), geometry (geom, exact),
+// guards (deploy, classify, steer), distance fields (geodesic), the law (law::strategy,
+// law::sim), the verdict (verify: partition, reach, verdict), r_max (rmax), plans (plan),
+// output (output: the JSON schema, render, report). `pipeline` strings them together; `cli`
+// is the command line over it.
 pub mod cli;
-pub mod deploy;
 pub mod error;
 pub mod exact;
 pub mod geodesic;
 pub mod geom;
+pub mod guards;
 pub mod io;
+pub mod law;
 pub mod limits;
 pub mod output;
-pub mod partition;
 pub mod pipeline;
 pub mod plan;
-pub mod plan_rmax;
-pub mod reach;
-pub mod render;
-pub mod report;
+pub mod rmax;
 pub mod scene;
-pub mod sim;
-pub mod speed;
-pub mod steer;
-pub mod strategy;
-pub mod verdict;
+pub mod verify;
 
 pub use error::{Error, Result};
-#[doc(hidden)]
-pub mod fuzzing;
-pub mod gen;
-#[doc(hidden)]
-pub mod margins;
+/// Generators and hooks for tests, fuzzing and benchmarks (`gen` is public; `fuzzing` and
+/// `margins` are hidden entry points, not API).
+pub mod testing;

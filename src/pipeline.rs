@@ -14,18 +14,18 @@
 //! # Ok::<(), vigil::Error>(())
 //! ```
 
-use crate::classify::Classification;
-use crate::deploy::Deployment;
 use crate::error::{Error, LimitExceeded, ParseError};
 use crate::exact::Rational;
 use crate::geodesic::Metric;
 use crate::geom::triangulate::Triangulator;
 use crate::geom::Triangulation;
+use crate::guards::classify::Classification;
+use crate::guards::deploy::Deployment;
 use crate::io::{self, Format, RawScene};
+use crate::law::strategy::{Strategy, Type2};
 use crate::limits::Limits;
 use crate::scene::Scene;
-use crate::strategy::{Strategy, Type2};
-use crate::verdict::Verdict;
+use crate::verify::verdict::Verdict;
 use std::path::{Path, PathBuf};
 
 /// The built-in example floor plan (`examples/builtin.json`), used when no scene is named.
@@ -124,7 +124,7 @@ impl Loaded {
     pub fn deploy(self, guards: Option<&[[usize; 2]]>) -> Result<Pipeline, Error> {
         let deployment = deployment(&self.scene, &self.tri, guards)?;
         let classification =
-            crate::classify::classify(&self.scene.polygon, &self.tri, &deployment)?;
+            crate::guards::classify::classify(&self.scene.polygon, &self.tri, &deployment)?;
         Ok(Pipeline {
             loaded: self,
             deployment,
@@ -140,7 +140,7 @@ pub fn deployment(
     tri: &Triangulation,
     guards: Option<&[[usize; 2]]>,
 ) -> Result<Deployment, Error> {
-    use crate::deploy;
+    use crate::guards::deploy;
     match (guards, &scene.guards) {
         (Some(g), _) => deploy::check_given(&scene.polygon, tri, g),
         (None, Some(g)) => deploy::check_given(&scene.polygon, tri, g),
@@ -179,7 +179,7 @@ impl Pipeline {
 
     /// The exact verdict of `law` from the scene's intruder start (SPEC §7).
     pub fn verdict(&self, law: &Strategy) -> Result<Verdict, Error> {
-        Ok(crate::verdict::certify(
+        Ok(crate::verify::verdict::certify(
             law,
             &self.loaded.tri,
             self.loaded.scene.intruder.as_ref(),
@@ -188,7 +188,7 @@ impl Pipeline {
 
     /// [`Pipeline::verdict`] with every cell's outline kept for drawing.
     pub fn verdict_drawn(&self, law: &Strategy) -> Result<Verdict, Error> {
-        Ok(crate::verdict::certify_drawn(
+        Ok(crate::verify::verdict::certify_drawn(
             law,
             &self.loaded.tri,
             self.loaded.scene.intruder.as_ref(),
@@ -198,10 +198,10 @@ impl Pipeline {
     /// The certified bracket around r_max (SPEC §8); `on_decision` sees each exact verdict.
     pub fn rmax(
         &self,
-        opts: &crate::speed::RmaxOptions,
-        on_decision: &mut dyn FnMut(&crate::speed::Decision),
-    ) -> Result<crate::speed::RmaxReport, Error> {
-        Ok(crate::speed::rmax(
+        opts: &crate::rmax::RmaxOptions,
+        on_decision: &mut dyn FnMut(&crate::rmax::Decision),
+    ) -> Result<crate::rmax::RmaxReport, Error> {
+        Ok(crate::rmax::rmax(
             &self.loaded.scene.polygon,
             &self.loaded.tri,
             &self.classification,
@@ -215,9 +215,9 @@ impl Pipeline {
 // The library's typed failures, mapped onto the exit statuses of SPEC §11: a case this
 // version does not decide is a refusal (3), a broken invariant an internal error (4).
 
-impl From<crate::strategy::StrategyError> for Error {
-    fn from(e: crate::strategy::StrategyError) -> Error {
-        use crate::strategy::StrategyError as S;
+impl From<crate::law::strategy::StrategyError> for Error {
+    fn from(e: crate::law::strategy::StrategyError) -> Error {
+        use crate::law::strategy::StrategyError as S;
         match e {
             S::Ratio(_) => Error::Parse(ParseError::new(e.to_string())),
             S::Type2Unsupported { .. } => Error::Unsupported(e.to_string()),
@@ -227,10 +227,10 @@ impl From<crate::strategy::StrategyError> for Error {
     }
 }
 
-impl From<crate::verdict::VerdictError> for Error {
-    fn from(e: crate::verdict::VerdictError) -> Error {
-        use crate::partition::PartitionError as P;
-        use crate::verdict::VerdictError as V;
+impl From<crate::verify::verdict::VerdictError> for Error {
+    fn from(e: crate::verify::verdict::VerdictError) -> Error {
+        use crate::verify::partition::PartitionError as P;
+        use crate::verify::verdict::VerdictError as V;
         match e {
             V::Partition(
                 p @ (P::Unsupported { .. }
@@ -264,9 +264,9 @@ impl From<crate::plan::PlanError> for Error {
     }
 }
 
-impl From<crate::speed::RmaxError> for Error {
-    fn from(e: crate::speed::RmaxError) -> Error {
-        use crate::speed::RmaxError as R;
+impl From<crate::rmax::RmaxError> for Error {
+    fn from(e: crate::rmax::RmaxError) -> Error {
+        use crate::rmax::RmaxError as R;
         match e {
             R::Strategy(s) => s.into(),
             R::Verdict(v) => v.into(),
@@ -275,11 +275,11 @@ impl From<crate::speed::RmaxError> for Error {
     }
 }
 
-impl From<crate::sim::SimError> for Error {
-    fn from(e: crate::sim::SimError) -> Error {
-        use crate::sim::SimError as S;
+impl From<crate::law::sim::SimError> for Error {
+    fn from(e: crate::law::sim::SimError) -> Error {
+        use crate::law::sim::SimError as S;
         match e {
-            S::Partition(p) => crate::verdict::VerdictError::Partition(p).into(),
+            S::Partition(p) => crate::verify::verdict::VerdictError::Partition(p).into(),
             e @ S::NoPlacement { .. } => Error::Internal(e.to_string()),
             other => Error::Parse(ParseError::new(other.to_string())),
         }

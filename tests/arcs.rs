@@ -1308,6 +1308,6 @@ fn fuzz_entry_point_on_pseudo_random_inputs() {
                 (x >> 24) as u8
             })
             .collect();
-        vigil::fuzzing::arcs(&data);
+        vigil::testing::fuzzing::arcs(&data);
     }
 }

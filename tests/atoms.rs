@@ -6,18 +6,18 @@
 mod common;
 
 use num_bigint::BigInt;
-use vigil::classify::classify;
 use vigil::exact::rational::enclose_f64;
 use vigil::exact::{OneRoot, Rational, Real, Sign, SqrtSum, Value};
-use vigil::gen::Rng;
 use vigil::geodesic::atom::{AtomDistance, AtomField};
 use vigil::geodesic::atom_level::RealLevelPiece;
 use vigil::geodesic::{Metric, Vertices};
 use vigil::geom::curve::{QPoint, RootPoint};
 use vigil::geom::triangulate::Triangulator;
 use vigil::geom::Triangulation;
+use vigil::guards::classify::classify;
+use vigil::law::strategy::{Delta, State, Strategy, Type2};
 use vigil::scene::Scene;
-use vigil::strategy::{Delta, State, Strategy, Type2};
+use vigil::testing::gen::Rng;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))

@@ -1,4 +1,4 @@
-//! `vigil::verdict::certify` and `vigil certify`: the exact verdict with its counterexample.
+//! `vigil::verify::verdict::certify` and `vigil certify`: the exact verdict with its counterexample.
 //! Every counterexample is re-checked here independently of the engine's own checks (the law
 //! evaluated directly at p*, coverage per SPEC §5.5 written out here, the path's segments
 //! inside P by an exact visibility test, the loss time recomputed); TRACKED is cross-checked
@@ -8,14 +8,14 @@ use common::{data, load, vigil};
 use proptest::prelude::*;
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Real, Sign, SqrtSum};
-use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
 use vigil::geom::Triangulation;
-use vigil::partition::PartitionError;
+use vigil::law::strategy::{State, Strategy, Type2};
 use vigil::scene::Scene;
-use vigil::strategy::{State, Strategy, Type2};
-use vigil::verdict::{certify, Counterexample, VerdictError};
+use vigil::testing::gen::Rng;
+use vigil::verify::partition::PartitionError;
+use vigil::verify::verdict::{certify, Counterexample, VerdictError};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -154,7 +154,7 @@ fn rational_between(lo: &Real, hi: &Real, f: f64) -> Rational {
 /// evaluated here.
 fn check_first_loss(s: &Strategy, tri: &Triangulation, ce: &Counterexample) {
     let (pts, tris) = (s.points(), tri.triangles());
-    let curves = vigil::partition::Curves::of(s, tri);
+    let curves = vigil::verify::partition::Curves::of(s, tri);
     let per_r = Real::from_rational(q(1, 1) / &s.ratio); // 1/r
     let mut t0 = Real::zero();
     let mut before: Option<(Real, Real, QPoint, QPoint)> = None; // (lo, hi, a, b) of the last stretch
@@ -163,7 +163,7 @@ fn check_first_loss(s: &Strategy, tri: &Triangulation, ce: &Counterexample) {
         let len = Real::from_sqrt_sum(&SqrtSum::sqrt(&(&d[0] * &d[0] + &d[1] * &d[1])).unwrap());
         let at = |u: &Rational| -> QPoint { [&w[0][0] + &d[0] * u, &w[0][1] + &d[1] * u] };
         let time = |u: &Real| &t0 + &(&(u * &len) * &per_r);
-        for st in vigil::partition::walk::along(s, tri, &curves, &w[0], &w[1]).unwrap() {
+        for st in vigil::verify::partition::walk::along(s, tri, &curves, &w[0], &w[1]).unwrap() {
             if j == ce.loss_leg && st.lo >= ce.loss_u {
                 assert_eq!(
                     st.lo.cmp(&ce.loss_u),

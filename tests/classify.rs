@@ -4,13 +4,13 @@
 mod common;
 
 use std::path::Path;
-use vigil::classify::{classify, Classification, TriangleClass};
-use vigil::deploy::{self, Deployment, Source};
-use vigil::gen::{self, Rng};
 use vigil::geom::triangulate::{from_diagonals, triangulate, Triangulator};
 use vigil::geom::{Polygon, Triangulation};
+use vigil::guards::classify::{classify, Classification, TriangleClass};
+use vigil::guards::deploy::{self, Deployment, Source};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
+use vigil::testing::gen::{self, Rng};
 
 fn example(name: &str) -> (Scene, Triangulation, Classification) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -335,11 +335,11 @@ fn relabelling_by_rotation_keeps_classes_and_types() {
 #[test]
 fn render_draws_every_triangle_in_its_class_colour() {
     let (scene, tri, c) = example("fig5-type3.json");
-    let svg = vigil::render::render(
+    let svg = vigil::output::render::render(
         &scene.polygon,
         &tri,
         &c,
-        &vigil::render::RenderOptions {
+        &vigil::output::render::RenderOptions {
             vertex_labels: true,
         },
     );

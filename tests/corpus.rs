@@ -77,7 +77,7 @@ fn check_every_file(root: &Path) -> (usize, usize, usize) {
             common::assert_valid_triangulation(&scene.polygon, &t);
         }
         // The minimum deployment: complete, within O'Rourke's bound, triangulation edges only.
-        let d = vigil::deploy::minimum(&scene.polygon, &auto)
+        let d = vigil::guards::deploy::minimum(&scene.polygon, &auto)
             .unwrap_or_else(|e| panic!("{}: {e}", m.path));
         assert!(
             d.guards.len() <= m.n / 4,
@@ -86,7 +86,7 @@ fn check_every_file(root: &Path) -> (usize, usize, usize) {
             d.guards.len()
         );
         assert!(
-            vigil::deploy::uncovered(&auto, &d.guards).is_empty(),
+            vigil::guards::deploy::uncovered(&auto, &d.guards).is_empty(),
             "{}",
             m.path
         );

@@ -4,12 +4,12 @@
 mod common;
 
 use num_bigint::BigInt;
-use vigil::deploy::{self, bound, uncovered};
 use vigil::exact::Rational;
-use vigil::gen::{self, Rng};
 use vigil::geom::triangulate::{from_diagonals, triangulate, Triangulator};
 use vigil::geom::{Polygon, Triangulation};
+use vigil::guards::deploy::{self, bound, uncovered};
 use vigil::limits::Limits;
+use vigil::testing::gen::{self, Rng};
 
 /// A convex polygon in general position: points on the parabola y = x², counter-clockwise.
 fn convex(n: usize) -> Polygon {

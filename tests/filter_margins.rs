@@ -13,14 +13,14 @@ use num_traits::{Signed, Zero};
 use vigil::exact::predicates::{incircle_f64, orient2d_enclosed, orient2d_f64, orient2d_rational};
 use vigil::exact::rational::{enclose_f64, from_f64_exact};
 use vigil::exact::{Rational, Real, Sign, SqrtSum};
-use vigil::gen::{self, Rng};
 use vigil::geodesic::{Bound2, Distance, DistanceField, Metric};
 use vigil::geom::curve::{Circle, QPoint, RootPoint};
 use vigil::geom::real_curve::RealPoint;
 use vigil::geom::triangulate::{triangulate, Triangulator};
 use vigil::geom::Polygon;
 use vigil::limits::Limits;
-use vigil::margins as m;
+use vigil::testing::gen::{self, Rng};
+use vigil::testing::margins as m;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))

@@ -24,25 +24,31 @@ fn run(target: &str, f: impl Fn(&[u8])) -> usize {
 #[test]
 fn frozen_fuzz_inputs_do_not_panic() {
     let mut total = 0;
-    total += run("read_scene", |d| vigil::fuzzing::pipeline(d, Format::Scene));
-    total += run("read_geojson", |d| {
-        vigil::fuzzing::pipeline(d, Format::Geojson)
+    total += run("read_scene", |d| {
+        vigil::testing::fuzzing::pipeline(d, Format::Scene)
     });
-    total += run("read_wkt", |d| vigil::fuzzing::pipeline(d, Format::Wkt));
-    total += run("read_pol", |d| vigil::fuzzing::pipeline(d, Format::Pol));
+    total += run("read_geojson", |d| {
+        vigil::testing::fuzzing::pipeline(d, Format::Geojson)
+    });
+    total += run("read_wkt", |d| {
+        vigil::testing::fuzzing::pipeline(d, Format::Wkt)
+    });
+    total += run("read_pol", |d| {
+        vigil::testing::fuzzing::pipeline(d, Format::Pol)
+    });
     total += run("validate_triangulate", |d| {
         if let Some((&k, rest)) = d.split_first() {
             let f = [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][k as usize % 4];
-            vigil::fuzzing::pipeline(rest, f);
+            vigil::testing::fuzzing::pipeline(rest, f);
         }
     });
-    total += run("ring_ints", vigil::fuzzing::ring_ints);
-    total += run("curves", vigil::fuzzing::curves);
-    total += run("exact_syntax", vigil::fuzzing::exact_syntax);
-    total += run("arcs", vigil::fuzzing::arcs);
-    total += run("law", vigil::fuzzing::law);
-    total += run("certify", vigil::fuzzing::certify);
-    total += run("rmax_simulate", vigil::fuzzing::rmax_and_simulate);
+    total += run("ring_ints", vigil::testing::fuzzing::ring_ints);
+    total += run("curves", vigil::testing::fuzzing::curves);
+    total += run("exact_syntax", vigil::testing::fuzzing::exact_syntax);
+    total += run("arcs", vigil::testing::fuzzing::arcs);
+    total += run("law", vigil::testing::fuzzing::law);
+    total += run("certify", vigil::testing::fuzzing::certify);
+    total += run("rmax_simulate", vigil::testing::fuzzing::rmax_and_simulate);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }
 
@@ -75,7 +81,7 @@ fn printed_expressions_read_back_to_their_value() {
         for d in [0u8, 7, 33] {
             let mut data = vec![d];
             data.extend_from_slice(expr.as_bytes());
-            vigil::fuzzing::exact_syntax(&data);
+            vigil::testing::fuzzing::exact_syntax(&data);
         }
     }
 }
@@ -96,7 +102,7 @@ fn law_entry_point_on_the_examples() {
             ] {
                 let mut data = head.to_vec();
                 data.extend_from_slice(&text);
-                vigil::fuzzing::law(&data);
+                vigil::testing::fuzzing::law(&data);
                 ran += 1;
             }
         }
@@ -117,7 +123,7 @@ fn certify_entry_point_on_the_examples() {
             for head in [[0u8, 0, 3, 0, 0], [0, 0, 1, 1, 3], [0, 1, 0, 0, 3]] {
                 let mut data = head.to_vec();
                 data.extend_from_slice(&text);
-                vigil::fuzzing::certify(&data);
+                vigil::testing::fuzzing::certify(&data);
                 ran += 1;
             }
         }
@@ -150,7 +156,7 @@ fn on_examples(heads: &[[u8; 4]], target: fn(&[u8])) -> usize {
 fn rmax_simulate_entry_point_on_the_examples() {
     let ran = on_examples(
         &[[0, 0, 3, 0], [0, 1, 7, 5]],
-        vigil::fuzzing::rmax_and_simulate,
+        vigil::testing::fuzzing::rmax_and_simulate,
     );
     assert!(ran >= 10);
 }
@@ -159,6 +165,6 @@ fn rmax_simulate_entry_point_on_the_examples() {
 /// ratios.
 #[test]
 fn plan_entry_point_on_the_examples() {
-    let ran = on_examples(&[[0, 0, 0, 0], [0, 7, 0, 0]], vigil::fuzzing::plan);
+    let ran = on_examples(&[[0, 0, 0, 0], [0, 7, 0, 0]], vigil::testing::fuzzing::plan);
     assert!(ran >= 10);
 }

@@ -7,7 +7,6 @@ mod common;
 use num_bigint::BigInt;
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign, SqrtSum};
-use vigil::gen::{self, Rng};
 use vigil::geodesic::{closest_on_segment, Distance, DistanceField, Metric};
 use vigil::geom::curve::QPoint;
 use vigil::geom::triangulate::{from_diagonals, Triangulator};
@@ -15,6 +14,7 @@ use vigil::geom::triangulation::NONE;
 use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
+use vigil::testing::gen::{self, Rng};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
@@ -747,7 +747,7 @@ fn level_sets_bracket_every_sign_change() {
             pruned += f.site_level_set(t, &c).len() - pieces.len();
             // What the partition uses: Euclidean pieces trimmed at their meets. It must
             // bracket every sign change too (then so does the larger untrimmed set).
-            let trimmed_set = vigil::partition::partition_level_set(&f, t, &c);
+            let trimmed_set = vigil::verify::partition::partition_level_set(&f, t, &c);
             if trimmed_set.len() != pieces.len()
                 || trimmed_set
                     .iter()

@@ -8,16 +8,16 @@ use common::vigil;
 use num_bigint::BigInt;
 use serde_json::Value;
 use std::path::PathBuf;
-use vigil::classify::classify;
 use vigil::exact::{Rational, Real, Sign, SqrtSum, Value as Exact};
-use vigil::gen::Rng;
 use vigil::geodesic::atom::AtomDistance;
 use vigil::geodesic::{point_segment_dist2, Metric};
 use vigil::geom::curve::QPoint;
 use vigil::geom::triangulate::Triangulator;
+use vigil::guards::classify::classify;
+use vigil::law::strategy::{Delta, State, Strategy, Type2};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
-use vigil::strategy::{Delta, State, Strategy, Type2};
+use vigil::testing::gen::Rng;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
@@ -390,7 +390,7 @@ fn type_two_demands_against_placements(
     metric: Metric,
     ratios: &[Rational],
 ) -> ([usize; 4], [usize; 2]) {
-    use vigil::strategy::StrategyError;
+    use vigil::law::strategy::StrategyError;
     let (tri, c, pts) = common::classified(scene);
     let mut rng = Rng(99);
     let mut seen = [0usize; 4];
@@ -718,7 +718,7 @@ fn hand_derived_distances_around_a_358_degree_reflex_vertex() {
         [100, 100],
         [0, 100],
     ];
-    let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+    let poly = Polygon::new(&vigil::testing::gen::int_nums(&v), &Limits::default()).unwrap();
     // The reflex tip: its interior angle exceeds 300° (cos of the wedge outside is > cos 60°).
     assert_eq!(poly.orient(1, 2, 3), Sign::Negative);
     let tri = from_diagonals(&poly, &[[1, 6], [2, 6], [2, 5], [3, 5]]).unwrap();
@@ -767,9 +767,9 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
     use vigil::geom::triangulate::from_diagonals;
     use vigil::geom::Polygon;
     let v = vec![[0, 0], [10, 0], [12, 9], [5, 4], [-2, 9]]; // a, b, y, c (reflex), x
-    let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+    let poly = Polygon::new(&vigil::testing::gen::int_nums(&v), &Limits::default()).unwrap();
     let tri = from_diagonals(&poly, &[[0, 3], [1, 3]]).unwrap();
-    let d = vigil::deploy::check_given(&poly, &tri, &[[0, 1]]).unwrap();
+    let d = vigil::guards::deploy::check_given(&poly, &tri, &[[0, 1]]).unwrap();
     let c = classify(&poly, &tri, &d).unwrap();
     let g = &c.guards[0];
     assert_eq!((g.gtype, g.rest, g.active), (1, 0, Some(1)));

@@ -1,4 +1,4 @@
-//! `vigil::partition`: slab cells of a triangle with rational samples. Checked against the law
+//! `vigil::verify::partition`: slab cells of a triangle with rational samples. Checked against the law
 //! itself at random rational points: every sample lies strictly inside its triangle, every
 //! mode met at a random point of a triangle is the mode of one of its cells, and an uncovered
 //! random point implies an uncovered cell of its triangle (`proofs/open-set.md`).
@@ -6,12 +6,12 @@ mod common;
 use common::{data, load};
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
-use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
-use vigil::partition::{cells, Curves, PartitionError};
+use vigil::law::strategy::{State, Strategy, Type2};
 use vigil::scene::Scene;
-use vigil::strategy::{State, Strategy, Type2};
+use vigil::testing::gen::Rng;
+use vigil::verify::partition::{cells, Curves, PartitionError};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -204,7 +204,7 @@ fn the_cell_verdict_is_monotone_in_r() {
             let mut escaped_at: Option<Rational> = None;
             for r in &ladder {
                 let s = Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap();
-                match vigil::partition::first_uncovered(&s, &tri) {
+                match vigil::verify::partition::first_uncovered(&s, &tri) {
                     Ok(None) => {
                         assert!(
                             escaped_at.is_none(),
@@ -261,7 +261,7 @@ fn figure_three_verdict_by_hand() {
             (q(1, 1), false),
         ] {
             let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
-            let got = vigil::partition::first_uncovered(&s, &tri).unwrap();
+            let got = vigil::verify::partition::first_uncovered(&s, &tri).unwrap();
             assert_eq!(got.is_none(), tracked, "r = {r}, {metric:?}");
             if let Some(cell) = got {
                 // The witness lies in (0,1,2), where the guard is not at 2.

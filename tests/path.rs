@@ -10,12 +10,12 @@ use num_bigint::BigInt;
 use num_traits::ToPrimitive;
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
-use vigil::gen::{self, Rng};
 use vigil::geodesic::path::shortest_path;
 use vigil::geom::curve::QPoint;
 use vigil::geom::triangulate::{from_diagonals, triangulate, Triangulator};
 use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
+use vigil::testing::gen::{self, Rng};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))

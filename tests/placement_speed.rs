@@ -10,10 +10,10 @@ use common::{data, load};
 use std::path::PathBuf;
 use std::time::Instant;
 use vigil::exact::Rational;
-use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
-use vigil::strategy::{State, Strategy, StrategyError, Type2};
+use vigil::law::strategy::{State, Strategy, StrategyError, Type2};
+use vigil::testing::gen::Rng;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -196,7 +196,7 @@ fn all_guards_at_every_triangle_of_random_1000_1() {
 /// field of D's triangles and every atom, in both metrics.
 #[test]
 fn s_ext_skips_only_empty_level_sets() {
-    use vigil::strategy::SExtPiece;
+    use vigil::law::strategy::SExtPiece;
     let files = [
         PathBuf::from("examples/fig4-type2.json"),
         data("agplib/agp2009a-orthorand/random-20-1.pol"),

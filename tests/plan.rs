@@ -2,13 +2,13 @@
 //! against the DP lower bound, and against brute force on a small scene.
 mod common;
 use common::{data, load, vigil};
-use vigil::deploy::{Deployment, Source};
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::Triangulation;
+use vigil::guards::deploy::{Deployment, Source};
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::plan::{plan, PlanOptions};
 use vigil::scene::Scene;
-use vigil::strategy::{Strategy, Type2};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -31,16 +31,16 @@ fn tracked(
     guards: &[[usize; 2]],
     r: &Rational,
 ) -> Option<bool> {
-    if !vigil::deploy::uncovered(tri, guards).is_empty() {
+    if !vigil::guards::deploy::uncovered(tri, guards).is_empty() {
         return None;
     }
     let d = Deployment {
         guards: guards.to_vec(),
         source: Source::Given,
     };
-    let c = vigil::classify::classify(&scene.polygon, tri, &d).ok()?;
+    let c = vigil::guards::classify::classify(&scene.polygon, tri, &d).ok()?;
     let s = Strategy::new(&scene.polygon, tri, &c, r, Metric::Geodesic, Type2::Exact).ok()?;
-    vigil::verdict::certify(&s, tri, scene.intruder.as_ref())
+    vigil::verify::verdict::certify(&s, tri, scene.intruder.as_ref())
         .ok()
         .map(|v| v.tracked())
 }
@@ -110,7 +110,9 @@ fn hexagon_plans_are_certified_and_optimal_by_brute_force() {
 fn hexagon_minimum_has_rmax_zero_and_steering_finds_a_trackable_one() {
     let scene = scene_of(HEXAGON);
     let tri = scene.triangulation(Default::default()).unwrap();
-    let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+    let min = vigil::guards::deploy::minimum(&scene.polygon, &tri)
+        .unwrap()
+        .guards;
     assert_eq!(min, vec![[3, 4]]);
     for r in [q(1, 1000), q(1, 2)] {
         assert_eq!(
@@ -210,12 +212,12 @@ fn unsupported_type2_sets_steer_the_plan_instead_of_ending_it() {
 }
 
 /// `--maximize-rmax` on the hexagon with one guard: the search is exhaustive, and brute force
-/// here (r_max of every complete one-guard deployment, by `speed::rmax` on its own
+/// here (r_max of every complete one-guard deployment, by `rmax::rmax` on its own
 /// classification) agrees that no deployment has a larger proven lower end; the winner is the
 /// guard 0-3 with r_max = 3/5 (`tests/rmax.rs`).
 #[test]
 fn maximize_rmax_matches_brute_force_on_the_hexagon() {
-    use vigil::speed::{rmax, Rmax, RmaxOptions};
+    use vigil::rmax::{rmax, Rmax, RmaxOptions};
     let scene = scene_of(HEXAGON);
     let tri = scene.triangulation(Default::default()).unwrap();
     let ropts = RmaxOptions {
@@ -224,12 +226,12 @@ fn maximize_rmax_matches_brute_force_on_the_hexagon() {
         type2: Type2::Exact,
         max_decisions: 200,
     };
-    let opts = vigil::plan_rmax::MaxRmaxOptions {
+    let opts = vigil::plan::maximize::MaxRmaxOptions {
         guards: Some(1),
         rmax: ropts.clone(),
         budget: 200,
     };
-    let p = vigil::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
+    let p = vigil::plan::maximize::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
     assert!(p.exhaustive);
     assert_eq!(p.guards, vec![[0, 3]]);
     let Rmax::Bracket { lo, .. } = &p.report.rmax else {
@@ -239,7 +241,7 @@ fn maximize_rmax_matches_brute_force_on_the_hexagon() {
     let mut best_lo = q(0, 1);
     let (mut complete, mut zero) = (0, 0);
     for e in edges(&tri) {
-        if !vigil::deploy::uncovered(&tri, &[e]).is_empty() {
+        if !vigil::guards::deploy::uncovered(&tri, &[e]).is_empty() {
             continue;
         }
         complete += 1;
@@ -247,7 +249,7 @@ fn maximize_rmax_matches_brute_force_on_the_hexagon() {
             guards: vec![e],
             source: Source::Given,
         };
-        let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+        let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).unwrap();
         let r = rmax(&scene.polygon, &tri, &c, None, &ropts, &mut |_| {}).unwrap();
         match r.rmax {
             Rmax::Zero { .. } => zero += 1,
@@ -323,11 +325,11 @@ fn plan_command_line() {
 /// whose bracket our own verdicts confirm at both ends.
 #[test]
 fn maximize_rmax_local_search_finds_a_positive_bracket() {
-    use vigil::speed::{Rmax, RmaxOptions};
+    use vigil::rmax::{Rmax, RmaxOptions};
     let f = "agp2009a-simplerand/randsimple-40-1.pol";
     let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
-    let opts = vigil::plan_rmax::MaxRmaxOptions {
+    let opts = vigil::plan::maximize::MaxRmaxOptions {
         guards: Some(9),
         rmax: RmaxOptions {
             width: q(1, 1_000_000),
@@ -337,7 +339,7 @@ fn maximize_rmax_local_search_finds_a_positive_bracket() {
         },
         budget: 30,
     };
-    let p = vigil::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
+    let p = vigil::plan::maximize::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
     assert!(!p.exhaustive);
     assert_eq!(p.guards.len(), 9);
     assert!(p.candidates <= 30);
@@ -353,11 +355,11 @@ fn maximize_rmax_local_search_finds_a_positive_bracket() {
 /// on to the start's complete swaps instead of failing (before, an internal error).
 #[test]
 fn maximize_rmax_survives_a_refused_start() {
-    use vigil::speed::RmaxOptions;
+    use vigil::rmax::RmaxOptions;
     let f = "agp2009a-simplerand/randsimple-40-3.pol";
     let scene = load(data(&format!("agplib/{f}")));
     let tri = scene.triangulation(Default::default()).unwrap();
-    let opts = vigil::plan_rmax::MaxRmaxOptions {
+    let opts = vigil::plan::maximize::MaxRmaxOptions {
         guards: None,
         rmax: RmaxOptions {
             width: q(1, 1_000_000),
@@ -367,9 +369,11 @@ fn maximize_rmax_survives_a_refused_start() {
         },
         budget: 200,
     };
-    let p = vigil::plan_rmax::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
-    let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+    let p = vigil::plan::maximize::maximize_rmax(&scene.polygon, &tri, &opts, &mut |_| {}).unwrap();
+    let min = vigil::guards::deploy::minimum(&scene.polygon, &tri)
+        .unwrap()
+        .guards;
     assert_eq!(p.guards.len(), min.len());
-    assert!(vigil::deploy::uncovered(&tri, &p.guards).is_empty());
+    assert!(vigil::guards::deploy::uncovered(&tri, &p.guards).is_empty());
     assert!(p.candidates >= 1);
 }

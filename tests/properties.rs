@@ -7,11 +7,11 @@ use num_bigint::BigInt;
 use proptest::prelude::*;
 use vigil::exact::predicates::RationalPoints;
 use vigil::exact::Rational;
-use vigil::gen::{self, Rng, Transform};
 use vigil::geom::triangulate::{from_diagonals, triangulate, Triangulator};
 use vigil::geom::validate::{validate_ring, validate_ring_brute_force};
 use vigil::geom::Polygon;
 use vigil::limits::Limits;
+use vigil::testing::gen::{self, Rng, Transform};
 
 fn pow(b: i64, e: u32) -> BigInt {
     num_traits::pow(BigInt::from(b), e as usize)

@@ -1,7 +1,7 @@
-//! The region-graph fixpoint (`vigil::reach`): Algorithm 1 against hand-made graphs and, on
+//! The region-graph fixpoint (`vigil::verify::reach`): Algorithm 1 against hand-made graphs and, on
 //! random connected graphs, against an independent breadth-first search written here.
 use proptest::prelude::*;
-use vigil::reach::{check, fixpoint, FixpointMismatch, RegionGraph};
+use vigil::verify::reach::{check, fixpoint, FixpointMismatch, RegionGraph};
 
 fn graph(n: usize, edges: &[(usize, usize)], uncovered: &[usize]) -> RegionGraph {
     let mut adjacency = vec![Vec::new(); n];

@@ -1,15 +1,15 @@
-//! `vigil::partition::partition`: regions (cells of one mode united across slabs and
+//! `vigil::verify::partition::partition`: regions (cells of one mode united across slabs and
 //! triangle edges), their adjacency, and Algorithm 1 on them. Checked by hand on figure 3,
 //! against the cell verdict and against the law along random segments on corpus polygons.
 mod common;
 use common::{data, load};
 use vigil::exact::Rational;
-use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
-use vigil::partition::{first_uncovered, partition, PartitionError};
-use vigil::reach;
-use vigil::strategy::{State, Strategy, Type2};
+use vigil::law::strategy::{State, Strategy, Type2};
+use vigil::testing::gen::Rng;
+use vigil::verify::partition::{first_uncovered, partition, PartitionError};
+use vigil::verify::reach;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())

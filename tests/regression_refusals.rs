@@ -15,13 +15,13 @@ mod common;
 
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
-use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
+use vigil::law::strategy::{State, Strategy, Type2};
 use vigil::limits::Limits;
-use vigil::partition::{cells, Curves};
 use vigil::scene::Scene;
-use vigil::strategy::{State, Strategy, Type2};
+use vigil::testing::gen::Rng;
+use vigil::verify::partition::{cells, Curves};
 
 /// (fixture, ratio, metric) that were refused before.
 const CASES: [(&str, i64, i64, Metric); 4] = [
@@ -63,9 +63,9 @@ fn law_at(s: &Strategy, tv: [u32; 3], p: &QPoint) -> (Vec<State>, bool) {
 fn verdict(scene: &Scene, r: &Rational, m: Metric) -> (bool, Vec<[usize; 2]>, Vec<[u32; 2]>) {
     let tri = scene.triangulation(Default::default()).unwrap();
     let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).unwrap();
     let s = Strategy::new(&scene.polygon, &tri, &c, r, m, Type2::Exact).unwrap();
-    let v = vigil::verdict::certify(&s, &tri, scene.intruder.as_ref())
+    let v = vigil::verify::verdict::certify(&s, &tri, scene.intruder.as_ref())
         .unwrap_or_else(|e| panic!("not decided: {e}"));
     if let Some(ce) = &v.counterexample {
         let tv = tri.triangles()[ce.triangle];

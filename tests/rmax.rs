@@ -1,17 +1,17 @@
-//! `vigil::speed::rmax` and `vigil rmax`: certified brackets around r_max, checked here by
+//! `vigil::rmax::rmax` and `vigil rmax`: certified brackets around r_max, checked here by
 //! verdicts of our own at the bracket's ends and just around hand-derived closed forms.
 mod common;
 use common::{data, load, vigil};
 use proptest::prelude::*;
 use std::cmp::Ordering;
-use vigil::classify::Classification;
 use vigil::exact::{Rational, SqrtSum};
 use vigil::geodesic::Metric;
 use vigil::geom::Triangulation;
+use vigil::guards::classify::Classification;
+use vigil::law::strategy::{Strategy, Type2};
+use vigil::rmax::{around, rmax, Rmax, RmaxOptions, RmaxReport};
 use vigil::scene::Scene;
-use vigil::speed::{around, rmax, Rmax, RmaxOptions, RmaxReport};
-use vigil::strategy::{Strategy, Type2};
-use vigil::verdict::certify;
+use vigil::verify::verdict::certify;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -26,7 +26,7 @@ fn scene_of(json: &str) -> Scene {
 fn setup(scene: &Scene) -> (Triangulation, Classification) {
     let tri = scene.triangulation(Default::default()).unwrap();
     let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).unwrap();
     (tri, c)
 }
 

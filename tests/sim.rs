@@ -1,4 +1,4 @@
-//! `vigil::sim::simulate` and `vigil simulate`: coverage events at exact times, checked
+//! `vigil::law::sim::simulate` and `vigil simulate`: coverage events at exact times, checked
 //! against hand derivations, against the law evaluated directly at dense rational points of the
 //! path, and against certify's counterexamples (replay).
 mod common;
@@ -7,9 +7,9 @@ use vigil::exact::{Rational, Real, Sign, SqrtSum};
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
 use vigil::geom::Triangulation;
+use vigil::law::sim::{simulate, EventKind, Simulation};
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::scene::Scene;
-use vigil::sim::{simulate, EventKind, Simulation};
-use vigil::strategy::{Strategy, Type2};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -29,7 +29,7 @@ fn scene_of(json: &str) -> Scene {
 fn law(scene: &Scene, r: &Rational) -> (Triangulation, Strategy) {
     let tri = scene.triangulation(Default::default()).unwrap();
     let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).unwrap();
     let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
     (tri, s)
 }
@@ -111,7 +111,7 @@ fn random_paths_agree_with_dense_evaluation() {
     let mut events = 0;
     for (r, seed) in [(q(1, 4), 3u64), (q(1, 1), 11), (q(2, 1), 5)] {
         let (tri, s) = law(&scene, &r);
-        let mut rng = vigil::gen::Rng(seed);
+        let mut rng = vigil::testing::gen::Rng(seed);
         let nt = tri.triangles().len();
         let mut way: Vec<QPoint> = Vec::new();
         for _ in 0..5 {
@@ -126,7 +126,7 @@ fn random_paths_agree_with_dense_evaluation() {
             way.push([c(0), c(1)]);
         }
         // Through certify's p* when it escapes, so that uncovered stretches are met too.
-        if let Some(ce) = vigil::verdict::certify(&s, &tri, None)
+        if let Some(ce) = vigil::verify::verdict::certify(&s, &tri, None)
             .unwrap()
             .counterexample
         {
@@ -350,18 +350,18 @@ fn simulate_command_line() {
 fn line_of_sight_agrees_with_an_independent_check() {
     use vigil::geom::Polygon;
     use vigil::limits::Limits;
-    let mut rng = vigil::gen::Rng(0x51_6e7);
+    let mut rng = vigil::testing::gen::Rng(0x51_6e7);
     let (mut seen, mut hidden) = (0, 0);
     for round in 0..12 {
         let mut v = match round % 3 {
-            0 => vigil::gen::star(10 + round, 30, &mut rng),
-            1 => vigil::gen::comb(3 + round / 3),
-            _ => vigil::gen::space_partition(12 + round, 30, &mut rng),
+            0 => vigil::testing::gen::star(10 + round, 30, &mut rng),
+            1 => vigil::testing::gen::comb(3 + round / 3),
+            _ => vigil::testing::gen::space_partition(12 + round, 30, &mut rng),
         };
         if round % 2 == 1 {
             v.reverse(); // clockwise input
         }
-        let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+        let poly = Polygon::new(&vigil::testing::gen::int_nums(&v), &Limits::default()).unwrap();
         let tri = vigil::geom::triangulate::triangulate(
             &poly,
             vigil::geom::triangulate::Triangulator::Auto,
@@ -387,7 +387,7 @@ fn line_of_sight_agrees_with_an_independent_check() {
                 SqrtSum::from_rational(a[0].clone()),
                 SqrtSum::from_rational(a[1].clone()),
             ];
-            let ours = vigil::sim::visible(&pts, &g, b);
+            let ours = vigil::law::sim::visible(&pts, &g, b);
             assert_eq!(ours, common::visible(&poly, a, b), "{a:?} -> {b:?}");
             if ours {
                 seen += 1;
@@ -402,8 +402,8 @@ fn line_of_sight_agrees_with_an_independent_check() {
     );
     // An irrational guard position: on the comb's base diagonal at a √2 parameter, agreeing
     // with rational positions just beside it (no vertex is aligned with these pairs).
-    let v = vigil::gen::comb(3);
-    let poly = Polygon::new(&vigil::gen::int_nums(&v), &Limits::default()).unwrap();
+    let v = vigil::testing::gen::comb(3);
+    let poly = Polygon::new(&vigil::testing::gen::int_nums(&v), &Limits::default()).unwrap();
     let pts: Vec<QPoint> = (0..poly.n()).map(|i| poly.point(i)).collect();
     let (a, b) = (&pts[0], &pts[1]);
     let s = SqrtSum::sqrt(&q(1, 2)).unwrap(); // 1/√2 ≈ 0.7071
@@ -419,7 +419,11 @@ fn line_of_sight_agrees_with_an_independent_check() {
             common::visible(&poly, &hi, target),
         );
         if vl == vh {
-            assert_eq!(vigil::sim::visible(&pts, &g, target), vl, "to {target:?}");
+            assert_eq!(
+                vigil::law::sim::visible(&pts, &g, target),
+                vl,
+                "to {target:?}"
+            );
         }
     }
 }

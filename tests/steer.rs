@@ -1,4 +1,4 @@
-//! `vigil::steer`: the zero-triangle test the planners steer by, checked against the exact
+//! `vigil::guards::steer`: the zero-triangle test the planners steer by, checked against the exact
 //! verdict; the swap and shrink searches checked for their invariants; the smaller-deployment
 //! enumeration checked against brute force.
 mod common;
@@ -7,8 +7,8 @@ use std::collections::BTreeSet;
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::Triangulation;
+use vigil::law::strategy::{Strategy, Type2};
 use vigil::scene::Scene;
-use vigil::strategy::{Strategy, Type2};
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
@@ -55,9 +55,9 @@ fn norm(g: &[[usize; 2]]) -> Vec<[usize; 2]> {
 
 /// The exact verdict at r (None when refused as a limit).
 fn tracked(scene: &Scene, tri: &Triangulation, g: &[[usize; 2]], r: &Rational) -> Option<bool> {
-    let c = vigil::steer::classify(&scene.polygon, tri, g).ok()?;
+    let c = vigil::guards::steer::classify(&scene.polygon, tri, g).ok()?;
     let s = Strategy::new(&scene.polygon, tri, &c, r, Metric::Geodesic, Type2::Exact).ok()?;
-    vigil::verdict::certify(&s, tri, None)
+    vigil::verify::verdict::certify(&s, tri, None)
         .ok()
         .map(|v| v.tracked())
 }
@@ -87,15 +87,17 @@ fn zero_triangles_fail_under_the_exact_verdict() {
     let (mut with_zero, mut checked) = (0, 0);
     for (seed, f) in SMALL.iter().enumerate() {
         let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let min = vigil::guards::deploy::minimum(&scene.polygon, &tri)
+            .unwrap()
+            .guards;
         let mut ds = deployments(&tri, &min, seed);
         ds.push(
-            vigil::steer::steer(&scene.polygon, &tri, &min, 500)
+            vigil::guards::steer::steer(&scene.polygon, &tri, &min, 500)
                 .unwrap()
                 .guards,
         );
         for g in ds {
-            let zero = vigil::steer::zero_triangles(&scene.polygon, &tri, &g).unwrap();
+            let zero = vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &g).unwrap();
             if zero.is_empty() {
                 continue;
             }
@@ -121,8 +123,10 @@ fn steer_keeps_size_and_completeness_and_lowers_zero_count() {
         .chain(&["agp2009a-simplerand/randsimple-100-1.pol"])
     {
         let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
-        let s = vigil::steer::steer(&scene.polygon, &tri, &min, 1000).unwrap();
+        let min = vigil::guards::deploy::minimum(&scene.polygon, &tri)
+            .unwrap()
+            .guards;
+        let s = vigil::guards::steer::steer(&scene.polygon, &tri, &min, 1000).unwrap();
         assert_eq!(s.guards.len(), min.len(), "{f}");
         assert!(complete(&tri, &s.guards), "{f}");
         assert_eq!(norm(&s.guards).len(), {
@@ -130,15 +134,15 @@ fn steer_keeps_size_and_completeness_and_lowers_zero_count() {
             d.dedup();
             d.len()
         });
-        let before = vigil::steer::zero_triangles(&scene.polygon, &tri, &min).unwrap();
-        let after = vigil::steer::zero_triangles(&scene.polygon, &tri, &s.guards).unwrap();
+        let before = vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &min).unwrap();
+        let after = vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &s.guards).unwrap();
         assert_eq!(s.zero_before, before.len(), "{f}");
         assert_eq!(s.zero_after, after.len(), "{f}");
         assert!(after.len() <= before.len(), "{f}");
         assert!(s.classifications <= 1000);
         lowered += usize::from(after.len() < before.len());
         // Deterministic.
-        let again = vigil::steer::steer(&scene.polygon, &tri, &min, 1000).unwrap();
+        let again = vigil::guards::steer::steer(&scene.polygon, &tri, &min, 1000).unwrap();
         assert_eq!(again.guards, s.guards);
     }
     assert!(
@@ -156,7 +160,9 @@ fn smaller_deployments_match_brute_force() {
     let mut merges = 0;
     for (seed, f) in SMALL.iter().enumerate() {
         let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let min = vigil::guards::deploy::minimum(&scene.polygon, &tri)
+            .unwrap()
+            .guards;
         for cur in deployments(&tri, &min, seed + 3) {
             let all = edges(&tri);
             let mut brute = BTreeSet::new();
@@ -189,7 +195,7 @@ fn smaller_deployments_match_brute_force() {
             }
             let mut seen = BTreeSet::new();
             let cur_set: BTreeSet<[usize; 2]> = norm(&cur).into_iter().collect();
-            vigil::steer::for_each_smaller(&tri, &cur, &mut |g| {
+            vigil::guards::steer::for_each_smaller(&tri, &cur, &mut |g| {
                 assert_eq!(g.len(), n - 1);
                 assert!(complete(&tri, g), "{f}: incomplete {g:?}");
                 let new = g
@@ -215,11 +221,13 @@ fn reduce_keeps_complete_and_zero_free() {
     let mut shrunk = 0;
     for f in SMALL {
         let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let min = vigil::guards::deploy::minimum(&scene.polygon, &tri)
+            .unwrap()
+            .guards;
         // A zero-free deployment: every edge of every zero triangle added.
         let mut g = min.clone();
         for _ in 0..tri.triangles().len() {
-            let z = vigil::steer::zero_triangles(&scene.polygon, &tri, &g).unwrap();
+            let z = vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &g).unwrap();
             let Some(&t) = z.first() else { break };
             let tv = tri.triangles()[t];
             for k in 0..3 {
@@ -230,23 +238,25 @@ fn reduce_keeps_complete_and_zero_free() {
                 }
             }
         }
-        assert!(vigil::steer::zero_triangles(&scene.polygon, &tri, &g)
-            .unwrap()
-            .is_empty());
-        let r = vigil::steer::reduce(&scene.polygon, &tri, &g, 2000).unwrap();
+        assert!(
+            vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &g)
+                .unwrap()
+                .is_empty()
+        );
+        let r = vigil::guards::steer::reduce(&scene.polygon, &tri, &g, 2000).unwrap();
         assert!(complete(&tri, &r.guards), "{f}");
         assert!(
-            vigil::steer::zero_triangles(&scene.polygon, &tri, &r.guards)
+            vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &r.guards)
                 .unwrap()
                 .is_empty()
         );
         assert_eq!(r.removed, g.len() - r.guards.len());
         shrunk += usize::from(r.removed > 0);
-        if !vigil::steer::zero_triangles(&scene.polygon, &tri, &min)
+        if !vigil::guards::steer::zero_triangles(&scene.polygon, &tri, &min)
             .unwrap()
             .is_empty()
         {
-            let same = vigil::steer::reduce(&scene.polygon, &tri, &min, 100).unwrap();
+            let same = vigil::guards::steer::reduce(&scene.polygon, &tri, &min, 100).unwrap();
             assert_eq!(same.guards, min);
         }
     }
@@ -260,14 +270,15 @@ fn reduce_keeps_complete_and_zero_free() {
 fn zero_triangles_escape_on_generated_polygons() {
     let (mut checked, mut zero_free) = (0, 0);
     for seed in 0u64..48 {
-        let mut rng = vigil::gen::Rng(seed);
+        let mut rng = vigil::testing::gen::Rng(seed);
         let v = if seed % 2 == 0 {
-            vigil::gen::star(14, 400, &mut rng)
+            vigil::testing::gen::star(14, 400, &mut rng)
         } else {
-            vigil::gen::space_partition(14, 300, &mut rng)
+            vigil::testing::gen::space_partition(14, 300, &mut rng)
         };
         let limits = vigil::limits::Limits::default();
-        let Ok(poly) = vigil::geom::Polygon::new(&vigil::gen::int_nums(&v), &limits) else {
+        let Ok(poly) = vigil::geom::Polygon::new(&vigil::testing::gen::int_nums(&v), &limits)
+        else {
             continue;
         };
         let Ok(tri) = vigil::geom::triangulate::triangulate(
@@ -276,7 +287,7 @@ fn zero_triangles_escape_on_generated_polygons() {
         ) else {
             continue;
         };
-        let min = vigil::deploy::minimum(&poly, &tri).unwrap().guards;
+        let min = vigil::guards::deploy::minimum(&poly, &tri).unwrap().guards;
         let all = edges(&tri);
         let mut g = min.clone();
         for k in 0..(seed as usize % 3) {
@@ -285,17 +296,17 @@ fn zero_triangles_escape_on_generated_polygons() {
                 g.push(e);
             }
         }
-        let zero = vigil::steer::zero_triangles(&poly, &tri, &g).unwrap();
+        let zero = vigil::guards::steer::zero_triangles(&poly, &tri, &g).unwrap();
         if zero.is_empty() {
             zero_free += 1;
             continue;
         }
-        let c = vigil::steer::classify(&poly, &tri, &g).unwrap();
+        let c = vigil::guards::steer::classify(&poly, &tri, &g).unwrap();
         let Ok(s) = Strategy::new(&poly, &tri, &c, &q(1, 50), Metric::Geodesic, Type2::Exact)
         else {
             continue;
         };
-        if let Ok(v) = vigil::verdict::certify(&s, &tri, None) {
+        if let Ok(v) = vigil::verify::verdict::certify(&s, &tri, None) {
             checked += 1;
             assert!(
                 !v.tracked(),

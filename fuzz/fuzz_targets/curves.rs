@@ -3,5 +3,5 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    vigil::fuzzing::curves(data);
+    vigil::testing::fuzzing::curves(data);
 });

@@ -3,5 +3,5 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    vigil::fuzzing::exact_syntax(data);
+    vigil::testing::fuzzing::exact_syntax(data);
 });

@@ -4,5 +4,5 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    vigil::fuzzing::rmax_and_simulate(data);
+    vigil::testing::fuzzing::rmax_and_simulate(data);
 });

@@ -11,6 +11,6 @@ fuzz_target!(|data: &[u8]| {
             2 => vigil::io::Format::Wkt,
             _ => vigil::io::Format::Pol,
         };
-        vigil::fuzzing::pipeline(rest, f);
+        vigil::testing::fuzzing::pipeline(rest, f);
     }
 });

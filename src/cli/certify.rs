@@ -5,8 +5,8 @@ use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
 use super::{emit, Ctx, Report};
 use crate::error::Error;
 use crate::exact::rational::format_rational;
+use crate::law::strategy::State;
 use crate::output::{human, point, Num, HUMAN_DIGITS};
-use crate::strategy::State;
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -57,7 +57,7 @@ struct CertifyReport {
     verdict: &'static str,
     ratio: String,
     metric: crate::geodesic::Metric,
-    type2: crate::strategy::Type2,
+    type2: crate::law::strategy::Type2,
     guards: Vec<[usize; 2]>,
     cells: usize,
     regions: usize,
@@ -96,9 +96,9 @@ impl Report for CertifyReport {
 }
 
 pub(super) fn counterexample(
-    s: &crate::strategy::Strategy,
+    s: &crate::law::strategy::Strategy,
     tri: &crate::geom::Triangulation,
-    c: &crate::verdict::Counterexample,
+    c: &crate::verify::verdict::Counterexample,
     digits: usize,
 ) -> Counterexample {
     let pt = |p: &crate::geom::curve::QPoint| {
@@ -162,13 +162,13 @@ impl Args {
         if let Some(path) = &self.automaton {
             write(
                 path,
-                crate::partition::automaton::to_json(&s, &v.partition, &v.fixpoint, digits),
+                crate::verify::partition::automaton::to_json(&s, &v.partition, &v.fixpoint, digits),
             )?;
         }
         if let Some(path) = &self.dot {
             write(
                 path,
-                crate::partition::automaton::to_dot(&v.partition, &v.fixpoint),
+                crate::verify::partition::automaton::to_dot(&v.partition, &v.fixpoint),
             )?;
         }
         let rep = CertifyReport {

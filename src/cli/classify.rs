@@ -2,8 +2,8 @@
 
 use super::options::{GuardArg, Input, JsonFlag};
 use super::{emit, Ctx, Report};
-use crate::classify::{Classification, TriangleClass};
 use crate::error::Error;
+use crate::guards::classify::{Classification, TriangleClass};
 use crate::output::count;
 use serde::Serialize;
 

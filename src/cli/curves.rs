@@ -4,8 +4,8 @@ use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
 use super::{emit, Ctx, Report};
 use crate::error::Error;
 use crate::exact::rational::format_rational;
+use crate::law::strategy::{RestStatus, Strategy};
 use crate::output::{count, human, real_point, root_point, Num, HUMAN_DIGITS};
-use crate::strategy::{RestStatus, Strategy};
 use serde::Serialize;
 
 #[derive(clap::Args, Debug)]
@@ -180,7 +180,7 @@ struct Guard {
 struct CurvesReport {
     ratio: String,
     metric: crate::geodesic::Metric,
-    type2: crate::strategy::Type2,
+    type2: crate::law::strategy::Type2,
     guards: Vec<Guard>,
 }
 
@@ -194,8 +194,8 @@ pub(super) fn setting(s: &Strategy) -> String {
             crate::geodesic::Metric::Euclidean => "Euclidean",
         },
         match s.type2 {
-            crate::strategy::Type2::Exact => "B_t",
-            crate::strategy::Type2::Triangle => "whole triangles",
+            crate::law::strategy::Type2::Exact => "B_t",
+            crate::law::strategy::Type2::Triangle => "whole triangles",
         }
     )
 }
@@ -260,13 +260,13 @@ impl Report for CurvesReport {
 
 fn report(
     s: &Strategy,
-    c: &crate::classify::Classification,
+    c: &crate::guards::classify::Classification,
     tri: &crate::geom::Triangulation,
     digits: usize,
 ) -> CurvesReport {
     use crate::geodesic::atom_level::RealLevelPiece;
     use crate::geodesic::level::LevelPiece;
-    use crate::strategy::SExtPiece;
+    use crate::law::strategy::SExtPiece;
     let q = |x: &crate::exact::Rational| Num::rational(x, digits);
     let guards = s
         .guards

@@ -2,8 +2,8 @@
 
 use super::options::{GuardArg, Input, JsonFlag};
 use super::{emit, Ctx, Report};
-use crate::deploy::{bound, Source, TIE_BREAK};
 use crate::error::Error;
+use crate::guards::deploy::{bound, Source, TIE_BREAK};
 use crate::output::count;
 use serde::Serialize;
 

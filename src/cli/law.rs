@@ -4,8 +4,8 @@ use super::options::{point_arg, GuardArg, Input, LawOpts, OutputOpts, RatioArg};
 use super::{emit, Ctx, Report};
 use crate::error::{Error, ParseError};
 use crate::exact::rational::format_rational;
+use crate::law::strategy::State;
 use crate::output::{human, point, Num, HUMAN_DIGITS};
-use crate::strategy::State;
 use serde::Serialize;
 
 #[derive(clap::Args, Debug)]
@@ -50,7 +50,7 @@ struct LawReport {
     point: [String; 2],
     ratio: String,
     metric: crate::geodesic::Metric,
-    type2: crate::strategy::Type2,
+    type2: crate::law::strategy::Type2,
     guards: Vec<Guard>,
     /// The triangles some guard covers in this configuration.
     covered: Vec<usize>,
@@ -110,7 +110,7 @@ impl Args {
         }
         let s = p.law(&r, self.law.metric(), self.law.type2())?;
         let digits = self.out.digits;
-        let placements: Vec<crate::strategy::Placement> = (0..s.guards.len())
+        let placements: Vec<crate::law::strategy::Placement> = (0..s.guards.len())
             .map(|i| {
                 s.placement(i, &at)
                     .ok_or_else(|| Error::Internal("a point inside P was not located".into()))

@@ -157,7 +157,7 @@ impl GuardArg {
         let list = self
             .guards
             .as_deref()
-            .map(crate::deploy::parse_guard_list)
+            .map(crate::guards::deploy::parse_guard_list)
             .transpose()?;
         input.load(limits)?.deploy(list.as_deref())
     }
@@ -202,10 +202,10 @@ impl LawOpts {
         }
     }
 
-    pub fn type2(&self) -> crate::strategy::Type2 {
+    pub fn type2(&self) -> crate::law::strategy::Type2 {
         match self.type2 {
-            Type2Arg::Exact => crate::strategy::Type2::Exact,
-            Type2Arg::Triangle => crate::strategy::Type2::Triangle,
+            Type2Arg::Exact => crate::law::strategy::Type2::Exact,
+            Type2Arg::Triangle => crate::law::strategy::Type2::Triangle,
         }
     }
 }

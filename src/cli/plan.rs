@@ -159,9 +159,9 @@ impl Args {
                 .transpose()
         };
         if self.maximize_rmax {
-            let opts = crate::plan_rmax::MaxRmaxOptions {
+            let opts = crate::plan::maximize::MaxRmaxOptions {
                 guards: self.count,
-                rmax: crate::speed::RmaxOptions {
+                rmax: crate::rmax::RmaxOptions {
                     width: rational_arg("--width", &self.width, &ctx.limits)?,
                     metric: self.law.metric(),
                     type2: self.law.type2(),
@@ -171,7 +171,7 @@ impl Args {
             };
             let bar = spinner("plan --maximize-rmax");
             let result =
-                crate::plan_rmax::maximize_rmax(&l.scene.polygon, &l.tri, &opts, &mut |k| {
+                crate::plan::maximize::maximize_rmax(&l.scene.polygon, &l.tri, &opts, &mut |k| {
                     bar.set_message(format!("candidate {k}"));
                 });
             bar.finish_and_clear();
@@ -183,7 +183,7 @@ impl Args {
             })?;
             // The planned scene's ratio: the certified lower end of the bracket when positive.
             let lo = match &p.report.rmax {
-                crate::speed::Rmax::Bracket { lo, .. }
+                crate::rmax::Rmax::Bracket { lo, .. }
                     if *lo > crate::exact::Rational::from_integer(0.into()) =>
                 {
                     Some(lo.clone())

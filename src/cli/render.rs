@@ -31,21 +31,21 @@ impl Args {
     pub(super) fn run(&self, ctx: &Ctx, out: &mut dyn std::io::Write) -> Result<i32, Error> {
         let p = self.guards.pipeline(&self.input, &ctx.limits)?;
         let (poly, tri, c) = (&p.scene().polygon, p.tri(), &p.classification);
-        let opts = crate::render::RenderOptions {
+        let opts = crate::output::render::RenderOptions {
             vertex_labels: self.vertex_labels,
         };
         let text = match &self.ratio {
-            None => crate::render::render(poly, tri, c, &opts),
+            None => crate::output::render::render(poly, tri, c, &opts),
             Some(r) => {
                 let r = rational_arg("--ratio", r, &ctx.limits)?;
                 let s = p.law(&r, self.law.metric(), self.law.type2())?;
                 // With the verdict: regions and, for ESCAPES, the path and p*. Where the
                 // cells cannot be built (a refusal), the law alone is drawn, with a note.
                 match p.verdict_drawn(&s) {
-                    Ok(v) => crate::render::render_verdict(poly, tri, c, &opts, &s, &v),
+                    Ok(v) => crate::output::render::render_verdict(poly, tri, c, &opts, &s, &v),
                     Err(Error::Unsupported(why)) => {
                         eprintln!("note: regions not drawn: {why}");
-                        crate::render::render_law(poly, tri, c, &opts, &s)
+                        crate::output::render::render_law(poly, tri, c, &opts, &s)
                     }
                     Err(e) => return Err(e),
                 }

@@ -78,7 +78,7 @@ impl Args {
         let rmax = if self.no_rmax {
             None
         } else {
-            let opts = crate::speed::RmaxOptions {
+            let opts = crate::rmax::RmaxOptions {
                 width,
                 metric: self.law.metric(),
                 type2: self.law.type2(),
@@ -100,18 +100,18 @@ impl Args {
             ),
         };
         let (poly, tri, c) = (&p.scene().polygon, p.tri(), &p.classification);
-        let sim = crate::sim::simulate(&s, tri, &path)?;
-        let canvas = crate::render::Canvas::of(poly);
-        let svg = crate::render::render_verdict(poly, tri, c, &Default::default(), &s, &v);
-        let frames = crate::report::frames(
+        let sim = crate::law::sim::simulate(&s, tri, &path)?;
+        let canvas = crate::output::render::Canvas::of(poly);
+        let svg = crate::output::render::render_verdict(poly, tri, c, &Default::default(), &s, &v);
+        let frames = crate::output::report::frames(
             &s,
             tri,
             &canvas,
             &path,
-            self.frames.clamp(2, crate::report::MAX_FRAMES),
+            self.frames.clamp(2, crate::output::report::MAX_FRAMES),
         );
         let title = format!("vigil report: {}", self.input.name());
-        let page = crate::report::html(&crate::report::ReportParts {
+        let page = crate::output::report::html(&crate::output::report::ReportParts {
             title: &title,
             svg,
             law: &s,

@@ -9,7 +9,7 @@ use crate::exact::{Rational, SqrtSum};
 use crate::geom::Triangulation;
 use crate::output::{human, Num, HUMAN_DIGITS};
 use crate::pipeline::Pipeline;
-use crate::speed::{Decision, Face, Rmax, RmaxOptions, RmaxReport, Threshold};
+use crate::rmax::{Decision, Face, Rmax, RmaxOptions, RmaxReport, Threshold};
 use serde::Serialize;
 
 #[derive(clap::Args, Debug)]
@@ -184,7 +184,7 @@ struct RmaxJson {
     width: String,
     width_reached: bool,
     metric: crate::geodesic::Metric,
-    type2: crate::strategy::Type2,
+    type2: crate::law::strategy::Type2,
     /// The ratio beyond which nothing changes.
     r_inf: String,
     decisions: usize,

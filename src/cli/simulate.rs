@@ -7,9 +7,9 @@ use super::{emit, Ctx, Report};
 use crate::error::{Error, ParseError};
 use crate::exact::rational::format_rational;
 use crate::exact::{Rational, Real};
+use crate::law::sim::{EventKind, Simulation};
+use crate::law::strategy::State;
 use crate::output::{count, human, point, Num, HUMAN_DIGITS};
-use crate::sim::{EventKind, Simulation};
-use crate::strategy::State;
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -154,7 +154,7 @@ struct ReplayJson {
 pub(super) struct SimulateReport {
     ratio: String,
     metric: crate::geodesic::Metric,
-    type2: crate::strategy::Type2,
+    type2: crate::law::strategy::Type2,
     path: Vec<[String; 2]>,
     duration: Num,
     covered_at_start: bool,
@@ -179,7 +179,7 @@ impl Report for SimulateReport {
 
 /// (uncovered samples some guard sees, covered samples no guard sees).
 fn sight_summary(sim: &Simulation) -> (usize, usize) {
-    let seen = |x: &crate::sim::Sight| x.visible.contains(&Some(true));
+    let seen = |x: &crate::law::sim::Sight| x.visible.contains(&Some(true));
     (
         sim.sight.iter().filter(|x| !x.covered && seen(x)).count(),
         sim.sight.iter().filter(|x| x.covered && !seen(x)).count(),
@@ -187,7 +187,7 @@ fn sight_summary(sim: &Simulation) -> (usize, usize) {
 }
 
 fn report(
-    s: &crate::strategy::Strategy,
+    s: &crate::law::strategy::Strategy,
     sim: &Simulation,
     replay: Option<&Replay>,
     digits: usize,
@@ -350,7 +350,7 @@ impl Args {
                 )))
             }
         };
-        let sim = crate::sim::simulate_with(&s, p.tri(), &points, self.line_of_sight)?;
+        let sim = crate::law::sim::simulate_with(&s, p.tri(), &points, self.line_of_sight)?;
         if !sim.speed_ok {
             return Err(Error::Internal(
                 "a guard moved faster than v_g: the law's Lipschitz bound is violated".into(),

@@ -5,8 +5,8 @@ use crate::error::{Error, ParseError};
 use crate::exact::{Rational, Real};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
+use crate::law::strategy::Strategy;
 use crate::limits::Limits;
-use crate::strategy::Strategy;
 
 fn bad(m: impl Into<String>) -> Error {
     Error::Parse(ParseError::new(m.into()))
@@ -411,7 +411,7 @@ pub(super) fn adversary(
             through(s, tri, &[start.clone(), to.clone()]).ok_or_else(no_path)
         }
         &Adversary::Random { seed, steps } => {
-            let mut rng = crate::gen::Rng(seed);
+            let mut rng = crate::testing::gen::Rng(seed);
             let nt = tri.triangles().len();
             let mut way = vec![start.clone()];
             for _ in 0..steps {

@@ -19,7 +19,7 @@ fn holds(lo: f64, hi: f64, exact: &Rational) -> bool {
 /// several scales, including touching, crossing, collinear and shared-endpoint pairs.
 #[test]
 fn segment_distance_bounds_enclose_the_exact_value() {
-    let mut rng = crate::gen::Rng(0x5e9);
+    let mut rng = crate::testing::gen::Rng(0x5e9);
     let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
     let mut seen = [0usize; 2];
     for round in 0..4000 {
@@ -51,8 +51,8 @@ fn segment_distance_bounds_enclose_the_exact_value() {
 /// filter had), segments touching, crossing and collinear.
 #[test]
 fn bounds_hold_the_exact_value_at_every_scale() {
-    let mut rng = crate::gen::Rng(0xb0d5);
-    let big = |rng: &mut crate::gen::Rng| {
+    let mut rng = crate::testing::gen::Rng(0xb0d5);
+    let big = |rng: &mut crate::testing::gen::Rng| {
         let n = rng.range(-(1 << 30), 1 << 30) * (1 << 29) + rng.range(0, 1 << 29);
         Rational::new(n.into(), (rng.range(1, 1 << 30)).into())
     };
@@ -111,7 +111,7 @@ fn bounds_hold_the_exact_value_at_every_scale() {
 /// `euclidean_nearest`), including points on the segment and degenerate segments.
 #[test]
 fn point_segment_bounds_enclose_the_exact_value() {
-    let mut rng = crate::gen::Rng(0x5ea);
+    let mut rng = crate::testing::gen::Rng(0x5ea);
     let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
     let mut zero = 0;
     for round in 0..4000 {
@@ -137,7 +137,7 @@ fn point_segment_bounds_enclose_the_exact_value() {
 /// The direct point-segment distance equals the reference through the foot point.
 #[test]
 fn direct_point_segment_distance_is_the_reference() {
-    let mut rng = crate::gen::Rng(0x5eb);
+    let mut rng = crate::testing::gen::Rng(0x5eb);
     let q = |n: i64, d: i64| Rational::new(n.into(), d.into());
     for round in 0..3000 {
         let mut p = || {

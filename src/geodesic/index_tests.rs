@@ -2,9 +2,9 @@
 //! only library code.
 
 use super::*;
-use crate::gen;
 use crate::geom::triangulate::{triangulate, Triangulator};
 use crate::limits::Limits;
+use crate::testing::gen;
 
 /// Point location through the grid agrees with the linear scan it replaced (the first
 /// closed triangle in list order), at vertices, edge points, centroids, random points in

@@ -239,14 +239,14 @@ pub fn classified(
     scene: &vigil::scene::Scene,
 ) -> (
     Triangulation,
-    vigil::classify::Classification,
+    vigil::guards::classify::Classification,
     Vec<[Rational; 2]>,
 ) {
     let tri = scene
         .triangulation(vigil::geom::triangulate::Triangulator::Auto)
         .unwrap();
     let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
+    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).unwrap();
     let pts = (0..scene.polygon.n())
         .map(|v| scene.polygon.point(v))
         .collect();

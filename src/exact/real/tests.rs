@@ -26,7 +26,7 @@ fn settled_by(x: &Real) -> Settled {
 /// and `Real::enclose_f64` still gives a leaf the exact two-ulp rounding.
 #[test]
 fn leaf_enclosures_hold_their_values() {
-    let mut rng = crate::gen::Rng(0x1eaf);
+    let mut rng = crate::testing::gen::Rng(0x1eaf);
     let mut next = || rng.next_u64() >> 11;
     for round in 0..2000 {
         let big = |k: u64, next: &mut dyn FnMut() -> u64| {

@@ -2,8 +2,8 @@
 
 use super::clipping::{real_ccw_between, real_mid_arc};
 use super::*;
-use crate::gen::Rng;
 use crate::geom::real_curve::{line_circle, RealLineCircle};
+use crate::testing::gen::Rng;
 
 /// The half-plane left of p → q (`left`) or right of it, with no structural data.
 fn plain_half(p: RealPoint, q: RealPoint, left: bool) -> Half {

@@ -1,7 +1,7 @@
 //! Unit tests of `geom::curve`, in their own file so the module holds only library code.
 
 use super::*;
-use crate::gen::Rng;
+use crate::testing::gen::Rng;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())

@@ -1,6 +1,6 @@
 //! Combinatorial steering of deployments away from r_max = 0 (issue 8).
 //!
-//! A triangle with a *zero face* (`speed::zero_face`) is uncovered at every r > 0 under the
+//! A triangle with a *zero face* (`rmax::zero_face`) is uncovered at every r > 0 under the
 //! law, whatever the ratio: with minimum deployments this is the rule (a two-sided guard whose
 //! two demand sets touch at the apex of a triangle of A(i), SPEC §6). The test reads the
 //! classification alone, so it costs a classification (about 0.1 ms at n = 100, 5 ms at
@@ -21,10 +21,10 @@
 //! search's `optimal` claim and a set-aside candidate's r_max = 0 rest on the test itself). Triangles with a type-2 coverer are not judged by
 //! `zero_face` (their B_t depend on r), so "zero-free" means "no zero face found".
 
-use crate::classify::Classification;
-use crate::deploy::{Deployment, Source};
 use crate::error::Error;
 use crate::geom::{Polygon, Triangulation};
+use crate::guards::classify::Classification;
+use crate::guards::deploy::{Deployment, Source};
 
 /// The classification of a complete deployment.
 pub fn classify(
@@ -36,14 +36,14 @@ pub fn classify(
         guards: guards.to_vec(),
         source: Source::Given,
     };
-    crate::classify::classify(poly, tri, &d)
+    crate::guards::classify::classify(poly, tri, &d)
 }
 
 /// The triangles with a zero face under the classification: each fails at every r > 0.
 pub fn zero_triangles_of(c: &Classification, tri: &Triangulation) -> Vec<usize> {
-    let g = crate::speed::coverers(c);
+    let g = crate::rmax::coverers(c);
     (0..tri.triangles().len())
-        .filter(|&t| crate::speed::zero_face(&g, tri, t).is_some())
+        .filter(|&t| crate::rmax::zero_face(&g, tri, t).is_some())
         .collect()
 }
 
@@ -135,7 +135,7 @@ pub(crate) fn complete_swaps(
     for i in 0..cur.len() {
         let mut without = cur.to_vec();
         without.remove(i);
-        let es = match crate::deploy::uncovered(tri, &without).first() {
+        let es = match crate::guards::deploy::uncovered(tri, &without).first() {
             Some(&u) => edges_covering(tri, u, cur),
             None => {
                 let mut es = Vec::new();
@@ -152,7 +152,7 @@ pub(crate) fn complete_swaps(
         for e in es {
             let mut trial = without.clone();
             trial.insert(i, e);
-            if !crate::deploy::uncovered(tri, &trial).is_empty() {
+            if !crate::guards::deploy::uncovered(tri, &trial).is_empty() {
                 continue;
             }
             let close = cur[i].iter().chain(e.iter()).any(|&v| on_zero[v]);
@@ -300,7 +300,7 @@ pub fn for_each_smaller<E>(
     for k in (0..cur.len()).rev() {
         let mut trial = cur.to_vec();
         trial.remove(k);
-        if crate::deploy::uncovered(tri, &trial).is_empty() && visit(&trial)? {
+        if crate::guards::deploy::uncovered(tri, &trial).is_empty() && visit(&trial)? {
             return Ok(true);
         }
     }
@@ -308,7 +308,7 @@ pub fn for_each_smaller<E>(
         .filter(|&i| {
             let mut without = cur.to_vec();
             without.remove(i);
-            crate::deploy::uncovered(tri, &without).is_empty()
+            crate::guards::deploy::uncovered(tri, &without).is_empty()
         })
         .collect();
     // Both droppable alone, not together: e covers the first triangle they leave.
@@ -318,13 +318,13 @@ pub fn for_each_smaller<E>(
                 .filter(|&k| k != i && k != j)
                 .map(|k| cur[k])
                 .collect();
-            let Some(&u) = crate::deploy::uncovered(tri, &without).first() else {
+            let Some(&u) = crate::guards::deploy::uncovered(tri, &without).first() else {
                 continue; // a drop of two, reached by two drops
             };
             for e in edges_covering(tri, u, cur) {
                 let mut trial = without.clone();
                 trial.insert(i, e);
-                if crate::deploy::uncovered(tri, &trial).is_empty() && visit(&trial)? {
+                if crate::guards::deploy::uncovered(tri, &trial).is_empty() && visit(&trial)? {
                     return Ok(true);
                 }
             }
@@ -333,13 +333,13 @@ pub fn for_each_smaller<E>(
     for i in 0..cur.len() {
         let mut without = cur.to_vec();
         without.remove(i);
-        let Some(&u) = crate::deploy::uncovered(tri, &without).first() else {
+        let Some(&u) = crate::guards::deploy::uncovered(tri, &without).first() else {
             continue; // droppable: its merges are above
         };
         for e in edges_covering(tri, u, cur) {
             let mut swapped = without.clone();
             swapped.insert(i, e);
-            if !crate::deploy::uncovered(tri, &swapped).is_empty() {
+            if !crate::guards::deploy::uncovered(tri, &swapped).is_empty() {
                 continue;
             }
             for j in (0..swapped.len()).rev() {
@@ -348,7 +348,7 @@ pub fn for_each_smaller<E>(
                 }
                 let mut trial = swapped.clone();
                 trial.remove(j);
-                if crate::deploy::uncovered(tri, &trial).is_empty() && visit(&trial)? {
+                if crate::guards::deploy::uncovered(tri, &trial).is_empty() && visit(&trial)? {
                     return Ok(true);
                 }
             }

@@ -16,7 +16,7 @@ fn q(n: i64, d: i64) -> Rational {
 #[test]
 fn piece_boxes_contain_their_pieces() {
     use crate::exact::rational::from_f64_exact;
-    let mut rng = crate::gen::Rng(0xb0c5);
+    let mut rng = crate::testing::gen::Rng(0xb0c5);
     let inside = |v: &OneRoot, (lo, hi): (f64, f64)| {
         (lo == f64::NEG_INFINITY || v.cmp_rational(&from_f64_exact(lo).unwrap()) != Ordering::Less)
             && (hi == f64::INFINITY
@@ -30,8 +30,9 @@ fn piece_boxes_contain_their_pieces() {
         } else {
             Rational::new(1.into(), num_bigint::BigInt::from(1) << (-e) as usize)
         };
-        let r = |rng: &mut crate::gen::Rng| q(rng.range(-999, 999), rng.range(1, 7)) * &scale;
-        let root = |rng: &mut crate::gen::Rng| {
+        let r =
+            |rng: &mut crate::testing::gen::Rng| q(rng.range(-999, 999), rng.range(1, 7)) * &scale;
+        let root = |rng: &mut crate::testing::gen::Rng| {
             let gamma = k1(&q(rng.range(2, 30), 1));
             RootPoint {
                 ax: k1(&r(rng)),
@@ -93,19 +94,19 @@ fn recorded_incidences_agree_with_the_exact_test() {
     use crate::geodesic::Metric;
     use crate::geom::triangulate::{triangulate, Triangulator};
     use crate::geom::Polygon;
+    use crate::law::strategy::Type2;
     use crate::limits::Limits;
-    use crate::strategy::Type2;
-    let mut rng = crate::gen::Rng(0x1ec0);
+    let mut rng = crate::testing::gen::Rng(0x1ec0);
     let mut recorded = 0;
     for round in 0..8 {
         let v = match round % 2 {
-            0 => crate::gen::star(14 + 3 * round, 50, &mut rng),
-            _ => crate::gen::space_partition(20 + 4 * round, 40, &mut rng),
+            0 => crate::testing::gen::star(14 + 3 * round, 50, &mut rng),
+            _ => crate::testing::gen::space_partition(20 + 4 * round, 40, &mut rng),
         };
-        let poly = Polygon::new(&crate::gen::int_nums(&v), &Limits::default()).unwrap();
+        let poly = Polygon::new(&crate::testing::gen::int_nums(&v), &Limits::default()).unwrap();
         let tri = triangulate(&poly, Triangulator::Auto).unwrap();
-        let d = crate::deploy::minimum(&poly, &tri).unwrap();
-        let c = crate::classify::classify(&poly, &tri, &d).unwrap();
+        let d = crate::guards::deploy::minimum(&poly, &tri).unwrap();
+        let c = crate::guards::classify::classify(&poly, &tri, &d).unwrap();
         let metric = [Metric::Geodesic, Metric::Euclidean][round / 2 % 2];
         let r = if round < 4 { q(2, 1) } else { q(1, 2) };
         let Ok(s) = Strategy::new(&poly, &tri, &c, &r, metric, Type2::Exact) else {

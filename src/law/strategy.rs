@@ -21,13 +21,13 @@ mod rest_check;
 use demand::{b_t, build_atoms, BT};
 use rest_check::rest_check_of;
 
-use crate::classify::Classification;
 use crate::exact::{NonNegative, Positive, Rational, Real, Sign, SqrtSum, Value};
 use crate::geodesic::atom::{Atom, AtomDistance, AtomField, AtomSide};
 use crate::geodesic::atom_dist::AtomSetDistance;
 use crate::geodesic::{Bound2, Distance, DistanceField, FieldError, Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
+use crate::guards::classify::Classification;
 
 /// How a type-2 guard's demand takes a regular triangle t (SPEC §5.4(b)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
@@ -388,7 +388,7 @@ impl Strategy {
                         Metric::Euclidean => g.p_r[j].iter().map(|&t| vec![t]).collect(),
                     };
                     // Only type-2 demands hold sets B_t (SPEC §5.4(b)); types 1 and 3 demand P_R.
-                    let regular: &[crate::classify::RegularDemand] =
+                    let regular: &[crate::guards::classify::RegularDemand] =
                         if g.gtype == 2 { &g.regular[j] } else { &[] };
                     let mut atoms: Vec<AtomField> = Vec::new();
                     for rd in regular {
@@ -443,7 +443,7 @@ impl Strategy {
                     // Two-sided: the rest endpoint has a demand too: P_R, and for type 2 the
                     // sets B_t of its regular triangles (`proofs/atoms.md` §6).
                     let k = 1 - j;
-                    let rest_regular: &[crate::classify::RegularDemand] =
+                    let rest_regular: &[crate::guards::classify::RegularDemand] =
                         if g.gtype == 2 { &g.regular[k] } else { &[] };
                     let rest_check = if g.p_r[k].is_empty() && rest_regular.is_empty() {
                         RestStatus::NoDemand

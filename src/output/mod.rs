@@ -8,6 +8,9 @@
 //! nothing in it depends on the clock (wall-clock fields only with `--timings`), so identical
 //! input gives byte-identical output.
 
+pub mod render;
+pub mod report;
+
 use crate::exact::rational::format_rational;
 use crate::exact::{Rational, Real, SqrtSum, Value};
 use serde::Serialize;

@@ -11,10 +11,10 @@
 //! v_j(i) a vertex of t; U_j(i) = unsafe triangles covered by (i, j) alone; B(i) = A(i) plus
 //! the safe triangles of T(i) edge-adjacent to A(i).
 
-use crate::deploy::Deployment;
 use crate::error::Error;
 use crate::geom::triangulation::NONE;
 use crate::geom::{Polygon, Triangulation};
+use crate::guards::deploy::Deployment;
 
 /// The class of a triangle (the final classification, after type-3 conversions).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]

@@ -5,9 +5,9 @@
 //! f64 here and only here: drawing is the one place floating point is allowed to decide
 //! nothing.
 
-use crate::classify::{Classification, TriangleClass};
 use crate::exact::rational::to_f64_approx;
 use crate::geom::{Polygon, Triangulation};
+use crate::guards::classify::{Classification, TriangleClass};
 use svg::node::element::{Group, Line, Polygon as SvgPolygon, Text, Title};
 use svg::Document;
 
@@ -39,7 +39,7 @@ pub fn render_law(
     tri: &Triangulation,
     c: &Classification,
     opts: &RenderOptions,
-    law: &crate::strategy::Strategy,
+    law: &crate::law::strategy::Strategy,
 ) -> String {
     render_inner(poly, tri, c, opts, Some(law), None)
 }
@@ -51,8 +51,8 @@ pub fn render_verdict(
     tri: &Triangulation,
     c: &Classification,
     opts: &RenderOptions,
-    law: &crate::strategy::Strategy,
-    verdict: &crate::verdict::Verdict,
+    law: &crate::law::strategy::Strategy,
+    verdict: &crate::verify::verdict::Verdict,
 ) -> String {
     render_inner(poly, tri, c, opts, Some(law), Some(verdict))
 }
@@ -112,8 +112,8 @@ fn render_inner(
     tri: &Triangulation,
     c: &Classification,
     opts: &RenderOptions,
-    law: Option<&crate::strategy::Strategy>,
-    verdict: Option<&crate::verdict::Verdict>,
+    law: Option<&crate::law::strategy::Strategy>,
+    verdict: Option<&crate::verify::verdict::Verdict>,
 ) -> String {
     let n = poly.n();
     let pts: Vec<[f64; 2]> = (0..n)
@@ -212,7 +212,7 @@ fn render_inner(
     let mut atoms = Group::new().set("id", "type2_atoms");
     if let Some(s) = law {
         use crate::geodesic::level::{arc_polyline_f64, LevelPiece};
-        use crate::strategy::SExtPiece;
+        use crate::law::strategy::SExtPiece;
         let rp = |p: &crate::geom::curve::RootPoint| [p.x().to_f64_approx(), p.y().to_f64_approx()];
         for g in &s.guards {
             let Some(f) = g.field() else { continue };

@@ -1,5 +1,5 @@
 //! Planning for speed (issue 8, item 2): among deployments of K guards, one with the largest
-//! certified r_max found. Candidates are ranked by their certified brackets (`speed::rmax`):
+//! certified r_max found. Candidates are ranked by their certified brackets (`rmax::rmax`):
 //! a candidate is better when its proven lower end lo is larger (ties: the larger upper end).
 //! The search is exhaustive over complete K-subsets of triangulation edges when their number
 //! fits the budget (then the answer is the best K-guard deployment, up to the brackets'
@@ -11,7 +11,7 @@
 use crate::exact::Rational;
 use crate::geom::{Polygon, Triangulation};
 use crate::plan::PlanError;
-use crate::speed::{rmax, Rmax, RmaxOptions, RmaxReport};
+use crate::rmax::{rmax, Rmax, RmaxOptions, RmaxReport};
 
 #[derive(Clone, Debug)]
 pub struct MaxRmaxOptions {
@@ -62,11 +62,12 @@ impl State<'_> {
     /// Bracket r_max for a candidate; `true` when it became the best so far. Incomplete
     /// candidates and verdicts refused as limits are skipped.
     fn evaluate(&mut self, g: &[[usize; 2]]) -> Result<bool, PlanError> {
-        if !crate::deploy::uncovered(self.tri, g).is_empty() {
+        if !crate::guards::deploy::uncovered(self.tri, g).is_empty() {
             return Ok(false);
         }
-        let c = crate::steer::classify(self.poly, self.tri, g)?;
-        if self.best.is_some() && !crate::steer::zero_triangles_of(&c, self.tri).is_empty() {
+        let c = crate::guards::steer::classify(self.poly, self.tri, g)?;
+        if self.best.is_some() && !crate::guards::steer::zero_triangles_of(&c, self.tri).is_empty()
+        {
             self.zero_skipped += 1; // r_max = 0 exactly: never better than the best
             return Ok(false);
         }
@@ -76,8 +77,8 @@ impl State<'_> {
                 self.refused += 1;
                 return Ok(false);
             }
-            Err(crate::speed::RmaxError::Strategy(s)) => return Err(s.into()),
-            Err(crate::speed::RmaxError::Verdict(v)) => return Err(v.into()),
+            Err(crate::rmax::RmaxError::Strategy(s)) => return Err(s.into()),
+            Err(crate::rmax::RmaxError::Verdict(v)) => return Err(v.into()),
             Err(e) => return Err(PlanError::Internal(e.to_string())),
         };
         self.candidates += 1;
@@ -103,7 +104,7 @@ pub fn maximize_rmax(
     opts: &MaxRmaxOptions,
     on_candidate: &mut dyn FnMut(usize),
 ) -> Result<MaxRmaxPlan, PlanError> {
-    let minimum = crate::deploy::minimum(poly, tri)?;
+    let minimum = crate::guards::deploy::minimum(poly, tri)?;
     // Invariant: no `--guards K` means K = the minimum (`MaxRmaxOptions::guards`'s meaning).
     let k = opts.guards.unwrap_or(minimum.guards.len());
     if k < minimum.guards.len() {
@@ -135,12 +136,12 @@ pub fn maximize_rmax(
         // the shortest unused edges) and steered toward fewer zero triangles.
         let mut current = minimum.guards.clone();
         while current.len() < k {
-            let zero = crate::steer::zero_triangles(poly, tri, &current)?;
+            let zero = crate::guards::steer::zero_triangles(poly, tri, &current)?;
             // Invariant: no zero triangle means no steering move; the shortest unused edges
             // (`all`, chained below) then pad the deployment.
             let near = zero
                 .first()
-                .map(|&z| crate::steer::moves(tri, z, &current))
+                .map(|&z| crate::guards::steer::moves(tri, z, &current))
                 .unwrap_or_default();
             let next = near
                 .iter()
@@ -152,16 +153,17 @@ pub fn maximize_rmax(
             };
             current.push(e);
         }
-        if crate::deploy::uncovered(tri, &current).is_empty() {
-            current = crate::steer::steer(poly, tri, &current, STEER_CLASSIFICATIONS)?.guards;
+        if crate::guards::deploy::uncovered(tri, &current).is_empty() {
+            current =
+                crate::guards::steer::steer(poly, tri, &current, STEER_CLASSIFICATIONS)?.guards;
         }
         st.evaluate(&current)?;
         let mut tried = std::collections::BTreeSet::new();
         tried.insert(current.clone());
         // The start refused as a limit: its complete swaps, until one is bracketed.
-        if st.best.is_none() && crate::deploy::uncovered(tri, &current).is_empty() {
-            let zero = crate::steer::zero_triangles(poly, tri, &current)?;
-            for (i, e) in crate::steer::complete_swaps(tri, &current, &zero) {
+        if st.best.is_none() && crate::guards::deploy::uncovered(tri, &current).is_empty() {
+            let zero = crate::guards::steer::zero_triangles(poly, tri, &current)?;
+            for (i, e) in crate::guards::steer::complete_swaps(tri, &current, &zero) {
                 if st.best.is_some() || st.refused >= opts.budget {
                     break;
                 }
@@ -187,7 +189,7 @@ pub fn maximize_rmax(
             let Some(t) = target else {
                 break;
             };
-            for (i, e) in crate::steer::moves(tri, t, &cur) {
+            for (i, e) in crate::guards::steer::moves(tri, t, &cur) {
                 if st.candidates >= opts.budget {
                     break;
                 }

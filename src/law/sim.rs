@@ -12,9 +12,9 @@
 use crate::exact::{NonNegative, Positive, Rational, Real, Sign, SqrtSum, Value};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
-use crate::partition::walk::{along, Stretch};
-use crate::partition::{Curves, PartitionError};
-use crate::strategy::{State, Strategy};
+use crate::law::strategy::{State, Strategy};
+use crate::verify::partition::walk::{along, Stretch};
+use crate::verify::partition::{Curves, PartitionError};
 
 /// Where coverage changes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -156,7 +156,7 @@ pub fn simulate_with(
     line_of_sight: bool,
 ) -> Result<Simulation, SimError> {
     let first = path.first().ok_or(SimError::Empty)?;
-    let placements = |p: &QPoint| -> Option<Vec<crate::strategy::Placement>> {
+    let placements = |p: &QPoint| -> Option<Vec<crate::law::strategy::Placement>> {
         (0..s.guards.len()).map(|i| s.placement(i, p)).collect()
     };
     for (k, p) in path.iter().enumerate() {

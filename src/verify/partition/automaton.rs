@@ -5,9 +5,9 @@
 
 use super::Partition;
 use crate::exact::rational::format_rational;
+use crate::law::strategy::{State, Strategy};
 use crate::output::Num;
-use crate::reach::Fixpoint;
-use crate::strategy::{State, Strategy};
+use crate::verify::reach::Fixpoint;
 
 /// The distinct modes in order of first appearance, and per region its mode's index.
 fn modes(p: &Partition) -> (Vec<Vec<State>>, Vec<usize>) {
@@ -93,7 +93,7 @@ struct Fixed {
 struct Automaton<'a> {
     ratio: String,
     metric: crate::geodesic::Metric,
-    type2: crate::strategy::Type2,
+    type2: crate::law::strategy::Type2,
     guards: Vec<GuardLaw>,
     modes: Vec<Mode<'a>>,
     regions: Vec<Region<'a>>,

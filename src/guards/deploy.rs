@@ -597,7 +597,7 @@ mod tests {
                 .iter()
                 .map(|p| [Num::Double(p[0]), Num::Double(p[1])])
                 .collect(),
-            crate::gen::to_nums(&[[1, 1], [1 << 40, 3], [7, 1 << 41], [-5, 9]].map(
+            crate::testing::gen::to_nums(&[[1, 1], [1 << 40, 3], [7, 1 << 41], [-5, 9]].map(
                 |p: [i64; 2]| {
                     [
                         Rational::new(BigInt::from(p[0]), BigInt::from(3)),

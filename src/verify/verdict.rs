@@ -16,12 +16,12 @@
 use crate::exact::{Real, SqrtSum, Value};
 use crate::geom::curve::{length, QPoint};
 use crate::geom::Triangulation;
-use crate::partition::walk::{along, on_a_curve, Stretch};
-use crate::partition::{
+use crate::law::strategy::{State, Strategy};
+use crate::verify::partition::walk::{along, on_a_curve, Stretch};
+use crate::verify::partition::{
     partition_with, partition_with_outlines, Curves, Partition, PartitionError,
 };
-use crate::reach::{self, Fixpoint};
-use crate::strategy::{State, Strategy};
+use crate::verify::reach::{self, Fixpoint};
 
 #[derive(Clone, Debug)]
 pub struct Counterexample {
@@ -262,7 +262,7 @@ fn first_loss(
     for (j, w) in path.windows(2).enumerate() {
         let d = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
         let len = length(&d);
-        let per_u = crate::sim::per_u(&len, s.positive_ratio());
+        let per_u = crate::law::sim::per_u(&len, s.positive_ratio());
         // Leg j of the path is leg j of the walk when that leg was walked whole (same ends,
         // so the same stretches); the last leg ends at p* and is cut here.
         let stretches = match walked.get(j) {
@@ -300,7 +300,7 @@ fn first_loss(
             let time = if j == 0 && st.lo.is_zero() {
                 Real::zero()
             } else {
-                crate::sim::leg_time(&t0, &st.lo, &per_u)
+                crate::law::sim::leg_time(&t0, &st.lo, &per_u)
             };
             return Ok(FirstLoss {
                 time,

@@ -6,7 +6,7 @@ use crate::exact::SqrtSum;
 use crate::geodesic::atom_level::{EdgeMarks, RealLevelPiece};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
-use crate::strategy::{SExtPiece, Strategy};
+use crate::law::strategy::{SExtPiece, Strategy};
 
 /// The tag of pieces that belong to no single atom's level set.
 pub(crate) const FIELD: usize = usize::MAX;
@@ -217,7 +217,7 @@ struct AtomPrune {
 }
 
 impl AtomPrune {
-    fn of(s: &Strategy, g: &crate::strategy::GuardLaw) -> Option<AtomPrune> {
+    fn of(s: &Strategy, g: &crate::law::strategy::GuardLaw) -> Option<AtomPrune> {
         if s.metric != crate::geodesic::Metric::Euclidean || g.atoms.is_empty() {
             return None;
         }

@@ -17,8 +17,8 @@
 use super::{triangle_cells, Bound, Cell, Curves, Height, Num, PartitionError, TriangleCells};
 use crate::geom::triangulation::NONE;
 use crate::geom::Triangulation;
-use crate::reach::RegionGraph;
-use crate::strategy::{State, Strategy};
+use crate::law::strategy::{State, Strategy};
+use crate::verify::reach::RegionGraph;
 use std::cmp::Ordering;
 
 /// A region: a class of touching cells with one mode.

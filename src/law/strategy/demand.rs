@@ -28,7 +28,7 @@ pub(super) enum BT {
 pub(super) fn b_t(
     laws: &[Option<GuardLaw>],
     tri: &Triangulation,
-    rd: &crate::classify::RegularDemand,
+    rd: &crate::guards::classify::RegularDemand,
     vertices: &std::sync::Arc<crate::geodesic::Vertices>,
     metric: Metric,
 ) -> Result<BT, StrategyError> {

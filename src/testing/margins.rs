@@ -69,7 +69,7 @@ pub fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
 
 /// `partition::same_point`: exact equality of root points, screened by enclosures.
 pub fn same_root_point(p: &RootPoint, q: &RootPoint) -> bool {
-    crate::partition::same_point(p, q)
+    crate::verify::partition::same_point(p, q)
 }
 
 /// `DistanceField::euclidean_nearest`: the squared distance to D's boundary and the nearest

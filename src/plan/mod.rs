@@ -4,7 +4,7 @@
 //!
 //! 1. Start from the exact minimum complete deployment (its size is the lower bound reported:
 //!    no complete deployment is smaller, trackable or not), steered by swaps at that size
-//!    toward fewer zero triangles (`steer::steer`). A *zero triangle* (`speed::zero_face`)
+//!    toward fewer zero triangles (`steer::steer`). A *zero triangle* (`rmax::zero_face`)
 //!    is uncovered at every r > 0, decided from the classification alone: it refutes a
 //!    deployment like a counterexample, for a classification's cost instead of a verdict's.
 //! 2. Make every zero triangle safe (a guard on one of its edges), then shrink while complete
@@ -21,13 +21,15 @@
 //!    zero triangle are rejected without a verdict, the rest within `EXHAUSTIVE_VERDICTS`;
 //!    exhausting every smaller size proves the plan optimal (`Plan::optimal`).
 
-use crate::classify::Classification;
+pub mod maximize;
+
 use crate::exact::Rational;
 use crate::geodesic::Metric;
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
-use crate::strategy::{Strategy, StrategyError, Type2};
-use crate::verdict::VerdictError;
+use crate::guards::classify::Classification;
+use crate::law::strategy::{Strategy, StrategyError, Type2};
+use crate::verify::verdict::VerdictError;
 
 #[derive(Clone, Debug)]
 pub struct PlanOptions {
@@ -114,18 +116,18 @@ enum Outcome {
 impl Planner<'_> {
     fn classify(&mut self, guards: &[[usize; 2]]) -> Result<Classification, PlanError> {
         self.classifications += 1;
-        Ok(crate::steer::classify(self.poly, self.tri, guards)?)
+        Ok(crate::guards::steer::classify(self.poly, self.tri, guards)?)
     }
 
     fn zero(&mut self, guards: &[[usize; 2]]) -> Result<Vec<usize>, PlanError> {
         let c = self.classify(guards)?;
-        Ok(crate::steer::zero_triangles_of(&c, self.tri))
+        Ok(crate::guards::steer::zero_triangles_of(&c, self.tri))
     }
 
     /// A zero triangle if there is one (no verdict), else the verdict (capped for a trial).
     fn check(&mut self, guards: &[[usize; 2]], trial: bool) -> Result<Outcome, PlanError> {
         let c = self.classify(guards)?;
-        if let Some(&t) = crate::steer::zero_triangles_of(&c, self.tri).first() {
+        if let Some(&t) = crate::guards::steer::zero_triangles_of(&c, self.tri).first() {
             self.zero_decided += 1;
             return Ok(Outcome::Zero(t));
         }
@@ -197,7 +199,7 @@ impl Planner<'_> {
             }
             let mut trial = guards.clone();
             trial.remove(k);
-            if !crate::deploy::uncovered(self.tri, &trial).is_empty() {
+            if !crate::guards::deploy::uncovered(self.tri, &trial).is_empty() {
                 continue;
             }
             if let Outcome::Tracked = self.check(&trial, true)? {
@@ -229,13 +231,13 @@ impl Planner<'_> {
             }
             Err(e) => return Err(e.into()),
         };
-        use crate::partition::PartitionError as P;
+        use crate::verify::partition::PartitionError as P;
         let v = if trial {
             crate::exact::real::Real::within_budget(TRIAL_BITS, || {
-                crate::verdict::certify(&s, self.tri, self.start)
+                crate::verify::verdict::certify(&s, self.tri, self.start)
             })
         } else {
-            Ok(crate::verdict::certify(&s, self.tri, self.start))
+            Ok(crate::verify::verdict::certify(&s, self.tri, self.start))
         };
         self.calls += 1;
         (self.on_call)(self.calls, guards.len());
@@ -363,7 +365,7 @@ pub fn plan(
     opts: &PlanOptions,
     on_call: &mut dyn FnMut(usize, usize),
 ) -> Result<Plan, PlanError> {
-    let minimum = crate::deploy::minimum(poly, tri)?;
+    let minimum = crate::guards::deploy::minimum(poly, tri)?;
     let lower_bound = minimum.guards.len();
     let mut p = Planner {
         poly,
@@ -384,7 +386,7 @@ pub fn plan(
     let steered = if minimum_tracked {
         None
     } else {
-        let s = crate::steer::steer(poly, tri, &minimum.guards, STEER_CLASSIFICATIONS)?;
+        let s = crate::guards::steer::steer(poly, tri, &minimum.guards, STEER_CLASSIFICATIONS)?;
         p.classifications += s.classifications;
         Some(s)
     };
@@ -411,7 +413,7 @@ pub fn plan(
             added += 1;
             p.zero_decided += 1;
         }
-        let r = crate::steer::reduce(poly, tri, &guards, REDUCE_CLASSIFICATIONS)?;
+        let r = crate::guards::steer::reduce(poly, tri, &guards, REDUCE_CLASSIFICATIONS)?;
         p.classifications += r.classifications;
         merged = r.removed;
         guards = r.guards;
@@ -429,12 +431,12 @@ pub fn plan(
     let mut merge_budget = MERGE_VERDICTS;
     while merge_budget > 0 && guards.len() > lower_bound {
         let mut found = None;
-        crate::steer::for_each_smaller(tri, &guards, &mut |trial| {
+        crate::guards::steer::for_each_smaller(tri, &guards, &mut |trial| {
             if merge_budget == 0 {
                 return Ok(true);
             }
             let c = p.classify(trial)?;
-            if !crate::steer::zero_triangles_of(&c, tri).is_empty() {
+            if !crate::guards::steer::zero_triangles_of(&c, tri).is_empty() {
                 return Ok(false);
             }
             merge_budget -= 1;
@@ -466,11 +468,11 @@ pub fn plan(
         let mut exhausted = true;
         for combo in combinations(all.len(), k) {
             let trial: Vec<[usize; 2]> = combo.iter().map(|&i| all[i]).collect();
-            if !crate::deploy::uncovered(tri, &trial).is_empty() {
+            if !crate::guards::deploy::uncovered(tri, &trial).is_empty() {
                 continue;
             }
             let c = p.classify(&trial)?;
-            if !crate::steer::zero_triangles_of(&c, tri).is_empty() {
+            if !crate::guards::steer::zero_triangles_of(&c, tri).is_empty() {
                 p.zero_decided += 1;
                 continue;
             }

@@ -51,7 +51,7 @@ pub fn exact_syntax(data: &[u8]) {
 pub fn law(data: &[u8]) {
     use crate::exact::Rational;
     use crate::geodesic::Metric;
-    use crate::strategy::{State, Type2};
+    use crate::law::strategy::{State, Type2};
     if data.len() < 6 || data.len() > 4096 {
         return;
     }
@@ -119,26 +119,25 @@ pub fn law(data: &[u8]) {
     // its triangle.
     for g in &s.guards {
         for (t, piece) in g.s_ext(tri).pieces {
-            let (a, b) =
-                match &piece {
-                    crate::strategy::SExtPiece::Exact(crate::geodesic::level::LevelPiece::Arc(
-                        a,
-                    )) => (a.start().clone(), a.end().clone()),
-                    crate::strategy::SExtPiece::Exact(
-                        crate::geodesic::level::LevelPiece::Segment(a, b, (n, k)),
-                    ) => {
-                        // Both ends exactly on the level line n·p = k.
-                        for e in [a, b] {
-                            let zero = crate::exact::Rational::from_integer(0.into());
-                            let v = e.linear(&zero, &n[0], &n[1]);
-                            let d = v.checked_sub(&crate::exact::OneRoot::from_sqrt_sum(k.clone()));
-                            assert!(d.is_some_and(|d| d.is_zero()), "segment end off its line");
-                        }
-                        (a.clone(), b.clone())
+            let (a, b) = match &piece {
+                crate::law::strategy::SExtPiece::Exact(
+                    crate::geodesic::level::LevelPiece::Arc(a),
+                ) => (a.start().clone(), a.end().clone()),
+                crate::law::strategy::SExtPiece::Exact(
+                    crate::geodesic::level::LevelPiece::Segment(a, b, (n, k)),
+                ) => {
+                    // Both ends exactly on the level line n·p = k.
+                    for e in [a, b] {
+                        let zero = crate::exact::Rational::from_integer(0.into());
+                        let v = e.linear(&zero, &n[0], &n[1]);
+                        let d = v.checked_sub(&crate::exact::OneRoot::from_sqrt_sum(k.clone()));
+                        assert!(d.is_some_and(|d| d.is_zero()), "segment end off its line");
                     }
-                    // Atom pieces: checked by the tests against the field (Real data).
-                    crate::strategy::SExtPiece::Real(_) => continue,
-                };
+                    (a.clone(), b.clone())
+                }
+                // Atom pieces: checked by the tests against the field (Real data).
+                crate::law::strategy::SExtPiece::Real(_) => continue,
+            };
             let tv = tri.triangles()[t];
             for x in [&a, &b] {
                 for k in 0..3 {
@@ -161,8 +160,8 @@ pub fn law(data: &[u8]) {
 pub fn certify(data: &[u8]) {
     use crate::exact::Rational;
     use crate::geodesic::Metric;
-    use crate::strategy::{Strategy, Type2};
-    use crate::verdict::VerdictError;
+    use crate::law::strategy::{Strategy, Type2};
+    use crate::verify::verdict::VerdictError;
     if data.len() < 5 || data.len() > 4096 {
         return;
     }
@@ -189,7 +188,7 @@ pub fn certify(data: &[u8]) {
     let Ok(s) = Strategy::new(&scene.polygon, tri, c, &ratio, metric, type2) else {
         return;
     };
-    match crate::verdict::certify(&s, tri, scene.intruder.as_ref()) {
+    match crate::verify::verdict::certify(&s, tri, scene.intruder.as_ref()) {
         Ok(v) => {
             assert_eq!(v.tracked(), v.fixpoint.invariant().next().is_some());
             if let Some(ce) = &v.counterexample {
@@ -197,7 +196,9 @@ pub fn certify(data: &[u8]) {
             }
         }
         Err(VerdictError::Internal(m)) => panic!("internal: {m}"),
-        Err(VerdictError::Partition(e @ crate::partition::PartitionError::NoState { .. })) => {
+        Err(VerdictError::Partition(
+            e @ crate::verify::partition::PartitionError::NoState { .. },
+        )) => {
             panic!("{e}")
         }
         Err(VerdictError::Partition(_)) => {}
@@ -210,7 +211,7 @@ pub fn certify(data: &[u8]) {
 pub fn rmax_and_simulate(data: &[u8]) {
     use crate::exact::Rational;
     use crate::geodesic::Metric;
-    use crate::strategy::{Strategy, Type2};
+    use crate::law::strategy::{Strategy, Type2};
     if data.len() < 4 || data.len() > 4096 {
         return;
     }
@@ -225,13 +226,13 @@ pub fn rmax_and_simulate(data: &[u8]) {
         return;
     };
     let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
-    let opts = crate::speed::RmaxOptions {
+    let opts = crate::rmax::RmaxOptions {
         width: Rational::new(1.into(), 16.into()),
         metric,
         type2: Type2::Exact,
         max_decisions: 6,
     };
-    let report = match crate::speed::rmax(&scene.polygon, tri, c, None, &opts, &mut |_| {}) {
+    let report = match crate::rmax::rmax(&scene.polygon, tri, c, None, &opts, &mut |_| {}) {
         Ok(r) => Some(r),
         Err(e) if e.is_limit() => None,
         Err(e) => panic!("rmax: {e}"),
@@ -265,9 +266,9 @@ pub fn rmax_and_simulate(data: &[u8]) {
             }
         }
     };
-    match crate::sim::simulate(&s, tri, &path) {
+    match crate::law::sim::simulate(&s, tri, &path) {
         Ok(sim) => assert!(sim.speed_ok, "a guard faster than v_g"),
-        Err(crate::sim::SimError::Partition(_)) => {}
+        Err(crate::law::sim::SimError::Partition(_)) => {}
         Err(e) => panic!("simulate on a path inside P: {e}"),
     }
 }
@@ -280,7 +281,7 @@ pub fn rmax_and_simulate(data: &[u8]) {
 pub fn plan(data: &[u8]) {
     use crate::exact::Rational;
     use crate::geodesic::Metric;
-    use crate::strategy::{Strategy, Type2};
+    use crate::law::strategy::{Strategy, Type2};
     if data.len() < 4 || data.len() > 4096 {
         return;
     }
@@ -292,9 +293,10 @@ pub fn plan(data: &[u8]) {
     let (scene, tri, c) = (pl.scene(), pl.tri(), &pl.classification);
     let (poly, min) = (&scene.polygon, &c.guards);
     let min: Vec<[usize; 2]> = min.iter().map(|g| g.segment).collect();
-    let s = crate::steer::steer(poly, tri, &min, 200).expect("steer on a complete deployment");
+    let s =
+        crate::guards::steer::steer(poly, tri, &min, 200).expect("steer on a complete deployment");
     assert_eq!(s.guards.len(), min.len());
-    assert!(crate::deploy::uncovered(tri, &s.guards).is_empty());
+    assert!(crate::guards::deploy::uncovered(tri, &s.guards).is_empty());
     let ratio = Rational::new((1 + i64::from(data[1] % 12)).into(), 8.into());
     let opts = crate::plan::PlanOptions {
         ratio: ratio.clone(),
@@ -307,12 +309,12 @@ pub fn plan(data: &[u8]) {
         Err(crate::plan::PlanError::Verdict(_) | crate::plan::PlanError::Strategy(_)) => return,
         Err(e) => panic!("plan: {e}"),
     };
-    assert!(crate::deploy::uncovered(tri, &p.guards).is_empty());
+    assert!(crate::guards::deploy::uncovered(tri, &p.guards).is_empty());
     assert!(p.guards.len() >= p.lower_bound);
-    let c = crate::steer::classify(poly, tri, &p.guards).expect("the plan classifies");
+    let c = crate::guards::steer::classify(poly, tri, &p.guards).expect("the plan classifies");
     let s = Strategy::new(poly, tri, &c, &ratio, Metric::Geodesic, Type2::Exact)
         .expect("the plan's strategy builds");
-    let v = crate::verdict::certify(&s, tri, None).expect("the plan's verdict");
+    let v = crate::verify::verdict::certify(&s, tri, None).expect("the plan's verdict");
     assert!(v.tracked(), "a plan that escapes");
 }
 
@@ -378,13 +380,14 @@ pub fn pipeline(data: &[u8], format: Format) {
         return;
     };
     let _ = scene.check_guards(&tri);
-    let d = crate::deploy::minimum(&scene.polygon, &tri).expect("minimum deployment failed");
+    let d =
+        crate::guards::deploy::minimum(&scene.polygon, &tri).expect("minimum deployment failed");
     assert!(d.guards.len() <= scene.polygon.n() / 4);
-    crate::classify::classify(&scene.polygon, &tri, &d)
+    crate::guards::classify::classify(&scene.polygon, &tri, &d)
         .expect("classification of the minimum deployment failed");
     if let Some(g) = &scene.guards {
-        if let Ok(given) = crate::deploy::check_given(&scene.polygon, &tri, g) {
-            crate::classify::classify(&scene.polygon, &tri, &given)
+        if let Ok(given) = crate::guards::deploy::check_given(&scene.polygon, &tri, g) {
+            crate::guards::classify::classify(&scene.polygon, &tri, &given)
                 .expect("classification of a given deployment failed");
         }
     }

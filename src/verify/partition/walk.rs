@@ -10,7 +10,7 @@ use crate::geodesic::atom::{Curve, K1Line};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
-use crate::strategy::{SExtPiece, State, Strategy};
+use crate::law::strategy::{SExtPiece, State, Strategy};
 use std::cmp::Ordering;
 
 /// An open piece of a segment a → b, between parameters `lo < hi` (of a + u(b − a)).

@@ -22,7 +22,7 @@ use crate::geom::real_curve::{
     circle_circle, orient, segment_circle, segment_segment, vertical_crossings, RealCircle,
     RealCircleCircle, RealLineCircle, RealPoint, RealSegment, SegmentSegment,
 };
-use crate::strategy::Strategy;
+use crate::law::strategy::Strategy;
 use std::cmp::Ordering;
 
 /// A deciding curve's piece on the `Real` rung.
@@ -829,7 +829,7 @@ pub(super) fn on_level_piece(p: &RealLevelPiece, q: &QPoint) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gen::Rng;
+    use crate::testing::gen::Rng;
 
     /// `RealGeometry::certainly_off_f64` (which lets `passes` skip the exact incidence
     /// test) never calls a point on a bound's curve off it, and calls off only points the

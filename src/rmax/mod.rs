@@ -20,14 +20,14 @@
 //! - bisection on simple rationals covers whatever the candidates leave open (type-2
 //!   thresholds, quartic minimax points).
 
-use crate::classify::Classification;
 use crate::exact::rational::to_f64_approx;
 use crate::exact::{Positive, Rational, Sign, SqrtSum};
 use crate::geodesic::{Metric, SetDistance};
 use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
-use crate::strategy::{Strategy, StrategyError, Type2};
-use crate::verdict::{Counterexample, VerdictError};
+use crate::guards::classify::Classification;
+use crate::law::strategy::{Strategy, StrategyError, Type2};
+use crate::verify::verdict::{Counterexample, VerdictError};
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
 use std::time::Instant;
@@ -123,7 +123,7 @@ pub struct RmaxReport {
 impl RmaxError {
     /// A refusal of this version (exit status 3), not a bug.
     pub fn is_limit(&self) -> bool {
-        use crate::partition::PartitionError as P;
+        use crate::verify::partition::PartitionError as P;
         matches!(
             self,
             RmaxError::Strategy(StrategyError::Type2Unsupported { .. })
@@ -413,7 +413,7 @@ pub fn around(x: &SqrtSum, w: &Rational) -> Option<(Rational, Rational)> {
     }
     let quarter = w / q(4);
     if let Some(r) = x.as_rational() {
-        let hi = crate::partition::simplest_between(&r, &(&r * (q(1) + &quarter)))?;
+        let hi = crate::verify::partition::simplest_between(&r, &(&r * (q(1) + &quarter)))?;
         return Some((r, hi));
     }
     let (lo_f, hi_f) = x.enclose_f64();
@@ -433,8 +433,8 @@ pub fn around(x: &SqrtSum, w: &Rational) -> Option<(Rational, Rational)> {
     }
     let eighth = &quarter / q(2);
     // a < x < b (x irrational); widen by w/8 on each side to land on simple rationals.
-    let lo = crate::partition::simplest_between(&(&a * (q(1) - &eighth)), &a)?;
-    let hi = crate::partition::simplest_between(&b, &(&b * (q(1) + &eighth)))?;
+    let lo = crate::verify::partition::simplest_between(&(&a * (q(1) - &eighth)), &a)?;
+    let hi = crate::verify::partition::simplest_between(&b, &(&b * (q(1) + &eighth)))?;
     (x.cmp_rational(&lo) == Ordering::Greater && x.cmp_rational(&hi) == Ordering::Less)
         .then_some((lo, hi))
 }
@@ -475,7 +475,7 @@ impl Search<'_> {
             self.opts.metric,
             self.opts.type2,
         )?;
-        let v = crate::verdict::certify(&s, self.tri, self.start)?;
+        let v = crate::verify::verdict::certify(&s, self.tri, self.start)?;
         let tracked = v.tracked();
         let d = Decision {
             ratio: r.clone(),
@@ -529,7 +529,10 @@ impl Search<'_> {
             return None;
         }
         // s > lo² > 0, so `Positive::new` holds it (a `None` would only skip the guess).
-        let s = Positive::new(crate::partition::simplest_between(&(lo * lo), &(hi * hi))?)?;
+        let s = Positive::new(crate::verify::partition::simplest_between(
+            &(lo * lo),
+            &(hi * hi),
+        )?)?;
         (*s.get().denom() <= 10_000.into() && !guessed.contains(s.get())).then_some(s)
     }
 
@@ -540,7 +543,7 @@ impl Search<'_> {
     fn midpoint(&self) -> Result<Rational, RmaxError> {
         let (lo, hi) = (&self.lo, &self.hi);
         let simple = |a: Rational, b: Rational| {
-            crate::partition::simplest_between(&a, &b).ok_or_else(|| {
+            crate::verify::partition::simplest_between(&a, &b).ok_or_else(|| {
                 RmaxError::Verdict(VerdictError::Internal(format!(
                     "the r_max bracket [{}, {}] has no interior to bisect",
                     crate::exact::rational::format_rational(lo),

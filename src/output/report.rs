@@ -11,11 +11,11 @@ use crate::exact::rational::{format_rational, to_f64_approx};
 use crate::exact::{Rational, Value};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
-use crate::render::Canvas;
-use crate::sim::{EventKind, Simulation};
-use crate::speed::{Rmax, RmaxReport};
-use crate::strategy::{State, Strategy};
-use crate::verdict::Verdict;
+use crate::law::sim::{EventKind, Simulation};
+use crate::law::strategy::{State, Strategy};
+use crate::output::render::Canvas;
+use crate::rmax::{Rmax, RmaxReport};
+use crate::verify::verdict::Verdict;
 use serde_json::json;
 
 /// Most animation frames (each is an exact evaluation of every guard's law).

@@ -32,7 +32,7 @@ pub mod walk;
 use crate::geodesic::level::LevelPiece;
 use crate::geom::curve::{Circle, QPoint, RootPoint};
 use crate::geom::Triangulation;
-use crate::strategy::{SExtPiece, State, Strategy};
+use crate::law::strategy::{SExtPiece, State, Strategy};
 pub use regions::{partition, partition_with, partition_with_outlines, Partition, Region};
 use std::cmp::Ordering;
 
