@@ -6,7 +6,6 @@
 mod common;
 
 use num_bigint::BigInt;
-use vigil::classify::classify;
 use vigil::exact::rational::enclose_f64;
 use vigil::exact::{OneRoot, Rational, Real, Sign, SqrtSum, Value};
 use vigil::gen::Rng;
@@ -14,7 +13,6 @@ use vigil::geodesic::atom::{AtomDistance, AtomField};
 use vigil::geodesic::atom_level::RealLevelPiece;
 use vigil::geodesic::{Metric, Vertices};
 use vigil::geom::curve::{QPoint, RootPoint};
-use vigil::geom::triangulate::Triangulator;
 use vigil::geom::Triangulation;
 use vigil::scene::Scene;
 use vigil::strategy::{Delta, State, Strategy, Type2};
@@ -23,14 +21,12 @@ fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
 }
 
-use common::{data, load};
+use common::{data, load, pipeline};
 
 fn strategy(scene: &Scene, r: &Rational) -> (Strategy, Triangulation) {
-    let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = classify(&scene.polygon, &tri, &d).unwrap();
-    let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
-    (s, tri)
+    let p = common::pipeline_of(scene);
+    let s = p.law(r, Metric::Geodesic, Type2::Exact).unwrap();
+    (s, p.loaded.tri)
 }
 
 fn f64_of(p: &RootPoint) -> [f64; 2] {
@@ -195,11 +191,11 @@ fn corpus_atoms() -> Vec<(Scene, Triangulation, Vec<AtomField>)> {
     WITH_ATOMS
         .iter()
         .map(|&(f, n, d)| {
-            let scene = load(data(&format!("agplib/{f}")));
-            let (s, tri) = strategy(&scene, &q(n, d));
+            let p = pipeline(data(&format!("agplib/{f}")));
+            let s = p.law(&q(n, d), Metric::Geodesic, Type2::Exact).unwrap();
             let atoms: Vec<AtomField> = s.guards.iter().flat_map(|g| g.atoms.clone()).collect();
             assert!(!atoms.is_empty(), "{f}: no atoms");
-            (scene, tri, atoms)
+            (p.loaded.scene, p.loaded.tri, atoms)
         })
         .collect()
 }
@@ -225,11 +221,8 @@ fn atom_corners_agree_with_the_plain_construction() {
         .enumerate()
     {
         for &(f, n, d) in WITH_ATOMS {
-            let scene = load(data(&format!("agplib/{f}")));
-            let tri = scene.triangulation(Triangulator::Auto).unwrap();
-            let dep = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
-            let c = classify(&scene.polygon, &tri, &dep).unwrap();
-            let s = Strategy::new(&scene.polygon, &tri, &c, &q(n, d), metric, Type2::Exact);
+            let p = pipeline(data(&format!("agplib/{f}")));
+            let s = p.law(&q(n, d), metric, Type2::Exact);
             for g in &s.unwrap().guards {
                 for a in &g.atoms {
                     a.atom
@@ -1206,24 +1199,14 @@ fn offset_lines_hold_the_straight_level_pieces() {
             .sign()
             == Sign::Zero
     };
-    let mut scenes = vec![(load("examples/fig4-type2.json"), q(1, 2))];
+    let mut scenes = vec![(pipeline("examples/fig4-type2.json"), q(1, 2))];
     for &(f, n, d) in WITH_ATOMS.iter().take(4) {
-        scenes.push((load(data(&format!("agplib/{f}"))), q(n, d)));
+        scenes.push((pipeline(data(&format!("agplib/{f}"))), q(n, d)));
     }
     let (mut segments, mut lines) = (0usize, 0usize);
-    for (scene, r) in scenes {
-        let tri = scene.triangulation(Triangulator::Auto).unwrap();
-        let d = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
-        let c = classify(&scene.polygon, &tri, &d).unwrap();
-        let s = Strategy::new(
-            &scene.polygon,
-            &tri,
-            &c,
-            &r,
-            Metric::Euclidean,
-            Type2::Exact,
-        )
-        .unwrap();
+    for (p, r) in scenes {
+        let tri = p.tri();
+        let s = p.law(&r, Metric::Euclidean, Type2::Exact).unwrap();
         for g in &s.guards {
             for a in &g.atoms {
                 let ls = a.atom.offset_lines(&g.d_m).expect("a walkable boundary");

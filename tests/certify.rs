@@ -4,7 +4,7 @@
 //! inside P by an exact visibility test, the loss time recomputed); TRACKED is cross-checked
 //! by the exact law at random rational points.
 mod common;
-use common::{data, load, vigil};
+use common::{data, pipeline, vigil};
 use proptest::prelude::*;
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Real, Sign, SqrtSum};
@@ -242,30 +242,31 @@ fn first_loss_is_the_infimum_of_uncovered_times() {
         "examples/fig4-type2.json",
         "examples/fig5-type3.json",
     ] {
-        let scene = load(f);
-        let (tri, c, pts) = common::classified(&scene);
+        let p = pipeline(f);
+        let (scene, tri) = (p.scene(), p.tri());
+        let pts = common::vertices(scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 2), q(1, 1), q(2, 1)] {
-                let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
-                let v = certify(&s, &tri, scene.intruder.as_ref()).unwrap();
+                let s = p.law(&r, metric, Type2::Exact).unwrap();
+                let v = p.verdict(&s).unwrap();
                 let Some(ce) = &v.counterexample else {
                     continue;
                 };
-                check_counterexample(&scene, &s, &pts, tri.triangles(), ce);
-                check_first_loss(&s, &tri, ce);
+                check_counterexample(scene, &s, &pts, tri.triangles(), ce);
+                check_first_loss(&s, tri, ce);
                 if !uncovered_direct(&s, &pts, tri.triangles(), &ce.start) {
                     assert!(!ce.time_lost.is_zero(), "{f} r = {r}: a covered start");
                     positive += 1;
                 }
                 // Starting at p* (uncovered): lost at once.
-                let again = certify(&s, &tri, Some(&ce.point)).unwrap();
+                let again = certify(&s, tri, Some(&ce.point)).unwrap();
                 let ce2 = again.counterexample.as_ref().expect("escapes");
                 assert!(
                     ce2.time_lost.is_zero(),
                     "{f} r = {r}: from p*, {}",
                     ce2.time_lost
                 );
-                check_first_loss(&s, &tri, ce2);
+                check_first_loss(&s, tri, ce2);
             }
         }
     }
@@ -299,11 +300,11 @@ fn figure_three_by_hand_and_transformed() {
     let lo = q((approx * 1e6).floor() as i64, 1_000_000);
     let hi = &lo + q(1, 1_000_000);
     assert!(&lo * &lo < crit2 && crit2 < &hi * &hi);
-    let original = load("examples/fig3-type1.json");
+    let original = pipeline("examples/fig3-type1.json");
     // Clockwise, scaled by 3/2, translated by (7, -3): vertex i becomes 5 - i.
     let mut poly: Vec<[String; 2]> = (0..6)
         .map(|v| {
-            let p = original.polygon.point(v);
+            let p = original.scene().polygon.point(v);
             [
                 (&p[0] * q(3, 2) + q(7, 1)).to_string(),
                 (&p[1] * q(3, 2) - q(3, 1)).to_string(),
@@ -322,9 +323,11 @@ fn figure_three_by_hand_and_transformed() {
     std::fs::create_dir_all(&dir).unwrap();
     let moved = dir.join("fig3-moved.json");
     std::fs::write(&moved, text).unwrap();
-    let transformed = load(moved.to_str().unwrap());
-    for scene in [&original, &transformed] {
-        let (tri, c, pts) = common::classified(scene);
+    let transformed = pipeline(&moved);
+    for p in [&original, &transformed] {
+        let (scene, tri) = (p.scene(), p.tri());
+        assert!(scene.intruder.is_none(), "the verdict from every start");
+        let pts = common::vertices(scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for (r, tracked) in [
                 (lo.clone(), true),
@@ -332,8 +335,8 @@ fn figure_three_by_hand_and_transformed() {
                 (q(1, 4), true),
                 (q(1, 1), false),
             ] {
-                let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
-                let v = certify(&s, &tri, None).unwrap();
+                let s = p.law(&r, metric, Type2::Exact).unwrap();
+                let v = p.verdict(&s).unwrap();
                 assert_eq!(v.tracked(), tracked, "r = {r} {metric:?}");
                 assert_eq!(v.fixpoint.invariant().next().is_some(), tracked);
                 match &v.counterexample {
@@ -359,19 +362,22 @@ fn verdicts_on_corpus_polygons() {
         ("agp2009a-orthorand/random-60-3.pol", 2_000),
         ("agp2009a-orthorand/random-200-1.pol", 300),
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
-        let (tri, c, pts) = common::classified(&scene);
+        let p = pipeline(data(&format!("agplib/{f}")));
+        let (scene, tri) = (p.scene(), p.tri());
+        let pts = common::vertices(scene);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 16), q(1, 4), q(1, 1)] {
                 if f.contains("-200-") && metric == Metric::Euclidean {
                     continue; // the Euclidean law on n = 200 is slow; covered at n <= 60
                 }
-                let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
-                match certify(&s, &tri, None) {
+                let s = p.law(&r, metric, Type2::Exact).unwrap();
+                // `certify` itself, not `Pipeline::verdict`: its typed error tells which
+                // refusals are allowed.
+                match certify(&s, tri, None) {
                     Ok(v) => match &v.counterexample {
                         Some(ce) => {
                             seen[1] += 1;
-                            check_counterexample(&scene, &s, &pts, tri.triangles(), ce);
+                            check_counterexample(scene, &s, &pts, tri.triangles(), ce);
                         }
                         None => {
                             seen[0] += 1;
@@ -408,13 +414,13 @@ fn large_corpus_polygons_get_a_verdict() {
         ("agp2009a-orthorand/random-1000-1.pol", q(2, 1)),
         ("agp2009a-simplerand/randsimple-1000-1.pol", q(1, 2)),
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
-        let (tri, c, pts) = common::classified(&scene);
-        let s =
-            Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, Type2::Exact).unwrap();
-        let v = certify(&s, &tri, None).unwrap_or_else(|e| panic!("{f} r = {r}: {e}"));
+        let p = pipeline(data(&format!("agplib/{f}")));
+        let (scene, tri) = (p.scene(), p.tri());
+        let pts = common::vertices(scene);
+        let s = p.law(&r, Metric::Geodesic, Type2::Exact).unwrap();
+        let v = p.verdict(&s).unwrap_or_else(|e| panic!("{f} r = {r}: {e}"));
         match &v.counterexample {
-            Some(ce) => check_counterexample(&scene, &s, &pts, tri.triangles(), ce),
+            Some(ce) => check_counterexample(scene, &s, &pts, tri.triangles(), ce),
             None => no_uncovered_sample(&s, &pts, tri.triangles(), 300, &mut Rng(11)),
         }
     }
@@ -430,12 +436,11 @@ proptest! {
             "agp2009a-simplerand/randsimple-20-3.pol",
             "agp2009a-rvk/randvon-20-2.pol",
         ];
-        let scene = load(data(&format!("agplib/{}", files[k])));
-        let (tri, c, _) = common::classified(&scene);
+        let p = pipeline(data(&format!("agplib/{}", files[k])));
         let (r1, r2) = (q(a.min(b), den), q(a.max(b) + 1, den));
         let verdict = |r: &Rational| {
-            let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
-            certify(&s, &tri, None).ok().map(|v| v.tracked())
+            let s = p.law(r, Metric::Geodesic, Type2::Exact).unwrap();
+            p.verdict(&s).ok().map(|v| v.tracked())
         };
         if let (Some(t1), Some(t2)) = (verdict(&r1), verdict(&r2)) {
             prop_assert!(t1 || !t2, "escapes at {} but tracks at {}", r1, r2);
@@ -514,8 +519,10 @@ fn certify_command_line() {
 /// the atoms' cells on the `Real` rung, in both metrics.
 #[test]
 fn figure_four_type_two_threshold_by_hand() {
-    let scene = load("examples/fig4-type2.json");
-    let (tri, c, pts) = common::classified(&scene);
+    let p = pipeline("examples/fig4-type2.json");
+    let (scene, tri) = (p.scene(), p.tri());
+    assert!(scene.intruder.is_none(), "the verdict from every start");
+    let pts = common::vertices(scene);
     let below = |r: &Rational| {
         // r (2000 + 4√499978) < 1732, exactly.
         let lhs = SqrtSum::from_rational(r * q(2000, 1))
@@ -533,15 +540,15 @@ fn figure_four_type_two_threshold_by_hand() {
             (q(3, 10), true),
             (q(1, 2), false),
         ] {
-            let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
+            let s = p.law(&r, metric, Type2::Exact).unwrap();
             assert!(
                 s.guards.iter().any(|g| !g.atoms.is_empty()) || r > q(1, 3),
                 "atoms at r = {r}"
             );
-            let v = certify(&s, &tri, None).unwrap();
+            let v = p.verdict(&s).unwrap();
             assert_eq!(v.tracked(), tracked, "r = {r} {metric:?}");
             match &v.counterexample {
-                Some(ce) => check_counterexample(&scene, &s, &pts, tri.triangles(), ce),
+                Some(ce) => check_counterexample(scene, &s, &pts, tri.triangles(), ce),
                 None => no_uncovered_sample(&s, &pts, tri.triangles(), 3000, &mut Rng(11)),
             }
         }

@@ -14,8 +14,8 @@ use vigil::gen::Rng;
 use vigil::geodesic::atom::AtomDistance;
 use vigil::geodesic::{point_segment_dist2, Metric};
 use vigil::geom::curve::QPoint;
-use vigil::geom::triangulate::Triangulator;
 use vigil::limits::Limits;
+use vigil::pipeline::Pipeline;
 use vigil::scene::Scene;
 use vigil::strategy::{Delta, State, Strategy, Type2};
 
@@ -23,16 +23,11 @@ fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
 }
 
-use common::{data, load};
+use common::{data, load, pipeline};
 
 fn strategy(scene: &Scene, r: &Rational, metric: Metric) -> (Strategy, vigil::geom::Triangulation) {
-    let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = classify(&scene.polygon, &tri, &d).unwrap();
-    (
-        Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap(),
-        tri,
-    )
+    let p = common::pipeline_of(scene);
+    (p.law(r, metric, Type2::Exact).unwrap(), p.loaded.tri)
 }
 
 fn in_triangle(p: &QPoint, t: [&QPoint; 3]) -> bool {
@@ -124,20 +119,9 @@ fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
     }
     let mut tested = 0;
     for rel in &candidates {
-        let scene = load(rel);
-        let tri = scene.triangulation(Triangulator::Auto).unwrap();
-        let d = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
-        let c = classify(&scene.polygon, &tri, &d).unwrap();
-        if Strategy::new(
-            &scene.polygon,
-            &tri,
-            &c,
-            &q(1, 3),
-            Metric::Geodesic,
-            Type2::Exact,
-        )
-        .is_err()
-        {
+        let p = pipeline(rel);
+        let (scene, c) = (p.scene(), &p.classification);
+        if p.law(&q(1, 3), Metric::Geodesic, Type2::Exact).is_err() {
             continue;
         }
         tested += 1;
@@ -145,7 +129,7 @@ fn the_law_is_lipschitz_and_active_on_d_on_corpus_polygons() {
             break;
         }
         for metric in [Metric::Geodesic, Metric::Euclidean] {
-            let (s, tri) = strategy(&scene, &q(1, 3), metric);
+            let (s, tri) = (p.law(&q(1, 3), metric, Type2::Exact).unwrap(), p.tri());
             let pts: Vec<QPoint> = (0..scene.polygon.n())
                 .map(|i| scene.polygon.point(i))
                 .collect();
@@ -386,18 +370,21 @@ fn two_sided_guard_serves_its_rest_demand_iff_far_enough() {
 /// a sample in an atom has every rest-side co-coverer within its d_M (the closure). Returns
 /// (left out, taken whole, atoms, refused) and the atom triangles' samples (in B_t, outside).
 fn type_two_demands_against_placements(
-    scene: &Scene,
+    p: &Pipeline,
     metric: Metric,
     ratios: &[Rational],
 ) -> ([usize; 4], [usize; 2]) {
     use vigil::strategy::StrategyError;
-    let (tri, c, pts) = common::classified(scene);
+    let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
+    let pts = common::vertices(scene);
     let mut rng = Rng(99);
     let mut seen = [0usize; 4];
     let mut split = [0usize; 2];
     for r in ratios {
         for mode in [Type2::Exact, Type2::Triangle] {
-            let s = match Strategy::new(&scene.polygon, &tri, &c, r, metric, mode) {
+            // `Strategy::new` itself, not `Pipeline::law`: its typed error tells a refused
+            // type-2 set apart.
+            let s = match Strategy::new(&scene.polygon, tri, c, r, metric, mode) {
                 Ok(s) => s,
                 Err(StrategyError::Type2Unsupported { .. }) => {
                     assert_eq!(mode, Type2::Exact, "triangle mode refused at r = {r}");
@@ -515,7 +502,7 @@ fn type_two_demands_against_placements(
 /// set; the Euclidean atoms come from single triangles instead of P_R pieces).
 #[test]
 fn type_two_demands_follow_the_co_coverers_laws() {
-    let scene = load("examples/fig4-type2.json");
+    let p = pipeline("examples/fig4-type2.json");
     let ratios = [
         q(1, 20),
         q(1, 10),
@@ -526,7 +513,7 @@ fn type_two_demands_follow_the_co_coverers_laws() {
         q(10, 1),
     ];
     for metric in [Metric::Geodesic, Metric::Euclidean] {
-        let (seen, split) = type_two_demands_against_placements(&scene, metric, &ratios);
+        let (seen, split) = type_two_demands_against_placements(&p, metric, &ratios);
         assert!(
             seen[..3].iter().all(|&k| k > 0),
             "{metric:?}: left out / taken whole / atoms all occur: {seen:?}"
@@ -545,8 +532,8 @@ fn euclidean_type_two_atoms_on_corpus_polygons() {
         ("agp2009a-orthorand/random-20-18.pol", q(1, 2)),
         ("agp2009a-simplerand/randsimple-40-6.pol", q(1, 2)),
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
-        let (seen, split) = type_two_demands_against_placements(&scene, Metric::Euclidean, &[r]);
+        let p = pipeline(data(&format!("agplib/{f}")));
+        let (seen, split) = type_two_demands_against_placements(&p, Metric::Euclidean, &[r]);
         assert_eq!(seen[3], 0, "{f}: refused");
         eprintln!("{f}: {seen:?} {split:?}");
         if f.contains("random-100-14") {
@@ -807,14 +794,11 @@ fn a_two_sided_guard_whose_demand_sets_touch() {
 /// only type-2 demands take B-triangles. random-100-5 has type-1 guards of that kind.
 #[test]
 fn type_one_demands_ignore_regular_triangles() {
-    let scene = load(data("agplib/agp2009a-orthorand/random-100-5.pol"));
-    let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = vigil::pipeline::deployment(&scene, &tri, None).unwrap();
-    let c = classify(&scene.polygon, &tri, &d).unwrap();
+    let p = pipeline(data("agplib/agp2009a-orthorand/random-100-5.pol"));
     let mut with_regular = 0;
     for mode in [Type2::Exact, Type2::Triangle] {
-        let s = Strategy::new(&scene.polygon, &tri, &c, &q(1, 2), Metric::Geodesic, mode).unwrap();
-        for (g, gc) in s.guards.iter().zip(&c.guards) {
+        let s = p.law(&q(1, 2), Metric::Geodesic, mode).unwrap();
+        for (g, gc) in s.guards.iter().zip(&p.classification.guards) {
             let Some(alpha) = g.active else { continue };
             let j = usize::from(gc.segment[1] == alpha);
             if g.gtype != 2 {

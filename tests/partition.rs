@@ -3,14 +3,14 @@
 //! mode met at a random point of a triangle is the mode of one of its cells, and an uncovered
 //! random point implies an uncovered cell of its triangle (`proofs/open-set.md`).
 mod common;
-use common::{data, load};
+use common::{data, pipeline};
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
 use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
 use vigil::partition::{cells, Curves, PartitionError};
-use vigil::scene::Scene;
+use vigil::pipeline::Pipeline;
 use vigil::strategy::{State, Strategy, Type2};
 
 fn q(n: i64, d: i64) -> Rational {
@@ -37,14 +37,15 @@ fn covered_at(s: &Strategy, tv: [u32; 3], p: &QPoint) -> (Vec<State>, bool) {
 }
 
 /// Returns (cells, random points, uncovered cells, unsupported triangles).
-fn check_scene(scene: &Scene, ratios: &[Rational], metric: Metric, rng: &mut Rng) -> [usize; 4] {
-    let (tri, c, pts) = common::classified(scene);
+fn check_scene(p: &Pipeline, ratios: &[Rational], metric: Metric, rng: &mut Rng) -> [usize; 4] {
+    let tri = p.tri();
+    let pts = common::vertices(p.scene());
     let mut seen = [0usize; 4];
     for r in ratios {
-        let s = Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap();
-        let curves = Curves::of(&s, &tri);
+        let s = p.law(r, metric, Type2::Exact).unwrap();
+        let curves = Curves::of(&s, tri);
         for (t, &tv) in tri.triangles().iter().enumerate() {
-            let list = match cells(&s, &tri, &curves, t) {
+            let list = match cells(&s, tri, &curves, t) {
                 Ok(l) => l,
                 Err(
                     PartitionError::Unsupported { .. }
@@ -98,9 +99,9 @@ fn check_scene(scene: &Scene, ratios: &[Rational], metric: Metric, rng: &mut Rng
 fn cells_of_the_figures() {
     let mut rng = Rng(0xce11);
     for f in ["examples/fig3-type1.json", "examples/fig4-type2.json"] {
-        let scene = load(f);
+        let p = pipeline(f);
         let seen = check_scene(
-            &scene,
+            &p,
             &[q(1, 10), q(1, 2), q(1, 1), q(3, 1)],
             Metric::Geodesic,
             &mut rng,
@@ -120,9 +121,9 @@ fn cells_of_corpus_polygons() {
         "agp2009a-rvk/randvon-20-2.pol",
         "agp2009a-simplerand/randsimple-40-6.pol",
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
+        let p = pipeline(data(&format!("agplib/{f}")));
         for metric in [Metric::Geodesic, Metric::Euclidean] {
-            let seen = check_scene(&scene, &[q(1, 4), q(1, 1)], metric, &mut rng);
+            let seen = check_scene(&p, &[q(1, 4), q(1, 1)], metric, &mut rng);
             for k in 0..4 {
                 total[k] += seen[k];
             }
@@ -147,14 +148,13 @@ fn cells_of_polygons_with_atoms() {
         "agp2009a-simplerand/randsimple-40-6.pol",
         "agp2009a-rvk/randvon-40-14.pol",
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
+        let p = pipeline(data(&format!("agplib/{f}")));
         for metric in [Metric::Geodesic, Metric::Euclidean] {
-            let seen = check_scene(&scene, &[q(1, 2)], metric, &mut rng);
+            let seen = check_scene(&p, &[q(1, 2)], metric, &mut rng);
             assert_eq!(seen[3], 0, "{f} {metric:?}: {seen:?}");
-            let (tri, c, _) = common::classified(&scene);
-            let s =
-                Strategy::new(&scene.polygon, &tri, &c, &q(1, 2), metric, Type2::Exact).unwrap();
-            let curves = Curves::of(&s, &tri);
+            let tri = p.tri();
+            let s = p.law(&q(1, 2), metric, Type2::Exact).unwrap();
+            let curves = Curves::of(&s, tri);
             for (i, g) in s.guards.iter().enumerate() {
                 let Some(alpha) = g.active else { continue };
                 let at = if alpha == g.segment[0] {
@@ -163,7 +163,7 @@ fn cells_of_polygons_with_atoms() {
                     State::AtV2
                 };
                 for a in &g.atoms {
-                    let list = cells(&s, &tri, &curves, a.atom.triangle).unwrap();
+                    let list = cells(&s, tri, &curves, a.atom.triangle).unwrap();
                     let on = list.iter().filter(|c| c.mode[i] == at).count();
                     split += usize::from(on > 0 && on < list.len());
                 }
@@ -198,13 +198,13 @@ fn the_cell_verdict_is_monotone_in_r() {
         "agp2009a-rvk/randvon-20-2.pol",
         "agp2009a-simplerand/randsimple-40-6.pol",
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
-        let (tri, c, _) = common::classified(&scene);
+        let p = pipeline(data(&format!("agplib/{f}")));
+        let tri = p.tri();
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             let mut escaped_at: Option<Rational> = None;
             for r in &ladder {
-                let s = Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact).unwrap();
-                match vigil::partition::first_uncovered(&s, &tri) {
+                let s = p.law(r, metric, Type2::Exact).unwrap();
+                match vigil::partition::first_uncovered(&s, tri) {
                     Ok(None) => {
                         assert!(
                             escaped_at.is_none(),
@@ -243,8 +243,8 @@ fn the_cell_verdict_is_monotone_in_r() {
 /// TRACKED and ESCAPES, in both metrics (the hexagon is convex).
 #[test]
 fn figure_three_verdict_by_hand() {
-    let scene = load("examples/fig3-type1.json");
-    let (tri, c, _) = common::classified(&scene);
+    let p = pipeline("examples/fig3-type1.json");
+    let tri = p.tri();
     let crit2 = q(1_732_000, 1) * q(1_732_000, 1) / (q(2_999_956, 1) * q(3_999_824, 1));
     let approx = (1_732_000f64 / 2_999_956f64.sqrt()) / 3_999_824f64.sqrt();
     let lo = q((approx * 1e6).floor() as i64, 1_000_000);
@@ -260,8 +260,8 @@ fn figure_three_verdict_by_hand() {
             (q(1, 10), true),
             (q(1, 1), false),
         ] {
-            let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
-            let got = vigil::partition::first_uncovered(&s, &tri).unwrap();
+            let s = p.law(&r, metric, Type2::Exact).unwrap();
+            let got = vigil::partition::first_uncovered(&s, tri).unwrap();
             assert_eq!(got.is_none(), tracked, "r = {r}, {metric:?}");
             if let Some(cell) = got {
                 // The witness lies in (0,1,2), where the guard is not at 2.

@@ -6,13 +6,14 @@
 //! atoms); and timed on random-1000-1 (reported, not asserted). Also: `GuardLaw::s_ext`
 //! skipping triangles where a level set is certainly empty changes no piece.
 mod common;
-use common::{data, load};
+use common::{data, pipeline};
 use std::path::PathBuf;
 use std::time::Instant;
 use vigil::exact::Rational;
 use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
+use vigil::pipeline::Pipeline;
 use vigil::strategy::{State, Strategy, StrategyError, Type2};
 
 fn q(n: i64, d: i64) -> Rational {
@@ -34,10 +35,12 @@ fn centroid(corner: &[&QPoint; 3]) -> QPoint {
 
 /// Counts: [placements compared, (guard, triangle) pairs, fixed at rest, fixed at the active
 /// endpoint (t ⊂ D), left to evaluation, guards with atoms].
-fn check(scene: &vigil::scene::Scene, metric: Metric, r: &Rational, rng: &mut Rng) -> [usize; 6] {
-    let (tri, c, pts) = common::classified(scene);
+fn check(p: &Pipeline, metric: Metric, r: &Rational, rng: &mut Rng) -> [usize; 6] {
+    let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
+    let pts = common::vertices(scene);
     let mut seen = [0usize; 6];
-    let s = match Strategy::new(&scene.polygon, &tri, &c, r, metric, Type2::Exact) {
+    // `Strategy::new` itself, not `Pipeline::law`: its typed error tells a refused type-2 set.
+    let s = match Strategy::new(&scene.polygon, tri, c, r, metric, Type2::Exact) {
         Ok(s) => s,
         Err(StrategyError::Type2Unsupported { .. }) => return seen,
         Err(e) => panic!("{e}"),
@@ -97,10 +100,10 @@ fn placement_in_and_fixed_state_agree_with_placement() {
     let mut total = [0usize; 6];
     for path in files {
         let f = path.display();
-        let scene = load(&path);
+        let p = pipeline(&path);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 2), q(2, 1)] {
-                let seen = check(&scene, metric, &r, &mut rng);
+                let seen = check(&p, metric, &r, &mut rng);
                 eprintln!("{f} {metric:?} r = {r}: {seen:?}");
                 for k in 0..6 {
                     total[k] += seen[k];
@@ -122,11 +125,13 @@ fn placement_in_and_fixed_state_agree_with_placement() {
 /// must agree; the times are reported only.
 #[test]
 fn all_guards_at_every_triangle_of_random_1000_1() {
-    let scene = load(data("agplib/agp2009a-orthorand/random-1000-1.pol"));
-    let (tri, c, pts) = common::classified(&scene);
+    let p = pipeline(data("agplib/agp2009a-orthorand/random-1000-1.pol"));
+    let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
+    let pts = common::vertices(scene);
     for (metric, r) in [(Metric::Geodesic, q(1, 2)), (Metric::Euclidean, q(1, 2))] {
+        // `Strategy::new` itself: the law's build time is reported.
         let start = Instant::now();
-        let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
+        let s = Strategy::new(&scene.polygon, tri, c, &r, metric, Type2::Exact).unwrap();
         let built = start.elapsed();
         let centroids: Vec<QPoint> = tri
             .triangles()
@@ -208,18 +213,19 @@ fn s_ext_skips_only_empty_level_sets() {
     let (mut pieces, mut real) = (0, 0);
     for path in files {
         let f = path.display();
-        let scene = load(&path);
-        let (tri, c, _) = common::classified(&scene);
+        let p = pipeline(&path);
+        let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 4), q(1, 2), q(2, 1)] {
-                let s = match Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact) {
+                // `Strategy::new` itself: its typed error tells a refused type-2 set.
+                let s = match Strategy::new(&scene.polygon, tri, c, &r, metric, Type2::Exact) {
                     Ok(s) => s,
                     Err(StrategyError::Type2Unsupported { .. }) => continue,
                     Err(e) => panic!("{e}"),
                 };
                 for (i, g) in s.guards.iter().enumerate() {
                     let Some(field) = g.field() else { continue };
-                    let sext = g.s_ext(&tri);
+                    let sext = g.s_ext(tri);
                     let got: Vec<String> = sext
                         .pieces
                         .iter()

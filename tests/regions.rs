@@ -2,7 +2,7 @@
 //! triangle edges), their adjacency, and Algorithm 1 on them. Checked by hand on figure 3,
 //! against the cell verdict and against the law along random segments on corpus polygons.
 mod common;
-use common::{data, load};
+use common::{data, pipeline};
 use vigil::exact::Rational;
 use vigil::gen::Rng;
 use vigil::geodesic::Metric;
@@ -22,12 +22,11 @@ fn q(n: i64, d: i64) -> Rational {
 /// and 1 (r = 1/10 and 1/4: d_M ≤ 500, and vertices 0, 1 are ≥ 866 from the triangle).
 #[test]
 fn figure_three_has_three_regions_in_a_path() {
-    let scene = load("examples/fig3-type1.json");
-    let (tri, c, _) = common::classified(&scene);
+    let pipe = pipeline("examples/fig3-type1.json");
+    let tri = pipe.tri();
     for r in [q(1, 10), q(1, 4)] {
-        let s =
-            Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, Type2::Exact).unwrap();
-        let p = partition(&s, &tri).unwrap();
+        let s = pipe.law(&r, Metric::Geodesic, Type2::Exact).unwrap();
+        let p = partition(&s, tri).unwrap();
         p.check().unwrap();
         assert_eq!(p.regions.len(), 3, "r = {r}: {:?}", p.regions);
         let moving: Vec<usize> = (0..3)
@@ -69,13 +68,14 @@ fn regions_of_corpus_polygons() {
         "agp2009a-simplerand/randsimple-40-6.pol",
         "agp2009a-orthorand/random-60-3.pol",
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
-        let (tri, c, pts) = common::classified(&scene);
+        let pipe = pipeline(data(&format!("agplib/{f}")));
+        let tri = pipe.tri();
+        let pts = common::vertices(pipe.scene());
         for metric in [Metric::Geodesic, Metric::Euclidean] {
             for r in [q(1, 8), q(1, 2), q(2, 1)] {
-                let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).unwrap();
+                let s = pipe.law(&r, metric, Type2::Exact).unwrap();
                 let t0 = std::time::Instant::now();
-                let p = match partition(&s, &tri) {
+                let p = match partition(&s, tri) {
                     Ok(p) => p,
                     Err(
                         PartitionError::Unsupported { .. }
@@ -93,7 +93,7 @@ fn regions_of_corpus_polygons() {
                 );
                 let fx = reach::fixpoint(&p.graph);
                 reach::check(&p.graph, &fx).unwrap();
-                let verdict = first_uncovered(&s, &tri).unwrap();
+                let verdict = first_uncovered(&s, tri).unwrap();
                 assert_eq!(verdict.is_some(), p.first_uncovered().is_some());
                 assert_eq!(verdict.is_some(), fx.invariant().next().is_none());
                 escapes += usize::from(verdict.is_some());

@@ -18,8 +18,8 @@ use vigil::exact::{Rational, Sign};
 use vigil::gen::Rng;
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
-use vigil::limits::Limits;
 use vigil::partition::{cells, Curves};
+use vigil::pipeline::Pipeline;
 use vigil::scene::Scene;
 use vigil::strategy::{State, Strategy, Type2};
 
@@ -36,8 +36,8 @@ fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
 }
 
-fn fixture(name: &str) -> Scene {
-    common::load(format!("tests/fixtures/former-refusals/{name}"))
+fn fixture(name: &str) -> Pipeline {
+    common::pipeline(format!("tests/fixtures/former-refusals/{name}"))
 }
 
 /// The guards' modes at p and whether p's triangle (vertices tv) is covered (SPEC §5.5),
@@ -60,32 +60,34 @@ fn law_at(s: &Strategy, tv: [u32; 3], p: &QPoint) -> (Vec<State>, bool) {
 }
 
 /// The verdict of the scene's own triangulation and guards (default: the DP minimum).
-fn verdict(scene: &Scene, r: &Rational, m: Metric) -> (bool, Vec<[usize; 2]>, Vec<[u32; 2]>) {
-    let tri = scene.triangulation(Default::default()).unwrap();
-    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
-    let s = Strategy::new(&scene.polygon, &tri, &c, r, m, Type2::Exact).unwrap();
-    let v = vigil::verdict::certify(&s, &tri, scene.intruder.as_ref())
-        .unwrap_or_else(|e| panic!("not decided: {e}"));
+fn verdict(p: &Pipeline, r: &Rational, m: Metric) -> (bool, Vec<[usize; 2]>, Vec<[u32; 2]>) {
+    let tri = p.tri();
+    let s = p.law(r, m, Type2::Exact).unwrap();
+    let v = p.verdict(&s).unwrap_or_else(|e| panic!("not decided: {e}"));
     if let Some(ce) = &v.counterexample {
         let tv = tri.triangles()[ce.triangle];
         assert!(!law_at(&s, tv, &ce.point).1, "p* covered under the law");
     }
-    (v.tracked(), d.guards.clone(), tri.diagonals().to_vec())
+    (
+        v.tracked(),
+        p.deployment.guards.clone(),
+        tri.diagonals().to_vec(),
+    )
 }
 
 #[test]
 fn former_refusals_are_decided_and_agree_with_the_law_at_dense_points() {
     let mut rng = Rng(18);
     for (name, rn, rd, m) in CASES {
-        let scene = fixture(name);
+        let p = fixture(name);
         let r = q(rn, rd);
-        let (tri, c, pts) = common::classified(&scene);
-        let s = Strategy::new(&scene.polygon, &tri, &c, &r, m, Type2::Exact).unwrap();
-        let curves = Curves::of(&s, &tri);
+        let tri = p.tri();
+        let pts = common::vertices(p.scene());
+        let s = p.law(&r, m, Type2::Exact).unwrap();
+        let curves = Curves::of(&s, tri);
         let mut checked = 0;
         for (t, &tv) in tri.triangles().iter().enumerate() {
-            let list = cells(&s, &tri, &curves, t)
+            let list = cells(&s, tri, &curves, t)
                 .unwrap_or_else(|e| panic!("{name} r = {r}, triangle {t}: {e}"));
             assert!(!list.is_empty());
             let corner: Vec<&QPoint> = tv.iter().map(|&v| &pts[v as usize]).collect();
@@ -119,7 +121,7 @@ fn former_refusals_are_decided_and_agree_with_the_law_at_dense_points() {
             }
         }
         assert!(checked > 0);
-        verdict(&scene, &r, m);
+        verdict(&p, &r, m);
     }
 }
 
@@ -131,7 +133,7 @@ fn transformed(
     shift: usize,
     diagonals: &[[u32; 2]],
     guards: &[[usize; 2]],
-) -> Scene {
+) -> Pipeline {
     let n = scene.polygon.n();
     let new = |v: usize| (v + n - shift) % n;
     let fmt = |x: &Rational| format!("\"{}\"", vigil::exact::rational::format_rational(x));
@@ -158,9 +160,7 @@ fn transformed(
         poly.join(", "),
         pairs(guards.to_vec())
     );
-    let limits = Limits::default();
-    let raw = vigil::io::json::parse_scene(text.as_bytes(), &limits).unwrap();
-    Scene::from_raw(&raw, &limits).unwrap()
+    common::deployed(common::loaded_json(&text))
 }
 
 #[test]
@@ -182,11 +182,11 @@ fn former_refusals_keep_their_verdict_under_similarities_and_relabelling() {
         ("listed from vertex 7", Box::new(|p| p.clone()), 7),
     ];
     for (name, rn, rd, m) in CASES {
-        let scene = fixture(name);
+        let p = fixture(name);
         let r = q(rn, rd);
-        let (want, guards, diagonals) = verdict(&scene, &r, m);
+        let (want, guards, diagonals) = verdict(&p, &r, m);
         for (how, f, shift) in &maps {
-            let other = transformed(&scene, f.as_ref(), *shift, &diagonals, &guards);
+            let other = transformed(p.scene(), f.as_ref(), *shift, &diagonals, &guards);
             assert_eq!(
                 verdict(&other, &r, m).0,
                 want,

@@ -1,76 +1,51 @@
 //! `vigil::speed::rmax` and `vigil rmax`: certified brackets around r_max, checked here by
 //! verdicts of our own at the bracket's ends and just around hand-derived closed forms.
 mod common;
-use common::{data, load, vigil};
+use common::{data, pipeline, vigil};
 use proptest::prelude::*;
 use std::cmp::Ordering;
-use vigil::classify::Classification;
 use vigil::exact::{Rational, SqrtSum};
 use vigil::geodesic::Metric;
-use vigil::geom::Triangulation;
-use vigil::scene::Scene;
-use vigil::speed::{around, rmax, Rmax, RmaxOptions, RmaxReport};
-use vigil::strategy::{Strategy, Type2};
-use vigil::verdict::certify;
+use vigil::pipeline::Pipeline;
+use vigil::speed::{around, Rmax, RmaxOptions, RmaxReport};
+use vigil::strategy::Type2;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
 }
 
-fn scene_of(json: &str) -> Scene {
-    let limits = vigil::limits::Limits::default();
-    let raw = vigil::io::parse(json.as_bytes(), vigil::io::Format::Scene, &limits).unwrap();
-    Scene::from_raw(&raw, &limits).unwrap()
+/// A vigil-scene/1 scene through the pipeline: its own triangulation and guards, classified.
+fn from_json(json: &str) -> Pipeline {
+    common::deployed(common::loaded_json(json))
 }
 
-fn setup(scene: &Scene) -> (Triangulation, Classification) {
-    let tri = scene.triangulation(Default::default()).unwrap();
-    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
-    (tri, c)
+/// Our own verdict at r, from the scene's intruder start (geodesic, `--type2 exact`).
+fn tracked(p: &Pipeline, r: &Rational) -> bool {
+    let s = p.law(r, Metric::Geodesic, Type2::Exact).unwrap();
+    p.verdict(&s).unwrap().tracked()
 }
 
-fn tracked(scene: &Scene, tri: &Triangulation, c: &Classification, r: &Rational) -> bool {
-    let s = Strategy::new(&scene.polygon, tri, c, r, Metric::Geodesic, Type2::Exact).unwrap();
-    certify(&s, tri, scene.intruder.as_ref()).unwrap().tracked()
-}
-
-fn run(scene: &Scene, width: Rational) -> (Triangulation, Classification, RmaxReport) {
-    let (tri, c) = setup(scene);
+/// The certified bracket around r_max at this width (`speed::rmax` through the pipeline).
+fn run(p: &Pipeline, width: Rational) -> RmaxReport {
     let opts = RmaxOptions {
         width,
         metric: Metric::Geodesic,
         type2: Type2::Exact,
         max_decisions: 200,
     };
-    let r = rmax(
-        &scene.polygon,
-        &tri,
-        &c,
-        scene.intruder.as_ref(),
-        &opts,
-        &mut |_| {},
-    )
-    .unwrap();
-    (tri, c, r)
+    p.rmax(&opts, &mut |_| {}).unwrap()
 }
 
 /// The bracket's claims re-checked: tracked at lo (when lo > 0), escapes at hi, width met.
-fn check_bracket(
-    scene: &Scene,
-    tri: &Triangulation,
-    c: &Classification,
-    r: &RmaxReport,
-    w: &Rational,
-) -> (Rational, Rational) {
+fn check_bracket(p: &Pipeline, r: &RmaxReport, w: &Rational) -> (Rational, Rational) {
     let Rmax::Bracket { lo, hi } = &r.rmax else {
         panic!("expected a bracket, got {:?}", r.rmax);
     };
     assert!(lo < hi);
     if *lo > q(0, 1) {
-        assert!(tracked(scene, tri, c, lo), "not tracked at lo = {lo}");
+        assert!(tracked(p, lo), "not tracked at lo = {lo}");
     }
-    assert!(!tracked(scene, tri, c, hi), "tracked at hi = {hi}");
+    assert!(!tracked(p, hi), "tracked at hi = {hi}");
     assert!(r.width_reached);
     assert!(
         *hi <= *w || hi - lo <= w * lo,
@@ -90,16 +65,16 @@ const HEXAGON: &str = r#"{"format": "vigil-scene/1",
 /// bracket's lo is 3/5 itself, and tracking fails just above it.
 #[test]
 fn hexagon_rmax_is_three_fifths() {
-    let scene = scene_of(HEXAGON);
+    let p = from_json(HEXAGON);
     let w = q(1, 1_000_000_000_000);
-    let (tri, c, r) = run(&scene, w.clone());
-    let (lo, hi) = check_bracket(&scene, &tri, &c, &r, &w);
+    let r = run(&p, w.clone());
+    let (lo, hi) = check_bracket(&p, &r, &w);
     assert_eq!(lo, q(3, 5));
     assert!(hi > q(3, 5));
     // The boundary decided by an exact zero: tracked at 3/5, escapes at 3/5 + 10^-30.
     let eps = Rational::new(1.into(), num_bigint::BigInt::from(10).pow(30));
-    assert!(tracked(&scene, &tri, &c, &q(3, 5)));
-    assert!(!tracked(&scene, &tri, &c, &(q(3, 5) + eps)));
+    assert!(tracked(&p, &q(3, 5)));
+    assert!(!tracked(&p, &(q(3, 5) + eps)));
     // The paper's r' is this very threshold, and the closed form closed the bracket fast.
     assert_eq!(r.paper.r_prime.len(), 1);
     assert_eq!(r.paper.r_prime[0].1, SqrtSum::from_rational(q(3, 5)));
@@ -123,10 +98,10 @@ fn hexagon_scaled_and_clockwise_keeps_its_rmax() {
             "triangulation": [[5,2],[5,1],[4,2]], "guards": [[5,2]]}}"#,
         poly.join(", ")
     );
-    let scene = scene_of(&json);
+    let p = from_json(&json);
     let w = q(1, 1_000_000);
-    let (tri, c, r) = run(&scene, w.clone());
-    let (lo, hi) = check_bracket(&scene, &tri, &c, &r, &w);
+    let r = run(&p, w.clone());
+    let (lo, hi) = check_bracket(&p, &r, &w);
     assert!(lo <= q(3, 5) && q(3, 5) < hi, "[{lo}, {hi}]");
 }
 
@@ -138,17 +113,17 @@ fn hexagon_scaled_and_clockwise_keeps_its_rmax() {
 #[test]
 fn an_irrational_threshold_is_bracketed_tightly() {
     let json = HEXAGON.replace(r#"["5","0"]"#, r#"["5","1"]"#);
-    let scene = scene_of(&json);
+    let p = from_json(&json);
     let w = q(1, 1_000_000_000_000);
-    let (tri, c, r) = run(&scene, w.clone());
-    let (lo, hi) = check_bracket(&scene, &tri, &c, &r, &w);
+    let r = run(&p, w.clone());
+    let (lo, hi) = check_bracket(&p, &r, &w);
     let expected = SqrtSum::scaled_sqrt(q(11, 130), &q(26, 1)).unwrap();
     assert_eq!(expected.cmp_rational(&lo), Ordering::Greater, "lo = {lo}");
     assert_eq!(expected.cmp_rational(&hi), Ordering::Less, "hi = {hi}");
     // Our own check just around it, at the bracket's resolution.
     let (a, b) = around(&expected, &q(1, 1000)).unwrap();
-    assert!(tracked(&scene, &tri, &c, &a));
-    assert!(!tracked(&scene, &tri, &c, &b));
+    assert!(tracked(&p, &a));
+    assert!(!tracked(&p, &b));
     assert!(r.decisions.len() <= 4, "{} decisions", r.decisions.len());
 }
 
@@ -158,10 +133,10 @@ fn an_irrational_threshold_is_bracketed_tightly() {
 /// The bracket is re-checked at both ends, and holds the root exactly.
 #[test]
 fn a_square_root_threshold_is_guessed() {
-    let scene = load("tests/fixtures/rmax/random-20-18.pol");
+    let p = pipeline("tests/fixtures/rmax/random-20-18.pol");
     let w = q(1, 1_000_000_000_000);
-    let (tri, c, r) = run(&scene, w.clone());
-    let (lo, hi) = check_bracket(&scene, &tri, &c, &r, &w);
+    let r = run(&p, w.clone());
+    let (lo, hi) = check_bracket(&p, &r, &w);
     let root = SqrtSum::sqrt(&q(4, 13)).unwrap();
     assert_ne!(root.cmp_rational(&lo), Ordering::Less, "lo = {lo}");
     assert_eq!(root.cmp_rational(&hi), Ordering::Less, "hi = {hi}");
@@ -174,17 +149,17 @@ fn a_square_root_threshold_is_guessed() {
 /// position is covered whatever the guard does: r_max = +∞, by the verdict at r_inf.
 #[test]
 fn a_guard_on_both_triangles_tracks_at_every_ratio() {
-    let scene = scene_of(
+    let p = from_json(
         r#"{"format": "vigil-scene/1", "polygon": [["0","0"],["4","0"],["4","4"],["0","4"]],
             "triangulation": [[0,2]], "guards": [[0,2]]}"#,
     );
-    let (tri, c, r) = run(&scene, q(1, 1000));
+    let r = run(&p, q(1, 1000));
     let Rmax::Infinite { at } = &r.rmax else {
         panic!("{:?}", r.rmax)
     };
     assert_eq!(at, &r.r_inf);
     for r in [q(1, 7), q(3, 1), q(1000, 1)] {
-        assert!(tracked(&scene, &tri, &c, &r));
+        assert!(tracked(&p, &r));
     }
 }
 
@@ -202,27 +177,25 @@ fn corpus_rmax_answers_agree_with_verdicts() {
     ];
     let w = q(1, 1_000_000);
     for f in files {
-        let scene = load(data(&format!("agplib/{f}")));
-        let (tri, c, r) = run(&scene, w.clone());
+        let p = pipeline(data(&format!("agplib/{f}")));
+        let r = run(&p, w.clone());
         match &r.rmax {
             Rmax::Zero { .. } => {
                 for r in [q(1, 50), q(1, 300)] {
-                    let s =
-                        Strategy::new(&scene.polygon, &tri, &c, &r, Metric::Geodesic, Type2::Exact)
-                            .unwrap();
-                    match certify(&s, &tri, None) {
+                    let s = p.law(&r, Metric::Geodesic, Type2::Exact).unwrap();
+                    match p.verdict(&s) {
                         Ok(v) => assert!(!v.tracked(), "{f}: r_max = 0 but tracked at {r}"),
                         Err(e) => println!("{f}: verdict at {r} refused: {e}"),
                     }
                 }
             }
             Rmax::Bracket { .. } => {
-                let (lo, _) = check_bracket(&scene, &tri, &c, &r, &w);
+                let (lo, _) = check_bracket(&p, &r, &w);
                 for t in &r.singles {
                     assert_ne!(t.value.cmp_rational(&lo), Ordering::Less, "{f}");
                 }
             }
-            Rmax::Infinite { .. } => assert!(tracked(&scene, &tri, &c, &q(1, 1))),
+            Rmax::Infinite { .. } => assert!(tracked(&p, &q(1, 1))),
         }
         println!("{f}: {:?} in {} decisions", r.rmax, r.decisions.len());
     }
@@ -232,10 +205,10 @@ fn corpus_rmax_answers_agree_with_verdicts() {
 /// found by bisection (its threshold involves the type-2 guard: no closed form).
 #[test]
 fn builtin_example_bracket() {
-    let scene = load("examples/builtin.json");
+    let p = pipeline("examples/builtin.json");
     let w = q(1, 1000);
-    let (tri, c, r) = run(&scene, w.clone());
-    let (lo, hi) = check_bracket(&scene, &tri, &c, &r, &w);
+    let r = run(&p, w.clone());
+    let (lo, hi) = check_bracket(&p, &r, &w);
     assert!(q(1, 4) <= lo && hi <= q(1, 1), "[{lo}, {hi}]");
 }
 
@@ -256,14 +229,13 @@ proptest! {
     /// hexagons): never ESCAPES at r1 and TRACKED at r2 > r1.
     #[test]
     fn verdict_is_monotone_where_it_changes(k in 0usize..3, a in 1i64..60, b in 1i64..60) {
-        let scene = match k {
-            0 => load("examples/builtin.json"),
-            1 => scene_of(HEXAGON),
-            _ => scene_of(&HEXAGON.replace(r#"["5","0"]"#, r#"["5","1"]"#)),
+        let p = match k {
+            0 => pipeline("examples/builtin.json"),
+            1 => from_json(HEXAGON),
+            _ => from_json(&HEXAGON.replace(r#"["5","0"]"#, r#"["5","1"]"#)),
         };
-        let (tri, c) = setup(&scene);
         let (r1, r2) = (q(a.min(b), 60), q(a.max(b) + 1, 60));
-        let (t1, t2) = (tracked(&scene, &tri, &c, &r1), tracked(&scene, &tri, &c, &r2));
+        let (t1, t2) = (tracked(&p, &r1), tracked(&p, &r2));
         prop_assert!(t1 || !t2, "escapes at {} but tracks at {}", r1, r2);
     }
 }

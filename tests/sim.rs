@@ -2,12 +2,12 @@
 //! against hand derivations, against the law evaluated directly at dense rational points of the
 //! path, and against certify's counterexamples (replay).
 mod common;
-use common::{load, vigil};
+use common::{pipeline, vigil};
 use vigil::exact::{Rational, Real, Sign, SqrtSum};
 use vigil::geodesic::Metric;
 use vigil::geom::curve::QPoint;
 use vigil::geom::Triangulation;
-use vigil::scene::Scene;
+use vigil::pipeline::Pipeline;
 use vigil::sim::{simulate, EventKind, Simulation};
 use vigil::strategy::{Strategy, Type2};
 
@@ -20,18 +20,9 @@ const HEXAGON: &str = r#"{"format": "vigil-scene/1",
  "triangulation": [[0,3],[0,4],[1,3]],
  "guards": [[0,3]]}"#;
 
-fn scene_of(json: &str) -> Scene {
-    let limits = vigil::limits::Limits::default();
-    let raw = vigil::io::parse(json.as_bytes(), vigil::io::Format::Scene, &limits).unwrap();
-    Scene::from_raw(&raw, &limits).unwrap()
-}
-
-fn law(scene: &Scene, r: &Rational) -> (Triangulation, Strategy) {
-    let tri = scene.triangulation(Default::default()).unwrap();
-    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
-    let s = Strategy::new(&scene.polygon, &tri, &c, r, Metric::Geodesic, Type2::Exact).unwrap();
-    (tri, s)
+/// The scene's triangulation and the law at r (geodesic, `--type2 exact`).
+fn law<'a>(p: &'a Pipeline, r: &Rational) -> (&'a Triangulation, Strategy) {
+    (p.tri(), p.law(r, Metric::Geodesic, Type2::Exact).unwrap())
 }
 
 /// Is p uncovered under a direct evaluation of the law (SPEC §5.5)?
@@ -75,10 +66,10 @@ fn agrees_with_dense_evaluation(s: &Strategy, tri: &Triangulation, sim: &Simulat
 /// at v_e = 1. While moving, the guard runs at |dδ/ds| = 7/(5√2) = 7√2/10 < 1.
 #[test]
 fn hexagon_loss_time_by_hand() {
-    let scene = scene_of(HEXAGON);
-    let (tri, s) = law(&scene, &q(1, 1));
+    let p = common::deployed(common::loaded_json(HEXAGON));
+    let (tri, s) = law(&p, &q(1, 1));
     let path = vec![[q(1, 10), q(29, 10)], [q(1, 1), q(2, 1)]];
-    let sim = simulate(&s, &tri, &path).unwrap();
+    let sim = simulate(&s, tri, &path).unwrap();
     assert!(sim.covered_at_start);
     assert_eq!(sim.events.len(), 1, "{:?}", sim.events);
     assert_eq!(sim.events[0].kind, EventKind::Lost);
@@ -93,10 +84,10 @@ fn hexagon_loss_time_by_hand() {
         sim.duration,
         SqrtSum::scaled_sqrt(q(9, 10), &q(2, 1)).unwrap()
     );
-    agrees_with_dense_evaluation(&s, &tri, &sim, 200);
+    agrees_with_dense_evaluation(&s, tri, &sim, 200);
     // Back out again: lost, then regained at the same line, 13√2/70 before the end.
     let back = vec![path[0].clone(), path[1].clone(), path[0].clone()];
-    let sim = simulate(&s, &tri, &back).unwrap();
+    let sim = simulate(&s, tri, &back).unwrap();
     let kinds: Vec<EventKind> = sim.events.iter().map(|e| e.kind).collect();
     assert_eq!(kinds, [EventKind::Lost, EventKind::Regained]);
     let regained = SqrtSum::scaled_sqrt(q(9, 10) * q(2, 1) - q(13, 70), &q(2, 1)).unwrap();
@@ -107,10 +98,10 @@ fn hexagon_loss_time_by_hand() {
 /// stretches agree with dense exact evaluation, speeds stay within v_g.
 #[test]
 fn random_paths_agree_with_dense_evaluation() {
-    let scene = load("examples/builtin.json");
+    let p = pipeline("examples/builtin.json");
     let mut events = 0;
     for (r, seed) in [(q(1, 4), 3u64), (q(1, 1), 11), (q(2, 1), 5)] {
-        let (tri, s) = law(&scene, &r);
+        let (tri, s) = law(&p, &r);
         let mut rng = vigil::gen::Rng(seed);
         let nt = tri.triangles().len();
         let mut way: Vec<QPoint> = Vec::new();
@@ -125,8 +116,9 @@ fn random_paths_agree_with_dense_evaluation() {
             };
             way.push([c(0), c(1)]);
         }
-        // Through certify's p* when it escapes, so that uncovered stretches are met too.
-        if let Some(ce) = vigil::verdict::certify(&s, &tri, None)
+        // Through certify's p* when it escapes, so that uncovered stretches are met too: from
+        // any start (`certify` itself: the scene's own intruder start is not wanted here).
+        if let Some(ce) = vigil::verdict::certify(&s, tri, None)
             .unwrap()
             .counterexample
         {
@@ -134,15 +126,15 @@ fn random_paths_agree_with_dense_evaluation() {
         }
         let mut path: Vec<QPoint> = vec![way[0].clone()];
         for w in way.windows(2) {
-            let leg = vigil::geodesic::path::shortest_path(s.points(), &tri, &w[0], &w[1]).unwrap();
+            let leg = vigil::geodesic::path::shortest_path(s.points(), tri, &w[0], &w[1]).unwrap();
             path.extend(leg.into_iter().skip(1));
         }
-        let sim = simulate(&s, &tri, &path).unwrap();
+        let sim = simulate(&s, tri, &path).unwrap();
         assert!(sim.speed_ok, "r = {r}");
         for v in sim.max_speed.iter().flatten() {
             assert_ne!(v.cmp_rational(&q(1, 1)), std::cmp::Ordering::Greater);
         }
-        agrees_with_dense_evaluation(&s, &tri, &sim, 40);
+        agrees_with_dense_evaluation(&s, tri, &sim, 40);
         // Events alternate and match the coverage flips of consecutive mode spans.
         for w in sim.events.windows(2) {
             assert_ne!(w[0].kind, w[1].kind);

@@ -14,7 +14,11 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use vigil::exact::predicates::orient2d_rational;
 use vigil::exact::{Rational, Sign};
+use vigil::geom::triangulate::Triangulator;
 use vigil::geom::{Polygon, Triangulation};
+use vigil::limits::Limits;
+use vigil::pipeline::{Loaded, Pipeline, Source};
+use vigil::scene::Scene;
 
 /// Run the `vigil` binary: (exit status, stdout, stderr).
 pub fn vigil(args: &[&str]) -> (i32, String, String) {
@@ -221,34 +225,60 @@ pub fn full_corpus_or_skip(test: &str) -> Option<PathBuf> {
     root
 }
 
-/// A scene from a path relative to the crate root (e.g. `examples/...`) or absolute (e.g.
-/// `data(...)`).
-pub fn load(rel: impl AsRef<Path>) -> vigil::scene::Scene {
+/// A scene file (a path relative to the crate root, e.g. `examples/...`, or absolute, e.g.
+/// `data(...)`) read and validated whole through the library pipeline, as the CLI does:
+/// `Loaded::load` with the default triangulator and limits (the polygon, ratio and intruder,
+/// the triangulation, and the scene's guards checked against it).
+pub fn loaded(rel: impl AsRef<Path>) -> Loaded {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
-    let limits = vigil::limits::Limits::default();
-    vigil::scene::Scene::from_raw(
-        &vigil::io::read_file(&path, None, &limits).unwrap(),
-        &limits,
-    )
-    .unwrap()
+    let source = Source::File {
+        path: &path,
+        format: None,
+    };
+    Loaded::load(&source, Triangulator::Auto, &Limits::default())
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
-/// A scene's triangulation, deployment classified, and its vertices.
-#[allow(dead_code)] // not every test binary uses it
-pub fn classified(
-    scene: &vigil::scene::Scene,
-) -> (
-    Triangulation,
-    vigil::classify::Classification,
-    Vec<[Rational; 2]>,
-) {
-    let tri = scene
-        .triangulation(vigil::geom::triangulate::Triangulator::Auto)
-        .unwrap();
-    let d = vigil::pipeline::deployment(scene, &tri, None).unwrap();
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).unwrap();
-    let pts = (0..scene.polygon.n())
+/// A scene given as vigil-scene/1 JSON text, loaded through the pipeline like [`loaded`].
+pub fn loaded_json(json: &str) -> Loaded {
+    let source = Source::Bytes {
+        bytes: json.as_bytes(),
+        format: vigil::io::Format::Scene,
+    };
+    Loaded::load(&source, Triangulator::Auto, &Limits::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The scene of a file ([`loaded`]).
+pub fn load(rel: impl AsRef<Path>) -> Scene {
+    loaded(rel).scene
+}
+
+/// A loaded scene deployed (`Loaded::deploy(None)`: the scene's guards, else the exact
+/// minimum deployment) and classified.
+pub fn deployed(loaded: Loaded) -> Pipeline {
+    let name = loaded.path.as_ref().map(|p| p.display().to_string());
+    loaded
+        .deploy(None)
+        .unwrap_or_else(|e| panic!("{}: {e}", name.as_deref().unwrap_or("the scene")))
+}
+
+/// A scene file through the pipeline up to the classification: [`loaded`], then
+/// [`deployed`]. `.pol`/`.wkt` files have no guards of their own: they get the exact minimum.
+pub fn pipeline(rel: impl AsRef<Path>) -> Pipeline {
+    deployed(loaded(rel))
+}
+
+/// A scene already in hand (built or transformed in code) through the pipeline:
+/// `Loaded::from_scene` (triangulated, its guards checked), then [`deployed`].
+pub fn pipeline_of(scene: &Scene) -> Pipeline {
+    deployed(
+        Loaded::from_scene(scene.clone(), Triangulator::Auto).unwrap_or_else(|e| panic!("{e}")),
+    )
+}
+
+/// The polygon's vertices, in order.
+pub fn vertices(scene: &Scene) -> Vec<[Rational; 2]> {
+    (0..scene.polygon.n())
         .map(|v| scene.polygon.point(v))
-        .collect();
-    (tri, c, pts)
+        .collect()
 }
