@@ -12,21 +12,19 @@ use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
 use vigil::scene::Scene;
 
+/// A figure through the pipeline: its own triangulation and guards (checked), classified.
 fn example(name: &str) -> (Scene, Triangulation, Classification) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("examples")
-        .join(name);
-    let limits = Limits::default();
-    let scene = Scene::from_raw(
-        &vigil::io::read_file(&path, None, &limits).unwrap(),
-        &limits,
-    )
-    .unwrap();
-    let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    let d = deploy::check_given(&scene.polygon, &tri, scene.guards.as_ref().unwrap()).unwrap();
-    let c = classify(&scene.polygon, &tri, &d).unwrap();
-    check_invariants(&scene.polygon, &tri, &d, &c);
-    (scene, tri, c)
+    let loaded = common::loaded(Path::new("examples").join(name));
+    let guards = loaded.scene.guards.clone().expect("the figure's guards");
+    let p = common::deployed(loaded);
+    assert_eq!(p.deployment.guards, guards, "the figure's own guards");
+    check_invariants(
+        &p.scene().polygon,
+        p.tri(),
+        &p.deployment,
+        &p.classification,
+    );
+    (p.loaded.scene, p.loaded.tri, p.classification)
 }
 
 /// The class of the triangle with these vertices.
@@ -203,7 +201,6 @@ fn check_invariants(p: &Polygon, tri: &Triangulation, d: &Deployment, c: &Classi
 /// The invariants on every simple polygon with n <= 1000 of the corpus at `root`:
 /// (polygons checked, guards seen of each type).
 fn corpus_invariants_of(root: &Path) -> (usize, [usize; 4]) {
-    let limits = Limits::default();
     let mut count = 0;
     let mut types = [0usize; 4];
     for line in std::fs::read_to_string(root.join("MANIFEST.jsonl"))
@@ -214,15 +211,13 @@ fn corpus_invariants_of(root: &Path) -> (usize, [usize; 4]) {
         if v["holes"].as_u64() != Some(0) || v["n"].as_u64().unwrap() > 1000 {
             continue;
         }
-        let raw =
-            vigil::io::read_file(&root.join(v["path"].as_str().unwrap()), None, &limits).unwrap();
-        let scene = Scene::from_raw(&raw, &limits).unwrap();
-        let tri = scene.triangulation(Triangulator::Auto).unwrap();
-        let d = deploy::minimum(&scene.polygon, &tri).unwrap();
-        let c = classify(&scene.polygon, &tri, &d).unwrap();
-        check_invariants(&scene.polygon, &tri, &d, &c);
+        // The minimum deployment (corpus files have no guards of their own), classified.
+        let p = common::pipeline(root.join(v["path"].as_str().unwrap()));
+        let (scene, tri, d, c) = (p.scene(), p.tri(), &p.deployment, &p.classification);
+        assert_eq!(d.source, Source::Minimum);
+        check_invariants(&scene.polygon, tri, d, c);
         assert_eq!(
-            classify(&scene.polygon, &tri, &d).unwrap(),
+            &classify(&scene.polygon, tri, d).unwrap(),
             c,
             "deterministic"
         );

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use vigil::error::Error;
 use vigil::geom::triangulate::{triangulate, Triangulator};
 use vigil::limits::Limits;
-use vigil::scene::Scene;
+use vigil::pipeline::{Loaded, Source};
 
 fn files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).expect("corpus folder readable") {
@@ -45,9 +45,14 @@ fn check_every_file(root: &Path) -> (usize, usize, usize) {
     let (mut simple, mut holes) = (0, 0);
     for m in &manifest {
         let path = root.join(&m.path);
-        let raw = vigil::io::read_file(&path, None, &limits);
+        // Read, validated and triangulated (`Triangulator::Auto`) as `vigil validate` does.
+        let source = Source::File {
+            path: &path,
+            format: None,
+        };
+        let loaded = Loaded::load(&source, Triangulator::Auto, &limits);
         if m.holes > 0 {
-            let e = raw.expect_err("a file with holes must be refused");
+            let e = loaded.expect_err("a file with holes must be refused");
             assert!(matches!(e, Error::Parse(_)), "{}: {e}", m.path);
             assert!(
                 e.to_string().contains(&format!("has {} hole", m.holes)),
@@ -58,9 +63,18 @@ fn check_every_file(root: &Path) -> (usize, usize, usize) {
             holes += 1;
             continue;
         }
-        let raw = raw.unwrap_or_else(|e| panic!("{}: {e}", m.path));
+        let Loaded {
+            raw,
+            scene,
+            tri: auto,
+            ..
+        } = loaded.unwrap_or_else(|e| panic!("{}: {e}", m.path));
         assert_eq!(raw.polygon.len(), m.n, "{}", m.path);
-        let scene = Scene::from_raw(&raw, &limits).unwrap_or_else(|e| panic!("{}: {e}", m.path));
+        assert!(
+            scene.diagonals.is_none() && scene.guards.is_none(),
+            "{}",
+            m.path
+        );
         if let Some(o) = &m.orientation {
             assert_eq!(scene.polygon.input_orientation().as_str(), o, "{}", m.path);
         }
@@ -68,8 +82,6 @@ fn check_every_file(root: &Path) -> (usize, usize, usize) {
             common::shoelace2(&scene.polygon),
             scene.polygon.twice_area()
         );
-        let auto = triangulate(&scene.polygon, Triangulator::Auto)
-            .unwrap_or_else(|e| panic!("{}: {e}", m.path));
         common::assert_valid_triangulation(&scene.polygon, &auto);
         // The exact paths on every file too (they are the only paths for some of them).
         for how in [Triangulator::Monotone, Triangulator::Cdt] {
@@ -156,30 +168,11 @@ fn fixtures_are_unmodified_corpus_copies() {
 #[test]
 fn randsimple_takes_the_exact_path_and_orthogonal_files_take_spade() {
     let root = data_dir().join("agplib");
-    let limits = Limits::default();
-    let load = |p: &str| {
-        Scene::from_raw(
-            &vigil::io::read_file(&root.join(p), None, &limits).unwrap(),
-            &limits,
-        )
-        .unwrap()
-    };
-    let s = load("agp2009a-simplerand/randsimple-2500-1.pol");
-    assert!(!s.polygon.is_exact_double());
-    assert_eq!(
-        triangulate(&s.polygon, Triangulator::Auto)
-            .unwrap()
-            .method()
-            .as_str(),
-        "vigil-cdt"
-    );
-    let s = load("agp2009a-orthorand/random-2500-1.pol");
-    assert!(s.polygon.is_exact_double());
-    assert_eq!(
-        triangulate(&s.polygon, Triangulator::Auto)
-            .unwrap()
-            .method()
-            .as_str(),
-        "spade-cdt"
-    );
+    // Loaded as the CLI loads a scene: its triangulation is `Triangulator::Auto`'s.
+    let s = common::loaded(root.join("agp2009a-simplerand/randsimple-2500-1.pol"));
+    assert!(!s.scene.polygon.is_exact_double());
+    assert_eq!(s.tri.method().as_str(), "vigil-cdt");
+    let s = common::loaded(root.join("agp2009a-orthorand/random-2500-1.pol"));
+    assert!(s.scene.polygon.is_exact_double());
+    assert_eq!(s.tri.method().as_str(), "spade-cdt");
 }

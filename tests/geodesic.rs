@@ -14,7 +14,6 @@ use vigil::geom::triangulate::{from_diagonals, Triangulator};
 use vigil::geom::triangulation::NONE;
 use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
-use vigil::scene::Scene;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(BigInt::from(n), BigInt::from(d))
@@ -422,12 +421,8 @@ fn agrees_with_the_visibility_graph_oracle_on_generated_polygons() {
 }
 
 fn corpus_scene(rel: &str) -> (Polygon, Triangulation) {
-    let path = common::data(rel);
-    let limits = Limits::default();
-    let raw = vigil::io::read_file(&path, None, &limits).unwrap();
-    let scene = Scene::from_raw(&raw, &limits).unwrap();
-    let tri = scene.triangulation(Triangulator::Auto).unwrap();
-    (scene.polygon, tri)
+    let loaded = common::loaded(common::data(rel));
+    (loaded.scene.polygon, loaded.tri)
 }
 
 #[test]

@@ -1,11 +1,12 @@
 //! `vigil::plan::plan` and `vigil plan`: every plan re-certified here independently, its size
 //! against the DP lower bound, and against brute force on a small scene.
 mod common;
-use common::{data, load, vigil};
+use common::{data, loaded, loaded_json, vigil};
 use vigil::deploy::{Deployment, Source};
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::Triangulation;
+use vigil::pipeline::Loaded;
 use vigil::plan::{plan, PlanOptions};
 use vigil::scene::Scene;
 use vigil::strategy::{Strategy, Type2};
@@ -17,12 +18,6 @@ fn q(n: i64, d: i64) -> Rational {
 const HEXAGON: &str = r#"{"format": "vigil-scene/1",
  "polygon": [["0","0"],["1","-3"],["5","-3"],["5","0"],["4","3"],["0","3"]],
  "triangulation": [[0,3],[0,4],[1,3]]}"#;
-
-fn scene_of(json: &str) -> Scene {
-    let limits = vigil::limits::Limits::default();
-    let raw = vigil::io::parse(json.as_bytes(), vigil::io::Format::Scene, &limits).unwrap();
-    Scene::from_raw(&raw, &limits).unwrap()
-}
 
 /// An independent verdict on a deployment (checked complete, classified afresh).
 fn tracked(
@@ -75,8 +70,7 @@ fn edges(tri: &Triangulation) -> Vec<[usize; 2]> {
 /// one-guard deployments finds none that tracks, so a plan of two guards is optimal there.
 #[test]
 fn hexagon_plans_are_certified_and_optimal_by_brute_force() {
-    let scene = scene_of(HEXAGON);
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded_json(HEXAGON);
     let all = edges(&tri);
     for (r, expect) in [(q(1, 2), 1usize), (q(7, 10), 2)] {
         let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
@@ -108,8 +102,7 @@ fn hexagon_plans_are_certified_and_optimal_by_brute_force() {
 /// minimum deployment, the guard 0-3, that tracks at 1/2: one verdict in all.
 #[test]
 fn hexagon_minimum_has_rmax_zero_and_steering_finds_a_trackable_one() {
-    let scene = scene_of(HEXAGON);
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded_json(HEXAGON);
     let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
     assert_eq!(min, vec![[3, 4]]);
     for r in [q(1, 1000), q(1, 2)] {
@@ -153,8 +146,7 @@ fn corpus_plans_track_under_an_independent_verdict() {
         "agp2009a-orthorand/random-20-3.pol",
         "agp2009a-rvk/randvon-20-2.pol",
     ] {
-        let scene = load(data(&format!("agplib/{f}")));
-        let tri = scene.triangulation(Default::default()).unwrap();
+        let Loaded { scene, tri, .. } = loaded(data(&format!("agplib/{f}")));
         for r in [q(1, 8), q(1, 2)] {
             let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
             assert_eq!(
@@ -186,8 +178,7 @@ fn corpus_plans_track_under_an_independent_verdict() {
 #[test]
 fn formerly_refused_trials_are_decided() {
     let f = "agp2009a-simplerand/randsimple-100-10.pol";
-    let scene = load(data(&format!("agplib/{f}")));
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded(data(&format!("agplib/{f}")));
     let r = q(1, 2);
     let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
     assert_eq!(tracked(&scene, &tri, &p.guards, &r), Some(true), "{f}");
@@ -201,8 +192,7 @@ fn formerly_refused_trials_are_decided() {
 #[test]
 fn unsupported_type2_sets_steer_the_plan_instead_of_ending_it() {
     let f = "agp2009a-simplerand/randsimple-80-2.pol";
-    let scene = load(data(&format!("agplib/{f}")));
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded(data(&format!("agplib/{f}")));
     let r = q(1, 2);
     let p = plan(&scene.polygon, &tri, None, &opts(r.clone()), &mut |_, _| {}).unwrap();
     assert_eq!(tracked(&scene, &tri, &p.guards, &r), Some(true), "{f}");
@@ -216,8 +206,7 @@ fn unsupported_type2_sets_steer_the_plan_instead_of_ending_it() {
 #[test]
 fn maximize_rmax_matches_brute_force_on_the_hexagon() {
     use vigil::speed::{rmax, Rmax, RmaxOptions};
-    let scene = scene_of(HEXAGON);
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded_json(HEXAGON);
     let ropts = RmaxOptions {
         width: q(1, 1_000_000),
         metric: Metric::Geodesic,
@@ -325,8 +314,7 @@ fn plan_command_line() {
 fn maximize_rmax_local_search_finds_a_positive_bracket() {
     use vigil::speed::{Rmax, RmaxOptions};
     let f = "agp2009a-simplerand/randsimple-40-1.pol";
-    let scene = load(data(&format!("agplib/{f}")));
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded(data(&format!("agplib/{f}")));
     let opts = vigil::plan_rmax::MaxRmaxOptions {
         guards: Some(9),
         rmax: RmaxOptions {
@@ -355,8 +343,7 @@ fn maximize_rmax_local_search_finds_a_positive_bracket() {
 fn maximize_rmax_survives_a_refused_start() {
     use vigil::speed::RmaxOptions;
     let f = "agp2009a-simplerand/randsimple-40-3.pol";
-    let scene = load(data(&format!("agplib/{f}")));
-    let tri = scene.triangulation(Default::default()).unwrap();
+    let Loaded { scene, tri, .. } = loaded(data(&format!("agplib/{f}")));
     let opts = vigil::plan_rmax::MaxRmaxOptions {
         guards: None,
         rmax: RmaxOptions {

@@ -2,7 +2,7 @@
 //! verdict; the swap and shrink searches checked for their invariants; the smaller-deployment
 //! enumeration checked against brute force.
 mod common;
-use common::{data, load};
+use common::{data, pipeline};
 use std::collections::BTreeSet;
 use vigil::exact::Rational;
 use vigil::geodesic::Metric;
@@ -14,10 +14,12 @@ fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())
 }
 
-fn corpus(f: &str) -> (Scene, Triangulation) {
-    let scene = load(data(&format!("agplib/{f}")));
-    let tri = scene.triangulation(Default::default()).unwrap();
-    (scene, tri)
+/// A corpus file through the pipeline: its scene, triangulation and DP minimum deployment
+/// (corpus files have no guards of their own).
+fn corpus(f: &str) -> (Scene, Triangulation, Vec<[usize; 2]>) {
+    let p = pipeline(data(&format!("agplib/{f}")));
+    assert_eq!(p.deployment.source, vigil::deploy::Source::Minimum, "{f}");
+    (p.loaded.scene, p.loaded.tri, p.deployment.guards)
 }
 
 const SMALL: [&str; 4] = [
@@ -86,8 +88,7 @@ fn deployments(tri: &Triangulation, min: &[[usize; 2]], seed: usize) -> Vec<Vec<
 fn zero_triangles_fail_under_the_exact_verdict() {
     let (mut with_zero, mut checked) = (0, 0);
     for (seed, f) in SMALL.iter().enumerate() {
-        let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let (scene, tri, min) = corpus(f);
         let mut ds = deployments(&tri, &min, seed);
         ds.push(
             vigil::steer::steer(&scene.polygon, &tri, &min, 500)
@@ -120,8 +121,7 @@ fn steer_keeps_size_and_completeness_and_lowers_zero_count() {
         .iter()
         .chain(&["agp2009a-simplerand/randsimple-100-1.pol"])
     {
-        let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let (scene, tri, min) = corpus(f);
         let s = vigil::steer::steer(&scene.polygon, &tri, &min, 1000).unwrap();
         assert_eq!(s.guards.len(), min.len(), "{f}");
         assert!(complete(&tri, &s.guards), "{f}");
@@ -155,8 +155,7 @@ fn steer_keeps_size_and_completeness_and_lowers_zero_count() {
 fn smaller_deployments_match_brute_force() {
     let mut merges = 0;
     for (seed, f) in SMALL.iter().enumerate() {
-        let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let (_, tri, min) = corpus(f);
         for cur in deployments(&tri, &min, seed + 3) {
             let all = edges(&tri);
             let mut brute = BTreeSet::new();
@@ -214,8 +213,7 @@ fn smaller_deployments_match_brute_force() {
 fn reduce_keeps_complete_and_zero_free() {
     let mut shrunk = 0;
     for f in SMALL {
-        let (scene, tri) = corpus(f);
-        let min = vigil::deploy::minimum(&scene.polygon, &tri).unwrap().guards;
+        let (scene, tri, min) = corpus(f);
         // A zero-free deployment: every edge of every zero triangle added.
         let mut g = min.clone();
         for _ in 0..tri.triangles().len() {
