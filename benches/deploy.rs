@@ -13,7 +13,7 @@ use std::hint::black_box;
 use std::time::Duration;
 use vigil::geom::triangulate::Triangulator;
 use vigil::limits::Limits;
-use vigil::scene::Scene;
+use vigil::pipeline::{Loaded, Source};
 
 fn bench(c: &mut Criterion) {
     let root = corpus_root::corpus_root().join("agplib");
@@ -27,12 +27,16 @@ fn bench(c: &mut Criterion) {
         ),
         ("vonkoch-2500", "agp2009a-rvk/randvon-2500-1.pol"),
     ] {
-        let limits = Limits::default();
-        let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
-        let scene = Scene::from_raw(&raw, &limits).expect("valid");
-        let tri = scene
-            .triangulation(Triangulator::Auto)
-            .expect("triangulation");
+        // Loaded, validated and triangulated through the library pipeline; the stages
+        // timed below are called on their own.
+        let path = root.join(file);
+        let source = Source::File {
+            path: &path,
+            format: None,
+        };
+        let Loaded { scene, tri, .. } =
+            Loaded::load(&source, Triangulator::Auto, &Limits::default())
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         g.bench_function(format!("{name}/deploy"), |b| {
             b.iter(|| {
                 black_box(

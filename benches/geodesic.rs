@@ -22,7 +22,7 @@ use vigil::geom::curve::QPoint;
 use vigil::geom::triangulate::Triangulator;
 use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
-use vigil::scene::Scene;
+use vigil::pipeline::{Loaded, Source};
 use vigil::strategy::{SExtPiece, Strategy, Type2};
 
 const FILES: [(&str, &str); 2] = [
@@ -33,17 +33,18 @@ const FILES: [(&str, &str); 2] = [
     ),
 ];
 
+/// A corpus file through the library pipeline, as the CLI reads it: loaded and validated,
+/// triangulated, deployed (corpus files have no guards: the exact minimum) and classified.
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
-    let root = corpus_root::corpus_root().join("agplib");
-    let limits = Limits::default();
-    let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
-    let scene = Scene::from_raw(&raw, &limits).expect("valid");
-    let tri = scene
-        .triangulation(Triangulator::Auto)
-        .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
-    (scene.polygon, tri, c)
+    let path = corpus_root::corpus_root().join("agplib").join(file);
+    let source = Source::File {
+        path: &path,
+        format: None,
+    };
+    let p = Loaded::load(&source, Triangulator::Auto, &Limits::default())
+        .and_then(|l| l.deploy(None))
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (p.loaded.scene.polygon, p.loaded.tri, p.classification)
 }
 
 /// The P_R demand set of every non-static guard at its active endpoint, up to d_M = r|h| with

@@ -12,6 +12,7 @@ use std::hint::black_box;
 use std::time::Instant;
 use vigil::exact::Rational;
 use vigil::geom::{Polygon, Triangulation};
+use vigil::pipeline::{Loaded, Source};
 use vigil::plan::{plan, PlanOptions};
 
 const FILES: [&str; 3] = [
@@ -20,15 +21,16 @@ const FILES: [&str; 3] = [
     "agp2009a-orthorand/random-1000-1.pol",
 ];
 
+/// A corpus file loaded, validated and triangulated through the library pipeline.
 fn load(file: &str) -> (Polygon, Triangulation) {
-    let root = corpus_root::corpus_root().join("agplib");
-    let limits = vigil::limits::Limits::default();
-    let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
-    let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
-    let tri = scene
-        .triangulation(Default::default())
-        .expect("triangulation");
-    (scene.polygon, tri)
+    let path = corpus_root::corpus_root().join("agplib").join(file);
+    let source = Source::File {
+        path: &path,
+        format: None,
+    };
+    let l = Loaded::load(&source, Default::default(), &Default::default())
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (l.scene.polygon, l.tri)
 }
 
 fn opts() -> PlanOptions {

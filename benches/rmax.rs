@@ -16,7 +16,7 @@ use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::{Polygon, Triangulation};
 use vigil::limits::Limits;
-use vigil::scene::Scene;
+use vigil::pipeline::{Loaded, Source};
 use vigil::speed::{rmax, RmaxOptions};
 use vigil::strategy::{Strategy, Type2};
 
@@ -28,17 +28,18 @@ const FILES: [&str; 5] = [
     "agp2009a-simplerand/randsimple-20-13.pol",
 ];
 
+/// A corpus file through the library pipeline, as the CLI reads it: loaded and validated,
+/// triangulated, deployed (corpus files have no guards: the exact minimum) and classified.
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
-    let root = corpus_root::corpus_root().join("agplib");
-    let limits = Limits::default();
-    let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
-    let scene = Scene::from_raw(&raw, &limits).expect("valid");
-    let tri = scene
-        .triangulation(Default::default())
-        .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
-    (scene.polygon, tri, c)
+    let path = corpus_root::corpus_root().join("agplib").join(file);
+    let source = Source::File {
+        path: &path,
+        format: None,
+    };
+    let p = Loaded::load(&source, Default::default(), &Limits::default())
+        .and_then(|l| l.deploy(None))
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (p.loaded.scene.polygon, p.loaded.tri, p.classification)
 }
 
 fn opts() -> RmaxOptions {

@@ -21,15 +21,14 @@ use vigil::exact::rational::to_f64_approx;
 use vigil::geom::triangulate::Triangulator;
 use vigil::io::{self, Format};
 use vigil::limits::Limits;
-use vigil::scene::Scene;
+use vigil::pipeline::{Loaded, Source};
 
+/// Load + validate + triangulate, as the CLI does (`Loaded::load`).
 fn pipeline(bytes: &[u8], format: Format) -> usize {
-    let limits = Limits::default();
-    let raw = io::parse(bytes, format, &limits).expect("parse");
-    let scene = Scene::from_raw(&raw, &limits).expect("valid");
-    scene
-        .triangulation(Triangulator::Auto)
-        .expect("triangulation")
+    let source = Source::Bytes { bytes, format };
+    Loaded::load(&source, Triangulator::Auto, &Limits::default())
+        .expect("valid")
+        .tri
         .triangles()
         .len()
 }

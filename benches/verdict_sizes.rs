@@ -24,15 +24,20 @@ use vigil::exact::Rational;
 use vigil::geodesic::Metric;
 use vigil::geom::triangulate::Triangulator;
 use vigil::limits::Limits;
+use vigil::pipeline::{Loaded, Source};
 use vigil::scene::Scene;
-use vigil::strategy::{Strategy, Type2};
+use vigil::strategy::Type2;
 
 const SIZES: [usize; 9] = [20, 40, 60, 100, 200, 500, 700, 1000, 2500];
 
+/// A corpus file's scene, read and validated whole through the library pipeline. (No guards
+/// nor intruder start of its own: `run` deploys the exact minimum, the verdict is from
+/// every start.)
 fn scene(path: &Path) -> Option<Scene> {
-    let limits = Limits::default();
-    let raw = vigil::io::read_file(path, None, &limits).ok()?;
-    Scene::from_raw(&raw, &limits).ok()
+    let source = Source::File { path, format: None };
+    let loaded = Loaded::load(&source, Triangulator::Auto, &Limits::default()).ok()?;
+    assert!(loaded.scene.guards.is_none() && loaded.scene.intruder.is_none());
+    Some(loaded.scene)
 }
 
 /// The metric of every run: `VIGIL_BENCH_METRIC=euclidean`, else geodesic.
@@ -43,17 +48,18 @@ fn metric() -> Metric {
     }
 }
 
-/// Law + verdict once: (seconds, decided).
+/// Law + verdict once, through the library pipeline from the validated scene (triangulate,
+/// deploy the exact minimum, classify, the law, the verdict): (seconds, decided).
 fn run(scene: &Scene, r: &Rational) -> (f64, bool) {
+    let scene = scene.clone();
     let t0 = Instant::now();
-    let tri = scene
-        .triangulation(Triangulator::Auto)
-        .expect("triangulation");
-    let d = vigil::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
-    let ok = Strategy::new(&scene.polygon, &tri, &c, r, metric(), Type2::Exact)
+    let p = Loaded::from_scene(scene, Triangulator::Auto)
+        .and_then(|l| l.deploy(None))
+        .expect("triangulation, deployment and classification");
+    let ok = p
+        .law(r, metric(), Type2::Exact)
         .ok()
-        .map(|s| vigil::verdict::certify(&s, &tri, None).is_ok())
+        .map(|s| p.verdict(&s).is_ok())
         .unwrap_or(false);
     (t0.elapsed().as_secs_f64(), ok)
 }
