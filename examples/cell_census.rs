@@ -4,13 +4,16 @@
 //! With PIECES_ONLY set: only the triangles with the most pieces, no cells.
 use vigil::geodesic::Metric;
 use vigil::partition::{cells, Curves};
+use vigil::pipeline::{Loaded, Source};
 use vigil::strategy::{Strategy, Type2};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let limits = vigil::limits::Limits::default();
-    let raw = vigil::io::read_file(std::path::Path::new(&args[1]), None, &limits).expect("read");
-    let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
+    let source = Source::File {
+        path: std::path::Path::new(&args[1]),
+        format: None,
+    };
     let r = vigil::io::number::parse_num(&args[2], &limits)
         .expect("ratio")
         .to_rational();
@@ -20,13 +23,13 @@ fn main() {
         Metric::Geodesic
     };
     let top: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(10);
-    let tri = scene
-        .triangulation(Default::default())
-        .expect("triangulation");
-    let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
-    let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
-    let curves = Curves::of(&s, &tri);
+    // The scene's guards, else the exact minimum; classified; the law at r.
+    let p = Loaded::load(&source, Default::default(), &limits)
+        .and_then(|l| l.deploy(None))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let tri = p.tri();
+    let s = p.law(&r, metric, Type2::Exact).expect("law");
+    let curves = Curves::of(&s, tri);
     if let Some(t) = std::env::var("DUMP_REAL")
         .ok()
         .and_then(|t| t.parse::<usize>().ok())
@@ -71,7 +74,7 @@ fn main() {
     let mut rows = Vec::new();
     for t in 0..tri.triangles().len() {
         let t0 = std::time::Instant::now();
-        let n = cells(&s, &tri, &curves, t).map(|c| c.len()).unwrap_or(0);
+        let n = cells(&s, tri, &curves, t).map(|c| c.len()).unwrap_or(0);
         rows.push((n, t0.elapsed(), t, curves.pieces_in(t)));
     }
     let total: usize = rows.iter().map(|r| r.0).sum();

@@ -9,6 +9,7 @@
 // fixtures' subset only).
 #[path = "../tests/common/corpus_root.rs"]
 mod corpus_root;
+use vigil::pipeline::{Loaded, Source};
 use vigil::plan::{plan, PlanOptions};
 
 fn main() {
@@ -50,8 +51,12 @@ fn main() {
             files.sort();
             let mut taken = std::collections::BTreeMap::new();
             for path in files {
-                let raw = vigil::io::read_file(&path, None, &limits).expect("read");
-                let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
+                let source = Source::File {
+                    path: &path,
+                    format: None,
+                };
+                let Loaded { scene, tri, .. } = Loaded::load(&source, Default::default(), &limits)
+                    .unwrap_or_else(|e| panic!("{e}"));
                 let n = scene.polygon.n();
                 if n > max_n || n < min_n {
                     continue;
@@ -61,9 +66,6 @@ fn main() {
                     continue;
                 }
                 *k += 1;
-                let tri = scene
-                    .triangulation(Default::default())
-                    .expect("triangulation");
                 let opts = PlanOptions {
                     ratio: r.clone(),
                     metric: vigil::geodesic::Metric::Geodesic,

@@ -1,13 +1,16 @@
 //! Partition one scene into cells and regions (for a profiler).
 //!   cargo run --release --example profile_partition -- FILE RATIO [euclidean]
 use vigil::geodesic::Metric;
+use vigil::pipeline::{Loaded, Source};
 use vigil::strategy::{Strategy, Type2};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let limits = vigil::limits::Limits::default();
-    let raw = vigil::io::read_file(std::path::Path::new(&args[1]), None, &limits).expect("read");
-    let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
+    let source = Source::File {
+        path: std::path::Path::new(&args[1]),
+        format: None,
+    };
     let r = vigil::io::number::parse_num(&args[2], &limits)
         .expect("ratio")
         .to_rational();
@@ -16,15 +19,24 @@ fn main() {
     } else {
         Metric::Geodesic
     };
-    let tri = scene
-        .triangulation(Default::default())
-        .expect("triangulation");
-    let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
-    let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+    // The scene's guards, else the exact minimum; classified.
+    let p = Loaded::load(&source, Default::default(), &limits)
+        .and_then(|l| l.deploy(None))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (scene, tri) = (p.scene(), p.tri());
+    // The law and the partition, each timed on its own.
     let t0 = std::time::Instant::now();
-    let s = Strategy::new(&scene.polygon, &tri, &c, &r, metric, Type2::Exact).expect("law");
+    let s = Strategy::new(
+        &scene.polygon,
+        tri,
+        &p.classification,
+        &r,
+        metric,
+        Type2::Exact,
+    )
+    .expect("law");
     let t1 = std::time::Instant::now();
-    match vigil::partition::partition(&s, &tri) {
+    match vigil::partition::partition(&s, tri) {
         Ok(p) => println!(
             "law {:?}, partition {:?}: {} cells, {} regions, uncovered: {}",
             t1 - t0,

@@ -9,13 +9,14 @@ fn main() {
     let limits = vigil::limits::Limits::default();
     let t0 = std::time::Instant::now();
     let mut total = 0;
+    let source = vigil::pipeline::Source::Bytes {
+        bytes: &bytes,
+        format,
+    };
     for _ in 0..iters {
-        let raw = vigil::io::parse(&bytes, format, &limits).expect("parse");
-        let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
-        let tri = scene
-            .triangulation(Default::default())
-            .expect("triangulation");
-        total += tri.triangles().len();
+        let loaded = vigil::pipeline::Loaded::load(&source, Default::default(), &limits)
+            .expect("a valid scene");
+        total += loaded.tri.triangles().len();
     }
     println!(
         "{total} triangles, {:?} per run",

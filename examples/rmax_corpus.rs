@@ -8,6 +8,7 @@
 #[path = "../tests/common/corpus_root.rs"]
 mod corpus_root;
 use std::cmp::Ordering;
+use vigil::pipeline::{Loaded, Source};
 use vigil::speed::{rmax, Rmax, RmaxOptions};
 
 fn main() {
@@ -52,13 +53,15 @@ fn main() {
             if n > max_n {
                 continue;
             }
-            let raw = vigil::io::read_file(&path, None, &limits).expect("read");
-            let scene = vigil::scene::Scene::from_raw(&raw, &limits).expect("valid");
-            let tri = scene
-                .triangulation(Default::default())
-                .expect("triangulation");
-            let d = vigil::pipeline::deployment(&scene, &tri, None).expect("deployment");
-            let c = vigil::classify::classify(&scene.polygon, &tri, &d).expect("classify");
+            // The minimum deployment (corpus files have no guards of their own), classified.
+            let source = Source::File {
+                path: &path,
+                format: None,
+            };
+            let p = Loaded::load(&source, Default::default(), &limits)
+                .and_then(|l| l.deploy(None))
+                .unwrap_or_else(|e| panic!("{e}"));
+            let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
             let opts = RmaxOptions {
                 width: width.clone(),
                 metric: vigil::geodesic::Metric::Geodesic,
@@ -67,7 +70,8 @@ fn main() {
             };
             let t0 = std::time::Instant::now();
             let name = path.file_name().and_then(|s| s.to_str()).unwrap_or("?");
-            let r = match rmax(&scene.polygon, &tri, &c, None, &opts, &mut |_| {}) {
+            // `speed::rmax` itself (timed), from every start.
+            let r = match rmax(&scene.polygon, tri, c, None, &opts, &mut |_| {}) {
                 Ok(r) => r,
                 Err(e) => {
                     refused += 1;

@@ -6,10 +6,9 @@
 #[path = "../tests/common/corpus_root.rs"]
 mod corpus_root;
 use std::path::{Path, PathBuf};
-use vigil::classify::classify;
 use vigil::geodesic::Metric;
 use vigil::limits::Limits;
-use vigil::scene::Scene;
+use vigil::pipeline::{Loaded, Source};
 use vigil::strategy::{Strategy, Type2};
 
 fn main() {
@@ -32,26 +31,30 @@ fn main() {
     let (mut checks, mut atom_checks) = (0usize, 0usize);
     let mut slowest = (0u128, String::new());
     for f in files {
-        let Ok(raw) = vigil::io::read_file(&f, None, &limits) else {
+        let source = Source::File {
+            path: &f,
+            format: None,
+        };
+        let Ok(loaded) = Loaded::load(&source, Default::default(), &limits) else {
             continue;
         };
-        let Ok(scene) = Scene::from_raw(&raw, &limits) else {
-            continue;
-        };
-        if scene.polygon.n() > max_n {
+        if loaded.scene.polygon.n() > max_n {
             continue;
         }
-        let Ok(tri) = scene.triangulation(Default::default()) else {
+        let Ok(p) = loaded.deploy(None) else {
             continue;
         };
-        let Ok(d) = vigil::pipeline::deployment(&scene, &tri, None) else {
-            continue;
-        };
-        let Ok(c) = classify(&scene.polygon, &tri, &d) else {
-            continue;
-        };
+        let (scene, tri) = (p.scene(), p.tri());
+        // The law alone is timed.
         let t0 = std::time::Instant::now();
-        let s = Strategy::new(&scene.polygon, &tri, &c, &ratio, metric, Type2::Exact);
+        let s = Strategy::new(
+            &scene.polygon,
+            tri,
+            &p.classification,
+            &ratio,
+            metric,
+            Type2::Exact,
+        );
         let ms = t0.elapsed().as_millis();
         let name = f.display().to_string();
         match s {
