@@ -17,8 +17,8 @@ use vigil::geom::{Polygon, Triangulation};
 use vigil::guards::classify::Classification;
 use vigil::law::strategy::{Strategy, Type2};
 use vigil::limits::Limits;
+use vigil::pipeline::{Loaded, Source};
 use vigil::rmax::{rmax, RmaxOptions};
-use vigil::scene::Scene;
 
 const FILES: [&str; 5] = [
     "agp2009a-orthorand/random-1000-1.pol",
@@ -28,17 +28,18 @@ const FILES: [&str; 5] = [
     "agp2009a-simplerand/randsimple-20-13.pol",
 ];
 
+/// A corpus file through the library pipeline, as the CLI reads it: loaded and validated,
+/// triangulated, deployed (corpus files have no guards: the exact minimum) and classified.
 fn load(file: &str) -> (Polygon, Triangulation, Classification) {
-    let root = corpus_root::corpus_root().join("agplib");
-    let limits = Limits::default();
-    let raw = vigil::io::read_file(&root.join(file), None, &limits).expect("corpus file");
-    let scene = Scene::from_raw(&raw, &limits).expect("valid");
-    let tri = scene
-        .triangulation(Default::default())
-        .expect("triangulation");
-    let d = vigil::guards::deploy::minimum(&scene.polygon, &tri).expect("deploy");
-    let c = vigil::guards::classify::classify(&scene.polygon, &tri, &d).expect("classify");
-    (scene.polygon, tri, c)
+    let path = corpus_root::corpus_root().join("agplib").join(file);
+    let source = Source::File {
+        path: &path,
+        format: None,
+    };
+    let p = Loaded::load(&source, Default::default(), &Limits::default())
+        .and_then(|l| l.deploy(None))
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (p.loaded.scene.polygon, p.loaded.tri, p.classification)
 }
 
 fn opts() -> RmaxOptions {
