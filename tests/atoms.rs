@@ -13,7 +13,6 @@ use vigil::geodesic::atom_level::RealLevelPiece;
 use vigil::geodesic::{Metric, Vertices};
 use vigil::geom::curve::{QPoint, RootPoint};
 use vigil::geom::Triangulation;
-use vigil::guards::classify::classify;
 use vigil::law::strategy::{Delta, State, Strategy, Type2};
 use vigil::scene::Scene;
 use vigil::testing::gen::Rng;
