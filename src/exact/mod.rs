@@ -28,6 +28,13 @@ pub use sqrtsum::SqrtSum;
 pub use value::Value;
 
 /// Exact rational numbers. Points of P, sample points and the speed ratio are rational.
+///
+/// ```
+/// use vigil::exact::rational::format_rational;
+/// use vigil::exact::Rational;
+/// let r = Rational::new(6.into(), (-8).into());
+/// assert_eq!(format_rational(&r), "-3/4"); // the syntax every exact number prints in
+/// ```
 pub type Rational = num_rational::BigRational;
 
 /// The sign of an exact quantity.

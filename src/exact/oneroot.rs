@@ -13,7 +13,19 @@ use num_traits::One;
 use std::cmp::Ordering;
 use std::fmt;
 
-/// `α + β √γ`, γ >= 0.
+/// `α + β √γ`, γ >= 0, with α, β, γ in K1 ([`SqrtSum`]): the coordinates of points built
+/// from circles with K1 radii. Signs and comparisons are exact, without a separation bound.
+///
+/// ```
+/// use vigil::exact::{OneRoot, Rational, Sign, SqrtSum};
+/// let k = |n: i64| SqrtSum::from_integer(n);
+/// // 1 + √2 against √(3 + 2√2): equal (the square of 1 + √2 is 3 + 2√2).
+/// let gamma = &k(3) + &(&k(2) * &SqrtSum::sqrt(&Rational::from_integer(2.into())).unwrap());
+/// let x = OneRoot::new(k(0), k(1), gamma).unwrap(); // √(3 + 2√2)
+/// let y = OneRoot::from_sqrt_sum(&k(1) + &SqrtSum::sqrt(&Rational::from_integer(2.into())).unwrap());
+/// assert_eq!(x.cmp(&y), std::cmp::Ordering::Equal);
+/// assert_eq!(x.sign(), Sign::Positive);
+/// ```
 #[derive(Clone, Debug)]
 pub struct OneRoot {
     alpha: SqrtSum,

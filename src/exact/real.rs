@@ -129,6 +129,17 @@ const ERROR_QUOTE_CHARS: usize = 120;
 ///
 /// Equality and ordering are exact (by the sign of the difference). There is no `Hash`: equal
 /// values can have different DAGs.
+///
+/// ```
+/// use vigil::exact::{Real, Sign};
+/// // √(3 + 2√2) − 1 − √2 is exactly zero: a nested radical, beyond K1.
+/// let two = Real::from_integer(2);
+/// let nested = Real::from_integer(3).add(&two.mul(&two.sqrt().unwrap())).sqrt().unwrap();
+/// let d = nested.sub(&Real::from_integer(1)).sub(&two.sqrt().unwrap());
+/// assert_eq!(d.sign(), Sign::Zero);
+/// assert!(d.is_zero());
+/// assert_eq!(nested.to_decimal(4), "2.4142");
+/// ```
 #[derive(Clone)]
 pub struct Real(Arc<Node>);
 

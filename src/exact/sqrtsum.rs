@@ -127,6 +127,18 @@ impl Term {
 /// Equality and ordering are exact (`Eq` via the symbolic zero test of the difference, `Ord`
 /// via its sign). There is deliberately no `Hash`: the representation is only guaranteed
 /// unique for radicands below 10201 (see the module docs).
+///
+/// ```
+/// use vigil::exact::{Rational, Sign, SqrtSum};
+/// let q = |n: i64| Rational::from_integer(n.into());
+/// let (r2, r8) = (SqrtSum::sqrt(&q(2)).unwrap(), SqrtSum::sqrt(&q(8)).unwrap());
+/// // √8 − 2√2 is exactly zero: decided symbolically, not by rounding.
+/// assert!((&r8 - &(&r2 + &r2)).is_zero());
+/// // √2 + √3 against √10: a sign no double can be trusted with near ties, decided exactly.
+/// let lhs = &r2 + &SqrtSum::sqrt(&q(3)).unwrap();
+/// assert_eq!((&lhs - &SqrtSum::sqrt(&q(10)).unwrap()).sign(), Sign::Negative);
+/// assert_eq!(r2.to_decimal(6), "1.414214");
+/// ```
 #[derive(Clone, Debug)]
 pub struct SqrtSum {
     /// The part with radicand 1; kept apart so that pure rationals never allocate terms.

@@ -6,6 +6,12 @@ use super::{Real, Sign, SqrtSum};
 use std::cmp::Ordering;
 use std::fmt;
 
+/// ```
+/// use vigil::exact::{Rational, SqrtSum, Value};
+/// let v = Value::from(SqrtSum::sqrt(&Rational::new(1.into(), 4.into())).unwrap());
+/// assert_eq!(v.to_string(), "1/2"); // √(1/4) folds to a rational
+/// assert!(v.as_k1().is_some());
+/// ```
 #[derive(Clone, Debug)]
 pub enum Value {
     K1(SqrtSum),
