@@ -133,7 +133,7 @@ pub enum Error {
     Unsupported(String),
     #[error("internal error (a bug in vigil, please report it): {0}")]
     Internal(String),
-    /// The command line itself is wrong (clap's message: an unknown flag, a missing or
+    /// The command line itself is wrong (the argument parser's message: an unknown flag, a missing or
     /// malformed argument); exit status 2, like any bad input.
     #[error("{0}")]
     Usage(String),

@@ -1,3 +1,5 @@
+#![forbid(unsafe_code)]
+
 // mimalloc: the exact kernels allocate and free millions of small big integers (a tenth of a
 // large verdict's time went to glibc's malloc and free); a faster allocator changes no result.
 #[cfg(feature = "mimalloc")]
