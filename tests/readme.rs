@@ -2,7 +2,6 @@
 //! order, in a scratch folder (the repository's `examples/` reached by absolute path), with
 //! the exit statuses and verdicts the README states.
 
-
 #[test]
 fn the_readme_workflow_runs_as_written() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -29,7 +28,11 @@ fn the_readme_workflow_runs_as_written() {
         })
         .collect();
     let verbs: Vec<&str> = commands.iter().map(|c| c[0].as_str()).collect();
-    assert_eq!(verbs, ["certify", "plan", "certify", "rmax", "report"], "{section}");
+    assert_eq!(
+        verbs,
+        ["certify", "plan", "certify", "rmax", "report"],
+        "{section}"
+    );
     let dir = std::env::temp_dir().join(format!("vigil-readme-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let run = |args: &[String]| {

@@ -1,10 +1,11 @@
 //! Exact circular arcs: an arc of a [`Circle`] between two [`RootPoint`]s, the point-on-arc
-//! and order-along-arc tests, and intersections of arcs with lines, segments and arcs.
+//! and order-along-arc tests, and x-extremes.
 //!
-//! As in [`super::curve`], intersections are free functions returning enums of outcomes
-//! (`NoIntersect`, `Tangent`, `OneIntersect`, `TwoIntersects`, `Overlapping`); degenerate
-//! cases are variants, never approximations. They are the circle intersections of `curve`
-//! filtered by the exact on-arc test.
+//! Intersections of arcs with lines, segments and arcs live in [`super::intersect::arcs`]: as
+//! there for circles, free functions returning enums of outcomes (`NoIntersect`, `Tangent`,
+//! `OneIntersect`, `TwoIntersects`, `Overlapping`), the circle intersections filtered by the
+//! exact on-arc test of this module. They are re-exported here under their historical paths
+//! (`geom::arc::arc_arc`, `geom::arc::LineArc`, ...).
 //!
 //! # Which rung decides
 //!
@@ -21,11 +22,13 @@
 //! (after the exact equality tests with the endpoints) is non-zero: `Real` never has to prove a
 //! zero through its separation bound on these paths.
 
-use super::curve::{circle_circle, line_circle, segment_circle, Circle, CircleCircle, LineCircle};
-use super::curve::{QPoint, RootPoint};
+use super::curve::{Circle, RootPoint};
+pub use super::intersect::arcs::{
+    arc_arc, line_arc, segment_arc, vertical_crossings, ArcArc, Hit, LineArc, Overlap,
+};
 use super::Orientation;
 use crate::exact::stats::{self, Rung, Settled};
-use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
+use crate::exact::{OneRoot, Real, Sign, SqrtSum};
 use std::cell::Cell;
 use std::cmp::Ordering;
 
@@ -88,57 +91,6 @@ pub enum PointArc {
     OnArc(Place),
     /// On the circle but not on the arc.
     OnCircleOffArc,
-}
-
-/// A common point of two curves, with where it lies on each (so that arcs meeting exactly
-/// at an endpoint are told apart from crossings in their interiors).
-#[derive(Clone, Debug)]
-pub struct Hit {
-    pub point: RootPoint,
-    /// On the first argument of the intersection routine.
-    pub on_first: Place,
-    /// On the second argument.
-    pub on_second: Place,
-}
-
-/// How a line or segment meets an arc.
-#[derive(Clone, Debug)]
-#[allow(clippy::large_enum_variant)] // short-lived results, matched at once
-pub enum LineArc {
-    NoIntersect,
-    /// The line is tangent to the circle at a point of the arc.
-    Tangent(Hit),
-    /// The line crosses the circle, and exactly one crossing is on the arc (and segment).
-    OneIntersect(Hit),
-    /// Two crossings on the arc (and segment), ordered along the direction p → q.
-    TwoIntersects(Hit, Hit),
-}
-
-/// A connected piece of the common part of two arcs on the same circle.
-#[derive(Clone, Debug)]
-#[allow(clippy::large_enum_variant)] // short-lived results, matched at once
-pub enum Overlap {
-    /// A sub-arc of positive length (or the full circle), in the first arc's orientation.
-    Arc(Arc),
-    /// An isolated common point: the arcs touch end to end there.
-    Point(RootPoint),
-}
-
-/// How two arcs meet.
-#[derive(Clone, Debug)]
-#[allow(clippy::large_enum_variant)] // short-lived results, matched at once
-pub enum ArcArc {
-    NoIntersect,
-    /// The circles are tangent (internally or externally) at a point of both arcs.
-    Tangent(Hit),
-    /// The circles cross twice and exactly one crossing is on both arcs.
-    OneIntersect(Hit),
-    /// Both crossings are on both arcs; the first is left of the line from the first centre
-    /// to the second (as in [`circle_circle`]).
-    TwoIntersects(Hit, Hit),
-    /// The arcs lie on the same circle and share these pieces (at most two), in order along
-    /// the first arc. Never empty: disjoint arcs of one circle are `NoIntersect`.
-    Overlapping(Vec<Overlap>),
 }
 
 impl Arc {
@@ -223,7 +175,7 @@ impl Arc {
     }
 
     /// The endpoints of the counter-clockwise traversal of the same point set.
-    fn ccw_ends(&self) -> (&RootPoint, &RootPoint) {
+    pub(super) fn ccw_ends(&self) -> (&RootPoint, &RootPoint) {
         match self.orientation {
             Orientation::Ccw => (&self.start, &self.end),
             Orientation::Cw => (&self.end, &self.start),
@@ -440,7 +392,12 @@ pub fn orient(a: &RootPoint, b: &RootPoint, c: &RootPoint) -> Sign {
 
 /// Order of two points of a circle going from `s` in `orientation`: for distinct S, P, Q on
 /// the circle, P comes first counter-clockwise iff orient(S, P, Q) > 0. P == S comes first.
-fn cmp_from(s: &RootPoint, p: &RootPoint, q: &RootPoint, orientation: Orientation) -> Ordering {
+pub(super) fn cmp_from(
+    s: &RootPoint,
+    p: &RootPoint,
+    q: &RootPoint,
+    orientation: Orientation,
+) -> Ordering {
     if p.same_point(q) {
         return Ordering::Equal;
     }
@@ -489,178 +446,4 @@ pub fn x_extremes(arc: &Arc) -> (OneRoot, OneRoot) {
         hi = OneRoot::from_sqrt_sum(right);
     }
     (lo, hi)
-}
-
-/// The arc's points on the vertical line x = c: their y-values, ascending.
-pub fn vertical_crossings(arc: &Arc, c: &Rational) -> Vec<OneRoot> {
-    let circle = &arc.circle;
-    let dx = c - &circle.center[0];
-    let h = &circle.radius * &circle.radius - SqrtSum::from_rational(&dx * &dx);
-    let x = SqrtSum::from_rational(c.clone());
-    let cy = SqrtSum::from_rational(circle.center[1].clone());
-    let candidates = match h.sign() {
-        Sign::Negative => Vec::new(),
-        Sign::Zero => vec![RootPoint::from_k1(x, cy)],
-        // Lower first: (c, cy − √h), then (c, cy + √h).
-        Sign::Positive => [-1, 1]
-            .into_iter()
-            .map(|s| RootPoint {
-                ax: x.clone(),
-                ay: cy.clone(),
-                bx: SqrtSum::zero(),
-                by: SqrtSum::from_integer(s),
-                gamma: h.clone(),
-            })
-            .collect(),
-    };
-    candidates
-        .into_iter()
-        .filter(|p| arc.place_on_circle(p).is_some())
-        .map(|p| p.y())
-        .collect()
-}
-
-/// Where a point of the line p → q lies on the segment [p, q].
-fn place_on_segment(p: &QPoint, q: &QPoint, x: &RootPoint) -> Place {
-    if x.same_point(&RootPoint::from_rational(p)) {
-        Place::Start
-    } else if x.same_point(&RootPoint::from_rational(q)) {
-        Place::End
-    } else {
-        Place::Interior
-    }
-}
-
-fn filter_line(lc: LineCircle, arc: &Arc, place: impl Fn(&RootPoint) -> Place) -> LineArc {
-    let hit = |x: RootPoint| {
-        arc.place_on_circle(&x).map(|on_second| Hit {
-            on_first: place(&x),
-            on_second,
-            point: x,
-        })
-    };
-    match lc {
-        LineCircle::NoIntersect => LineArc::NoIntersect,
-        LineCircle::Tangent(x) => hit(x).map_or(LineArc::NoIntersect, LineArc::Tangent),
-        LineCircle::OneIntersect(x) => hit(x).map_or(LineArc::NoIntersect, LineArc::OneIntersect),
-        LineCircle::TwoIntersects(a, b) => match (hit(a), hit(b)) {
-            (Some(a), Some(b)) => LineArc::TwoIntersects(a, b),
-            (Some(x), None) | (None, Some(x)) => LineArc::OneIntersect(x),
-            (None, None) => LineArc::NoIntersect,
-        },
-    }
-}
-
-/// The infinite line through p and q (p ≠ q; otherwise `NoIntersect`) against an arc. Places
-/// on the line are always `Interior`.
-pub fn line_arc(p: &QPoint, q: &QPoint, arc: &Arc) -> LineArc {
-    filter_line(line_circle(p, q, &arc.circle), arc, |_| Place::Interior)
-}
-
-/// The closed segment [p, q] (p ≠ q; otherwise `NoIntersect`) against an arc. A hit at p is
-/// at the segment's `Start`, at q at its `End`.
-pub fn segment_arc(p: &QPoint, q: &QPoint, arc: &Arc) -> LineArc {
-    filter_line(segment_circle(p, q, &arc.circle), arc, |x| {
-        place_on_segment(p, q, x)
-    })
-}
-
-/// Two arcs.
-pub fn arc_arc(a: &Arc, b: &Arc) -> ArcArc {
-    let hit = |x: RootPoint| {
-        let on_first = a.place_on_circle(&x)?;
-        let on_second = b.place_on_circle(&x)?;
-        Some(Hit {
-            point: x,
-            on_first,
-            on_second,
-        })
-    };
-    match circle_circle(&a.circle, &b.circle) {
-        CircleCircle::NoIntersect => ArcArc::NoIntersect,
-        CircleCircle::Tangent(x) => hit(x).map_or(ArcArc::NoIntersect, ArcArc::Tangent),
-        CircleCircle::TwoIntersects(x, y) => match (hit(x), hit(y)) {
-            (Some(x), Some(y)) => ArcArc::TwoIntersects(x, y),
-            (Some(x), None) | (None, Some(x)) => ArcArc::OneIntersect(x),
-            (None, None) => ArcArc::NoIntersect,
-        },
-        CircleCircle::Overlapping => {
-            let pieces = common_pieces(a, b);
-            if pieces.is_empty() {
-                ArcArc::NoIntersect
-            } else {
-                ArcArc::Overlapping(pieces)
-            }
-        }
-    }
-}
-
-/// The common part of two arcs of one circle, in order along `a`, in `a`'s orientation.
-fn common_pieces(a: &Arc, b: &Arc) -> Vec<Overlap> {
-    let orient_like_a = |x: Arc| {
-        if x.orientation == a.orientation {
-            x
-        } else {
-            x.reversed()
-        }
-    };
-    if a.full && b.full {
-        return vec![Overlap::Arc(a.clone())];
-    }
-    if a.full {
-        return vec![Overlap::Arc(orient_like_a(b.clone()))];
-    }
-    if b.full {
-        return vec![Overlap::Arc(a.clone())];
-    }
-    let (s1, e1) = a.ccw_ends();
-    let (s2, e2) = b.ccw_ends();
-    // Positions counter-clockwise from s1: A = [0, pos e1], B = [pos s2, pos e2], wrapping
-    // past s1 when pos s2 > pos e2 (they differ: b is not full).
-    let cmp = |p: &RootPoint, q: &RootPoint| cmp_from(s1, p, q, Orientation::Ccw);
-    // The earlier of e1 and e2: where a piece starting in both arcs leaves one of them.
-    let first_end = || -> RootPoint {
-        if cmp(e1, e2) == Ordering::Less {
-            e1.clone()
-        } else {
-            e2.clone()
-        }
-    };
-    let piece = |from: &RootPoint, to: RootPoint| {
-        if from.same_point(&to) {
-            Overlap::Point(to)
-        } else {
-            Overlap::Arc(Arc::on_circle(
-                a.circle.clone(),
-                from.clone(),
-                to,
-                Orientation::Ccw,
-            ))
-        }
-    };
-    let mut pieces = Vec::new();
-    if cmp(s2, e2) == Ordering::Less {
-        // No wrap: [pos s2, min(pos e1, pos e2)] when pos s2 <= pos e1.
-        if cmp(s2, e1) != Ordering::Greater {
-            pieces.push(piece(s2, first_end()));
-        }
-    } else {
-        // Wrap: B = [pos s2, 2π) ∪ [0, pos e2]. A meets the second part in [0, min(e1, e2)]
-        // and the first in [pos s2, pos e1] when pos s2 <= pos e1.
-        pieces.push(piece(s1, first_end()));
-        if cmp(s2, e1) != Ordering::Greater {
-            pieces.push(piece(s2, e1.clone()));
-        }
-    }
-    match a.orientation {
-        Orientation::Ccw => pieces,
-        Orientation::Cw => pieces
-            .into_iter()
-            .rev()
-            .map(|p| match p {
-                Overlap::Arc(x) => Overlap::Arc(x.reversed()),
-                point => point,
-            })
-            .collect(),
-    }
 }

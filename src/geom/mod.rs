@@ -5,6 +5,7 @@ pub mod arc;
 pub(crate) mod bounds;
 pub mod coords;
 pub mod curve;
+pub mod intersect;
 pub mod polygon;
 pub mod real_curve;
 pub mod sweep_tree;
