@@ -4,10 +4,10 @@
 use super::{passes_exact, Bound};
 use crate::exact::rational as rat;
 use crate::exact::{OneRoot, Rational, Sign, SqrtSum};
-use crate::geodesic::atom::{Curve, K1Line};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::arc::Arc;
 use crate::geom::curve::{QPoint, RootPoint};
+use crate::geom::intersect::lines::{Curve, K1Line};
 use std::cmp::Ordering;
 
 /// A piece of a deciding curve inside τ.
@@ -278,7 +278,8 @@ pub(super) fn meet_boxed(
         let overlaps = |p: &[(f64, f64); 2], q: &[(f64, f64); 2]| {
             (0..2).all(|k| p[k].0 <= q[k].1 && q[k].0 <= p[k].1)
         };
-        if let Some(pts) = crate::geom::curve::circle_meets_f64(a.circle(), b.circle()) {
+        if let Some(pts) = crate::geom::intersect::circles::circle_meets_f64(a.circle(), b.circle())
+        {
             let on_both = |p: &[(f64, f64); 2]| {
                 overlaps(p, bx)
                     && overlaps(p, by)
@@ -294,7 +295,7 @@ pub(super) fn meet_boxed(
 }
 
 pub(super) fn meet(x: &Piece, y: &Piece) -> Vec<RootPoint> {
-    crate::geodesic::atom::meet(&x.curve(), &y.curve())
+    crate::geom::intersect::lines::meet(&x.curve(), &y.curve())
         .into_iter()
         .filter(|p| x.holds_on_curve(p) && y.holds_on_curve(p))
         .collect()

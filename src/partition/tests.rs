@@ -2,8 +2,8 @@
 
 use super::piece::k1;
 use super::*;
-use crate::geodesic::atom::K1Line;
 use crate::geom::arc::Arc;
+use crate::geom::intersect::lines::K1Line;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::new(n.into(), d.into())

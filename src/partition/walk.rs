@@ -6,9 +6,9 @@
 use super::{between_nums, Curves, Num, PartitionError, Piece};
 use crate::exact::predicates::orient2d_rational;
 use crate::exact::{OneRoot, Rational, Real, Sign, SqrtSum};
-use crate::geodesic::atom::{Curve, K1Line};
 use crate::geodesic::level::LevelPiece;
 use crate::geom::curve::QPoint;
+use crate::geom::intersect::lines::{Curve, K1Line};
 use crate::geom::Triangulation;
 use crate::strategy::{SExtPiece, State, Strategy};
 use std::cmp::Ordering;
@@ -191,7 +191,7 @@ pub fn along(
                     continue;
                 }
             }
-            for x in crate::geodesic::atom::meet(&seg, &curve) {
+            for x in crate::geom::intersect::lines::meet(&seg, &curve) {
                 if piece.holds(&x) {
                     cuts.extend(param(&x).map(Num::One));
                 }

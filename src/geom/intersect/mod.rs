@@ -21,4 +21,5 @@
 
 pub mod arcs;
 pub mod circles;
+pub(crate) mod lines;
 pub mod segments;
