@@ -22,4 +22,5 @@
 pub mod arcs;
 pub mod circles;
 pub(crate) mod lines;
+pub mod real;
 pub mod segments;
