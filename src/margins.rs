@@ -62,9 +62,10 @@ pub fn side_of_circle_f64(p: &RootPoint, c: &Circle) -> Option<Sign> {
     p.side_of_circle_f64(c)
 }
 
-/// `geom::curve::segment_misses_circle_f64`: `true` only when [p, q] certainly misses c.
+/// `geom::intersect::circles::segment_misses_circle_f64`: `true` only when [p, q] certainly
+/// misses c.
 pub fn segment_misses_circle_f64(p: &QPoint, q: &QPoint, c: &Circle) -> bool {
-    crate::geom::curve::segment_misses_circle_f64(p, q, c)
+    crate::geom::intersect::circles::segment_misses_circle_f64(p, q, c)
 }
 
 /// `partition::same_point`: exact equality of root points, screened by enclosures.

@@ -14,7 +14,6 @@
 //! bound. Arcs ([`super::arc`]), whose endpoint tests mix points with different radicands,
 //! fall back to the `Real` rung.
 
-pub(crate) use super::intersect::circles::segment_misses_circle_f64;
 pub use super::intersect::circles::{
     circle_circle, circle_meets_f64, line_circle, segment_circle, vertical_crossings, CircleCircle,
     LineCircle,
