@@ -32,7 +32,7 @@ pub struct Args {
 
 /// An intruder path from the start to an uncovered point p*, re-checked against the law.
 #[derive(Serialize)]
-pub(super) struct Counterexample {
+struct Counterexample {
     /// p*, strictly inside its cell.
     point: [String; 2],
     triangle: [u32; 3],
@@ -47,8 +47,6 @@ pub(super) struct Counterexample {
     time_at_point: Num,
     states_at_loss: Vec<State>,
     guards_at_loss: Vec<[Num; 2]>,
-    #[serde(skip)]
-    text: String,
 }
 
 #[derive(Serialize)]
@@ -64,8 +62,9 @@ struct CertifyReport {
     fixpoint: Fixpoint,
     #[serde(skip_serializing_if = "Option::is_none")]
     counterexample: Option<Counterexample>,
+    /// The human report, built instead of the JSON one (each costs decimals of exact values).
     #[serde(skip)]
-    setting: String,
+    text: String,
 }
 
 #[derive(Serialize)]
@@ -75,43 +74,49 @@ struct Fixpoint {
 
 impl Report for CertifyReport {
     fn text(&self) -> String {
-        let mut out = format!(
-            "{}: {}; {}, {}, {}, fixpoint after {}\n",
-            if self.counterexample.is_none() {
-                "TRACKED"
-            } else {
-                "ESCAPES"
-            },
-            self.setting,
-            crate::output::count(self.guards.len(), "guard"),
-            crate::output::count(self.cells, "cell"),
-            crate::output::count(self.regions, "region"),
-            crate::output::count(self.fixpoint.iterations, "iteration"),
-        );
-        if let Some(c) = &self.counterexample {
-            out += &c.text;
-        }
-        out
+        self.text.clone()
     }
 }
 
-pub(super) fn counterexample(
+/// The verdict in words, with the counterexample when the intruder escapes.
+fn certify_text(
+    s: &crate::law::strategy::Strategy,
+    tri: &crate::geom::Triangulation,
+    v: &crate::verify::verdict::Verdict,
+) -> String {
+    let mut out = format!(
+        "{}: {}; {}, {}, {}, fixpoint after {}\n",
+        if v.tracked() { "TRACKED" } else { "ESCAPES" },
+        super::curves::setting(s),
+        crate::output::count(s.guards.len(), "guard"),
+        crate::output::count(v.partition.cells.len(), "cell"),
+        crate::output::count(v.partition.regions.len(), "region"),
+        crate::output::count(v.fixpoint.iterations, "iteration"),
+    );
+    if let Some(c) = &v.counterexample {
+        out += &counterexample_text(s, tri, c);
+    }
+    out
+}
+
+/// The counterexample in words: p*, the path, the times, the guards when p* is reached.
+fn counterexample_text(
     s: &crate::law::strategy::Strategy,
     tri: &crate::geom::Triangulation,
     c: &crate::verify::verdict::Counterexample,
-    digits: usize,
-) -> Counterexample {
+) -> String {
     let pt = |p: &crate::geom::curve::QPoint| {
         format!("({}, {})", format_rational(&p[0]), format_rational(&p[1]))
     };
     let hv = |v: &crate::exact::Value| human(&v.to_string(), &v.to_decimal(HUMAN_DIGITS));
     let lost = Num::real(&c.time_lost, HUMAN_DIGITS);
+    let t = tri.triangles()[c.triangle];
     let mut text = format!(
         "uncovered point p* = {} in triangle {} {} {}\npath: {}\ncoverage first lost at t = {}; p* reached at t = {}\n",
         pt(&c.point),
-        tri.triangles()[c.triangle][0],
-        tri.triangles()[c.triangle][1],
-        tri.triangles()[c.triangle][2],
+        t[0],
+        t[1],
+        t[2],
         c.path.iter().map(pt).collect::<Vec<_>>().join(" -> "),
         human(&lost.exact, &lost.decimal),
         human(&c.time_at_point.to_string(), &c.time_at_point.to_decimal(HUMAN_DIGITS)),
@@ -130,6 +135,14 @@ pub(super) fn counterexample(
             hv(&p[1])
         );
     }
+    text
+}
+
+fn counterexample_json(
+    tri: &crate::geom::Triangulation,
+    c: &crate::verify::verdict::Counterexample,
+    digits: usize,
+) -> Counterexample {
     Counterexample {
         point: point(&c.point),
         triangle: tri.triangles()[c.triangle],
@@ -145,7 +158,6 @@ pub(super) fn counterexample(
             .iter()
             .map(|p| [Num::value(&p[0], digits), Num::value(&p[1], digits)])
             .collect(),
-        text,
     }
 }
 
@@ -185,8 +197,13 @@ impl Args {
             counterexample: v
                 .counterexample
                 .as_ref()
-                .map(|c| counterexample(&s, p.tri(), c, digits)),
-            setting: super::curves::setting(&s),
+                .filter(|_| self.out.json)
+                .map(|c| counterexample_json(p.tri(), c, digits)),
+            text: if self.out.json {
+                String::new()
+            } else {
+                certify_text(&s, p.tri(), &v)
+            },
         };
         emit(out, "certify", self.out.json, &rep)?;
         Ok(if v.tracked() { 0 } else { 1 })

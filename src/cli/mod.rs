@@ -361,6 +361,19 @@ mod tests {
         assert!(help.contains("Exit status"));
     }
 
+    /// The help's "at most 20,000 vertices" is the triangulator's real threshold.
+    #[test]
+    fn auto_triangulator_help_names_the_spade_threshold() {
+        use clap::ValueEnum;
+        let n = crate::geom::triangulate::SPADE_MAX_VERTICES;
+        let text = format!("{},{:03}", n / 1000, n % 1000);
+        let help = super::options::TriangulatorArg::Auto
+            .to_possible_value()
+            .and_then(|v| v.get_help().map(|h| h.to_string()))
+            .unwrap_or_default();
+        assert!(help.contains(&text), "{help} does not say {text}");
+    }
+
     /// One default for `--digits` in every command that has it.
     #[test]
     fn one_digits_default() {
