@@ -1,5 +1,5 @@
 //! The README's workflow runs as written: every `vigil …` line of its "workflow" section, in
-//! order, in a scratch folder (the repository's `examples/` reached by absolute path), with
+//! order, in a scratch folder (the repository's files reached by absolute path), with
 //! the exit statuses and verdicts the README states.
 
 #[test]
@@ -20,9 +20,12 @@ fn the_readme_workflow_runs_as_written() {
             let l = l.split(" #").next().unwrap().trim();
             l.split_whitespace()
                 .skip(1)
-                .map(|w| match w.strip_prefix("examples/") {
-                    Some(f) => root.join("examples").join(f).display().to_string(),
-                    None => w.to_string(),
+                .map(|w| {
+                    if w.starts_with("examples/") || w.starts_with("tests/data/") {
+                        root.join(w).display().to_string()
+                    } else {
+                        w.to_string()
+                    }
                 })
                 .collect()
         })
