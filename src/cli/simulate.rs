@@ -3,7 +3,7 @@
 
 use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
 use super::simulate_input::{self as input, Adversary, Certified};
-use super::{emit, Ctx, Report};
+use super::Ctx;
 use crate::error::{Error, ParseError};
 use crate::exact::rational::format_rational;
 use crate::exact::{Rational, Real};
@@ -167,14 +167,6 @@ pub(super) struct SimulateReport {
     line_of_sight: Option<LineOfSight>,
     #[serde(skip_serializing_if = "Option::is_none")]
     replay: Option<ReplayJson>,
-    #[serde(skip)]
-    text: String,
-}
-
-impl Report for SimulateReport {
-    fn text(&self) -> String {
-        self.text.clone()
-    }
 }
 
 /// (uncovered samples some guard sees, covered samples no guard sees).
@@ -186,13 +178,12 @@ fn sight_summary(sim: &Simulation) -> (usize, usize) {
     )
 }
 
-fn report(
+/// The simulation in words.
+fn report_text(
     s: &crate::law::strategy::Strategy,
     sim: &Simulation,
     replay: Option<&Replay>,
-    digits: usize,
-) -> SimulateReport {
-    let zero = crate::exact::SqrtSum::zero();
+) -> String {
     let hr = |x: &Real| {
         let n = Num::real(x, HUMAN_DIGITS);
         human(&n.exact, &n.decimal)
@@ -255,6 +246,18 @@ fn report(
             r.certified.time_at_point,
         );
     }
+    text
+}
+
+/// The simulation as `vigil/1` JSON (built only when printed: every time's decimal costs).
+fn report_json(
+    s: &crate::law::strategy::Strategy,
+    sim: &Simulation,
+    replay: Option<&Replay>,
+    digits: usize,
+) -> SimulateReport {
+    let zero = crate::exact::SqrtSum::zero();
+    let (seen, unseen) = sight_summary(sim);
     SimulateReport {
         ratio: format_rational(&s.ratio),
         metric: s.metric,
@@ -320,7 +323,6 @@ fn report(
             reaches_point: r.reaches_point,
             reproduced: r.reproduced(),
         }),
-        text,
     }
 }
 
@@ -357,12 +359,15 @@ impl Args {
             ));
         }
         let rep = certified.map(|c| replay_check(&sim, c));
-        emit(
-            out,
-            "simulate",
-            self.out.json,
-            &report(&s, &sim, rep.as_ref(), self.out.digits),
-        )?;
+        let text = if self.out.json {
+            crate::output::document(
+                "simulate",
+                &report_json(&s, &sim, rep.as_ref(), self.out.digits),
+            )
+        } else {
+            report_text(&s, &sim, rep.as_ref())
+        };
+        super::write_out(out, &text)?;
         Ok(0)
     }
 }
