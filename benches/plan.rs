@@ -39,6 +39,7 @@ fn opts() -> PlanOptions {
         metric: vigil::geodesic::Metric::Geodesic,
         type2: vigil::law::strategy::Type2::Exact,
         max_guards: None,
+        intruders: 1,
     }
 }
 

@@ -48,6 +48,7 @@ fn opts() -> RmaxOptions {
         metric: Metric::Geodesic,
         type2: Type2::Exact,
         max_decisions: 200,
+        intruders: 1,
     }
 }
 

@@ -71,6 +71,7 @@ fn main() {
                     metric: vigil::geodesic::Metric::Geodesic,
                     type2: vigil::law::strategy::Type2::Exact,
                     max_guards: None,
+                    intruders: 1,
                 };
                 runs += 1;
                 match plan(&scene.polygon, &tri, None, &opts, &mut |_, _| {}) {

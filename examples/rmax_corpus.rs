@@ -67,6 +67,7 @@ fn main() {
                 metric: vigil::geodesic::Metric::Geodesic,
                 type2: vigil::law::strategy::Type2::Exact,
                 max_decisions: 200,
+                intruders: 1,
             };
             let t0 = std::time::Instant::now();
             let name = path.file_name().and_then(|s| s.to_str()).unwrap_or("?");

@@ -62,6 +62,8 @@ pub enum SceneError {
     Ratio(String),
     #[error("the intruder start ({0}) is outside the polygon")]
     IntruderOutside(String),
+    #[error("intruders: {0}")]
+    Intruders(String),
     #[error("the deployment is incomplete: no guard endpoint is a vertex of {0}")]
     IncompleteDeployment(String),
     #[error("--guards: {0}")]

@@ -25,6 +25,7 @@ use crate::io::{self, Format, RawScene};
 use crate::law::strategy::{Strategy, Type2};
 use crate::limits::Limits;
 use crate::scene::Scene;
+use crate::verify::multi::MultiVerdict;
 use crate::verify::verdict::Verdict;
 use std::path::{Path, PathBuf};
 
@@ -192,6 +193,29 @@ impl Pipeline {
             law,
             &self.loaded.tri,
             self.loaded.scene.intruder.as_ref(),
+        )?)
+    }
+
+    /// The exact verdict of `law` for k intruders (issue 21, `verify::multi`) from the
+    /// scene's starts ([`Scene::starts`]).
+    pub fn verdict_k(&self, law: &Strategy, k: usize) -> Result<MultiVerdict, Error> {
+        let starts = self.loaded.scene.starts(k)?;
+        Ok(crate::verify::multi::certify_k(
+            law,
+            &self.loaded.tri,
+            &starts,
+            k,
+        )?)
+    }
+
+    /// [`Pipeline::verdict_k`] with every cell's outline kept for drawing.
+    pub fn verdict_k_drawn(&self, law: &Strategy, k: usize) -> Result<MultiVerdict, Error> {
+        let starts = self.loaded.scene.starts(k)?;
+        Ok(crate::verify::multi::certify_k_drawn(
+            law,
+            &self.loaded.tri,
+            &starts,
+            k,
         )?)
     }
 

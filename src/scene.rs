@@ -23,6 +23,8 @@ pub struct Scene {
     pub ratio: Option<Rational>,
     /// The intruder's start, inside the closed polygon.
     pub intruder: Option<[Rational; 2]>,
+    /// One start per intruder (the scene's `intruders`), inside the closed polygon.
+    pub intruders: Option<Vec<[Rational; 2]>>,
 }
 
 impl Scene {
@@ -42,19 +44,26 @@ impl Scene {
                 Some(q)
             }
         };
-        let intruder = match &raw.intruder {
-            None => None,
-            Some(p) => {
-                let q = [p[0].to_rational(), p[1].to_rational()];
-                if polygon.locate(&q) == Containment::Outside {
-                    return Err(Error::Scene(SceneError::IntruderOutside(format!(
-                        "{}, {}",
-                        format_rational(&q[0]),
-                        format_rational(&q[1])
-                    ))));
-                }
-                Some(q)
+        let inside = |p: &[crate::io::number::Num; 2]| {
+            let q = [p[0].to_rational(), p[1].to_rational()];
+            if polygon.locate(&q) == Containment::Outside {
+                return Err(Error::Scene(SceneError::IntruderOutside(format!(
+                    "{}, {}",
+                    format_rational(&q[0]),
+                    format_rational(&q[1])
+                ))));
             }
+            Ok(q)
+        };
+        let intruder = raw.intruder.as_ref().map(inside).transpose()?;
+        let intruders = match &raw.intruders {
+            Some(_) if raw.intruder.is_some() => {
+                return Err(Error::Scene(SceneError::Intruders(
+                    "give either \"intruder\" (one start for all) or \"intruders\" (one per intruder), not both".into(),
+                )))
+            }
+            Some(ps) => Some(ps.iter().map(inside).collect::<Result<Vec<_>, _>>()?),
+            None => None,
         };
         Ok(Scene {
             polygon,
@@ -62,7 +71,23 @@ impl Scene {
             guards: raw.guards.clone(),
             ratio,
             intruder,
+            intruders,
         })
+    }
+
+    /// The intruders' starts for k intruders: the scene's `intruders` (exactly k of them), or
+    /// its `intruder` for all, or none (the verdict picks). Another count is an input error.
+    pub fn starts(&self, k: usize) -> Result<Vec<[Rational; 2]>, Error> {
+        match (&self.intruders, &self.intruder) {
+            (Some(v), _) if v.len() == k => Ok(v.clone()),
+            (Some(v), _) => Err(Error::Scene(SceneError::Intruders(format!(
+                "the scene lists {} starts for {k} intruder{} (give one start per intruder, or \"intruder\" for one start shared by all)",
+                v.len(),
+                if k == 1 { "" } else { "s" }
+            )))),
+            (None, Some(p)) => Ok(vec![p.clone()]),
+            (None, None) => Ok(Vec::new()),
+        }
     }
 
     /// The scene's triangulation: the given diagonals (validated), else computed.

@@ -46,6 +46,7 @@ fn opts(r: Rational) -> PlanOptions {
         metric: Metric::Geodesic,
         type2: Type2::Exact,
         max_guards: None,
+        intruders: 1,
     }
 }
 
@@ -214,6 +215,7 @@ fn maximize_rmax_matches_brute_force_on_the_hexagon() {
         metric: Metric::Geodesic,
         type2: Type2::Exact,
         max_decisions: 200,
+        intruders: 1,
     };
     let opts = vigil::plan::maximize::MaxRmaxOptions {
         guards: Some(1),
@@ -324,6 +326,7 @@ fn maximize_rmax_local_search_finds_a_positive_bracket() {
             metric: Metric::Geodesic,
             type2: Type2::Exact,
             max_decisions: 200,
+            intruders: 1,
         },
         budget: 30,
     };
@@ -353,6 +356,7 @@ fn maximize_rmax_survives_a_refused_start() {
             metric: Metric::Geodesic,
             type2: Type2::Exact,
             max_decisions: 200,
+            intruders: 1,
         },
         budget: 200,
     };

@@ -84,9 +84,38 @@ fn report_pages_load_animate_and_draw_in_a_browser() {
     let (tracked, html_t) = report(&dir, &["--ratio", "1/4"], "tracked.html");
     assert!(html_t.contains("<b>tracked</b>"));
     assert!(html_t.contains("adversary random:1:6"));
-    for html in [&html_e, &html_t] {
+    // Two intruders (issue 21): both drawn and animated, the law for two.
+    let hub =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/intruders/hub.json");
+    let hub = hub.to_str().unwrap();
+    let (_, html_2e) = report(
+        &dir,
+        &[hub, "--ratio", "1/2", "--intruders", "2"],
+        "two-escapes.html",
+    );
+    assert!(html_2e.contains("<b>escapes</b> with 2 intruders"));
+    assert!(html_2e.contains("intruder 1: coverage lost at t ="));
+    assert_eq!(
+        html_2e.matches("stroke-dasharray").count(),
+        2,
+        "both paths drawn"
+    );
+    let (two, html_2t) = report(
+        &dir,
+        &[hub, "--ratio", "1/4", "--intruders", "2"],
+        "two-tracked.html",
+    );
+    assert!(html_2t.contains("<b>tracked</b> with 2 intruders"));
+    for html in [&html_e, &html_t, &html_2e, &html_2t] {
         self_contained(html);
         assert!(html.contains(r#"id="slider""#) && html.contains(r#"id="intruder""#));
+    }
+    for html in [&html_2e, &html_2t] {
+        assert!(
+            html.contains(r#"id="intruder1""#),
+            "the second intruder is drawn"
+        );
+        assert!(html.contains(r#""qc":["#), "its coverage is in every frame");
     }
     let Some(exe) = chromium() else {
         assert!(
@@ -96,7 +125,7 @@ fn report_pages_load_animate_and_draw_in_a_browser() {
         println!("no chromium: browser checks skipped (.ci/run installs it)");
         return;
     };
-    for (page, guards_move) in [(&escapes, true), (&tracked, false)] {
+    for (page, guards_move) in [(&escapes, true), (&tracked, false), (&two, false)] {
         let profile = dir.join(format!(
             "profile-{}",
             page.file_stem().unwrap().to_str().unwrap()

@@ -32,6 +32,7 @@ fn run(p: &Pipeline, width: Rational) -> RmaxReport {
         metric: Metric::Geodesic,
         type2: Type2::Exact,
         max_decisions: 200,
+        intruders: 1,
     };
     p.rmax(&opts, &mut |_| {}).unwrap()
 }

@@ -1,7 +1,7 @@
 //! `vigil certify`: the exact verdict at a ratio (SPEC §7), with the counterexample when
 //! the intruder escapes, and optionally the automaton.
 
-use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
+use super::options::{GuardArg, Input, IntrudersArg, LawOpts, OutputOpts, RatioArg};
 use super::{emit, Ctx, Report};
 use crate::error::Error;
 use crate::exact::rational::format_rational;
@@ -20,6 +20,8 @@ pub struct Args {
     pub law: LawOpts,
     #[command(flatten)]
     pub guards: GuardArg,
+    #[command(flatten)]
+    pub intruders: IntrudersArg,
     /// Write the hybrid automaton (modes, laws, regions, transitions) as JSON here.
     #[arg(long, value_name = "FILE")]
     pub automaton: Option<PathBuf>,
@@ -65,6 +67,31 @@ struct CertifyReport {
     /// The human report, built instead of the JSON one (each costs decimals of exact values).
     #[serde(skip)]
     text: String,
+}
+
+/// The report for k >= 2 intruders (`verify::multi`).
+#[derive(Serialize)]
+struct CertifyKReport {
+    /// "tracked" or "escapes".
+    verdict: &'static str,
+    intruders: usize,
+    ratio: String,
+    metric: crate::geodesic::Metric,
+    type2: crate::law::strategy::Type2,
+    guards: Vec<[usize; 2]>,
+    /// The single-intruder cells and regions the search combines.
+    cells: usize,
+    regions: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    counterexample: Option<super::multi::MultiJson>,
+    #[serde(skip)]
+    text: String,
+}
+
+impl Report for CertifyKReport {
+    fn text(&self) -> String {
+        self.text.clone()
+    }
 }
 
 #[derive(Serialize)]
@@ -166,11 +193,15 @@ impl Args {
         let p = self.guards.pipeline(&self.input, &ctx.limits)?;
         let r = self.ratio.of(p.scene(), &ctx.limits)?;
         let s = p.law(&r, self.law.metric(), self.law.type2())?;
-        let v = p.verdict(&s)?;
         let digits = self.out.digits;
         let write = |path: &PathBuf, text: String| {
             std::fs::write(path, text).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
         };
+        let k = self.intruders.of(p.scene());
+        if k >= 2 {
+            return self.run_k(&p, &s, k, out);
+        }
+        let v = p.verdict(&s)?;
         if let Some(path) = &self.automaton {
             write(
                 path,
@@ -204,6 +235,75 @@ impl Args {
             } else {
                 certify_text(&s, p.tri(), &v)
             },
+        };
+        emit(out, "certify", self.out.json, &rep)?;
+        Ok(if v.tracked() { 0 } else { 1 })
+    }
+}
+
+impl Args {
+    /// `certify --intruders K` for K >= 2: the k-intruder verdict and its configuration.
+    fn run_k(
+        &self,
+        p: &crate::pipeline::Pipeline,
+        s: &crate::law::strategy::Strategy,
+        k: usize,
+        out: &mut dyn std::io::Write,
+    ) -> Result<i32, Error> {
+        let v = p.verdict_k(s, k)?;
+        let digits = self.out.digits;
+        let write = |path: &PathBuf, text: String| {
+            std::fs::write(path, text).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
+        };
+        if let Some(path) = &self.automaton {
+            write(
+                path,
+                crate::verify::partition::automaton::to_json_k(
+                    s,
+                    &v.partition,
+                    &v.fixpoint,
+                    digits,
+                    k,
+                ),
+            )?;
+        }
+        if let Some(path) = &self.dot {
+            write(
+                path,
+                crate::verify::partition::automaton::to_dot(&v.partition, &v.fixpoint),
+            )?;
+        }
+        let text = if self.out.json {
+            String::new()
+        } else {
+            let mut t = format!(
+                "{} ({k} intruders): {}; {}, {}, {}\n",
+                if v.tracked() { "TRACKED" } else { "ESCAPES" },
+                super::curves::setting(s),
+                crate::output::count(s.guards.len(), "guard"),
+                crate::output::count(v.partition.cells.len(), "cell"),
+                crate::output::count(v.partition.regions.len(), "region"),
+            );
+            if let Some(c) = &v.counterexample {
+                t += &super::multi::text(s, p.tri(), c);
+            }
+            t
+        };
+        let rep = CertifyKReport {
+            verdict: if v.tracked() { "tracked" } else { "escapes" },
+            intruders: k,
+            ratio: format_rational(&s.ratio),
+            metric: s.metric,
+            type2: s.type2,
+            guards: s.guards.iter().map(|g| g.segment).collect(),
+            cells: v.partition.cells.len(),
+            regions: v.partition.regions.len(),
+            counterexample: v
+                .counterexample
+                .as_ref()
+                .filter(|_| self.out.json)
+                .map(|c| super::multi::json(p.tri(), c, digits)),
+            text,
         };
         emit(out, "certify", self.out.json, &rep)?;
         Ok(if v.tracked() { 0 } else { 1 })

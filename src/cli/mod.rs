@@ -16,6 +16,7 @@ mod curves;
 mod deploy;
 mod exact;
 mod law;
+mod multi;
 mod options;
 mod plan;
 mod render;
@@ -23,6 +24,7 @@ mod report;
 mod rmax;
 mod simulate;
 mod simulate_input;
+mod simulate_multi;
 mod triangulate;
 mod validate;
 

@@ -232,6 +232,26 @@ impl RatioArg {
     }
 }
 
+/// How many intruders (issue 21).
+#[derive(Args, Debug, Clone, Copy)]
+pub struct IntrudersArg {
+    /// The number of intruders K (each guard reacts to the most demanding one); else as many
+    /// as the scene's "intruders" lists, else 1.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub intruders: Option<u32>,
+}
+
+impl IntrudersArg {
+    /// The one rule for K: the flag, else the number of the scene's `intruders` starts, else 1.
+    pub fn of(&self, scene: &crate::scene::Scene) -> usize {
+        match (self.intruders, &scene.intruders) {
+            (Some(k), _) => k as usize,
+            (None, Some(v)) => v.len().max(1),
+            (None, None) => 1,
+        }
+    }
+}
+
 /// Digits of decimal companions, one default for every command.
 pub const DEFAULT_DIGITS: usize = 20;
 

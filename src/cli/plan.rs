@@ -1,7 +1,7 @@
 //! `vigil plan`: a deployment that certifiably tracks at a ratio, or (--maximize-rmax) one of
 //! --count guards with the largest certified r_max found; optionally written as a scene.
 
-use super::options::{rational_arg, spinner, Input, LawOpts, OutputOpts, RatioArg};
+use super::options::{rational_arg, spinner, Input, IntrudersArg, LawOpts, OutputOpts, RatioArg};
 use super::{emit, Ctx, Report};
 use crate::error::Error;
 use crate::exact::rational::format_rational;
@@ -37,6 +37,8 @@ pub struct Args {
     pub output: Option<PathBuf>,
     #[command(flatten)]
     pub law: LawOpts,
+    #[command(flatten)]
+    pub intruders: IntrudersArg,
     /// Add the wall-clock time (milliseconds) to the report.
     #[arg(long)]
     pub timings: bool,
@@ -55,6 +57,9 @@ pub(super) fn guard_list<'a>(guards: impl IntoIterator<Item = &'a [usize; 2]>) -
 
 #[derive(Serialize)]
 struct PlanReport {
+    /// k, for k >= 2 intruders (absent: one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    intruders: Option<usize>,
     ratio: String,
     guards: Vec<[usize; 2]>,
     count: usize,
@@ -166,6 +171,7 @@ impl Args {
                     metric: self.law.metric(),
                     type2: self.law.type2(),
                     max_decisions: 200,
+                    intruders: self.intruders.of(&l.scene),
                 },
                 budget: self.budget,
             };
@@ -228,6 +234,7 @@ impl Args {
             metric: self.law.metric(),
             type2: self.law.type2(),
             max_guards: self.max_guards,
+            intruders: self.intruders.of(&l.scene),
         };
         let bar = spinner("plan");
         bar.set_message("deploying and classifying");
@@ -248,8 +255,13 @@ impl Args {
         let scene = write_scene(&p.guards, Some(&opts.ratio))?;
         let time_ms = ms();
         let mut text = format!(
-            "tracked at r = {} with {} ({}lower bound {}; {} added, {} pruned)\n--guards {}\n{} ({} more decided by a zero triangle)",
+            "tracked at r = {}{} with {} ({}lower bound {}; {} added, {} pruned)\n--guards {}\n{} ({} more decided by a zero triangle)",
             format_rational(&opts.ratio),
+            if opts.intruders >= 2 {
+                format!(" by {} intruders", opts.intruders)
+            } else {
+                String::new()
+            },
             crate::output::count(p.guards.len(), "guard"),
             if p.optimal { "optimal; " } else { "" },
             p.lower_bound,
@@ -261,6 +273,7 @@ impl Args {
         );
         finish_text(&mut text, time_ms, scene.as_deref());
         let rep = PlanReport {
+            intruders: (opts.intruders >= 2).then_some(opts.intruders),
             ratio: format_rational(&opts.ratio),
             count: p.guards.len(),
             guards: p.guards,

@@ -1,7 +1,7 @@
 //! `vigil report`: a self-contained HTML page with the picture, the verdict, r_max, the
 //! coverage events and an animation.
 
-use super::options::{rational_arg, GuardArg, Input, LawOpts, OutputOpts, RatioArg};
+use super::options::{rational_arg, GuardArg, Input, IntrudersArg, LawOpts, OutputOpts, RatioArg};
 use super::simulate_input::{self as input, Adversary};
 use super::{emit, Ctx, Report};
 use crate::error::Error;
@@ -18,7 +18,8 @@ pub struct Args {
     /// The HTML file to write.
     #[arg(short, long, default_value = "report.html")]
     pub output: PathBuf,
-    /// The animated intruder when the verdict is tracked (see `simulate --adversary`).
+    /// The animated intruder when the verdict is tracked (see `simulate --adversary`); with
+    /// --intruders K, intruder q >= 2 walks random:q:6.
     #[arg(
         long,
         value_name = "NAME",
@@ -26,6 +27,8 @@ pub struct Args {
         allow_hyphen_values = true
     )]
     pub adversary: String,
+    #[command(flatten)]
+    pub intruders: IntrudersArg,
     /// Relative width of the r_max bracket.
     #[arg(long, value_name = "W", default_value = "1e-6")]
     pub width: String,
@@ -74,7 +77,7 @@ impl Args {
         let p = self.guards.pipeline(&self.input, &ctx.limits)?;
         let r = self.ratio.of(p.scene(), &ctx.limits)?;
         let s = p.law(&r, self.law.metric(), self.law.type2())?;
-        let v = p.verdict_drawn(&s)?;
+        let k = self.intruders.of(p.scene());
         let rmax = if self.no_rmax {
             None
         } else {
@@ -83,9 +86,14 @@ impl Args {
                 metric: self.law.metric(),
                 type2: self.law.type2(),
                 max_decisions: 200,
+                intruders: k,
             };
             Some(super::rmax::search(&p, &opts)?)
         };
+        if k >= 2 {
+            return self.run_k(&p, &s, k, &adv, rmax.as_ref(), ctx, out);
+        }
+        let v = p.verdict_drawn(&s)?;
         let (path, animation) = match &v.counterexample {
             Some(ce) => (ce.path.clone(), "the counterexample".to_string()),
             None => (
@@ -115,9 +123,11 @@ impl Args {
             title: &title,
             svg,
             law: &s,
-            verdict: &v,
+            run: crate::output::report::Run::One {
+                verdict: &v,
+                sim: &sim,
+            },
             rmax: rmax.as_ref(),
-            sim: &sim,
             animation: &animation,
             frames,
             digits: self.out.digits,
@@ -146,6 +156,91 @@ impl Args {
         };
         emit(out, "report", self.out.json, &summary)?;
         // The page was written: the command did its job whatever the verdict.
+        Ok(0)
+    }
+}
+
+impl Args {
+    /// `report --intruders K` for K >= 2: every intruder and its path, the k-intruder law.
+    #[allow(clippy::too_many_arguments)]
+    fn run_k(
+        &self,
+        p: &crate::pipeline::Pipeline,
+        s: &crate::law::strategy::Strategy,
+        k: usize,
+        adv: &Adversary,
+        rmax: Option<&crate::rmax::RmaxReport>,
+        ctx: &Ctx,
+        out: &mut dyn std::io::Write,
+    ) -> Result<i32, Error> {
+        let v = p.verdict_k_drawn(s, k)?;
+        let (paths, animation) = match &v.counterexample {
+            Some(ce) => (ce.paths.clone(), "the counterexample".to_string()),
+            None => {
+                let mut paths = Vec::with_capacity(k);
+                for q in 0..k {
+                    let (name, a) = if q == 0 {
+                        (self.adversary.clone(), adv.clone())
+                    } else {
+                        let name = format!("random:{}:6", q + 1);
+                        let a = Adversary::parse(&name, &ctx.limits)?;
+                        (name, a)
+                    };
+                    let start = match p.scene().intruders.as_ref().and_then(|v| v.get(q)) {
+                        Some(x) => x.clone(),
+                        None => super::simulate::start_of(p)?,
+                    };
+                    paths.push(input::adversary(&a, &name, s, p.tri(), &start)?);
+                }
+                (
+                    paths,
+                    format!("{k} adversaries ({}, then random:q:6)", self.adversary),
+                )
+            }
+        };
+        let (poly, tri, c) = (&p.scene().polygon, p.tri(), &p.classification);
+        let sim = crate::law::sim_multi::simulate_k(s, tri, &paths)?;
+        let canvas = crate::output::render::Canvas::of(poly);
+        let svg = crate::output::render::render_verdict(poly, tri, c, &Default::default(), s, &v);
+        let frames = crate::output::report::frames_k(
+            s,
+            tri,
+            &canvas,
+            &paths,
+            self.frames.clamp(2, crate::output::report::MAX_FRAMES),
+        );
+        let title = format!("vigil report: {} ({k} intruders)", self.input.name());
+        let page = crate::output::report::html(&crate::output::report::ReportParts {
+            title: &title,
+            svg,
+            law: s,
+            run: crate::output::report::Run::Many {
+                verdict: &v,
+                sim: &sim,
+            },
+            rmax,
+            animation: &animation,
+            frames,
+            digits: self.out.digits,
+        });
+        std::fs::write(&self.output, page)
+            .map_err(|e| Error::Io(format!("{}: {e}", self.output.display())))?;
+        let verdict = if v.tracked() { "tracked" } else { "escapes" };
+        let summary = ReportSummary {
+            output: self.output.display().to_string(),
+            verdict,
+            ratio: format_rational(&s.ratio),
+            events: sim.events.len(),
+            rmax: rmax.map(|x| super::rmax::rmax_value(&x.rmax, tri)),
+            text: format!(
+                "wrote {}: {verdict} with {k} intruders at r = {}, {} animated\n",
+                self.output.display(),
+                format_rational(&s.ratio),
+                animation
+            ),
+            animation,
+        };
+        emit(out, "report", self.out.json, &summary)?;
         Ok(0)
     }
 }

@@ -1,7 +1,7 @@
 //! `vigil rmax`: the certified bracket around r_max, its decisions, and the paper's closed
 //! forms compared against it (SPEC §8).
 
-use super::options::{rational_arg, spinner, GuardArg, Input, LawOpts, OutputOpts};
+use super::options::{rational_arg, spinner, GuardArg, Input, IntrudersArg, LawOpts, OutputOpts};
 use super::{emit, Ctx, Report};
 use crate::error::Error;
 use crate::exact::rational::format_rational;
@@ -26,6 +26,8 @@ pub struct Args {
     pub law: LawOpts,
     #[command(flatten)]
     pub guards: GuardArg,
+    #[command(flatten)]
+    pub intruders: IntrudersArg,
     /// Add wall-clock times (milliseconds) to the report; without it the output depends on
     /// the input alone.
     #[arg(long)]
@@ -147,6 +149,9 @@ struct Witness {
     ratio: String,
     point: [String; 2],
     triangle: [u32; 3],
+    /// k >= 2 intruders: how many others the configuration needs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    helpers: Option<usize>,
 }
 
 #[derive(Serialize)]
@@ -180,6 +185,13 @@ struct Timings {
 
 #[derive(Serialize)]
 struct RmaxJson {
+    /// k, for k >= 2 intruders (absent: one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    intruders: Option<usize>,
+    /// k >= 2: whether the verdict is proven monotone in r (no type-2 guard); when false
+    /// a bracket is a transition (tracked at lo, escapes at hi), not a bracket of r_max.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    monotone: Option<bool>,
     rmax: RmaxValue,
     width: String,
     width_reached: bool,
@@ -269,18 +281,26 @@ fn report(
                     Face::Edge(a, b) => format!("edge {a}-{b}"),
                     Face::Interior => "its interior".into(),
                 },
-                r.witness.as_ref().map_or(
-                    format!(
+                match (&r.witness, &r.multi_witness) {
+                    (Some((q, _)), _) | (None, Some((q, _))) =>
+                        format!("cross-checked: escapes at r = {}", format_rational(q)),
+                    (None, None) => format!(
                         "not cross-checked: {} at small ratios refused",
                         crate::output::count(r.refused, "verdict")
                     ),
-                    |(q, _)| format!("cross-checked: escapes at r = {}", format_rational(q))
-                ),
+                },
             )
         }
         Rmax::Infinite { at } => format!(
             "r_max = +inf: tracked at r = {} (beyond it nothing changes)\n",
             format_rational(at)
+        ),
+        Rmax::Bracket { .. } if !r.monotone => format!(
+            "a transition in [lo, hi] = {} (tracked at lo, escapes at hi); the verdict for {} \
+             intruders is not proven monotone in r with type-2 guards, so r_max may lie above hi{}\n",
+            rmax_text(&r.rmax).trim_start_matches("r_max in "),
+            opts.intruders,
+            if r.width_reached { "" } else { "; width not reached" }
         ),
         Rmax::Bracket { .. } => format!(
             "{} (tracked at lo, escapes at hi){}\n",
@@ -332,7 +352,12 @@ fn report(
         crate::output::count(r.paper.pairs.len(), "pair")
     );
 
+    if opts.intruders >= 2 {
+        text = format!("{} intruders: {text}", opts.intruders);
+    }
     RmaxJson {
+        intruders: (opts.intruders >= 2).then_some(opts.intruders),
+        monotone: (opts.intruders >= 2).then_some(r.monotone),
         rmax: rmax_value(&r.rmax, tri),
         width: format_rational(&opts.width),
         width_reached: r.width_reached,
@@ -351,11 +376,21 @@ fn report(
                 ms: elapsed.map(|_| d.millis),
             })
             .collect(),
-        witness: r.witness.as_ref().map(|(q, ce)| Witness {
-            ratio: format_rational(q),
-            point: crate::output::point(&ce.point),
-            triangle: tri.triangles()[ce.triangle],
-        }),
+        witness: match (&r.witness, &r.multi_witness) {
+            (Some((q, ce)), _) => Some(Witness {
+                ratio: format_rational(q),
+                point: crate::output::point(&ce.point),
+                triangle: tri.triangles()[ce.triangle],
+                helpers: None,
+            }),
+            (None, Some((q, ce))) => Some(Witness {
+                ratio: format_rational(q),
+                point: crate::output::point(&ce.point),
+                triangle: tri.triangles()[ce.triangle],
+                helpers: Some(ce.helpers),
+            }),
+            (None, None) => None,
+        },
         single_thresholds: Singles {
             count: r.singles.len(),
             min: min_single.map(|t| th(t, None)),
@@ -395,6 +430,7 @@ impl Args {
             metric: self.law.metric(),
             type2: self.law.type2(),
             max_decisions: self.max_decisions,
+            intruders: self.intruders.of(p.scene()),
         };
         let t0 = std::time::Instant::now();
         let r = search(&p, &opts)?;

@@ -1,7 +1,7 @@
 //! `vigil simulate`: the intruder along a polyline (given, an adversary, or a certify
 //! counterexample replayed), the guards by the law, coverage events at exact times.
 
-use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
+use super::options::{GuardArg, Input, IntrudersArg, LawOpts, OutputOpts, RatioArg};
 use super::simulate_input::{self as input, Adversary, Certified};
 use super::Ctx;
 use crate::error::{Error, ParseError};
@@ -20,22 +20,26 @@ pub struct Args {
     #[command(flatten)]
     pub ratio: RatioArg,
     /// The intruder's polyline: a JSON file `{"path": [[x, y], ...]}` (or a bare list).
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["adversary", "replay"])]
-    pub path: Option<PathBuf>,
+    /// Repeat for several intruders (then the --adversary ones follow, in order).
+    #[arg(long, value_name = "FILE", conflicts_with = "replay")]
+    pub path: Vec<PathBuf>,
     /// A generated intruder: shortest:X,Y | random:SEED (or random:SEED:STEPS, default 8
     /// steps) | oscillate:GUARD (or oscillate:GUARD:K, default 3 round trips); at most 1000
     /// steps or round trips; from the scene's intruder start, else the centroid of the
-    /// first triangle.
+    /// first triangle (intruder q from the scene's q-th "intruders" start). Repeat for
+    /// several intruders.
     #[arg(
         long,
         value_name = "NAME",
         conflicts_with = "replay",
         allow_hyphen_values = true
     )]
-    pub adversary: Option<String>,
+    pub adversary: Vec<String>,
     /// Replay the counterexample of a `vigil certify --json` output saved to this file: the
     /// intruder must be first uncovered exactly at its `time_lost` and reach p* uncovered
-    /// exactly at its `time_at_point` (the report says whether it was reproduced).
+    /// exactly at its `time_at_point` (the report says whether it was reproduced). A
+    /// k-intruder counterexample (`certify --intruders K --json`) replays every intruder's
+    /// path: the uncovered one must be uncovered once all have arrived, at its `time`.
     #[arg(long, value_name = "FILE")]
     pub replay: Option<PathBuf>,
     /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
@@ -45,6 +49,9 @@ pub struct Args {
     pub law: LawOpts,
     #[command(flatten)]
     pub guards: GuardArg,
+    /// The number of intruders: as many as the paths and adversaries given (must match).
+    #[command(flatten)]
+    pub intruders: IntrudersArg,
     #[command(flatten)]
     pub out: OutputOpts,
 }
@@ -328,20 +335,37 @@ fn report_json(
 
 impl Args {
     pub(super) fn run(&self, ctx: &Ctx, out: &mut dyn std::io::Write) -> Result<i32, Error> {
-        // The intruder's argument is checked before the (costly) law is built.
-        let adversary = self
+        // The intruders' arguments are checked before the (costly) law is built.
+        let adversaries = self
             .adversary
-            .as_deref()
-            .map(|a| Adversary::parse(a, &ctx.limits).map(|p| (a, p)))
-            .transpose()?;
+            .iter()
+            .map(|a| Adversary::parse(a, &ctx.limits).map(|p| (a.as_str(), p)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let given = self.path.len() + adversaries.len();
+        let k = self
+            .intruders
+            .intruders
+            .map_or(given.max(1), |k| k as usize);
+        if given > 0 && given != k {
+            return Err(Error::Parse(ParseError::new(format!(
+                "--intruders {k}, but {} given (one --path or --adversary per intruder)",
+                count(given, "intruder path")
+            ))));
+        }
+        let replayed = match &self.replay {
+            Some(f) => Some(input::read_any_replay(f, &ctx.limits)?),
+            None => None,
+        };
         let p = self.guards.pipeline(&self.input, &ctx.limits)?;
         let r = self.ratio.of(p.scene(), &ctx.limits)?;
         let s = p.law(&r, self.law.metric(), self.law.type2())?;
+        if k >= 2 || matches!(replayed, Some(input::Replayed::Many(_))) {
+            return self.run_k(&p, &s, &adversaries, replayed, ctx, out);
+        }
         let mut certified = None;
-        let points = match (&self.path, adversary.as_ref(), &self.replay) {
+        let points = match (self.path.first(), adversaries.first(), replayed) {
             (Some(f), _, _) => input::read_path(f, &ctx.limits)?,
-            (_, _, Some(f)) => {
-                let (pts, times) = input::read_replay(f, &ctx.limits)?;
+            (_, _, Some(input::Replayed::One(pts, times))) => {
                 certified = Some(times);
                 pts
             }
@@ -366,6 +390,68 @@ impl Args {
             )
         } else {
             report_text(&s, &sim, rep.as_ref())
+        };
+        super::write_out(out, &text)?;
+        Ok(0)
+    }
+}
+
+impl Args {
+    /// K >= 2 intruders: their paths (files, then adversaries from the scene's starts), or a
+    /// k-intruder counterexample's, through `law::sim_multi`.
+    fn run_k(
+        &self,
+        p: &crate::pipeline::Pipeline,
+        s: &crate::law::strategy::Strategy,
+        adversaries: &[(&str, Adversary)],
+        replayed: Option<input::Replayed>,
+        ctx: &Ctx,
+        out: &mut dyn std::io::Write,
+    ) -> Result<i32, Error> {
+        let mut certified = None;
+        let paths: Vec<Vec<crate::geom::curve::QPoint>> = match replayed {
+            Some(input::Replayed::Many(c)) => {
+                let paths = c.paths.clone();
+                certified = Some(c);
+                paths
+            }
+            Some(input::Replayed::One(..)) => {
+                return Err(Error::Parse(ParseError::new(
+                    "--replay holds a one-intruder counterexample: replay it without --intruders",
+                )))
+            }
+            None => {
+                let mut paths = Vec::new();
+                for f in &self.path {
+                    paths.push(input::read_path(f, &ctx.limits)?);
+                }
+                for (name, adv) in adversaries {
+                    let q = paths.len();
+                    let start = match p.scene().intruders.as_ref().and_then(|v| v.get(q)) {
+                        Some(x) => x.clone(),
+                        None => start_of(p)?,
+                    };
+                    paths.push(input::adversary(adv, name, s, p.tri(), &start)?);
+                }
+                if paths.is_empty() {
+                    return Err(Error::Parse(ParseError::new(
+                        "give the intruders: one --path FILE or --adversary NAME each, or --replay CERT",
+                    )));
+                }
+                paths
+            }
+        };
+        let sim = crate::law::sim_multi::simulate_k(s, p.tri(), &paths)?;
+        if !sim.speed_ok {
+            return Err(Error::Internal(
+                "a guard moved faster than v_g: the law's Lipschitz bound is violated".into(),
+            ));
+        }
+        let rep = certified.map(|c| super::simulate_multi::ReplayK::check(&sim, c));
+        let text = if self.out.json {
+            super::simulate_multi::json(s, &sim, rep.as_ref(), self.out.digits)
+        } else {
+            super::simulate_multi::text(s, &sim, rep.as_ref())
         };
         super::write_out(out, &text)?;
         Ok(0)

@@ -194,14 +194,75 @@ fn certified_time(
     }
 }
 
-/// The counterexample of a `vigil certify --json` output: its path and certified times, all
-/// three required.
-pub(super) fn read_replay(
-    path: &std::path::Path,
-    limits: &Limits,
-) -> Result<(Vec<QPoint>, Certified), Error> {
+/// A k-intruder counterexample (`certify --intruders K --json`): every intruder's path, which
+/// one is uncovered, and the certified time the configuration stands.
+pub(super) struct CertifiedK {
+    pub paths: Vec<Vec<QPoint>>,
+    pub uncovered: usize,
+    pub time_text: String,
+    pub time: Real,
+}
+
+/// What `--replay` holds: one intruder's counterexample, or k intruders'.
+pub(super) enum Replayed {
+    One(Vec<QPoint>, Certified),
+    Many(CertifiedK),
+}
+
+/// The counterexample of a `vigil certify --json` output, for one intruder or several (it
+/// has `counterexample.intruders`).
+pub(super) fn read_any_replay(path: &std::path::Path, limits: &Limits) -> Result<Replayed, Error> {
     let flag = format!("--replay {}", path.display());
     let v = read_json(path, &flag, limits)?;
+    let list = v
+        .get("counterexample")
+        .and_then(|c| c.get("intruders"))
+        .and_then(|l| l.as_array());
+    let Some(list) = list else {
+        return read_replay_value(v, &flag, limits).map(|(p, c)| Replayed::One(p, c));
+    };
+    let ce = v
+        .get("counterexample")
+        .and_then(|c| c.as_object())
+        .ok_or_else(|| bad(format!("{flag}: counterexample: expected an object")))?;
+    let mut paths = Vec::with_capacity(list.len());
+    for (q, item) in list.iter().enumerate() {
+        let at = format!("{flag}: counterexample.intruders[{q}].path");
+        let p = item.get("path").ok_or_else(|| bad_at(&at, "missing"))?;
+        paths.push(points(p, &at, limits)?);
+    }
+    if paths.is_empty() || paths.iter().any(Vec::is_empty) {
+        return Err(bad(format!(
+            "{flag}: counterexample.intruders: every intruder needs a path"
+        )));
+    }
+    let uncovered = ce
+        .get("uncovered")
+        .and_then(|u| u.as_u64())
+        .map(|u| u as usize)
+        .filter(|&u| u < paths.len())
+        .ok_or_else(|| {
+            bad_at(
+                &format!("{flag}: counterexample.uncovered"),
+                "missing, or not the index of one of the intruders",
+            )
+        })?;
+    let (time_text, time) = certified_time(ce, "time", &flag)?;
+    Ok(Replayed::Many(CertifiedK {
+        paths,
+        uncovered,
+        time_text,
+        time,
+    }))
+}
+
+/// The counterexample of a `vigil certify --json` output: its path and certified times, all
+/// three required.
+fn read_replay_value(
+    v: serde_json::Value,
+    flag: &str,
+    limits: &Limits,
+) -> Result<(Vec<QPoint>, Certified), Error> {
     let obj = v.as_object().ok_or_else(|| {
         bad(format!(
             "{flag}: expected the JSON object of `vigil certify --json`, got {}",
@@ -234,8 +295,8 @@ pub(super) fn read_replay(
         &at,
         limits,
     )?;
-    let (time_lost, lost) = certified_time(ce, "time_lost", &flag)?;
-    let (time_at_point, at_point) = certified_time(ce, "time_at_point", &flag)?;
+    let (time_lost, lost) = certified_time(ce, "time_lost", flag)?;
+    let (time_at_point, at_point) = certified_time(ce, "time_at_point", flag)?;
     Ok((
         pts,
         Certified {

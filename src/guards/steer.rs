@@ -41,9 +41,14 @@ pub fn classify(
 
 /// The triangles with a zero face under the classification: each fails at every r > 0.
 pub fn zero_triangles_of(c: &Classification, tri: &Triangulation) -> Vec<usize> {
+    zero_triangles_of_k(c, tri, 1)
+}
+
+/// [`zero_triangles_of`] for k intruders (`rmax::zero_face_k`).
+pub fn zero_triangles_of_k(c: &Classification, tri: &Triangulation, k: usize) -> Vec<usize> {
     let g = crate::rmax::coverers(c);
     (0..tri.triangles().len())
-        .filter(|&t| crate::rmax::zero_face(&g, tri, t).is_some())
+        .filter(|&t| crate::rmax::zero_face_k(&g, tri, t, k).is_some())
         .collect()
 }
 
@@ -53,7 +58,17 @@ pub fn zero_triangles(
     tri: &Triangulation,
     guards: &[[usize; 2]],
 ) -> Result<Vec<usize>, Error> {
-    Ok(zero_triangles_of(&classify(poly, tri, guards)?, tri))
+    zero_triangles_k(poly, tri, guards, 1)
+}
+
+/// [`zero_triangles`] for k intruders.
+pub fn zero_triangles_k(
+    poly: &Polygon,
+    tri: &Triangulation,
+    guards: &[[usize; 2]],
+    k: usize,
+) -> Result<Vec<usize>, Error> {
+    Ok(zero_triangles_of_k(&classify(poly, tri, guards)?, tri, k))
 }
 
 /// The result of `steer`.
@@ -202,6 +217,19 @@ pub fn steer(
     guards: &[[usize; 2]],
     budget: usize,
 ) -> Result<Steered, Error> {
+    steer_k(poly, tri, guards, budget, 1)
+}
+
+/// [`steer`] toward fewer zero triangles for k intruders.
+pub fn steer_k(
+    poly: &Polygon,
+    tri: &Triangulation,
+    guards: &[[usize; 2]],
+    budget: usize,
+    k: usize,
+) -> Result<Steered, Error> {
+    let zero_triangles =
+        |p: &Polygon, t: &Triangulation, g: &[[usize; 2]]| zero_triangles_k(p, t, g, k);
     let norm = |g: &[[usize; 2]]| {
         let mut k: Vec<[usize; 2]> = g.iter().map(|e| key(*e)).collect();
         k.sort_unstable();
@@ -366,6 +394,19 @@ pub fn reduce(
     guards: &[[usize; 2]],
     budget: usize,
 ) -> Result<Reduced, Error> {
+    reduce_k(poly, tri, guards, budget, 1)
+}
+
+/// [`reduce`], keeping the deployment free of zero triangles for k intruders.
+pub fn reduce_k(
+    poly: &Polygon,
+    tri: &Triangulation,
+    guards: &[[usize; 2]],
+    budget: usize,
+    k: usize,
+) -> Result<Reduced, Error> {
+    let zero_triangles =
+        |p: &Polygon, t: &Triangulation, g: &[[usize; 2]]| zero_triangles_k(p, t, g, k);
     let mut cur = guards.to_vec();
     let mut spent = 1usize;
     let size = cur.len();

@@ -153,13 +153,14 @@ fn index_pairs(v: &Value, path: &str) -> Result<Vec<[usize; 2]>, Error> {
     Ok(out)
 }
 
-const SCENE_KEYS: [&str; 6] = [
+const SCENE_KEYS: [&str; 7] = [
     "format",
     "polygon",
     "triangulation",
     "guards",
     "ratio",
     "intruder",
+    "intruders",
 ];
 
 /// Parse a vigil-scene/1 document.
@@ -217,6 +218,23 @@ pub fn parse_scene(bytes: &[u8], limits: &Limits) -> Result<RawScene, Error> {
             .transpose()?,
         intruder: opt("intruder")
             .map(|p| point(p, "intruder", limits, false))
+            .transpose()?,
+        intruders: opt("intruders")
+            .map(|v| {
+                let a = v.as_array().ok_or_else(|| {
+                    perr(
+                        "intruders",
+                        format!("expected an array of points, found {}", kind(v)),
+                    )
+                })?;
+                if a.is_empty() {
+                    return Err(perr("intruders", "expected at least one start"));
+                }
+                a.iter()
+                    .enumerate()
+                    .map(|(i, p)| point(p, &format!("intruders[{i}]"), limits, false))
+                    .collect::<Result<Vec<_>, _>>()
+            })
             .transpose()?,
     })
 }

@@ -35,6 +35,8 @@ pub struct RawScene {
     pub guards: Option<Vec<[usize; 2]>>,
     pub ratio: Option<Num>,
     pub intruder: Option<[Num; 2]>,
+    /// One start per intruder (`--intruders K`; exclusive with `intruder`).
+    pub intruders: Option<Vec<[Num; 2]>>,
 }
 
 /// The format implied by a file name and, for `.json`, by its content.
@@ -123,6 +125,12 @@ pub fn write_scene(raw: &RawScene) -> String {
     }
     if let Some(p) = &raw.intruder {
         m.insert("intruder".into(), pair(p));
+    }
+    if let Some(ps) = &raw.intruders {
+        m.insert(
+            "intruders".into(),
+            serde_json::Value::Array(ps.iter().map(pair).collect()),
+        );
     }
     // Invariant: serializing a `serde_json::Value` cannot fail (string keys, no custom
     // `Serialize`), so the empty fallback is never taken.

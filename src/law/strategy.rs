@@ -67,7 +67,7 @@ pub enum StrategyError {
 }
 
 /// Where a guard stands for one intruder position.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum State {
     /// At v_1 (the first endpoint as listed).

@@ -46,15 +46,55 @@ pub fn render_law(
 
 /// [`render_law`] plus the verdict: every region's cells filled in one colour per region
 /// (uncovered cells red), and for ESCAPES the counterexample path (magenta) and p*.
-pub fn render_verdict(
+pub fn render_verdict<'a>(
     poly: &Polygon,
     tri: &Triangulation,
     c: &Classification,
     opts: &RenderOptions,
     law: &crate::law::strategy::Strategy,
-    verdict: &crate::verify::verdict::Verdict,
+    verdict: impl Into<VerdictPicture<'a>>,
 ) -> String {
-    render_inner(poly, tri, c, opts, Some(law), Some(verdict))
+    render_inner(poly, tri, c, opts, Some(law), Some(verdict.into()))
+}
+
+/// What a verdict adds to the picture: the cells (coloured by region, uncovered ones red),
+/// the counterexample's paths (one per intruder) and p*.
+pub struct VerdictPicture<'a> {
+    pub partition: &'a crate::verify::partition::Partition,
+    pub paths: Vec<&'a [crate::geom::curve::QPoint]>,
+    pub point: Option<&'a crate::geom::curve::QPoint>,
+}
+
+impl<'a> From<&'a crate::verify::verdict::Verdict> for VerdictPicture<'a> {
+    fn from(v: &'a crate::verify::verdict::Verdict) -> Self {
+        VerdictPicture {
+            partition: &v.partition,
+            paths: v.counterexample.iter().map(|c| c.path.as_slice()).collect(),
+            point: v.counterexample.as_ref().map(|c| &c.point),
+        }
+    }
+}
+
+impl<'a> From<&'a crate::verify::multi::MultiVerdict> for VerdictPicture<'a> {
+    fn from(v: &'a crate::verify::multi::MultiVerdict) -> Self {
+        VerdictPicture {
+            partition: &v.partition,
+            paths: v
+                .counterexample
+                .iter()
+                .flat_map(|c| c.paths.iter().map(Vec::as_slice))
+                .collect(),
+            point: v.counterexample.as_ref().map(|c| &c.point),
+        }
+    }
+}
+
+/// The colour of intruder q's path (intruder 0 the counterexample's magenta).
+pub fn intruder_colour(q: usize) -> &'static str {
+    const C: [&str; 6] = [
+        "#c000c0", "#0070c0", "#e07000", "#008060", "#7030a0", "#a05000",
+    ];
+    C[q % C.len()]
 }
 
 /// The picture's frame: world coordinates (doubles, drawing only) onto a 1000-unit-wide
@@ -113,7 +153,7 @@ fn render_inner(
     c: &Classification,
     opts: &RenderOptions,
     law: Option<&crate::law::strategy::Strategy>,
-    verdict: Option<&crate::verify::verdict::Verdict>,
+    verdict: Option<VerdictPicture<'_>>,
 ) -> String {
     let n = poly.n();
     let pts: Vec<[f64; 2]> = (0..n)
@@ -280,18 +320,20 @@ fn render_inner(
                     ))),
             );
         }
-        if let Some(ce) = &v.counterexample {
-            let f = |p: &crate::geom::curve::QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
-            let trail: Vec<[f64; 2]> = ce.path.iter().map(f).collect();
+        let f = |p: &crate::geom::curve::QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+        for (k, trail) in v.paths.iter().enumerate() {
+            let trail: Vec<[f64; 2]> = trail.iter().map(f).collect();
             counterexample = counterexample.add(
                 svg::node::element::Polyline::new()
                     .set("points", path(&trail))
                     .set("fill", "none")
-                    .set("stroke", "#c000c0")
+                    .set("stroke", intruder_colour(k))
                     .set("stroke-width", stroke * 2.5)
                     .set("stroke-dasharray", "8 4"),
             );
-            let q = map(f(&ce.point));
+        }
+        if let Some(point) = v.point {
+            let q = map(f(point));
             counterexample = counterexample.add(
                 svg::node::element::Circle::new()
                     .set("cx", q[0])

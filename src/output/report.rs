@@ -12,9 +12,11 @@ use crate::exact::{Rational, Value};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
 use crate::law::sim::{EventKind, Simulation};
+use crate::law::sim_multi::MultiSimulation;
 use crate::law::strategy::{State, Strategy};
 use crate::output::render::Canvas;
 use crate::rmax::{Rmax, RmaxReport};
+use crate::verify::multi::MultiVerdict;
 use crate::verify::verdict::Verdict;
 use serde_json::json;
 
@@ -29,6 +31,9 @@ pub struct Frame {
     pub guards: Vec<[f64; 2]>,
     pub states: Vec<State>,
     pub covered: bool,
+    /// With k >= 2 intruders: intruders 2..k and whether each is covered.
+    pub others: Vec<[f64; 2]>,
+    pub others_covered: Vec<bool>,
 }
 
 fn v64(v: &Value) -> f64 {
@@ -72,6 +77,8 @@ pub fn frames(
                 .collect(),
             states: pl.iter().map(|x| x.state).collect(),
             covered,
+            others: Vec::new(),
+            others_covered: Vec::new(),
         });
     };
     let Some(first) = path.first() else {
@@ -99,6 +106,87 @@ pub fn frames(
     out
 }
 
+/// Frames for k intruders at common times (drawing): at each, every intruder at a rational
+/// point of its path near that time (the double parameter of its leg, read exactly; after its
+/// end, at its end), and the law for k intruders evaluated exactly there.
+pub fn frames_k(
+    s: &Strategy,
+    tri: &Triangulation,
+    canvas: &Canvas,
+    paths: &[Vec<QPoint>],
+    budget: usize,
+) -> Vec<Frame> {
+    let r = to_f64_approx(&s.ratio).max(f64::MIN_POSITIVE);
+    let f = |p: &QPoint| [to_f64_approx(&p[0]), to_f64_approx(&p[1])];
+    let legs: Vec<Vec<f64>> = paths
+        .iter()
+        .map(|p| {
+            p.windows(2)
+                .map(|w| {
+                    let (a, b) = (f(&w[0]), f(&w[1]));
+                    (b[0] - a[0]).hypot(b[1] - a[1]) / r
+                })
+                .collect()
+        })
+        .collect();
+    let total = legs
+        .iter()
+        .map(|l| l.iter().sum::<f64>())
+        .fold(0.0f64, f64::max);
+    let at = |q: usize, t: f64| -> Option<QPoint> {
+        let path = &paths[q];
+        let mut t0 = 0.0;
+        for (j, &d) in legs[q].iter().enumerate() {
+            if t <= t0 + d && d > 0.0 {
+                let u = crate::exact::rational::from_f64_exact(((t - t0) / d).clamp(0.0, 1.0))?;
+                let (a, b) = (&path[j], &path[j + 1]);
+                return Some([&a[0] + &u * (&b[0] - &a[0]), &a[1] + &u * (&b[1] - &a[1])]);
+            }
+            t0 += d;
+        }
+        path.last().cloned()
+    };
+    let mut out = Vec::new();
+    let n = budget.max(2);
+    for k in 0..n {
+        let t = total * k as f64 / (n - 1) as f64;
+        let Some(pts): Option<Vec<QPoint>> = (0..paths.len()).map(|q| at(q, t)).collect() else {
+            continue;
+        };
+        let Some(pl) = s.placements_k(&pts) else {
+            continue;
+        };
+        let cov: Vec<bool> = (0..pts.len())
+            .map(|q| !s.uncovered(tri, &s.covered(tri, &pl), &pts[q]))
+            .collect();
+        out.push(Frame {
+            time: t,
+            intruder: canvas.map(f(&pts[0])),
+            guards: pl
+                .iter()
+                .map(|x| canvas.map([v64(&x.position[0]), v64(&x.position[1])]))
+                .collect(),
+            states: pl.iter().map(|x| x.state).collect(),
+            covered: cov[0],
+            others: pts[1..].iter().map(|p| canvas.map(f(p))).collect(),
+            others_covered: cov[1..].to_vec(),
+        });
+    }
+    out
+}
+
+/// What the page reports: one intruder's verdict and simulation, or k intruders'.
+pub enum Run<'a> {
+    One {
+        verdict: &'a Verdict,
+        sim: &'a Simulation,
+    },
+    Many {
+        verdict: &'a MultiVerdict,
+        sim: &'a MultiSimulation,
+    },
+}
+
 /// Escape text for HTML.
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -110,9 +198,8 @@ pub struct ReportParts<'a> {
     pub title: &'a str,
     pub svg: String,
     pub law: &'a Strategy,
-    pub verdict: &'a Verdict,
+    pub run: Run<'a>,
     pub rmax: Option<&'a RmaxReport>,
-    pub sim: &'a Simulation,
     /// What the animation shows ("the counterexample", "adversary random:1:6").
     pub animation: &'a str,
     pub frames: Vec<Frame>,
@@ -121,7 +208,75 @@ pub struct ReportParts<'a> {
 
 /// The page.
 pub fn html(p: &ReportParts) -> String {
-    let verdict = match &p.verdict.counterexample {
+    let (verdict, events) = match &p.run {
+        Run::One { verdict, sim } => (one_verdict(p, verdict), one_events(p, sim)),
+        Run::Many { verdict, sim } => (many_verdict(p, verdict), many_events(p, sim)),
+    };
+    page(p, verdict, events)
+}
+
+fn time_item(p: &ReportParts, what: String, t: &crate::exact::Real) -> String {
+    format!(
+        "<li>{what} at t = {} <code>{}</code></li>",
+        t.to_decimal(p.digits.min(12)),
+        esc(&t.to_sqrt_sum().map_or(t.to_string(), |s| s.to_string()))
+    )
+}
+
+fn kind_text(k: EventKind) -> &'static str {
+    match k {
+        EventKind::Lost => "lost",
+        EventKind::Regained => "regained",
+    }
+}
+
+fn one_events(p: &ReportParts, sim: &Simulation) -> String {
+    sim.events
+        .iter()
+        .map(|e| time_item(p, format!("coverage {}", kind_text(e.kind)), &e.time))
+        .collect()
+}
+
+fn many_events(p: &ReportParts, sim: &MultiSimulation) -> String {
+    sim.events
+        .iter()
+        .map(|e| {
+            time_item(
+                p,
+                format!(
+                    "intruder {}: coverage {}",
+                    e.intruder + 1,
+                    kind_text(e.kind)
+                ),
+                &e.time,
+            )
+        })
+        .collect()
+}
+
+fn many_verdict(p: &ReportParts, v: &MultiVerdict) -> String {
+    match &v.counterexample {
+        None => format!(
+            "<b>tracked</b> with {} intruders at r = {}: no configuration leaves one uncovered",
+            v.intruders,
+            format_rational(&p.law.ratio)
+        ),
+        Some(ce) => format!(
+            "<b>escapes</b> with {} intruders at r = {}: intruder {} is uncovered at p* = ({}, {}) once {} other{} stand in place; the configuration stands from t = {}",
+            v.intruders,
+            format_rational(&p.law.ratio),
+            ce.uncovered + 1,
+            esc(&format_rational(&ce.point[0])),
+            esc(&format_rational(&ce.point[1])),
+            ce.helpers,
+            if ce.helpers == 1 { "" } else { "s" },
+            ce.time.to_decimal(p.digits)
+        ),
+    }
+}
+
+fn one_verdict(p: &ReportParts, v: &Verdict) -> String {
+    match &v.counterexample {
         None => format!(
             "<b>tracked</b> at r = {}: every intruder position is triangle-covered",
             format_rational(&p.law.ratio)
@@ -134,7 +289,10 @@ pub fn html(p: &ReportParts) -> String {
             ce.time_lost.to_decimal(p.digits),
             ce.time_at_point.to_decimal(p.digits)
         ),
-    };
+    }
+}
+
+fn page(p: &ReportParts, verdict: String, events: String) -> String {
     let rmax = match p.rmax.map(|r| &r.rmax) {
         None => "r_max: not computed".to_string(),
         Some(Rmax::Zero { .. }) => "r_max = 0 (decided exactly)".to_string(),
@@ -145,44 +303,54 @@ pub fn html(p: &ReportParts) -> String {
             esc(&format_rational(hi))
         ),
     };
-    let events: String = p
-        .sim
-        .events
-        .iter()
-        .map(|e| {
-            format!(
-                "<li>coverage {} at t = {} <code>{}</code></li>",
-                match e.kind {
-                    EventKind::Lost => "lost",
-                    EventKind::Regained => "regained",
-                },
-                e.time.to_decimal(p.digits.min(12)),
-                esc(&e
-                    .time
-                    .to_sqrt_sum()
-                    .map_or(e.time.to_string(), |s| s.to_string()))
-            )
-        })
-        .collect();
     let events = if events.is_empty() {
         "<li>no coverage event</li>".to_string()
     } else {
         events
     };
     let data = json!({
-        "frames": p.frames.iter().map(|f| json!({
-            "t": f.time,
-            "p": f.intruder,
-            "g": f.guards,
-            "s": f.states,
-            "c": f.covered,
-        })).collect::<Vec<_>>(),
+        "frames": p.frames.iter().map(|f| {
+            let mut o = json!({
+                "t": f.time,
+                "p": f.intruder,
+                "g": f.guards,
+                "s": f.states,
+                "c": f.covered,
+            });
+            if !f.others.is_empty() {
+                o["q"] = json!(f.others);
+                o["qc"] = json!(f.others_covered);
+            }
+            o
+        }).collect::<Vec<_>>(),
     });
+    // k >= 2 intruders: the others' circles (apart from #vigil-anim, which the self-test
+    // reads) and their coverage in the status line; nothing for one intruder.
+    let others = p.frames.first().map_or(0, |f| f.others.len());
+    let others_svg: String = (0..others)
+        .map(|q| {
+            format!(
+                r##"<circle class="other" id="intruder{}" r="8" fill="{}" stroke="#000" stroke-width="2"/>"##,
+                q + 1,
+                crate::output::render::intruder_colour(q + 1)
+            )
+        })
+        .collect();
+    let others_svg = if others > 0 {
+        format!(r##"<g id="vigil-others">{others_svg}</g>"##)
+    } else {
+        String::new()
+    };
+    let others_js = if others > 0 {
+        r##" (f.q || []).forEach((q, i) => { const c = document.getElementById("intruder" + (i + 1)); if (c) { c.setAttribute("cx", q[0]); c.setAttribute("cy", q[1]); } }); const all = [f.c].concat(f.qc || []); st.textContent = all.map((c, i) => "intruder " + (i + 1) + (c ? " covered" : " UNCOVERED")).join(", "); st.className = all.every((c) => c) ? "covered" : "uncovered";"##
+    } else {
+        ""
+    };
     let guards_svg: String = (0..p.law.guards.len())
         .map(|i| format!(r##"<circle class="guard" id="guard{i}" r="9" fill="#d00000" stroke="#000" stroke-width="2"/>"##))
         .collect();
     let overlay = format!(
-        r##"<g id="vigil-anim">{guards_svg}<circle id="intruder" r="9" fill="#1060ff" stroke="#000" stroke-width="2"/></g></svg>"##
+        r##"{others_svg}<g id="vigil-anim">{guards_svg}<circle id="intruder" r="9" fill="#1060ff" stroke="#000" stroke-width="2"/></g></svg>"##
     );
     let svg = match p.svg.rfind("</svg>") {
         Some(k) => format!("{}{}", &p.svg[..k], overlay),
@@ -227,7 +395,7 @@ function show(k) {{
   const st = document.getElementById("status");
   st.textContent = f.c ? "covered" : "UNCOVERED";
   st.className = f.c ? "covered" : "uncovered";
-  document.getElementById("modes").textContent = "mode: " + f.s.join(", ");
+  document.getElementById("modes").textContent = "mode: " + f.s.join(", ");{others_js}
 }}
 slider.addEventListener("input", () => show(Number(slider.value)));
 show(0);

@@ -66,7 +66,9 @@ impl State<'_> {
             return Ok(false);
         }
         let c = crate::guards::steer::classify(self.poly, self.tri, g)?;
-        if self.best.is_some() && !crate::guards::steer::zero_triangles_of(&c, self.tri).is_empty()
+        let k = self.opts.rmax.intruders.max(1);
+        if self.best.is_some()
+            && !crate::guards::steer::zero_triangles_of_k(&c, self.tri, k).is_empty()
         {
             self.zero_skipped += 1; // r_max = 0 exactly: never better than the best
             return Ok(false);
@@ -114,6 +116,7 @@ pub fn maximize_rmax(
         });
     }
     let all = crate::plan::all_edges(tri);
+    let kk = opts.rmax.intruders.max(1); // intruders (k is the guard count here)
     let mut st = State {
         poly,
         tri,
@@ -136,7 +139,7 @@ pub fn maximize_rmax(
         // the shortest unused edges) and steered toward fewer zero triangles.
         let mut current = minimum.guards.clone();
         while current.len() < k {
-            let zero = crate::guards::steer::zero_triangles(poly, tri, &current)?;
+            let zero = crate::guards::steer::zero_triangles_k(poly, tri, &current, kk)?;
             // Invariant: no zero triangle means no steering move; the shortest unused edges
             // (`all`, chained below) then pad the deployment.
             let near = zero
@@ -155,14 +158,15 @@ pub fn maximize_rmax(
         }
         if crate::guards::deploy::uncovered(tri, &current).is_empty() {
             current =
-                crate::guards::steer::steer(poly, tri, &current, STEER_CLASSIFICATIONS)?.guards;
+                crate::guards::steer::steer_k(poly, tri, &current, STEER_CLASSIFICATIONS, kk)?
+                    .guards;
         }
         st.evaluate(&current)?;
         let mut tried = std::collections::BTreeSet::new();
         tried.insert(current.clone());
         // The start refused as a limit: its complete swaps, until one is bracketed.
         if st.best.is_none() && crate::guards::deploy::uncovered(tri, &current).is_empty() {
-            let zero = crate::guards::steer::zero_triangles(poly, tri, &current)?;
+            let zero = crate::guards::steer::zero_triangles_k(poly, tri, &current, kk)?;
             for (i, e) in crate::guards::steer::complete_swaps(tri, &current, &zero) {
                 if st.best.is_some() || st.refused >= opts.budget {
                     break;

@@ -38,6 +38,8 @@ pub struct PlanOptions {
     pub type2: Type2,
     /// Refuse plans with more guards than this (a limit, exit status 3).
     pub max_guards: Option<usize>,
+    /// Plan for k intruders (`verify::multi`; zero triangles by `rmax::zero_face_k`).
+    pub intruders: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -121,13 +123,18 @@ impl Planner<'_> {
 
     fn zero(&mut self, guards: &[[usize; 2]]) -> Result<Vec<usize>, PlanError> {
         let c = self.classify(guards)?;
-        Ok(crate::guards::steer::zero_triangles_of(&c, self.tri))
+        Ok(self.zero_of(&c))
+    }
+
+    /// The zero triangles of a classification for the plan's number of intruders.
+    fn zero_of(&self, c: &Classification) -> Vec<usize> {
+        crate::guards::steer::zero_triangles_of_k(c, self.tri, self.opts.intruders.max(1))
     }
 
     /// A zero triangle if there is one (no verdict), else the verdict (capped for a trial).
     fn check(&mut self, guards: &[[usize; 2]], trial: bool) -> Result<Outcome, PlanError> {
         let c = self.classify(guards)?;
-        if let Some(&t) = crate::guards::steer::zero_triangles_of(&c, self.tri).first() {
+        if let Some(&t) = self.zero_of(&c).first() {
             self.zero_decided += 1;
             return Ok(Outcome::Zero(t));
         }
@@ -232,12 +239,22 @@ impl Planner<'_> {
             Err(e) => return Err(e.into()),
         };
         use crate::verify::partition::PartitionError as P;
+        // The failing triangle of the verdict for the plan's intruders (p*'s).
+        let k = o.intruders.max(1);
+        let starts: Vec<QPoint> = self.start.into_iter().cloned().collect();
+        let decide = || -> Result<Option<usize>, VerdictError> {
+            if k == 1 {
+                let v = crate::verify::verdict::certify(&s, self.tri, self.start)?;
+                Ok(v.counterexample.map(|ce| ce.triangle))
+            } else {
+                let v = crate::verify::multi::certify_k(&s, self.tri, &starts, k)?;
+                Ok(v.counterexample.map(|ce| ce.triangle))
+            }
+        };
         let v = if trial {
-            crate::exact::real::Real::within_budget(TRIAL_BITS, || {
-                crate::verify::verdict::certify(&s, self.tri, self.start)
-            })
+            crate::exact::real::Real::within_budget(TRIAL_BITS, decide)
         } else {
-            Ok(crate::verify::verdict::certify(&s, self.tri, self.start))
+            Ok(decide())
         };
         self.calls += 1;
         (self.on_call)(self.calls, guards.len());
@@ -246,9 +263,9 @@ impl Planner<'_> {
             return Ok(Outcome::OverBudget);
         };
         match v {
-            Ok(v) => Ok(match v.counterexample {
+            Ok(v) => Ok(match v {
                 None => Outcome::Tracked,
-                Some(ce) => Outcome::Fails(ce.triangle),
+                Some(t) => Outcome::Fails(t),
             }),
             // A refused triangle: making it safe (a guard on one of its edges) removes it
             // from the partition, so the planner can go on; the final plan is still decided
@@ -386,7 +403,13 @@ pub fn plan(
     let steered = if minimum_tracked {
         None
     } else {
-        let s = crate::guards::steer::steer(poly, tri, &minimum.guards, STEER_CLASSIFICATIONS)?;
+        let s = crate::guards::steer::steer_k(
+            poly,
+            tri,
+            &minimum.guards,
+            STEER_CLASSIFICATIONS,
+            opts.intruders.max(1),
+        )?;
         p.classifications += s.classifications;
         Some(s)
     };
@@ -413,7 +436,13 @@ pub fn plan(
             added += 1;
             p.zero_decided += 1;
         }
-        let r = crate::guards::steer::reduce(poly, tri, &guards, REDUCE_CLASSIFICATIONS)?;
+        let r = crate::guards::steer::reduce_k(
+            poly,
+            tri,
+            &guards,
+            REDUCE_CLASSIFICATIONS,
+            opts.intruders.max(1),
+        )?;
         p.classifications += r.classifications;
         merged = r.removed;
         guards = r.guards;
@@ -436,7 +465,7 @@ pub fn plan(
                 return Ok(true);
             }
             let c = p.classify(trial)?;
-            if !crate::guards::steer::zero_triangles_of(&c, tri).is_empty() {
+            if !p.zero_of(&c).is_empty() {
                 return Ok(false);
             }
             merge_budget -= 1;
@@ -472,7 +501,7 @@ pub fn plan(
                 continue;
             }
             let c = p.classify(&trial)?;
-            if !crate::guards::steer::zero_triangles_of(&c, tri).is_empty() {
+            if !p.zero_of(&c).is_empty() {
                 p.zero_decided += 1;
                 continue;
             }

@@ -27,6 +27,7 @@ use crate::geom::curve::QPoint;
 use crate::geom::{Polygon, Triangulation};
 use crate::guards::classify::Classification;
 use crate::law::strategy::{Strategy, StrategyError, Type2};
+use crate::verify::multi::MultiCounterexample;
 use crate::verify::verdict::{Counterexample, VerdictError};
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
@@ -41,6 +42,8 @@ pub struct RmaxOptions {
     pub type2: Type2,
     /// Most exact verdicts spent; the bracket reached so far is returned beyond it.
     pub max_decisions: usize,
+    /// How many intruders (1: the single-intruder verdict; k >= 2: `verify::multi`).
+    pub intruders: usize,
 }
 
 /// One exact verdict of the search.
@@ -109,6 +112,12 @@ pub struct RmaxReport {
     pub decisions: Vec<Decision>,
     /// The counterexample at hi (or at the zero witness ratio).
     pub witness: Option<(Rational, Counterexample)>,
+    /// For k >= 2 intruders, the k-intruder counterexample at hi instead.
+    pub multi_witness: Option<(Rational, MultiCounterexample)>,
+    /// The verdict is proven monotone in r (`proofs/monotonicity.md`): always for one
+    /// intruder; for k >= 2 when no guard is of type 2 (`proofs/multi-intruder.md` §5). When
+    /// not, `Bracket` is a transition (tracked at lo, escapes at hi), not a bracket of r_max.
+    pub monotone: bool,
     /// The ratio beyond which nothing changes.
     pub r_inf: Rational,
     /// Closed-form thresholds of single-coverer triangles (exact r*_t).
@@ -269,6 +278,100 @@ pub fn zero_face(g: &[Coverer], tri: &Triangulation, t: usize) -> Option<Face> {
             has(at)
         })
     })
+}
+
+/// [`zero_face`] for k intruders (`proofs/multi-intruder.md` §6): is triangle t uncovered at
+/// every r > 0 with k intruders? One intruder in t° near a vertex v of t, and up to k − 1
+/// helpers each in the interior of a triangle t' near one of its vertices w: near w a helper
+/// pulls off rest every guard whose D^α holds w (δ → 0), and it holds at α exactly the
+/// guards with t' ⊆ D^α; the intruder in t holds those with t ⊆ D^α and pulls those whose
+/// D^α holds v or t. t is uncovered when no coverer with its active endpoint at t is held
+/// and every coverer with its rest endpoint at t is pulled. Near-vertex positions give the
+/// most pulls for the same holds, so they are the only ones tried. Returns the vertex of t.
+/// Triangles with a type-2 coverer are not judged (their B_t depend on r); k = 1 is
+/// [`zero_face`].
+pub fn zero_face_k(g: &[Coverer], tri: &Triangulation, t: usize, k: usize) -> Option<Face> {
+    if k <= 1 {
+        return zero_face(g, tri, t);
+    }
+    let tris = tri.triangles();
+    let tv = tris.get(t)?.map(|v| v as usize);
+    let has = |v: usize| tv.contains(&v);
+    let ks = judged_coverers(g, tv)?;
+    let (mut act, mut rest) = (Vec::new(), Vec::new());
+    for &c in &ks {
+        let [a, b] = g[c].segment;
+        if has(a) && has(b) {
+            return None; // on h_c, an edge of t
+        }
+        match g[c].active {
+            None if has(g[c].rest) => return None, // static at a vertex of t
+            None => {}
+            Some(alpha) if has(alpha) => act.push(c),
+            Some(_) => rest.push(c),
+        }
+    }
+    if rest.len() > 64 {
+        return None;
+    }
+    let in_demand = |c: usize, s: usize| g[c].demand.binary_search(&s).is_ok();
+    // Per rest coverer, the vertices its D^α holds.
+    let holds_vertex: Vec<Vec<bool>> = rest
+        .iter()
+        .map(|&c| {
+            let mut v = vec![false; tri.n()];
+            for &d in &g[c].demand {
+                for &x in &tris[d] {
+                    v[x as usize] = true;
+                }
+            }
+            v
+        })
+        .collect();
+    let pulls = |s: usize, w: usize| -> u64 {
+        rest.iter().enumerate().fold(0u64, |m, (b, &c)| {
+            if holds_vertex[b][w] || in_demand(c, s) {
+                m | 1 << b
+            } else {
+                m
+            }
+        })
+    };
+    let free = |s: usize| act.iter().all(|&c| !in_demand(c, s));
+    if !free(t) {
+        return None;
+    }
+    let full: u64 = if rest.len() == 64 {
+        u64::MAX
+    } else {
+        (1u64 << rest.len()) - 1
+    };
+    let mut helpers: Vec<u64> = (0..tris.len())
+        .filter(|&s| free(s))
+        .flat_map(|s| tris[s].map(|w| pulls(s, w as usize)))
+        .filter(|&m| m != 0)
+        .collect();
+    helpers.sort_unstable();
+    helpers.dedup();
+    for &v in &tv {
+        let mut level = vec![pulls(t, v)];
+        let mut seen: std::collections::HashSet<u64> = level.iter().copied().collect();
+        for _ in 0..k {
+            if level.contains(&full) {
+                return Some(Face::Vertex(v));
+            }
+            let mut next = Vec::new();
+            for &m in &level {
+                for &h in &helpers {
+                    if seen.insert(m | h) {
+                        next.push(m | h);
+                    }
+                }
+            }
+            level = next;
+        }
+    }
+    None
 }
 
 /// Is the interior of triangle t covered at every r >= r_inf? There d_M exceeds every
@@ -450,6 +553,9 @@ struct Search<'a> {
     lo: Rational,
     hi: Rational,
     witness: Option<(Rational, Counterexample)>,
+    multi_witness: Option<(Rational, MultiCounterexample)>,
+    /// Some decision escaped (hi is a counterexample ratio).
+    escaped: bool,
     /// Verdicts refused as limits (only the zero cross-check tolerates them).
     refused: usize,
     on_decision: &'a mut dyn FnMut(&Decision),
@@ -475,8 +581,15 @@ impl Search<'_> {
             self.opts.metric,
             self.opts.type2,
         )?;
-        let v = crate::verify::verdict::certify(&s, self.tri, self.start)?;
-        let tracked = v.tracked();
+        // k intruders: the counterexample is a configuration (`verify::multi`).
+        let (tracked, ce, multi) = if self.opts.intruders <= 1 {
+            let v = crate::verify::verdict::certify(&s, self.tri, self.start)?;
+            (v.tracked(), v.counterexample, None)
+        } else {
+            let starts: Vec<QPoint> = self.start.into_iter().cloned().collect();
+            let v = crate::verify::multi::certify_k(&s, self.tri, &starts, self.opts.intruders)?;
+            (v.tracked(), None, v.counterexample)
+        };
         let d = Decision {
             ratio: r.clone(),
             tracked,
@@ -487,7 +600,7 @@ impl Search<'_> {
         self.decisions.push(d);
         // Monotone (proofs/monotonicity.md): tracked never above a counterexample ratio, a
         // counterexample never at or below a tracked one. A violation is a bug, not a bracket.
-        let seen_escape = self.witness.is_some();
+        let seen_escape = self.escaped;
         if (tracked && seen_escape && *r >= self.hi) || (!tracked && *r <= self.lo) {
             return Err(RmaxError::Verdict(VerdictError::Internal(format!(
                 "the verdict is not monotone: {} at r = {} against the bracket [{}, {}]",
@@ -501,9 +614,11 @@ impl Search<'_> {
             if *r > self.lo {
                 self.lo = r.clone();
             }
-        } else if *r < self.hi || self.witness.is_none() {
+        } else if *r < self.hi || !self.escaped {
             self.hi = r.clone();
-            self.witness = v.counterexample.map(|ce| (r.clone(), ce));
+            self.escaped = true;
+            self.witness = ce.map(|ce| (r.clone(), ce));
+            self.multi_witness = multi.map(|ce| (r.clone(), ce));
         }
         Ok((tracked, s))
     }
@@ -524,8 +639,7 @@ impl Search<'_> {
     /// at most, so a search whose r_max is no such root spends at most six extra decisions.
     fn square_guess(&self, guessed: &[Rational]) -> Option<Positive> {
         let (lo, hi) = (&self.lo, &self.hi);
-        if guessed.len() >= 3 || lo.is_zero() || self.witness.is_none() || (hi - lo) * q(1000) > *lo
-        {
+        if guessed.len() >= 3 || lo.is_zero() || !self.escaped || (hi - lo) * q(1000) > *lo {
             return None;
         }
         // s > lo² > 0, so `Positive::new` holds it (a `None` would only skip the guess).
@@ -596,14 +710,20 @@ pub fn rmax(
         lo: Rational::zero(),
         hi: r_inf.clone(),
         witness: None,
+        multi_witness: None,
+        escaped: false,
         refused: 0,
         on_decision,
     };
+    let k = opts.intruders.max(1);
+    let monotone = k == 1 || c.guards.iter().all(|g| g.gtype != 2);
     let finish = |search: Search, rmax: Rmax, singles, paper, width_reached| RmaxReport {
         rmax,
         refused: search.refused,
         decisions: search.decisions,
         witness: search.witness,
+        multi_witness: search.multi_witness,
+        monotone,
         r_inf: r_inf.clone(),
         singles,
         paper,
@@ -612,7 +732,7 @@ pub fn rmax(
     let g = coverers(c);
     let nt = tri.triangles().len();
     // 0: a face uncovered at every r (combinatorial), cross-checked by one verdict.
-    if let Some((t, face)) = (0..nt).find_map(|t| zero_face(&g, tri, t).map(|f| (t, f))) {
+    if let Some((t, face)) = (0..nt).find_map(|t| zero_face_k(&g, tri, t, k).map(|f| (t, f))) {
         // The face test is the proof; a verdict at a small ratio whose cells doubles still
         // separate cross-checks it (any r > 0 must escape). A verdict this version refuses
         // (a limit) is tried at the next ratio; if all refuse, the answer stands on the proof.
@@ -649,7 +769,8 @@ pub fn rmax(
     }
     // +∞: refuted combinatorially when some triangle without a type-2 coverer is uncovered
     // beyond r_inf; otherwise decided by the verdict at r_inf.
-    let refuted = (0..nt).any(|t| covered_beyond_r_inf(&g, tri, t) == Some(false));
+    // (One intruder only: the test reads the single-intruder law.)
+    let refuted = k == 1 && (0..nt).any(|t| covered_beyond_r_inf(&g, tri, t) == Some(false));
     let mut law_inf = None;
     if !refuted {
         let (tracked, s) = search.decide_with_law(&r_inf, "infinity")?;

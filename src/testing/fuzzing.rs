@@ -231,6 +231,7 @@ pub fn rmax_and_simulate(data: &[u8]) {
         metric,
         type2: Type2::Exact,
         max_decisions: 6,
+        intruders: 1,
     };
     let report = match crate::rmax::rmax(&scene.polygon, tri, c, None, &opts, &mut |_| {}) {
         Ok(r) => Some(r),
@@ -303,6 +304,7 @@ pub fn plan(data: &[u8]) {
         metric: Metric::Geodesic,
         type2: Type2::Exact,
         max_guards: None,
+        intruders: 1,
     };
     let p = match crate::plan::plan(poly, tri, None, &opts, &mut |_, _| {}) {
         Ok(p) => p,

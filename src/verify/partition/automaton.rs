@@ -68,6 +68,14 @@ struct Mode<'a> {
     states: &'a [State],
     /// Each guard's law in this mode, in words and symbols.
     law: Vec<String>,
+    /// With k >= 2 intruders: the guards an intruder in this mode pulls off their rest
+    /// endpoints (moving or at v_α), and those it holds at their active endpoints (at v_α).
+    /// Under the k-intruder law a guard rests only if every intruder lets it, and stands at
+    /// v_α if any intruder holds it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pulls: Option<Vec<usize>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    holds: Option<Vec<usize>>,
 }
 
 #[derive(serde::Serialize)]
@@ -91,6 +99,9 @@ struct Fixed {
 
 #[derive(serde::Serialize)]
 struct Automaton<'a> {
+    /// k, for k >= 2 intruders (absent: one intruder).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    intruders: Option<usize>,
     ratio: String,
     metric: crate::geodesic::Metric,
     type2: crate::law::strategy::Type2,
@@ -104,7 +115,19 @@ struct Automaton<'a> {
 
 /// The automaton as one line of JSON (schema vigil/1, command "automaton").
 pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> String {
+    to_json_k(s, p, f, digits, 1)
+}
+
+/// [`to_json`] for k intruders: with k >= 2, each mode also lists the guards it pulls off
+/// rest and holds at their active endpoints (what combining k intruders' modes needs).
+pub fn to_json_k(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize, k: usize) -> String {
     let (modes, mode_of) = modes(p);
+    let multi = k >= 2;
+    let ranked = |m: &[State], at_least: u8| -> Vec<usize> {
+        (0..m.len())
+            .filter(|&i| crate::law::multi::rank(&s.guards[i], m[i]) >= at_least)
+            .collect()
+    };
     let guards = s
         .guards
         .iter()
@@ -123,6 +146,8 @@ pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> Stri
             id: k,
             states: m,
             law: m.iter().enumerate().map(|(i, &st)| law(s, i, st)).collect(),
+            pulls: multi.then(|| ranked(m, 1)),
+            holds: multi.then(|| ranked(m, 2)),
         })
         .collect();
     let regions = p
@@ -150,6 +175,7 @@ pub fn to_json(s: &Strategy, p: &Partition, f: &Fixpoint, digits: usize) -> Stri
     crate::output::document(
         "automaton",
         &Automaton {
+            intruders: multi.then_some(k),
             ratio: format_rational(&s.ratio),
             metric: s.metric,
             type2: s.type2,
