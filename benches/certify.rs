@@ -1,5 +1,7 @@
 //! `certify` (law + cells + regions + fixpoint + counterexample) on AGPLIB polygons of
-//! n = 100, 1000, 2500 at r = 1/2 and r = 2, geodesic metric.
+//! n = 100, 1000, 2500 at r = 1/2 and r = 2, geodesic metric; and the verdict for k = 2, 3
+//! intruders (`verify::multi::certify_k`) against k = 1, with the k-intruder search alone
+//! (`verify::multi::find` over the cells) timed apart.
 //!
 //!   cargo bench --bench certify              # one-shot medians + criterion on n = 100
 //!   VIGIL_BENCH_QUICK=1 cargo bench --bench certify   # one run each, no criterion
@@ -113,9 +115,54 @@ fn one_shot(runs: usize) {
     }
 }
 
+/// k intruders: the median verdict time per k (a fresh law each run, its lazy fields timed
+/// alike), and the search alone over an already built partition.
+fn one_shot_k(runs: usize) {
+    let r = Rational::new(1.into(), 2.into());
+    for (name, file) in FILES {
+        let (poly, tri, cl) = load(file);
+        let mut line = format!("{name} r = {r}:");
+        let mut base = None;
+        for k in 1..=3usize {
+            let mut t = Vec::new();
+            let mut out = String::new();
+            for _ in 0..runs {
+                let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
+                    .expect("law");
+                let t0 = Instant::now();
+                let v = vigil::verify::multi::certify_k(&s, &tri, &[], k);
+                t.push(t0.elapsed());
+                out = match v {
+                    Ok(v) => match &v.counterexample {
+                        None => "tracked".into(),
+                        Some(ce) => format!("escapes ({} helpers)", ce.helpers),
+                    },
+                    Err(e) => format!("refused: {e}"),
+                };
+            }
+            let m = median(t).as_secs_f64() * 1e3;
+            let b = *base.get_or_insert(m);
+            line += &format!(" k={k} {m:.1} ms ({:.2}x) {out};", m / b.max(1e-9));
+        }
+        let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact).expect("law");
+        if let Ok(p) = vigil::verify::partition::partition(&s, &tri) {
+            let t0 = Instant::now();
+            let f = vigil::verify::multi::find(&s, &tri, &p, 3);
+            line += &format!(
+                " search alone (k = 3, {} cells): {:.2} ms, {}",
+                p.cells.len(),
+                t0.elapsed().as_secs_f64() * 1e3,
+                if f.is_some() { "found" } else { "none" }
+            );
+        }
+        println!("{line}");
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let quick = std::env::var_os("VIGIL_BENCH_QUICK").is_some();
     one_shot(if quick { 1 } else { 3 });
+    one_shot_k(if quick { 1 } else { 3 });
     if quick {
         return;
     }
@@ -133,6 +180,23 @@ fn bench(c: &mut Criterion) {
                     let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
                         .expect("law");
                     black_box(vigil::verify::verdict::certify(&s, &tri, None).is_ok())
+                })
+            });
+        }
+    }
+    g.finish();
+    let mut g = c.benchmark_group("certify_k");
+    g.sample_size(10);
+    g.measurement_time(Duration::from_secs(5));
+    for (name, file) in FILES.iter().filter(|(n, _)| n.ends_with("-100")) {
+        let (poly, tri, cl) = load(file);
+        let r = Rational::new(1.into(), 2.into());
+        for k in 1..=3usize {
+            g.bench_function(format!("{name}/r={r}/k={k}"), |b| {
+                b.iter(|| {
+                    let s = Strategy::new(&poly, &tri, &cl, &r, Metric::Geodesic, Type2::Exact)
+                        .expect("law");
+                    black_box(vigil::verify::multi::certify_k(&s, &tri, &[], k).is_ok())
                 })
             });
         }

@@ -1,6 +1,7 @@
 //! r_max over corpus families with their minimum deployments, and the paper's closed forms
 //! compared against each answer.
 //!   cargo run --release --example rmax_corpus -- FAMILY... [--max-n N] [--width W]
+//!       [--intruders K]
 //! FAMILY is a folder under the corpus's agplib/ (e.g. agp2009a-simplerand); the corpus is
 //! VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (a subset).
 // The corpus root: VIGIL_CORPUS, else ../shared/corpus beside the crate, else tests/data (the
@@ -16,10 +17,14 @@ fn main() {
     let mut max_n = 200usize;
     let mut width = vigil::exact::Rational::new(1.into(), 1_000_000_000_000i64.into());
     let mut families = Vec::new();
+    let mut intruders = 1usize;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--max-n" => max_n = it.next().and_then(|s| s.parse().ok()).unwrap_or(max_n),
+            "--intruders" => {
+                intruders = it.next().and_then(|s| s.parse().ok()).unwrap_or(intruders)
+            }
             "--width" => {
                 width = it
                     .next()
@@ -33,7 +38,7 @@ fn main() {
     let limits = vigil::limits::Limits::default();
     let (mut zero, mut inf, mut bracket, mut refused) = (0, 0, 0, 0);
     let (mut rp_total, mut rp_ok, mut rp_tight) = (0, 0, 0);
-    let (mut pairs_total, mut pairs_checked, mut pairs_ok) = (0, 0, 0);
+    let (mut pairs_total, mut pairs_checked, mut pairs_ok, mut pairs_inside) = (0, 0, 0, 0);
     let mut decisions = 0usize;
     for fam in &families {
         let mut files: Vec<_> = std::fs::read_dir(root.join(fam))
@@ -67,7 +72,7 @@ fn main() {
                 metric: vigil::geodesic::Metric::Geodesic,
                 type2: vigil::law::strategy::Type2::Exact,
                 max_decisions: 200,
-                intruders: 1,
+                intruders,
             };
             let t0 = std::time::Instant::now();
             let name = path.file_name().and_then(|s| s.to_str()).unwrap_or("?");
@@ -100,18 +105,34 @@ fn main() {
                 if v.cmp_rational(lo) != Ordering::Less {
                     rp_ok += 1;
                 }
-                let hi = r.witness.as_ref().map(|w| w.0.clone());
+                let hi = r
+                    .witness
+                    .as_ref()
+                    .map(|w| w.0.clone())
+                    .or_else(|| r.multi_witness.as_ref().map(|w| w.0.clone()));
                 if hi.is_some_and(|h| v.cmp_rational(&h) != Ordering::Greater) {
                     rp_tight += 1; // r' inside the bracket: it is r_max
                 }
             }
+            let witness = r
+                .witness
+                .as_ref()
+                .map(|(h, ce)| (h, ce.triangle))
+                .or_else(|| r.multi_witness.as_ref().map(|(h, ce)| (h, ce.triangle)));
             for p in &r.paper.pairs {
                 pairs_total += 1;
-                if let Some((h, ce)) = &r.witness {
-                    if ce.triangle == p.triangle {
+                if let Some((h, t)) = witness {
+                    if t == p.triangle {
                         pairs_checked += 1;
                         if p.value.cmp_rational(h) != Ordering::Greater {
                             pairs_ok += 1;
+                            // In the bracket: r_(a,b) is r_max itself.
+                            if lo
+                                .as_ref()
+                                .is_some_and(|l| p.value.cmp_rational(l) != Ordering::Less)
+                            {
+                                pairs_inside += 1;
+                            }
                         }
                     }
                 }
@@ -131,6 +152,6 @@ fn main() {
         "r': {rp_total} scenes with a two-sided type-1 guard; consistent (>= lo) in {rp_ok}; equal to r_max (inside the bracket) in {rp_tight}"
     );
     println!(
-        "r_(a,b): {pairs_total} pairs; {pairs_checked} on the witness's triangle, lower bound holds in {pairs_ok}"
+        "r_(a,b): {pairs_total} pairs; {pairs_checked} on the witness's triangle, <= hi in {pairs_ok}, inside the bracket (= r_max) in {pairs_inside}"
     );
 }

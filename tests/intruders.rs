@@ -604,3 +604,47 @@ fn plans_for_two_and_three_intruders_track() {
 fn rmax_zero_free(p: &Pipeline, k: usize) -> bool {
     vigil::guards::steer::zero_triangles_of_k(&p.classification, p.tri(), k).is_empty()
 }
+
+#[test]
+fn scene_starts_one_per_intruder() {
+    let dir = std::env::temp_dir().join(format!("vigil-intruders-scene-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(data_fixture("hub.json")).unwrap();
+    let mut j: serde_json::Value = serde_json::from_str(&text).unwrap();
+    j["intruders"] = serde_json::json!([["-9", "2"], ["9", "1"]]);
+    j["ratio"] = serde_json::json!("1/2");
+    let f = dir.join("two.json");
+    std::fs::write(&f, j.to_string()).unwrap();
+    let f = f.to_str().unwrap();
+    // No flag: as many intruders as the scene lists, from its starts.
+    let (code, out, err) = vigil(&["certify", f, "--json"]);
+    assert_eq!(code, 1, "{err}");
+    let c: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(c["intruders"], 2);
+    assert_eq!(
+        c["counterexample"]["intruders"][0]["start"],
+        serde_json::json!(["-9", "2"])
+    );
+    assert_eq!(
+        c["counterexample"]["intruders"][1]["start"],
+        serde_json::json!(["9", "1"])
+    );
+    // Another count is an input error naming both.
+    let (code, _, err) = vigil(&["certify", f, "--intruders", "3"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("2 starts for 3 intruders"), "{err}");
+    // Both keys: an input error.
+    j["intruder"] = serde_json::json!(["-9", "2"]);
+    let g = dir.join("both.json");
+    std::fs::write(&g, j.to_string()).unwrap();
+    let (code, _, err) = vigil(&["certify", g.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("not both"), "{err}");
+    // A start outside the polygon.
+    j.as_object_mut().unwrap().remove("intruder");
+    j["intruders"] = serde_json::json!([["-9", "2"], ["100", "100"]]);
+    std::fs::write(&g, j.to_string()).unwrap();
+    let (code, _, err) = vigil(&["certify", g.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("outside"), "{err}");
+}

@@ -69,6 +69,12 @@ fn every_command_output_matches_the_schema() {
     let path = tmp("path.json");
     std::fs::write(&path, r#"{"path": [["12", "2"], ["2", "2"]]}"#).unwrap();
     let html = tmp("report.html");
+    let hub = root()
+        .join("tests/fixtures/intruders/hub.json")
+        .display()
+        .to_string();
+    let auto2_s = tmp("automaton2.json").display().to_string();
+    let cert2 = tmp("cert2.json");
     let (cert_s, auto_s, path_s, html_s) = (
         cert.display().to_string(),
         auto.display().to_string(),
@@ -150,6 +156,55 @@ fn every_command_output_matches_the_schema() {
             0,
             "plan",
         ),
+        // Several intruders (issue 21).
+        (
+            vec!["certify", &hub, "--ratio", "1/2", "--intruders", "2"],
+            1,
+            "certify",
+        ),
+        (
+            vec!["certify", &hub, "--intruders", "2", "--automaton", &auto2_s],
+            0,
+            "certify",
+        ),
+        (
+            vec!["rmax", &hub, "--intruders", "2", "--width", "1/100"],
+            0,
+            "rmax",
+        ),
+        (vec!["rmax", &hub, "--intruders", "3"], 0, "rmax"),
+        (
+            vec![
+                "simulate",
+                &hub,
+                "--adversary",
+                "random:1:3",
+                "--adversary",
+                "shortest:3,7",
+            ],
+            0,
+            "simulate",
+        ),
+        (
+            vec!["plan", "--ratio", "1/8", "--intruders", "2"],
+            0,
+            "plan",
+        ),
+        (
+            vec![
+                "report",
+                &hub,
+                "-o",
+                &html_s,
+                "--intruders",
+                "2",
+                "--no-rmax",
+                "--frames",
+                "4",
+            ],
+            0,
+            "report",
+        ),
         (vec!["exact", "sqrt(2) - 1"], 0, "exact"),
         (
             vec!["exact", "sqrt(8) - 2*sqrt(2)", "--digits", "3"],
@@ -168,6 +223,9 @@ fn every_command_output_matches_the_schema() {
         if a.contains(&"--ratio") && a.contains(&"1") && *command == "certify" {
             std::fs::write(&cert, &out).unwrap();
         }
+        if a.contains(&"1/2") && a.contains(&"--intruders") && *command == "certify" {
+            std::fs::write(&cert2, &out).unwrap();
+        }
     }
     // The automaton file and the replay of the saved counterexample.
     let automaton = std::fs::read_to_string(&auto).unwrap();
@@ -175,6 +233,18 @@ fn every_command_output_matches_the_schema() {
     let (status, out, err) = vigil(&["simulate", "--ratio", "1", "--replay", &cert_s, "--json"]);
     assert_eq!(status, 0, "{err}");
     let doc = check(&v, &out, "simulate --replay");
+    assert_eq!(doc["replay"]["reproduced"], true, "{out}");
+    // The two-intruder automaton and replay.
+    let automaton = std::fs::read_to_string(&auto2_s).unwrap();
+    let doc = check(&v, &automaton, "automaton --intruders 2");
+    assert_eq!(doc["intruders"], 2);
+    assert!(doc["modes"][0]["pulls"].is_array() && doc["modes"][0]["holds"].is_array());
+    let cert2_s = cert2.display().to_string();
+    let (status, out, err) = vigil(&[
+        "simulate", &hub, "--ratio", "1/2", "--replay", &cert2_s, "--json",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let doc = check(&v, &out, "simulate --replay (two intruders)");
     assert_eq!(doc["replay"]["reproduced"], true, "{out}");
     // Errors: a missing file, a bad polygon, a usage error, a limit, a missing ratio.
     let bad = tmp("bad.json");
@@ -220,6 +290,13 @@ fn written_scenes_match_the_scene_schema_and_round_trip() {
     assert_eq!(status, 0, "{err}");
     let doc: Value = serde_json::from_str(&out).unwrap();
     assert!(v.is_valid(&doc), "{out}");
+    // One start per intruder (issue 21), exclusive with the shared start.
+    let mut k = doc.clone();
+    k.as_object_mut().unwrap().remove("intruder");
+    k["intruders"] = serde_json::json!([["12", "2"], ["2", "2"]]);
+    assert!(v.is_valid(&k), "{k}");
+    k["intruder"] = serde_json::json!(["12", "2"]);
+    assert!(!v.is_valid(&k), "intruder and intruders together");
     // plan -o writes a scene whose certify answer is the plan's: tracked at the ratio.
     let planned = tmp("planned.json");
     let planned_s = planned.display().to_string();
