@@ -23,6 +23,10 @@ struct Bucket {
     over_min: Vec<f64>,
     ms: Vec<f64>,
     refused: Vec<usize>,
+    /// Per k, on the plan for k (which tracks k intruders, so the search scans every
+    /// triangle): the verdict for one intruder and for k, in ms.
+    plan_ms1: Vec<f64>,
+    plan_msk: Vec<f64>,
 }
 
 fn files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
@@ -122,6 +126,8 @@ fn main() {
                 over_min: vec![0.0; kmax],
                 ms: vec![0.0; kmax],
                 refused: vec![0; kmax],
+                plan_ms1: vec![0.0; kmax],
+                plan_msk: vec![0.0; kmax],
                 ..Bucket::default()
             };
         }
@@ -156,6 +162,21 @@ fn main() {
             };
             match vigil::plan::plan(&l.scene.polygon, &l.tri, None, &opts, &mut |_, _| {}) {
                 Ok(plan) => {
+                    if let Ok(pp) = l.clone().deploy(Some(&plan.guards)) {
+                        for (kk, acc) in [(1, &mut b.plan_ms1[k - 1]), (k, &mut b.plan_msk[k - 1])]
+                        {
+                            let Ok(s) = pp.law(
+                                &ratio,
+                                vigil::geodesic::Metric::Geodesic,
+                                Default::default(),
+                            ) else {
+                                continue;
+                            };
+                            let t0 = Instant::now();
+                            let _ = pp.verdict_k(&s, kk);
+                            *acc += t0.elapsed().as_secs_f64() * 1e3;
+                        }
+                    }
                     b.plans[k - 1] += 1;
                     b.over_quarter[k - 1] += plan.guards.len() as f64 / quarter;
                     b.over_min[k - 1] += plan.guards.len() as f64 / min;
@@ -178,13 +199,13 @@ fn main() {
         vigil::exact::rational::format_rational(&ratio),
         t_all.elapsed().as_secs_f64()
     );
-    println!("| n | scenes | k | DP minimum tracks | mean plan / floor(n/4) | mean plan / DP minimum | verdict ms (mean) | vs k = 1 | plans refused |");
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("| n | scenes | k | DP minimum tracks | mean plan / floor(n/4) | mean plan / DP minimum | verdict ms (mean) | vs k = 1 | on the plan: k = 1 ms | k ms | ratio | plans refused |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for ((_, name), b) in &buckets {
         for k in 0..kmax {
             let ok = b.plans[k].max(1) as f64;
             println!(
-                "| {name} | {} | {} | {} | {:.3} | {:.3} | {:.1} | {:.2} | {} |",
+                "| {name} | {} | {} | {} | {:.3} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} | {} |",
                 b.scenes,
                 k + 1,
                 b.min_tracked[k],
@@ -192,6 +213,9 @@ fn main() {
                 b.over_min[k] / ok,
                 b.ms[k] / b.scenes.max(1) as f64,
                 b.ms[k] / b.ms[0].max(1e-9),
+                b.plan_ms1[k] / ok,
+                b.plan_msk[k] / ok,
+                b.plan_msk[k] / b.plan_ms1[k].max(1e-9),
                 b.refused[k]
             );
         }

@@ -8,7 +8,7 @@ cd "$(dirname "$0")"
 secs=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves arcs exact_syntax law certify)
+[ ${#targets[@]} -gt 0 ] || targets=(read_scene read_geojson read_wkt read_pol validate_triangulate ring_ints curves arcs exact_syntax law certify certify_k)
 corpus=${VIGIL_CORPUS:-../../shared/corpus}
 [ -d "$corpus" ] || corpus=../tests/data
 seed() { # target, files...
@@ -29,6 +29,8 @@ mkdir -p corpus/law
 for f in ../examples/*.json; do { printf '\000\001\002\000\003\004'; cat "$f"; } > "corpus/law/$(basename "$f")"; done
 mkdir -p corpus/certify
 for f in ../examples/*.json; do { printf '\000\001\002\000\000'; cat "$f"; } > "corpus/certify/$(basename "$f")"; done
+mkdir -p corpus/certify_k
+for f in ../examples/*.json ../tests/fixtures/intruders/*.json; do { printf '\000\001\002\000'; cat "$f"; } > "corpus/certify_k/$(basename "$f")"; done
 mkdir -p corpus/validate_triangulate
 for f in corpus/read_wkt/* ; do { printf '\002'; cat "$f"; } > "corpus/validate_triangulate/w-$(basename "$f")"; done
 for f in corpus/read_pol/* ; do { printf '\003'; cat "$f"; } > "corpus/validate_triangulate/p-$(basename "$f")"; done

@@ -48,6 +48,7 @@ fn frozen_fuzz_inputs_do_not_panic() {
     total += run("arcs", vigil::testing::fuzzing::arcs);
     total += run("law", vigil::testing::fuzzing::law);
     total += run("certify", vigil::testing::fuzzing::certify);
+    total += run("certify_k", vigil::testing::fuzzing::certify_k);
     total += run("rmax_simulate", vigil::testing::fuzzing::rmax_and_simulate);
     assert!(total >= 3, "the frozen inputs are there ({total})");
 }
@@ -129,6 +130,29 @@ fn certify_entry_point_on_the_examples() {
         }
     }
     assert!(ran >= 15);
+}
+
+/// The k-intruder target on the example scenes and the hub fixture (several ratios, k = 2, 3).
+#[test]
+fn certify_k_entry_point_on_the_examples() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files: Vec<_> = std::fs::read_dir(root.join("examples"))
+        .expect("examples")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.push(root.join("tests/fixtures/intruders/hub.json"));
+    let mut ran = 0;
+    for p in files {
+        let text = std::fs::read(&p).expect("read");
+        for head in [[0u8, 0, 7, 0], [0, 0, 3, 1], [0, 1, 0, 0], [0, 4, 1, 1]] {
+            let mut data = head.to_vec();
+            data.extend_from_slice(&text);
+            vigil::testing::fuzzing::certify_k(&data);
+            ran += 1;
+        }
+    }
+    assert!(ran >= 24);
 }
 
 /// Run a target on every example scene, once per head (the target's leading option bytes).

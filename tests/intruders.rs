@@ -648,3 +648,108 @@ fn scene_starts_one_per_intruder() {
     assert_eq!(code, 2);
     assert!(err.contains("outside"), "{err}");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+
+    /// A zero triangle for k intruders (`rmax::zero_face_k`, decided from the classification)
+    /// is uncovered at every ratio: the verdict escapes wherever it is asked.
+    #[test]
+    fn zero_triangles_for_k_escape_at_every_ratio(seed in 1u64..100_000, n in 6usize..14, a in 1i64..64, k in 2usize..4) {
+        let Some(p) = star(seed, n) else { return Ok(()) };
+        let zero = vigil::guards::steer::zero_triangles_of_k(&p.classification, p.tri(), k);
+        let one = vigil::guards::steer::zero_triangles_of(&p.classification, p.tri());
+        // One intruder's zero triangles are zero for k (monotone in k).
+        prop_assert!(one.iter().all(|t| zero.contains(t)));
+        if !zero.is_empty() {
+            let r = q(a, 8);
+            let v = verdict(&p, &r, k);
+            prop_assert!(!v.tracked(), "zero triangles {zero:?}, tracked at {r} with {k}");
+        }
+    }
+}
+
+#[test]
+fn type2_guards_make_the_bracket_a_transition() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/fig4-type2.json");
+    let p = common::pipeline(&path);
+    assert!(p.classification.guards.iter().any(|g| g.gtype == 2));
+    let rep = rmax_k(&p, 2);
+    assert!(
+        !rep.monotone,
+        "not proven monotone with a type-2 guard and two intruders"
+    );
+    assert!(rmax_k(&p, 1).monotone);
+    assert!(rmax_k(&hub(), 2).monotone);
+    let (_, out, _) = vigil(&["rmax", path.to_str().unwrap(), "--intruders", "2", "--json"]);
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["monotone"], false);
+}
+
+#[test]
+fn automaton_lists_pulls_and_holds_per_mode() {
+    let p = hub();
+    let r = q(1, 2);
+    let s = law(&p, &r);
+    let v = certify_k(&s, p.tri(), &[], 2).unwrap();
+    let text = vigil::verify::partition::automaton::to_json_k(&s, &v.partition, &v.fixpoint, 6, 2);
+    let j: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(j["intruders"], 2);
+    for m in j["modes"].as_array().unwrap() {
+        let states = m["states"].as_array().unwrap();
+        let pulls: Vec<u64> = m["pulls"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .collect();
+        let holds: Vec<u64> = m["holds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .collect();
+        for (i, st) in states.iter().enumerate() {
+            let g = &p.classification.guards[i];
+            let at = |v: usize| if v == g.segment[0] { "at_v1" } else { "at_v2" };
+            let st = st.as_str().unwrap();
+            assert_eq!(pulls.contains(&(i as u64)), st != at(g.rest), "mode {m}");
+            assert_eq!(
+                holds.contains(&(i as u64)),
+                g.active.is_some_and(|a| st == at(a)),
+                "mode {m}"
+            );
+        }
+    }
+    // One intruder: the file of today, without the k-intruder keys.
+    let one = vigil::verify::partition::automaton::to_json(&s, &v.partition, &v.fixpoint, 6);
+    assert!(!one.contains("pulls") && !one.contains("\"intruders\""));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 12, .. ProptestConfig::default() })]
+
+    /// Non-vacuous monotonicity: a deployment planned to track k intruders at r_hi tracks them
+    /// at every r_lo < r_hi when it has no type-2 guard, and tracks k − 1 at r_hi always.
+    #[test]
+    fn planned_deployments_stay_tracked_below_their_ratio(seed in 1u64..100_000, n in 6usize..13, a in 1i64..16, b in 1i64..16, k in 2usize..4) {
+        let Some(p) = star(seed, n) else { return Ok(()) };
+        let (lo, hi) = (q(a.min(b), 16), q(a.max(b) + 1, 16));
+        let opts = vigil::plan::PlanOptions {
+            ratio: hi.clone(),
+            metric: Metric::Geodesic,
+            type2: Type2::Exact,
+            max_guards: None,
+            intruders: k,
+        };
+        let Ok(plan) = vigil::plan::plan(&p.scene().polygon, p.tri(), None, &opts, &mut |_, _| {}) else {
+            return Ok(());
+        };
+        let planned = p.loaded.clone().deploy(Some(&plan.guards)).unwrap();
+        prop_assert!(verdict(&planned, &hi, k).tracked(), "the plan tracks at its ratio");
+        prop_assert!(verdict(&planned, &hi, k - 1).tracked(), "k - 1 tracked too");
+        if planned.classification.guards.iter().all(|g| g.gtype != 2) {
+            prop_assert!(verdict(&planned, &lo, k).tracked(), "tracked at {hi}, not at {lo}");
+        }
+    }
+}

@@ -205,6 +205,63 @@ pub fn certify(data: &[u8]) {
     }
 }
 
+/// A scene, a ratio and k = 2 or 3 intruders through the k-intruder verdict (issue 21):
+/// no panic, no internal error; one intruder escaping implies k escaping (the duplicate
+/// argument of `proofs/multi-intruder.md` §5); a counterexample replays in the k-intruder
+/// simulation (all arrive at its `time`, intruder 1 then uncovered).
+pub fn certify_k(data: &[u8]) {
+    use crate::exact::Rational;
+    use crate::law::strategy::{Strategy, Type2};
+    use crate::verify::verdict::VerdictError;
+    if data.len() < 4 || data.len() > 4096 {
+        return;
+    }
+    let format =
+        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let ratio = Rational::new(
+        (1 + i64::from(data[1] % 16)).into(),
+        (1 + i64::from(data[2] % 8)).into(),
+    );
+    let k = 2 + usize::from(data[3] % 2);
+    let Some(p) = classified(&data[4..], format, 30) else {
+        return;
+    };
+    let (scene, tri, c) = (p.scene(), p.tri(), &p.classification);
+    let metric = crate::geodesic::Metric::Geodesic;
+    let Ok(s) = Strategy::new(&scene.polygon, tri, c, &ratio, metric, Type2::Exact) else {
+        return;
+    };
+    let check = |r: Result<crate::verify::multi::MultiVerdict, VerdictError>| match r {
+        Ok(v) => Some(v),
+        Err(VerdictError::Internal(m)) => panic!("internal: {m}"),
+        Err(VerdictError::Partition(
+            e @ crate::verify::partition::PartitionError::NoState { .. },
+        )) => panic!("{e}"),
+        Err(VerdictError::Partition(_)) => None,
+    };
+    let Some(one) = check(crate::verify::multi::certify_k(&s, tri, &[], 1)) else {
+        return;
+    };
+    let Some(many) = check(crate::verify::multi::certify_k(&s, tri, &[], k)) else {
+        return;
+    };
+    assert!(
+        one.tracked() || !many.tracked(),
+        "k = {k} tracked, one intruder escapes"
+    );
+    if let Some(ce) = &many.counterexample {
+        assert!(ce.helpers < k);
+        if let Ok(sim) = crate::law::sim_multi::simulate_k(&s, tri, &ce.paths) {
+            assert!(sim.duration == ce.time, "the configuration's time");
+            assert_eq!(
+                sim.covered_at_end(0),
+                Some(false),
+                "intruder 1 uncovered at the end"
+            );
+        }
+    }
+}
+
 /// A scene through `rmax` (a coarse width, few decisions) and `simulate` (along the
 /// counterexample at the bracket's upper end, else along a geodesic between two triangles
 /// picked by the input): no panic, no internal error, no guard faster than v_g.
