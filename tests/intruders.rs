@@ -496,8 +496,62 @@ fn simulate_k_replays_the_configuration() {
         .first_loss(0)
         .expect("intruder 1 is uncovered at some time");
     assert!(lost <= vigil::exact::Real::from_sqrt_sum(&ce.time));
+    assert_eq!(lost.cmp(&ce.time_lost), std::cmp::Ordering::Equal);
     // The last span's states are the configuration's (the law for both at their ends).
     assert_eq!(sim.spans.last().unwrap().mode, ce.states);
+}
+
+/// The certified first loss against the law evaluated directly: with no starts intruder 1
+/// waits at p* and intruder 2 walks from there; just before the first loss (a rational point
+/// of intruder 2's path) intruder 1 is covered, just after it uncovered.
+#[test]
+fn first_loss_agrees_with_direct_evaluation() {
+    let p = hub();
+    let r = q(1, 2);
+    let s = law(&p, &r);
+    let ce = certify_k(&s, p.tri(), &[], 2)
+        .unwrap()
+        .counterexample
+        .unwrap();
+    assert_eq!(ce.paths[0].len(), 1, "intruder 1 waits at p*");
+    let path = &ce.paths[1];
+    // Walk intruder 2's legs to the one holding the first loss; u in doubles only to pick
+    // rational points on either side, each then judged exactly.
+    let t_lost = ce.time_lost.to_f64_approx();
+    let mut t0 = 0.0;
+    let rf = 0.5;
+    for w in path.windows(2) {
+        let d = [
+            vigil::exact::rational::to_f64_approx(&(&w[1][0] - &w[0][0])),
+            vigil::exact::rational::to_f64_approx(&(&w[1][1] - &w[0][1])),
+        ];
+        let dt = d[0].hypot(d[1]) / rf;
+        if t_lost <= t0 + dt {
+            let u = (t_lost - t0) / dt;
+            let at = |u: f64| -> QPoint {
+                let u = vigil::exact::rational::from_f64_exact(u).unwrap();
+                [
+                    &w[0][0] + &u * (&w[1][0] - &w[0][0]),
+                    &w[0][1] + &u * (&w[1][1] - &w[0][1]),
+                ]
+            };
+            let before = vec![ce.point.clone(), at(u - 1e-6)];
+            let after = vec![ce.point.clone(), at((u + 1e-6).min(1.0))];
+            assert_eq!(
+                s.uncovered_k(p.tri(), &before, 0),
+                Some(false),
+                "covered before"
+            );
+            assert_eq!(
+                s.uncovered_k(p.tri(), &after, 0),
+                Some(true),
+                "uncovered after"
+            );
+            return;
+        }
+        t0 += dt;
+    }
+    panic!("the first loss is not on intruder 2's path");
 }
 
 #[test]

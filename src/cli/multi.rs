@@ -40,6 +40,8 @@ pub(super) struct MultiJson {
     intruders: Vec<Intruder>,
     /// When the last intruder arrives: the configuration stands from then on.
     time: Num,
+    /// The uncovered intruder's first loss along the paths walked together (at most `time`).
+    time_lost: Num,
     /// The guards in the configuration.
     states: Vec<State>,
     guards: Vec<[Num; 2]>,
@@ -68,6 +70,7 @@ pub(super) fn json(
             })
             .collect(),
         time: Num::sqrt_sum(&c.time, digits),
+        time_lost: Num::real(&c.time_lost, digits),
         states: c.states.clone(),
         guards: c
             .guards
@@ -132,8 +135,11 @@ pub(super) fn text(
             }
         );
     }
+    let lost = Num::real(&c.time_lost, HUMAN_DIGITS);
     out += &format!(
-        "configuration reached at t = {}\n",
+        "intruder {} first uncovered at t = {}; configuration reached at t = {}\n",
+        c.uncovered + 1,
+        human(&lost.exact, &lost.decimal),
         human(&c.time.to_string(), &c.time.to_decimal(HUMAN_DIGITS))
     );
     let hv = |v: &crate::exact::Value| human(&v.to_string(), &v.to_decimal(HUMAN_DIGITS));

@@ -201,6 +201,8 @@ pub(super) struct CertifiedK {
     pub uncovered: usize,
     pub time_text: String,
     pub time: Real,
+    pub time_lost_text: String,
+    pub time_lost: Real,
 }
 
 /// What `--replay` holds: one intruder's counterexample, or k intruders'.
@@ -248,11 +250,14 @@ pub(super) fn read_any_replay(path: &std::path::Path, limits: &Limits) -> Result
             )
         })?;
     let (time_text, time) = certified_time(ce, "time", &flag)?;
+    let (time_lost_text, time_lost) = certified_time(ce, "time_lost", &flag)?;
     Ok(Replayed::Many(CertifiedK {
         paths,
         uncovered,
         time_text,
         time,
+        time_lost_text,
+        time_lost,
     }))
 }
 

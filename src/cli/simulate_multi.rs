@@ -17,6 +17,8 @@ pub(super) struct ReplayK {
     pub certified: CertifiedK,
     pub time_matches: bool,
     pub uncovered_at_end: bool,
+    pub first_loss: Option<Real>,
+    pub first_loss_matches: bool,
 }
 
 impl ReplayK {
@@ -24,15 +26,21 @@ impl ReplayK {
         let time_matches = (&certified.time - &Real::from_sqrt_sum(&sim.duration)).sign()
             == crate::exact::Sign::Zero;
         let uncovered_at_end = sim.covered_at_end(certified.uncovered) == Some(false);
+        let first_loss = sim.first_loss(certified.uncovered);
+        let first_loss_matches = first_loss
+            .as_ref()
+            .is_some_and(|f| (&certified.time_lost - f).sign() == crate::exact::Sign::Zero);
         ReplayK {
             certified,
             time_matches,
             uncovered_at_end,
+            first_loss,
+            first_loss_matches,
         }
     }
 
     fn reproduced(&self) -> bool {
-        self.time_matches && self.uncovered_at_end
+        self.time_matches && self.uncovered_at_end && self.first_loss_matches
     }
 }
 
@@ -65,6 +73,10 @@ struct ReplayJson {
     time_certified: String,
     time_matches: bool,
     uncovered_at_end: bool,
+    time_lost_certified: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    first_loss: Option<Num>,
+    first_loss_matches: bool,
     reproduced: bool,
 }
 
@@ -137,6 +149,9 @@ pub(super) fn json(
             time_certified: r.certified.time_text.clone(),
             time_matches: r.time_matches,
             uncovered_at_end: r.uncovered_at_end,
+            time_lost_certified: r.certified.time_lost_text.clone(),
+            first_loss: r.first_loss.as_ref().map(|t| Num::real(t, digits)),
+            first_loss_matches: r.first_loss_matches,
             reproduced: r.reproduced(),
         }),
     };
@@ -188,9 +203,12 @@ pub(super) fn text(s: &Strategy, sim: &MultiSimulation, replay: Option<&ReplayK>
     if let Some(r) = replay {
         let yes = |b: bool| if b { "" } else { "NOT " };
         out += &format!(
-            "replay: {}reproduced: intruder {} {}uncovered once all have arrived, at t = {} ({}as certified: {})\n",
+            "replay: {}reproduced: intruder {} first uncovered at t = {} ({}as certified: {}), {}uncovered once all have arrived, at t = {} ({}as certified: {})\n",
             yes(r.reproduced()),
             r.certified.uncovered + 1,
+            r.first_loss.as_ref().map_or("never".into(), hr),
+            yes(r.first_loss_matches),
+            r.certified.time_lost_text,
             yes(r.uncovered_at_end),
             hk(&sim.duration),
             yes(r.time_matches),

@@ -262,7 +262,7 @@ fn many_verdict(p: &ReportParts, v: &MultiVerdict) -> String {
             format_rational(&p.law.ratio)
         ),
         Some(ce) => format!(
-            "<b>escapes</b> with {} intruders at r = {}: intruder {} is uncovered at p* = ({}, {}) once {} other{} stand in place; the configuration stands from t = {}",
+            "<b>escapes</b> with {} intruders at r = {}: intruder {} is uncovered at p* = ({}, {}) once {} other{} stand in place; first loss at t = {}, the configuration stands from t = {}",
             v.intruders,
             format_rational(&p.law.ratio),
             ce.uncovered + 1,
@@ -270,6 +270,7 @@ fn many_verdict(p: &ReportParts, v: &MultiVerdict) -> String {
             esc(&format_rational(&ce.point[1])),
             ce.helpers,
             if ce.helpers == 1 { "" } else { "s" },
+            ce.time_lost.to_decimal(p.digits),
             ce.time.to_decimal(p.digits)
         ),
     }

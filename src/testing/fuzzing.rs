@@ -251,6 +251,7 @@ pub fn certify_k(data: &[u8]) {
     );
     if let Some(ce) = &many.counterexample {
         assert!(ce.helpers < k);
+        assert!(ce.time_lost <= crate::exact::Real::from_sqrt_sum(&ce.time));
         if let Ok(sim) = crate::law::sim_multi::simulate_k(&s, tri, &ce.paths) {
             assert!(sim.duration == ce.time, "the configuration's time");
             assert_eq!(

@@ -14,9 +14,10 @@
 //! The counterexample: the configuration (the uncovered intruder at its cell's sample p*,
 //! the helpers at theirs, unused intruders beside p*), each intruder's geodesic from its start,
 //! the time the last one arrives (each waits at its end), and the guards there, re-checked by a
-//! direct evaluation of the k-intruder law.
+//! direct evaluation of the k-intruder law; and the first loss along the paths walked together,
+//! from their exact simulation (`law::sim_multi`), which must end in the configuration.
 
-use crate::exact::{SqrtSum, Value};
+use crate::exact::{Real, SqrtSum, Value};
 use crate::geom::curve::{length, QPoint};
 use crate::geom::Triangulation;
 use crate::law::multi::rank;
@@ -47,6 +48,10 @@ pub struct MultiCounterexample {
     /// The latest arrival: from then on the configuration stands and the intruder
     /// `uncovered` is uncovered.
     pub time: SqrtSum,
+    /// The first loss of the intruder `uncovered` while all walk their paths together (each
+    /// waiting at its end): the infimum of the times it is uncovered, from the exact
+    /// simulation of all paths (`law::sim_multi`); at most `time`.
+    pub time_lost: Real,
     /// How many other intruders the configuration needs (the fewest the search found for
     /// `triangle`; the remaining ones stand beside p*, changing nothing).
     pub helpers: usize,
@@ -369,6 +374,25 @@ fn counterexample(
             "the configuration's intruder 1 is covered under a direct evaluation of the law",
         ));
     }
+    // The paths walked together, exactly: intruder 1 is uncovered once all have arrived, and
+    // its first loss comes no later.
+    let sim = crate::law::sim_multi::simulate_k(s, tri, &paths).map_err(|e| match e {
+        crate::law::sim::SimError::Partition(p) => VerdictError::Partition(p),
+        e => VerdictError::Internal(format!("the counterexample's paths: {e}")),
+    })?;
+    if sim.duration != time || sim.covered_at_end(0) != Some(false) {
+        return Err(internal(
+            "the simulation of the paths does not end in the configuration, intruder 1 uncovered",
+        ));
+    }
+    let time_lost = sim
+        .first_loss(0)
+        .ok_or_else(|| internal("the simulation never uncovers intruder 1"))?;
+    if time_lost > Real::from_sqrt_sum(&time) {
+        return Err(internal(
+            "the first loss comes after the configuration stands",
+        ));
+    }
     let tv = tri.triangles()[f.triangle];
     let (active_coverers, rest_coverers) =
         coverers(s, tv).ok_or_else(|| internal("the uncovered triangle is always covered"))?;
@@ -394,6 +418,7 @@ fn counterexample(
         paths,
         arrivals,
         time,
+        time_lost,
         helpers: f.helpers.len(),
         rest_coverers,
         pulls,
