@@ -1,7 +1,7 @@
 //! `vigil simulate`: the intruder along a polyline (given, an adversary, or a certify
 //! counterexample replayed), the guards by the law, coverage events at exact times.
 
-use super::options::{GuardArg, Input, IntrudersArg, LawOpts, OutputOpts, RatioArg};
+use super::options::{GuardArg, Input, LawOpts, OutputOpts, RatioArg};
 use super::simulate_input::{self as input, Adversary, Certified};
 use super::Ctx;
 use crate::error::{Error, ParseError};
@@ -39,7 +39,8 @@ pub struct Args {
     /// intruder must be first uncovered exactly at its `time_lost` and reach p* uncovered
     /// exactly at its `time_at_point` (the report says whether it was reproduced). A
     /// k-intruder counterexample (`certify --intruders K --json`) replays every intruder's
-    /// path: the uncovered one must be uncovered once all have arrived, at its `time`.
+    /// path: the uncovered one must be first uncovered exactly at its `time_lost`, and be
+    /// uncovered once all have arrived, exactly at its `time`.
     #[arg(long, value_name = "FILE")]
     pub replay: Option<PathBuf>,
     /// Also check line of sight (the segment guard-intruder inside P) at every stretch.
@@ -49,9 +50,10 @@ pub struct Args {
     pub law: LawOpts,
     #[command(flatten)]
     pub guards: GuardArg,
-    /// The number of intruders: as many as the paths and adversaries given (must match).
-    #[command(flatten)]
-    pub intruders: IntrudersArg,
+    /// The number of intruders K: one --path or --adversary each (the default: as many as
+    /// given), or those of a --replay certificate.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub intruders: Option<u32>,
     #[command(flatten)]
     pub out: OutputOpts,
 }
@@ -342,10 +344,7 @@ impl Args {
             .map(|a| Adversary::parse(a, &ctx.limits).map(|p| (a.as_str(), p)))
             .collect::<Result<Vec<_>, _>>()?;
         let given = self.path.len() + adversaries.len();
-        let k = self
-            .intruders
-            .intruders
-            .map_or(given.max(1), |k| k as usize);
+        let k = self.intruders.map_or(given.max(1), |k| k as usize);
         if given > 0 && given != k {
             return Err(Error::Parse(ParseError::new(format!(
                 "--intruders {k}, but {} given (one --path or --adversary per intruder)",
