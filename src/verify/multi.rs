@@ -82,6 +82,27 @@ impl MultiVerdict {
     }
 }
 
+/// A set of a triangle's rest coverers (bit b: its b-th), of any size.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+struct Mask(Vec<u64>);
+
+impl Mask {
+    fn empty(n: usize) -> Mask {
+        Mask(vec![0; n.div_ceil(64)])
+    }
+    fn full(n: usize) -> Mask {
+        let mut m = Mask::empty(n);
+        (0..n).for_each(|b| m.set(b));
+        m
+    }
+    fn set(&mut self, b: usize) {
+        self.0[b / 64] |= 1 << (b % 64);
+    }
+    fn union(&self, o: &Mask) -> Mask {
+        Mask(self.0.iter().zip(&o.0).map(|(a, b)| a | b).collect())
+    }
+}
+
 /// A configuration found by [`find`]: the triangle, the uncovered intruder's cell and the
 /// helpers' cells (indices into `Partition::cells`).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -159,9 +180,6 @@ pub fn find(s: &Strategy, tri: &Triangulation, p: &Partition, k: usize) -> Optio
         let Some((act, rest)) = coverers(s, *tv) else {
             continue;
         };
-        if rest.len() > 128 {
-            continue; // cannot happen (a vertex is an endpoint of few guards); never guessed
-        }
         let bound = best
             .as_ref()
             .map_or(k - 1, |b| b.helpers.len().saturating_sub(1));
@@ -169,20 +187,19 @@ pub fn find(s: &Strategy, tri: &Triangulation, p: &Partition, k: usize) -> Optio
             break;
         }
         let free = |mode: &[State]| act.iter().all(|&i| rank(&s.guards[i], mode[i]) < 2);
-        let mask = |mode: &[State]| -> u128 {
-            rest.iter()
-                .enumerate()
-                .filter(|(_, &i)| rank(&s.guards[i], mode[i]) > 0)
-                .fold(0, |m, (b, _)| m | 1u128 << b)
+        let mask = |mode: &[State]| -> Mask {
+            let mut m = Mask::empty(rest.len());
+            for (b, &i) in rest.iter().enumerate() {
+                if rank(&s.guards[i], mode[i]) > 0 {
+                    m.set(b);
+                }
+            }
+            m
         };
-        let full: u128 = if rest.len() == 128 {
-            u128::MAX
-        } else {
-            (1u128 << rest.len()) - 1
-        };
+        let full = Mask::full(rest.len());
         // The uncovered intruder's patterns (cells of t that hold no α-coverer).
         let (lo, hi) = range[t];
-        let mut start: HashMap<u128, usize> = HashMap::new();
+        let mut start: HashMap<Mask, usize> = HashMap::new();
         for c in lo..hi {
             let m = &p.cells[c].mode;
             if free(m) {
@@ -204,7 +221,7 @@ pub fn find(s: &Strategy, tri: &Triangulation, p: &Partition, k: usize) -> Optio
             continue;
         }
         // The helpers' patterns: modes that pull some ρ-coverer and hold no α-coverer.
-        let mut patterns: HashMap<u128, usize> = HashMap::new();
+        let mut patterns: HashMap<Mask, usize> = HashMap::new();
         let mut seen: HashSet<usize> = HashSet::new();
         for &i in &rest {
             for &m in &pulled_by[i] {
@@ -217,26 +234,27 @@ pub fn find(s: &Strategy, tri: &Triangulation, p: &Partition, k: usize) -> Optio
                 }
             }
         }
-        let mut patterns: Vec<(u128, usize)> = patterns.into_iter().collect();
-        patterns.sort_unstable(); // deterministic
-                                  // Breadth first over the union of pulls: level j = j helpers.
-        let mut level: Vec<(u128, usize, Vec<usize>)> = {
-            let mut v: Vec<(u128, usize, Vec<usize>)> =
+        let mut patterns: Vec<(Mask, usize)> = patterns.into_iter().collect();
+        // Sorted, so the search is deterministic; then breadth first over the unions of
+        // pulls: level j = j helpers.
+        patterns.sort_unstable();
+        let mut level: Vec<(Mask, usize, Vec<usize>)> = {
+            let mut v: Vec<(Mask, usize, Vec<usize>)> =
                 start.into_iter().map(|(m, c)| (m, c, Vec::new())).collect();
             v.sort_unstable();
             v
         };
-        let mut visited: HashSet<u128> = level.iter().map(|x| x.0).collect();
+        let mut visited: HashSet<Mask> = level.iter().map(|x| x.0.clone()).collect();
         'levels: for _ in 0..bound {
             let mut next = Vec::new();
             for (m, c, hs) in &level {
-                for &(pm, pc) in &patterns {
-                    let u = m | pm;
-                    if !visited.insert(u) {
+                for (pm, pc) in &patterns {
+                    let u = m.union(pm);
+                    if !visited.insert(u.clone()) {
                         continue;
                     }
                     let mut h = hs.clone();
-                    h.push(pc);
+                    h.push(*pc);
                     if u == full {
                         best = Some(Found {
                             triangle: t,
@@ -426,4 +444,32 @@ fn counterexample(
         states: placements.iter().map(|p| p.state).collect(),
         guards: placements.into_iter().map(|p| p.position).collect(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Mask;
+
+    #[test]
+    fn masks_of_any_size_cover_exactly_when_every_bit_is_set() {
+        for n in [1usize, 63, 64, 65, 130, 200] {
+            let full = Mask::full(n);
+            let (mut even, mut odd) = (Mask::empty(n), Mask::empty(n));
+            for b in 0..n {
+                if b % 2 == 0 {
+                    even.set(b);
+                } else {
+                    odd.set(b);
+                }
+            }
+            assert_eq!(even.union(&odd), full, "n = {n}");
+            assert_ne!(odd, full);
+            if n > 1 {
+                assert_ne!(even, full);
+            }
+            let mut almost = Mask::empty(n);
+            (0..n - 1).for_each(|b| almost.set(b));
+            assert_ne!(almost, full, "n = {n}: the last bit matters");
+        }
+    }
 }
