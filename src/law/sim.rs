@@ -155,6 +155,18 @@ pub fn simulate_with(
     path: &[QPoint],
     line_of_sight: bool,
 ) -> Result<Simulation, SimError> {
+    simulate_in(s, tri, &Curves::of(s, tri), path, line_of_sight)
+}
+
+/// [`simulate_with`] on curves already built (`Curves::of(s, tri)`: a verdict's, or shared
+/// by several intruders' runs), which are most of a simulation's cost.
+pub fn simulate_in(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    path: &[QPoint],
+    line_of_sight: bool,
+) -> Result<Simulation, SimError> {
     let first = path.first().ok_or(SimError::Empty)?;
     let placements = |p: &QPoint| -> Option<Vec<crate::law::strategy::Placement>> {
         (0..s.guards.len()).map(|i| s.placement(i, p)).collect()
@@ -172,7 +184,6 @@ pub fn simulate_with(
             });
         }
     }
-    let curves = Curves::of(s, tri);
     let start = placements(first).ok_or_else(|| SimError::PointOutside(0, pt(first)))?;
     let covered_at_start = !s.uncovered(tri, &s.covered(tri, &start), first);
     let mut t0 = SqrtSum::zero(); // time at the start of the leg
@@ -191,7 +202,7 @@ pub fn simulate_with(
         let d: QPoint = [&w[1][0] - &w[0][0], &w[1][1] - &w[0][1]];
         let len = length(&d);
         let per_u = per_u(&len, s.positive_ratio());
-        let stretches = along(s, tri, &curves, &w[0], &w[1])?;
+        let stretches = along(s, tri, curves, &w[0], &w[1])?;
         for st in &stretches {
             let time = leg_time(&t0, &st.lo, &per_u);
             let last = modes.last().map(|m| (m.mode.clone(), m.covered));

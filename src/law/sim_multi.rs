@@ -15,11 +15,12 @@
 //! reported bound per guard is the largest over the intruders.
 
 use super::multi::rank;
-use super::sim::{simulate, EventKind, SimError, Simulation};
+use super::sim::{simulate_in, EventKind, SimError, Simulation};
 use super::strategy::{State, Strategy};
 use crate::exact::{Real, SqrtSum};
 use crate::geom::curve::QPoint;
 use crate::geom::Triangulation;
+use crate::verify::partition::Curves;
 
 /// A coverage event of one intruder at an exact time.
 #[derive(Clone, Debug)]
@@ -157,12 +158,22 @@ pub fn simulate_k(
     tri: &Triangulation,
     paths: &[Vec<QPoint>],
 ) -> Result<MultiSimulation, SimError> {
+    simulate_k_in(s, tri, &Curves::of(s, tri), paths)
+}
+
+/// [`simulate_k`] on curves already built (`Curves::of(s, tri)`), shared by every run.
+pub fn simulate_k_in(
+    s: &Strategy,
+    tri: &Triangulation,
+    curves: &Curves,
+    paths: &[Vec<QPoint>],
+) -> Result<MultiSimulation, SimError> {
     if paths.is_empty() {
         return Err(SimError::Empty);
     }
     let runs: Vec<Simulation> = paths
         .iter()
-        .map(|p| simulate(s, tri, p))
+        .map(|p| simulate_in(s, tri, curves, p, false))
         .collect::<Result<_, _>>()?;
     let per: Vec<Vec<Piece>> = runs
         .iter()

@@ -332,7 +332,7 @@ fn certify_k_with(
     }
     let counterexample = match found {
         None => None,
-        Some(f) => Some(counterexample(s, tri, &p, &f, starts, k)?),
+        Some(f) => Some(counterexample(s, tri, &curves, &p, &f, starts, k)?),
     };
     Ok(MultiVerdict {
         intruders: k,
@@ -345,6 +345,7 @@ fn certify_k_with(
 fn counterexample(
     s: &Strategy,
     tri: &Triangulation,
+    curves: &Curves,
     p: &Partition,
     f: &Found,
     starts: &[QPoint],
@@ -394,10 +395,11 @@ fn counterexample(
     }
     // The paths walked together, exactly: intruder 1 is uncovered once all have arrived, and
     // its first loss comes no later.
-    let sim = crate::law::sim_multi::simulate_k(s, tri, &paths).map_err(|e| match e {
-        crate::law::sim::SimError::Partition(p) => VerdictError::Partition(p),
-        e => VerdictError::Internal(format!("the counterexample's paths: {e}")),
-    })?;
+    let sim =
+        crate::law::sim_multi::simulate_k_in(s, tri, curves, &paths).map_err(|e| match e {
+            crate::law::sim::SimError::Partition(p) => VerdictError::Partition(p),
+            e => VerdictError::Internal(format!("the counterexample's paths: {e}")),
+        })?;
     if sim.duration != time || sim.covered_at_end(0) != Some(false) {
         return Err(internal(
             "the simulation of the paths does not end in the configuration, intruder 1 uncovered",
