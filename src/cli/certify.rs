@@ -194,26 +194,12 @@ impl Args {
         let r = self.ratio.of(p.scene(), &ctx.limits)?;
         let s = p.law(&r, self.law.metric(), self.law.type2())?;
         let digits = self.out.digits;
-        let write = |path: &PathBuf, text: String| {
-            std::fs::write(path, text).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
-        };
         let k = self.intruders.of(p.scene());
         if k >= 2 {
             return self.run_k(&p, &s, k, out);
         }
         let v = p.verdict(&s)?;
-        if let Some(path) = &self.automaton {
-            write(
-                path,
-                crate::verify::partition::automaton::to_json(&s, &v.partition, &v.fixpoint, digits),
-            )?;
-        }
-        if let Some(path) = &self.dot {
-            write(
-                path,
-                crate::verify::partition::automaton::to_dot(&v.partition, &v.fixpoint),
-            )?;
-        }
+        self.export(&s, &v.partition, &v.fixpoint, 1)?;
         let rep = CertifyReport {
             verdict: if v.tracked() { "tracked" } else { "escapes" },
             ratio: format_rational(&s.ratio),
@@ -242,6 +228,27 @@ impl Args {
 }
 
 impl Args {
+    /// `--automaton` (with k >= 2: each mode's pulls and holds) and `--dot`, when asked.
+    fn export(
+        &self,
+        s: &crate::law::strategy::Strategy,
+        partition: &crate::verify::partition::Partition,
+        fixpoint: &crate::verify::reach::Fixpoint,
+        k: usize,
+    ) -> Result<(), Error> {
+        use crate::verify::partition::automaton::{to_dot, to_json_k};
+        let write = |path: &PathBuf, text: String| {
+            std::fs::write(path, text).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
+        };
+        if let Some(path) = &self.automaton {
+            write(path, to_json_k(s, partition, fixpoint, self.out.digits, k))?;
+        }
+        if let Some(path) = &self.dot {
+            write(path, to_dot(partition, fixpoint))?;
+        }
+        Ok(())
+    }
+
     /// `certify --intruders K` for K >= 2: the k-intruder verdict and its configuration.
     fn run_k(
         &self,
@@ -252,27 +259,7 @@ impl Args {
     ) -> Result<i32, Error> {
         let v = p.verdict_k(s, k)?;
         let digits = self.out.digits;
-        let write = |path: &PathBuf, text: String| {
-            std::fs::write(path, text).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
-        };
-        if let Some(path) = &self.automaton {
-            write(
-                path,
-                crate::verify::partition::automaton::to_json_k(
-                    s,
-                    &v.partition,
-                    &v.fixpoint,
-                    digits,
-                    k,
-                ),
-            )?;
-        }
-        if let Some(path) = &self.dot {
-            write(
-                path,
-                crate::verify::partition::automaton::to_dot(&v.partition, &v.fixpoint),
-            )?;
-        }
+        self.export(s, &v.partition, &v.fixpoint, k)?;
         let text = if self.out.json {
             String::new()
         } else {

@@ -132,31 +132,29 @@ impl Args {
             frames,
             digits: self.out.digits,
         });
-        std::fs::write(&self.output, page)
-            .map_err(|e| Error::Io(format!("{}: {e}", self.output.display())))?;
         let verdict = if v.tracked() { "tracked" } else { "escapes" };
-        let summary = ReportSummary {
-            output: self.output.display().to_string(),
-            verdict,
-            ratio: format_rational(&s.ratio),
-            events: sim.events.len(),
-            rmax: rmax.as_ref().map(|x| super::rmax::rmax_value(&x.rmax, tri)),
-            text: format!(
-                "wrote {}: {verdict} at r = {}{}, {} animated, {}\n",
-                self.output.display(),
-                format_rational(&s.ratio),
-                rmax.as_ref().map_or(String::new(), |x| format!(
-                    ", {}",
-                    super::rmax::rmax_text(&x.rmax)
-                )),
-                animation,
-                crate::output::count(sim.events.len(), "coverage event"),
-            ),
+        let text = format!(
+            "wrote {}: {verdict} at r = {}{}, {} animated, {}\n",
+            self.output.display(),
+            format_rational(&s.ratio),
+            rmax.as_ref().map_or(String::new(), |x| format!(
+                ", {}",
+                super::rmax::rmax_text(&x.rmax)
+            )),
             animation,
-        };
-        emit(out, "report", self.out.json, &summary)?;
-        // The page was written: the command did its job whatever the verdict.
-        Ok(0)
+            crate::output::count(sim.events.len(), "coverage event"),
+        );
+        self.publish(
+            &page,
+            verdict,
+            &s,
+            sim.events.len(),
+            rmax.as_ref(),
+            tri,
+            animation,
+            text,
+            out,
+        )
     }
 }
 
@@ -223,21 +221,50 @@ impl Args {
             frames,
             digits: self.out.digits,
         });
+        let verdict = if v.tracked() { "tracked" } else { "escapes" };
+        let text = format!(
+            "wrote {}: {verdict} with {k} intruders at r = {}, {} animated\n",
+            self.output.display(),
+            format_rational(&s.ratio),
+            animation
+        );
+        self.publish(
+            &page,
+            verdict,
+            s,
+            sim.events.len(),
+            rmax,
+            tri,
+            animation,
+            text,
+            out,
+        )
+    }
+
+    /// Write the page, then report it (the page was written: the command did its job
+    /// whatever the verdict, exit 0).
+    #[allow(clippy::too_many_arguments)]
+    fn publish(
+        &self,
+        page: &str,
+        verdict: &'static str,
+        s: &crate::law::strategy::Strategy,
+        events: usize,
+        rmax: Option<&crate::rmax::RmaxReport>,
+        tri: &crate::geom::Triangulation,
+        animation: String,
+        text: String,
+        out: &mut dyn std::io::Write,
+    ) -> Result<i32, Error> {
         std::fs::write(&self.output, page)
             .map_err(|e| Error::Io(format!("{}: {e}", self.output.display())))?;
-        let verdict = if v.tracked() { "tracked" } else { "escapes" };
         let summary = ReportSummary {
             output: self.output.display().to_string(),
             verdict,
             ratio: format_rational(&s.ratio),
-            events: sim.events.len(),
+            events,
             rmax: rmax.map(|x| super::rmax::rmax_value(&x.rmax, tri)),
-            text: format!(
-                "wrote {}: {verdict} with {k} intruders at r = {}, {} animated\n",
-                self.output.display(),
-                format_rational(&s.ratio),
-                animation
-            ),
+            text,
             animation,
         };
         emit(out, "report", self.out.json, &summary)?;

@@ -187,6 +187,23 @@ fn sight_summary(sim: &Simulation) -> (usize, usize) {
     )
 }
 
+/// Each guard's largest average speed, a line each (shared with the k-intruder report).
+pub(super) fn speed_lines(max_speed: &[Option<crate::exact::SqrtSum>]) -> String {
+    max_speed
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            format!(
+                "  guard {i}: largest average speed {}\n",
+                v.as_ref().map_or("0 (never moves)".into(), |v| human(
+                    &v.to_string(),
+                    &v.to_decimal(HUMAN_DIGITS)
+                ))
+            )
+        })
+        .collect()
+}
+
 /// The simulation in words.
 fn report_text(
     s: &crate::law::strategy::Strategy,
@@ -226,15 +243,7 @@ fn report_text(
     if sim.events.is_empty() {
         text += "  no coverage event\n";
     }
-    for (i, v) in sim.max_speed.iter().enumerate() {
-        text += &format!(
-            "  guard {i}: largest average speed {}\n",
-            v.as_ref().map_or("0 (never moves)".into(), |v| human(
-                &v.to_string(),
-                &v.to_decimal(HUMAN_DIGITS)
-            ))
-        );
-    }
+    text += &speed_lines(&sim.max_speed);
     let (seen, unseen) = sight_summary(sim);
     if !sim.sight.is_empty() {
         text += &format!(

@@ -194,12 +194,7 @@ pub(super) fn text(s: &Strategy, sim: &MultiSimulation, replay: Option<&ReplayK>
             );
         }
     }
-    for (i, v) in sim.max_speed.iter().enumerate() {
-        out += &format!(
-            "  guard {i}: largest average speed {}\n",
-            v.as_ref().map_or("0 (never moves)".into(), hk)
-        );
-    }
+    out += &super::simulate::speed_lines(&sim.max_speed);
     if let Some(r) = replay {
         let yes = |b: bool| if b { "" } else { "NOT " };
         out += &format!(
