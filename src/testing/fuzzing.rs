@@ -55,12 +55,8 @@ pub fn law(data: &[u8]) {
     if data.len() < 6 || data.len() > 4096 {
         return;
     }
-    let format =
-        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
-    let ratio = Rational::new(
-        (1 + i64::from(data[1] % 16)).into(),
-        (1 + i64::from(data[2] % 8)).into(),
-    );
+    let format = format_of(data[0]);
+    let ratio = ratio_of(data[1], data[2]);
     let metric = if data[3].is_multiple_of(2) {
         Metric::Geodesic
     } else {
@@ -158,19 +154,14 @@ pub fn law(data: &[u8]) {
 /// errors are fine, but a failed self-check (`VerdictError::Internal`) or a panic is a bug;
 /// TRACKED must leave the fixpoint non-empty, and a counterexample must end at p*.
 pub fn certify(data: &[u8]) {
-    use crate::exact::Rational;
     use crate::geodesic::Metric;
     use crate::law::strategy::{Strategy, Type2};
     use crate::verify::verdict::VerdictError;
     if data.len() < 5 || data.len() > 4096 {
         return;
     }
-    let format =
-        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
-    let ratio = Rational::new(
-        (1 + i64::from(data[1] % 16)).into(),
-        (1 + i64::from(data[2] % 8)).into(),
-    );
+    let format = format_of(data[0]);
+    let ratio = ratio_of(data[1], data[2]);
     let metric = if data[3].is_multiple_of(2) {
         Metric::Geodesic
     } else {
@@ -205,23 +196,31 @@ pub fn certify(data: &[u8]) {
     }
 }
 
+/// The input format a fuzz input's option byte selects.
+fn format_of(b: u8) -> Format {
+    [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(b % 4)]
+}
+
+/// The ratio two option bytes select: (1 + a mod 16) / (1 + b mod 8).
+fn ratio_of(a: u8, b: u8) -> crate::exact::Rational {
+    crate::exact::Rational::new(
+        (1 + i64::from(a % 16)).into(),
+        (1 + i64::from(b % 8)).into(),
+    )
+}
+
 /// A scene, a ratio and k = 2 or 3 intruders through the k-intruder verdict (issue 21):
 /// no panic, no internal error; one intruder escaping implies k escaping (the duplicate
 /// argument of `proofs/multi-intruder.md` §5); a counterexample replays in the k-intruder
 /// simulation (all arrive at its `time`, intruder 1 then uncovered).
 pub fn certify_k(data: &[u8]) {
-    use crate::exact::Rational;
     use crate::law::strategy::{Strategy, Type2};
     use crate::verify::verdict::VerdictError;
     if data.len() < 4 || data.len() > 4096 {
         return;
     }
-    let format =
-        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
-    let ratio = Rational::new(
-        (1 + i64::from(data[1] % 16)).into(),
-        (1 + i64::from(data[2] % 8)).into(),
-    );
+    let format = format_of(data[0]);
+    let ratio = ratio_of(data[1], data[2]);
     let k = 2 + usize::from(data[3] % 2);
     let Some(p) = classified(&data[4..], format, 30) else {
         return;
@@ -273,8 +272,7 @@ pub fn rmax_and_simulate(data: &[u8]) {
     if data.len() < 4 || data.len() > 4096 {
         return;
     }
-    let format =
-        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let format = format_of(data[0]);
     let metric = if data[1].is_multiple_of(2) {
         Metric::Geodesic
     } else {
@@ -344,8 +342,7 @@ pub fn plan(data: &[u8]) {
     if data.len() < 4 || data.len() > 4096 {
         return;
     }
-    let format =
-        [Format::Scene, Format::Geojson, Format::Wkt, Format::Pol][usize::from(data[0] % 4)];
+    let format = format_of(data[0]);
     let Some(pl) = classified(&data[4..], format, 16) else {
         return;
     };
